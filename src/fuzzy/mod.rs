@@ -1,0 +1,289 @@
+//! Zero-order Takagi–Sugeno inference over triangular strong partitions (SPEC §2).
+//!
+//! A [`Grid`] is the full rule grid over `n` inputs with `K` triangles each. Evaluation
+//! is sparse: with a strong partition at most two triangles of each input are non-zero, so
+//! at most `2^n` rules fire; [`Grid::fire`] touches exactly those and returns their indices
+//! and normalised strengths (eq. 3) in a [`Firing`], which learning and drawing reuse.
+//!
+//! Rule index layout: the first input varies slowest,
+//! `rule = sum_j i_j * K^(n-1-j)`, where `i_j` is the triangle index of input `j`.
+
+use serde::{Deserialize, Serialize};
+
+/// The largest number of inputs a grid may have; it bounds [`Firing`] to 16 rules so
+/// evaluation needs no allocation.
+pub const MAX_INPUTS: usize = 4;
+/// The largest number of firing rules (`2^MAX_INPUTS`).
+pub const MAX_FIRING: usize = 1 << MAX_INPUTS;
+
+/// One input's range and number of triangles; centres are uniformly spaced from `min` to
+/// `max`, neighbours cross at 0.5, inputs outside the range are clamped.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Partition {
+    pub min: f64,
+    pub max: f64,
+    pub k: u32,
+}
+
+impl Partition {
+    /// A validated partition: `min < max`, both finite, `k >= 2`.
+    pub fn new(min: f64, max: f64, k: u32) -> Result<Self, String> {
+        if !(min.is_finite() && max.is_finite()) {
+            return Err(format!("Partition: bounds must be finite, got [{min}, {max}]"));
+        }
+        if min >= max {
+            return Err(format!("Partition: min must be < max, got [{min}, {max}]"));
+        }
+        if k < 2 {
+            return Err(format!("Partition: needs at least 2 triangles, got {k}"));
+        }
+        Ok(Partition { min, max, k })
+    }
+
+    /// The index `i` of the left one of the two active triangles and the membership of the
+    /// right one (`mu_i = 1 - frac`, `mu_{i+1} = frac`).
+    #[inline]
+    pub fn locate(&self, x: f64) -> (u32, f64) {
+        let span = (self.k - 1) as f64;
+        // NaN clamps to min: a non-finite input never produces a non-finite output.
+        let t = if x >= self.min { (x - self.min) / (self.max - self.min) } else { 0.0 };
+        let pos = if t < 1.0 { t * span } else { span };
+        let mut i = pos as u32; // floor, pos >= 0
+        if i > self.k - 2 {
+            i = self.k - 2;
+        }
+        (i, pos - i as f64)
+    }
+
+    /// The membership of `x` in every triangle (dense; for tests and drawing).
+    pub fn memberships(&self, x: f64) -> Vec<f64> {
+        let (i, frac) = self.locate(x);
+        let mut mu = vec![0.0; self.k as usize];
+        mu[i as usize] = 1.0 - frac;
+        mu[i as usize + 1] += frac;
+        mu
+    }
+
+    /// The centre of triangle `i`.
+    pub fn centre(&self, i: u32) -> f64 {
+        self.min + (self.max - self.min) * i as f64 / (self.k - 1) as f64
+    }
+}
+
+/// The rules that fire for one input vector: indices and normalised strengths. Only the
+/// first `len` entries are meaningful.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Firing {
+    pub len: usize,
+    pub rules: [u32; MAX_FIRING],
+    pub phi: [f64; MAX_FIRING],
+}
+
+impl Firing {
+    /// `sum_l phi_l * w_l` over the firing rules (eq. 2).
+    #[inline]
+    pub fn dot(&self, w: &[f64]) -> f64 {
+        let mut u = 0.0;
+        for j in 0..self.len {
+            u += self.phi[j] * w[self.rules[j] as usize];
+        }
+        u
+    }
+
+    /// The same weighted sum for small integer consequents (the HLP's genes).
+    #[inline]
+    pub fn dot_u8(&self, w: &[u8]) -> f64 {
+        let mut u = 0.0;
+        for j in 0..self.len {
+            u += self.phi[j] * w[self.rules[j] as usize] as f64;
+        }
+        u
+    }
+
+    /// `w_l += step * phi_l` for every firing rule (the shape of eq. 4 and eq. 9).
+    #[inline]
+    pub fn add_scaled(&self, w: &mut [f64], step: f64) {
+        for j in 0..self.len {
+            w[self.rules[j] as usize] += step * self.phi[j];
+        }
+    }
+
+    /// The firing rules and strengths as pairs (for drawing and DTOs).
+    pub fn pairs(&self) -> impl Iterator<Item = (u32, f64)> + '_ {
+        (0..self.len).map(move |j| (self.rules[j], self.phi[j]))
+    }
+}
+
+/// The full rule grid over up to [`MAX_INPUTS`] inputs.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Grid {
+    inputs: Vec<Partition>,
+    #[serde(skip)]
+    strides: Vec<u32>,
+}
+
+impl Grid {
+    /// A grid over the given partitions (1 to [`MAX_INPUTS`] inputs, at most 2^31 rules).
+    pub fn new(inputs: Vec<Partition>) -> Result<Self, String> {
+        if inputs.is_empty() || inputs.len() > MAX_INPUTS {
+            return Err(format!(
+                "Grid: needs 1 to {MAX_INPUTS} inputs, got {}",
+                inputs.len()
+            ));
+        }
+        let mut count: u64 = 1;
+        for p in &inputs {
+            Partition::new(p.min, p.max, p.k)?;
+            count *= p.k as u64;
+        }
+        if count > (1u64 << 31) {
+            return Err(format!("Grid: {count} rules is too many"));
+        }
+        let mut strides = vec![1u32; inputs.len()];
+        for j in (0..inputs.len().saturating_sub(1)).rev() {
+            strides[j] = strides[j + 1] * inputs[j + 1].k;
+        }
+        Ok(Grid { inputs, strides })
+    }
+
+    /// A grid with `n` inputs sharing `k` triangles but each with its own range.
+    pub fn uniform(ranges: &[(f64, f64)], k: u32) -> Result<Self, String> {
+        let parts = ranges
+            .iter()
+            .map(|&(lo, hi)| Partition::new(lo, hi, k))
+            .collect::<Result<Vec<_>, _>>()?;
+        Grid::new(parts)
+    }
+
+    /// Rebuild derived data after deserialising.
+    pub fn validated(self) -> Result<Self, String> {
+        Grid::new(self.inputs)
+    }
+
+    pub fn inputs(&self) -> &[Partition] {
+        &self.inputs
+    }
+
+    /// Number of rules `K^n`.
+    pub fn rule_count(&self) -> usize {
+        self.inputs.iter().map(|p| p.k as usize).product()
+    }
+
+    /// The triangle index of every input in rule `rule`.
+    pub fn rule_cell(&self, rule: u32) -> Vec<u32> {
+        self.strides
+            .iter()
+            .zip(&self.inputs)
+            .map(|(&s, p)| (rule / s) % p.k)
+            .collect()
+    }
+
+    /// The firing rules for `x` (`x.len()` must equal the number of inputs).
+    #[inline]
+    pub fn fire(&self, x: &[f64]) -> Firing {
+        let n = self.inputs.len();
+        debug_assert_eq!(x.len(), n);
+        let mut f = Firing { len: 1 << n, rules: [0; MAX_FIRING], phi: [0.0; MAX_FIRING] };
+        f.phi[0] = 1.0;
+        let mut len = 1;
+        // Build the 2^n products input by input: each existing entry splits into a "left"
+        // (triangle i) and a "right" (triangle i+1) child.
+        for j in 0..n {
+            let (i, frac) = self.inputs[j].locate(x[j]);
+            let s = self.strides[j];
+            let base = i * s;
+            for e in 0..len {
+                let r = f.rules[e];
+                let p = f.phi[e];
+                f.rules[e] = r + base;
+                f.phi[e] = p * (1.0 - frac);
+                f.rules[e + len] = r + base + s;
+                f.phi[e + len] = p * frac;
+            }
+            len *= 2;
+        }
+        // Normalise (eq. 3). With a strong partition the sum is 1 up to rounding.
+        let mut sum = 0.0;
+        for j in 0..len {
+            sum += f.phi[j];
+        }
+        let inv = 1.0 / sum;
+        for j in 0..len {
+            f.phi[j] *= inv;
+        }
+        f
+    }
+
+    /// `u = sum_l Phi_l w_l`, with the firing rules.
+    #[inline]
+    pub fn eval(&self, w: &[f64], x: &[f64]) -> (f64, Firing) {
+        let f = self.fire(x);
+        (f.dot(w), f)
+    }
+
+    /// The dense reference: every rule's normalised strength, computed from the product of
+    /// memberships over all `K^n` rules (for tests; never on a hot path).
+    pub fn dense_strengths(&self, x: &[f64]) -> Vec<f64> {
+        let mus: Vec<Vec<f64>> =
+            self.inputs.iter().zip(x).map(|(p, &xi)| p.memberships(xi)).collect();
+        let n = self.rule_count();
+        let mut s: Vec<f64> = (0..n as u32)
+            .map(|r| self.rule_cell(r).iter().enumerate().map(|(j, &c)| mus[j][c as usize]).product())
+            .collect();
+        let total: f64 = s.iter().sum();
+        for v in &mut s {
+            *v /= total;
+        }
+        s
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn grid() -> Grid {
+        Grid::uniform(&[(0.0, 10.0), (-1.0, 1.0), (0.0, 3.0), (-5.0, 5.0)], 5).expect("grid")
+    }
+
+    #[test]
+    fn rejects_bad_partitions() {
+        assert!(Partition::new(1.0, 1.0, 5).is_err());
+        assert!(Partition::new(0.0, f64::NAN, 5).is_err());
+        assert!(Partition::new(0.0, 1.0, 1).is_err());
+        assert!(Grid::new(vec![]).is_err());
+        let p = Partition::new(0.0, 1.0, 3).expect("p");
+        assert!(Grid::new(vec![p; 5]).is_err());
+    }
+
+    #[test]
+    fn centres_have_full_membership() {
+        let p = Partition::new(-2.0, 2.0, 5).expect("p");
+        for i in 0..5 {
+            let mu = p.memberships(p.centre(i));
+            assert!((mu[i as usize] - 1.0).abs() < 1e-12, "{mu:?}");
+        }
+    }
+
+    #[test]
+    fn hand_example() {
+        // One input on [0, 4] with 5 triangles: x = 1.25 is 75 % triangle 1, 25 % triangle 2.
+        let g = Grid::uniform(&[(0.0, 4.0)], 5).expect("g");
+        let w = [0.0, 10.0, 20.0, 30.0, 40.0];
+        let (u, f) = g.eval(&w, &[1.25]);
+        assert_eq!(f.len, 2);
+        assert!((u - 12.5).abs() < 1e-12);
+        assert_eq!((f.rules[0], f.rules[1]), (1, 2));
+    }
+
+    #[test]
+    fn sparse_equals_dense() {
+        let g = grid();
+        let w: Vec<f64> = (0..g.rule_count()).map(|i| (i as f64 * 0.37).sin()).collect();
+        let x = [3.3, 0.2, 2.9, -7.0];
+        let dense = g.dense_strengths(&x);
+        let (u, _) = g.eval(&w, &x);
+        let ud: f64 = dense.iter().zip(&w).map(|(a, b)| a * b).sum();
+        assert!((u - ud).abs() < 1e-12);
+    }
+}

@@ -1,0 +1,536 @@
+//! The game of guarding several territories (SPEC §1), as a Gymnasium-like environment.
+//!
+//! ## Action space
+//! Each agent's steering angle `theta`, continuous, clipped to `[-pi/4, pi/4]` (a NaN
+//! steers straight). An [`Action`] also names the goal each agent is currently heading
+//! for (the invader's pretended goal, the defender's belief): the observation features and
+//! the rewards are relative to those goals.
+//!
+//! ## Observation space
+//! Per agent, the four LLP inputs of eq. 11 ([`Observation`]): invader
+//! `[d_ID, d_IG, alpha_I, beta_I]`, defender `[d_ID, d_DG, alpha_D, beta_D]`; distances in
+//! `[0, 50 sqrt 2]`, angles in `(-pi, pi]`.
+//!
+//! ## Rewards
+//! Eq. 12 per step with weights `W_I`, `W_D` ([`RewardWeights`]).
+//!
+//! ## Starting state
+//! The test start (invader `(5, 5)` at `pi/4`, defender `(30, 30)` at `-3pi/4`, the three
+//! test goals), a given [`Start`], or a random training start ([`Start::random`]).
+//!
+//! ## Episode end
+//! Checked after each step, in this order: **capture** (`d_ID <= 1`, terminated),
+//! **invasion** (invader within 1 of its *true* goal, terminated), **timeout** at 200 s
+//! (2000 steps, truncated).
+
+use nalgebra::Vector2;
+use serde::{Deserialize, Serialize};
+use std::f64::consts::{FRAC_PI_4, PI, TAU};
+
+use crate::rng::{below, uniform, Rng};
+
+/// A point on the field.
+pub type Point = Vector2<f64>;
+
+/// Side of the square field `[0, FIELD] x [0, FIELD]`.
+pub const FIELD: f64 = 50.0;
+/// Largest distance on the field, the upper end of every distance input.
+pub const MAX_DIST: f64 = FIELD * std::f64::consts::SQRT_2;
+/// Integration step (s).
+pub const DT: f64 = 0.1;
+/// Distance between the axles of the car model (eq. 1).
+pub const WHEELBASE: f64 = 0.3;
+/// Largest steering angle.
+pub const MAX_STEER: f64 = FRAC_PI_4;
+/// Goal radius: the invader invades within this distance of its true goal.
+pub const GOAL_RADIUS: f64 = 1.0;
+/// Capture radius.
+pub const CAPTURE_RADIUS: f64 = 1.0;
+/// The time limit in steps (200 s).
+pub const MAX_STEPS: u32 = 2000;
+/// The test goals G1, G2, G3 (paper Table 1).
+pub const TEST_GOALS: [(f64, f64); 3] = [(10.0, 40.0), (25.0, 25.0), (40.0, 10.0)];
+
+/// The three speed scenarios.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Speeds {
+    Equal,
+    SuperiorInvader,
+    SuperiorDefender,
+}
+
+impl Speeds {
+    pub const ALL: [Speeds; 3] = [Speeds::Equal, Speeds::SuperiorInvader, Speeds::SuperiorDefender];
+
+    /// `(invader, defender)` speed in units per second.
+    pub fn values(self) -> (f64, f64) {
+        match self {
+            Speeds::Equal => (1.0, 1.0),
+            Speeds::SuperiorInvader => (1.1, 1.0),
+            Speeds::SuperiorDefender => (1.0, 1.1),
+        }
+    }
+
+    /// The name used on the command line, in files and in URLs.
+    pub fn name(self) -> &'static str {
+        match self {
+            Speeds::Equal => "equal",
+            Speeds::SuperiorInvader => "superior-invader",
+            Speeds::SuperiorDefender => "superior-defender",
+        }
+    }
+
+    pub fn parse(s: &str) -> Result<Speeds, String> {
+        Speeds::ALL.into_iter().find(|v| v.name() == s).ok_or_else(|| {
+            format!("unknown speed scenario {s:?}: expected equal, superior-invader or superior-defender")
+        })
+    }
+}
+
+impl std::fmt::Display for Speeds {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+/// How a game ended.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Outcome {
+    Capture,
+    Invasion,
+    Timeout,
+}
+
+impl Outcome {
+    pub fn name(self) -> &'static str {
+        match self {
+            Outcome::Capture => "capture",
+            Outcome::Invasion => "invasion",
+            Outcome::Timeout => "timeout",
+        }
+    }
+}
+
+/// A car's position and heading.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Pose {
+    pub pos: Point,
+    /// World-frame heading in `(-pi, pi]`.
+    pub heading: f64,
+}
+
+impl Pose {
+    pub fn new(x: f64, y: f64, heading: f64) -> Pose {
+        Pose { pos: Point::new(x, y), heading: wrap_angle(heading) }
+    }
+}
+
+/// Wrap an angle to `(-pi, pi]`.
+#[inline]
+pub fn wrap_angle(a: f64) -> f64 {
+    if a > -PI && a <= PI {
+        return a;
+    }
+    if !a.is_finite() {
+        return 0.0;
+    }
+    let mut a = a - TAU * libm::floor((a + PI) / TAU);
+    // Now a is in [-pi, pi) up to rounding; move the closed end to +pi.
+    if a <= -PI {
+        a += TAU;
+    }
+    if a > PI {
+        a -= TAU;
+    }
+    a
+}
+
+/// `atan2` through `libm`, so both targets give the same bits.
+#[inline]
+pub fn bearing(from: &Point, to: &Point) -> f64 {
+    libm::atan2(to.y - from.y, to.x - from.x)
+}
+
+/// Euclidean distance (`sqrt` is exact on every target).
+#[inline]
+pub fn dist(a: &Point, b: &Point) -> f64 {
+    let dx = a.x - b.x;
+    let dy = a.y - b.y;
+    (dx * dx + dy * dy).sqrt()
+}
+
+/// Where a game starts: both poses, the goals and which of them is the invader's true goal.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Start {
+    pub invader: Pose,
+    pub defender: Pose,
+    pub goals: Vec<Point>,
+    /// Index into `goals` (0-based).
+    pub true_goal: usize,
+}
+
+impl Start {
+    /// The test start of the paper with the three test goals; `true_goal` is 0-based.
+    pub fn test(true_goal: usize) -> Start {
+        Start {
+            invader: Pose::new(5.0, 5.0, FRAC_PI_4),
+            defender: Pose::new(30.0, 30.0, -3.0 * FRAC_PI_4),
+            goals: test_goals(),
+            true_goal: true_goal.min(2),
+        }
+    }
+
+    /// The test start against a single goal (the LLP validation, paper Fig. 4).
+    pub fn test_single(goal: usize) -> Start {
+        let g = test_goals()[goal.min(2)];
+        Start { goals: vec![g], true_goal: 0, ..Start::test(0) }
+    }
+
+    /// A training start (SPEC §3): uniform positions and headings for both agents and one
+    /// uniformly placed goal, redrawn until the start is not already terminal.
+    pub fn random(rng: &mut Rng) -> Start {
+        loop {
+            let pose = |rng: &mut Rng| {
+                Pose::new(uniform(rng, 0.0, FIELD), uniform(rng, 0.0, FIELD), uniform(rng, -PI, PI))
+            };
+            let invader = pose(rng);
+            let defender = pose(rng);
+            let goal = Point::new(uniform(rng, 0.0, FIELD), uniform(rng, 0.0, FIELD));
+            if dist(&invader.pos, &defender.pos) > CAPTURE_RADIUS
+                && dist(&invader.pos, &goal) > GOAL_RADIUS
+            {
+                return Start { invader, defender, goals: vec![goal], true_goal: 0 };
+            }
+        }
+    }
+
+    /// A random start among the test goals: random poses, a random true goal of the three.
+    pub fn random_with_test_goals(rng: &mut Rng) -> Start {
+        let mut s = Start::random(rng);
+        s.goals = test_goals();
+        s.true_goal = below(rng, 3) as usize;
+        s
+    }
+
+    /// Checks that a start is usable: finite, inside the field, at least one goal.
+    pub fn validate(&self) -> Result<(), String> {
+        let inside = |p: &Point| p.x.is_finite() && p.y.is_finite() && (0.0..=FIELD).contains(&p.x) && (0.0..=FIELD).contains(&p.y);
+        if !inside(&self.invader.pos) || !inside(&self.defender.pos) {
+            return Err("Start: agents must be inside the field [0, 50] x [0, 50]".into());
+        }
+        if !self.invader.heading.is_finite() || !self.defender.heading.is_finite() {
+            return Err("Start: headings must be finite".into());
+        }
+        if self.goals.is_empty() || !self.goals.iter().all(inside) {
+            return Err("Start: needs at least one goal inside the field".into());
+        }
+        if self.true_goal >= self.goals.len() {
+            return Err(format!("Start: true goal {} of {} goals", self.true_goal + 1, self.goals.len()));
+        }
+        Ok(())
+    }
+}
+
+/// The test goals as points.
+pub fn test_goals() -> Vec<Point> {
+    TEST_GOALS.iter().map(|&(x, y)| Point::new(x, y)).collect()
+}
+
+/// The weights of eq. 12.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct RewardWeights {
+    pub wi: f64,
+    pub wd: f64,
+}
+
+impl RewardWeights {
+    /// The paper's values, `W_I = 0.65`, `W_D = 0.50`.
+    pub const PAPER: RewardWeights = RewardWeights { wi: 0.65, wd: 0.50 };
+}
+
+/// Both agents' LLP inputs (eq. 11).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Observation {
+    /// `[d_ID, d_IG, alpha_I, beta_I]`
+    pub invader: [f64; 4],
+    /// `[d_ID, d_DG, alpha_D, beta_D]`
+    pub defender: [f64; 4],
+}
+
+/// One step's input.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Action {
+    pub invader_steer: f64,
+    pub defender_steer: f64,
+    /// The goal the invader heads for in this step (0-based).
+    pub invader_goal: usize,
+    /// The goal the defender believes in this step (0-based).
+    pub defender_goal: usize,
+}
+
+/// One step's result, Gymnasium style.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Step {
+    /// The features after the step, for the goals of the action.
+    pub obs: Observation,
+    pub reward_invader: f64,
+    pub reward_defender: f64,
+    pub outcome: Option<Outcome>,
+    /// Capture or invasion.
+    pub terminated: bool,
+    /// The time limit.
+    pub truncated: bool,
+}
+
+/// A running game.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Game {
+    pub speeds: Speeds,
+    v_inv: f64,
+    v_def: f64,
+    pub weights: RewardWeights,
+    pub goals: Vec<Point>,
+    pub true_goal: usize,
+    pub invader: Pose,
+    pub defender: Pose,
+    /// Steps taken since the reset.
+    pub steps: u32,
+    pub outcome: Option<Outcome>,
+}
+
+impl Game {
+    /// A game at `start` (call [`Start::validate`] first on untrusted starts).
+    pub fn new(speeds: Speeds, start: &Start) -> Game {
+        let (v_inv, v_def) = speeds.values();
+        let mut g = Game {
+            speeds,
+            v_inv,
+            v_def,
+            weights: RewardWeights::PAPER,
+            goals: Vec::new(),
+            true_goal: 0,
+            invader: start.invader,
+            defender: start.defender,
+            steps: 0,
+            outcome: None,
+        };
+        g.reset(start, 0, 0);
+        g
+    }
+
+    /// Restart from `start`; returns the observation for the given goals.
+    pub fn reset(&mut self, start: &Start, invader_goal: usize, defender_goal: usize) -> Observation {
+        self.goals.clear();
+        self.goals.extend_from_slice(&start.goals);
+        self.true_goal = start.true_goal;
+        self.invader = start.invader;
+        self.defender = start.defender;
+        self.steps = 0;
+        self.outcome = None;
+        self.observe(invader_goal, defender_goal)
+    }
+
+    /// Restart from a random training start drawn from `rng` (SPEC §3).
+    pub fn reset_random(&mut self, rng: &mut Rng) -> Observation {
+        let s = Start::random(rng);
+        self.reset(&s, 0, 0)
+    }
+
+    /// Game time in seconds.
+    pub fn time(&self) -> f64 {
+        self.steps as f64 * DT
+    }
+
+    pub fn is_over(&self) -> bool {
+        self.outcome.is_some()
+    }
+
+    /// Invader–defender distance.
+    #[inline]
+    pub fn d_id(&self) -> f64 {
+        dist(&self.invader.pos, &self.defender.pos)
+    }
+
+    /// The LLP inputs of both agents for the given goals (eq. 11).
+    #[inline]
+    pub fn observe(&self, invader_goal: usize, defender_goal: usize) -> Observation {
+        let i = &self.invader;
+        let d = &self.defender;
+        let gi = &self.goals[invader_goal.min(self.goals.len() - 1)];
+        let gd = &self.goals[defender_goal.min(self.goals.len() - 1)];
+        let d_id = dist(&i.pos, &d.pos);
+        Observation {
+            invader: [
+                d_id,
+                dist(&i.pos, gi),
+                wrap_angle(bearing(&i.pos, &d.pos) - i.heading),
+                wrap_angle(bearing(&i.pos, gi) - i.heading),
+            ],
+            defender: [
+                d_id,
+                dist(&d.pos, gd),
+                wrap_angle(bearing(&d.pos, &i.pos) - d.heading),
+                wrap_angle(bearing(&d.pos, gd) - d.heading),
+            ],
+        }
+    }
+
+    /// Move both cars one step and apply the terminal rules; the minimal kernel behind
+    /// [`Game::step`]. Stepping a finished game does nothing and returns its outcome.
+    #[inline]
+    pub fn advance(&mut self, invader_steer: f64, defender_steer: f64) -> Option<Outcome> {
+        if self.outcome.is_some() {
+            return self.outcome;
+        }
+        move_car(&mut self.invader, self.v_inv, invader_steer);
+        move_car(&mut self.defender, self.v_def, defender_steer);
+        self.steps += 1;
+        self.outcome = if self.d_id() <= CAPTURE_RADIUS {
+            Some(Outcome::Capture)
+        } else if dist(&self.invader.pos, &self.goals[self.true_goal]) <= GOAL_RADIUS {
+            Some(Outcome::Invasion)
+        } else if self.steps >= MAX_STEPS {
+            Some(Outcome::Timeout)
+        } else {
+            None
+        };
+        self.outcome
+    }
+
+    /// One Gymnasium-style step: move, apply the terminal rules, observe and reward.
+    pub fn step(&mut self, a: Action) -> Step {
+        let gi = self.goals[a.invader_goal.min(self.goals.len() - 1)];
+        let gd = self.goals[a.defender_goal.min(self.goals.len() - 1)];
+        let d_id0 = self.d_id();
+        let d_ig0 = dist(&self.invader.pos, &gi);
+        let d_dg0 = dist(&self.defender.pos, &gd);
+        let was_over = self.outcome.is_some();
+        let outcome = self.advance(a.invader_steer, a.defender_steer);
+        let obs = self.observe(a.invader_goal, a.defender_goal);
+        let (ri, rd) = if was_over {
+            (0.0, 0.0)
+        } else {
+            rewards(self.weights, d_id0, obs.invader[0], d_ig0, obs.invader[1], d_dg0, obs.defender[1])
+        };
+        Step {
+            obs,
+            reward_invader: ri,
+            reward_defender: rd,
+            outcome,
+            terminated: matches!(outcome, Some(Outcome::Capture | Outcome::Invasion)),
+            truncated: outcome == Some(Outcome::Timeout),
+        }
+    }
+}
+
+/// Eq. 12 from the distances before (`0`) and after (`1`) a step.
+#[inline]
+pub fn rewards(w: RewardWeights, d_id0: f64, d_id1: f64, d_ig0: f64, d_ig1: f64, d_dg0: f64, d_dg1: f64) -> (f64, f64) {
+    let r_inv = (1.0 - w.wi) * (d_id1 - d_id0) + w.wi * (d_ig0 - d_ig1);
+    let k = if d_dg0 - d_dg1 > 0.0 { 1.0 } else { 0.0 };
+    let r_def = w.wd * (d_id0 - d_id1) + k * (1.0 - w.wd) * (d_dg0 - d_dg1);
+    (r_inv, r_def)
+}
+
+/// Clip a steering command to the action range; NaN steers straight.
+#[inline]
+pub fn clip_steer(theta: f64) -> f64 {
+    if theta.is_nan() {
+        0.0
+    } else {
+        theta.clamp(-MAX_STEER, MAX_STEER)
+    }
+}
+
+/// Explicit Euler step of eq. 1, then the walls: position clamped, heading kept.
+#[inline]
+fn move_car(p: &mut Pose, v: f64, steer: f64) {
+    let theta = clip_steer(steer);
+    let (s, c) = (libm::sin(p.heading), libm::cos(p.heading));
+    p.pos.x = (p.pos.x + v * c * DT).clamp(0.0, FIELD);
+    p.pos.y = (p.pos.y + v * s * DT).clamp(0.0, FIELD);
+    p.heading = wrap_angle(p.heading + v * theta / WHEELBASE * DT);
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn wrap_is_half_open() {
+        assert_eq!(wrap_angle(PI), PI);
+        assert!((wrap_angle(-PI) - PI).abs() < 1e-15);
+        assert!((wrap_angle(3.0 * PI) - PI).abs() < 1e-12);
+        assert!((wrap_angle(7.0) - (7.0 - TAU)).abs() < 1e-12);
+        assert_eq!(wrap_angle(f64::NAN), 0.0);
+    }
+
+    #[test]
+    fn straight_line_motion() {
+        let mut g = Game::new(Speeds::Equal, &Start::test(1));
+        g.advance(0.0, 0.0);
+        let h = FRAC_PI_4;
+        assert!((g.invader.pos.x - (5.0 + 0.1 * libm::cos(h))).abs() < 1e-12);
+        assert!((g.invader.heading - h).abs() < 1e-15);
+    }
+
+    #[test]
+    fn capture_precedes_invasion() {
+        // Invader one step from its goal, defender right next to it.
+        let s = Start {
+            invader: Pose::new(10.0, 10.0, 0.0),
+            defender: Pose::new(11.15, 10.0, PI),
+            goals: vec![Point::new(11.05, 10.0)],
+            true_goal: 0,
+        };
+        let mut g = Game::new(Speeds::Equal, &s);
+        let st = g.step(Action { invader_steer: 0.0, defender_steer: 0.0, invader_goal: 0, defender_goal: 0 });
+        assert_eq!(st.outcome, Some(Outcome::Capture));
+        assert!(st.terminated && !st.truncated);
+    }
+
+    #[test]
+    fn fake_goal_ends_nothing_and_timeout_truncates() {
+        let s = Start {
+            invader: Pose::new(1.0, 1.0, PI),
+            defender: Pose::new(49.0, 49.0, 0.0),
+            goals: vec![Point::new(1.0, 1.2), Point::new(40.0, 1.0)],
+            true_goal: 1,
+        };
+        let mut g = Game::new(Speeds::Equal, &s);
+        let mut last = None;
+        for _ in 0..MAX_STEPS {
+            let st = g.step(Action { invader_steer: 0.0, defender_steer: 0.0, invader_goal: 0, defender_goal: 0 });
+            last = Some(st);
+            if st.outcome.is_some() {
+                break;
+            }
+        }
+        let st = last.expect("stepped");
+        assert_eq!(st.outcome, Some(Outcome::Timeout));
+        assert!(st.truncated && !st.terminated);
+        assert_eq!(g.steps, MAX_STEPS);
+    }
+
+    #[test]
+    fn rewards_match_eq12_by_hand() {
+        let w = RewardWeights::PAPER;
+        // d_ID grows by 0.1, d_IG shrinks by 0.2, d_DG shrinks by 0.3.
+        let (ri, rd) = rewards(w, 10.0, 10.1, 5.0, 4.8, 7.0, 6.7);
+        assert!((ri - (0.35 * 0.1 + 0.65 * 0.2)).abs() < 1e-12);
+        assert!((rd - (0.5 * -0.1 + 0.5 * 0.3)).abs() < 1e-12);
+        // d_DG grows: k = 0.
+        let (_, rd) = rewards(w, 10.0, 9.9, 5.0, 4.8, 7.0, 7.3);
+        assert!((rd - 0.5 * 0.1).abs() < 1e-12);
+    }
+
+    #[test]
+    fn speeds_round_trip() {
+        for s in Speeds::ALL {
+            assert_eq!(Speeds::parse(s.name()), Ok(s));
+        }
+        assert!(Speeds::parse("fast").is_err());
+    }
+}

@@ -1,0 +1,22 @@
+//! # feint
+//!
+//! Multi-objective deception in the game of guarding several territories: a reproduction
+//! of *Learning multi-objective deception in a two-player differential game using
+//! reinforcement learning and multi-objective genetic algorithm*, with a WebAssembly
+//! playground.
+//!
+//! Modules in reading order. Everything but [`web`] is the pure core: deterministic, seeded,
+//! no I/O, no platform crate (see `ARCHITECTURE.md`).
+
+pub mod rng;
+pub mod game;
+pub mod fuzzy;
+pub mod policy;
+
+#[cfg(target_arch = "wasm32")]
+pub mod web;
+
+pub use fuzzy::{Firing, Grid, Partition};
+pub use game::{Action, Game, Observation, Outcome, Point, Pose, RewardWeights, Speeds, Start, Step};
+pub use policy::{FuzzyController, GreedyDefender, GreedyInvader, Steer};
+pub use rng::{rng_from_seed, Rng};
