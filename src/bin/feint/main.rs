@@ -1,1 +1,32 @@
-fn main() {}
+//! The native `feint` command line: train, evolve, play, reproduce, benchmark.
+//!
+//! Each subcommand lives in its own module; this file only parses and dispatches.
+//! Errors are printed as one sentence and exit with status 2 (bad input) or 1 (failure).
+
+use clap::{Parser, Subcommand};
+
+mod bench;
+
+#[derive(Parser)]
+#[command(name = "feint", version, about = "Multi-objective deception in a two-player differential game")]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Game steps per second on one core for the most complete game feint has.
+    Bench(bench::Args),
+}
+
+fn main() {
+    let cli = Cli::parse();
+    let result = match cli.command {
+        Command::Bench(a) => bench::run(a),
+    };
+    if let Err(e) = result {
+        eprintln!("feint: {e}");
+        std::process::exit(1);
+    }
+}

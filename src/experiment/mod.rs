@@ -1,0 +1,4 @@
+//! The paper's runs, tables and workloads, shared by the CLI and the page.
+
+pub mod bench;
+pub mod trace;
