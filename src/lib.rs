@@ -12,6 +12,7 @@ pub mod rng;
 pub mod game;
 pub mod fuzzy;
 pub mod policy;
+pub mod learn;
 pub mod experiment;
 
 #[cfg(target_arch = "wasm32")]

@@ -1,4 +1,5 @@
 //! The paper's runs, tables and workloads, shared by the CLI and the page.
 
 pub mod bench;
+pub mod llp;
 pub mod trace;

@@ -6,6 +6,8 @@
 use clap::{Parser, Subcommand};
 
 mod bench;
+mod io;
+mod train;
 
 #[derive(Parser)]
 #[command(name = "feint", version, about = "Multi-objective deception in a two-player differential game")]
@@ -18,12 +20,15 @@ struct Cli {
 enum Command {
     /// Game steps per second on one core for the most complete game feint has.
     Bench(bench::Args),
+    /// Train both lower-level policies with FACL for one speed scenario.
+    TrainLlp(train::Args),
 }
 
 fn main() {
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Bench(a) => bench::run(a),
+        Command::TrainLlp(a) => train::run(a),
     };
     if let Err(e) = result {
         eprintln!("feint: {e}");
