@@ -13,6 +13,8 @@ pub mod game;
 pub mod fuzzy;
 pub mod policy;
 pub mod learn;
+pub mod belief;
+pub mod deception;
 pub mod experiment;
 
 #[cfg(target_arch = "wasm32")]

@@ -1,0 +1,298 @@
+//! The deceptive invader: its higher-level policy (HLP) and the deception game (SPEC §6–7).
+//!
+//! The HLP is a 2401-rule zero-order Takagi–Sugeno system (4 inputs, K = 7) whose
+//! consequents are goal numbers in `{1, 2, 3}`; its weighted output in `[1, 3]` maps to a
+//! goal by thirds. At every step it picks the goal the invader *pretends* to head for; the
+//! invader's LLP steers toward that goal, the defender's belief (eq. 13) picks the goal its
+//! LLP defends. One deterministic game from the test start is one evaluation of the
+//! deception problem.
+
+
+use serde::{Deserialize, Serialize};
+use std::f64::consts::PI;
+
+use crate::belief::{Belief, DistanceDecrease};
+use crate::fuzzy::Grid;
+use crate::game::{bearing, dist, Game, Outcome, Speeds, Start, FIELD, MAX_DIST};
+use crate::policy::{FuzzyController, Steer};
+
+/// Triangles per HLP input (SPEC §2: K = 7).
+pub const HLP_K: u32 = 7;
+/// Number of HLP rules, the chromosome length.
+pub const HLP_RULES: usize = 2401;
+/// The penalty objectives after a capture or a timeout (SPEC §7).
+pub const PENALTY: f64 = 1000.0;
+
+/// The three HLP input sets of SPEC §6, all about the true goal.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
+pub enum InputSet {
+    /// `[X_IG, Y_IG, X_ID, Y_ID]`, offsets goal − invader and defender − invader.
+    One,
+    /// `[X_IG, Y_IG, LOS_ID, d_ID]`, the world-frame bearing to the defender and its distance.
+    Two,
+    /// `[X_IG, Y_IG, d_ID, heading_D]`.
+    Three,
+}
+
+impl InputSet {
+    pub const ALL: [InputSet; 3] = [InputSet::One, InputSet::Two, InputSet::Three];
+
+    /// 1, 2 or 3.
+    pub fn number(self) -> u8 {
+        match self {
+            InputSet::One => 1,
+            InputSet::Two => 2,
+            InputSet::Three => 3,
+        }
+    }
+
+    pub fn from_number(n: u8) -> Result<InputSet, String> {
+        match n {
+            1 => Ok(InputSet::One),
+            2 => Ok(InputSet::Two),
+            3 => Ok(InputSet::Three),
+            _ => Err(format!("input set must be 1, 2 or 3, got {n}")),
+        }
+    }
+
+    /// Each input's range.
+    pub fn ranges(self) -> [(f64, f64); 4] {
+        let off = (-FIELD, FIELD);
+        let ang = (-PI, PI);
+        let d = (0.0, MAX_DIST);
+        match self {
+            InputSet::One => [off, off, off, off],
+            InputSet::Two => [off, off, ang, d],
+            InputSet::Three => [off, off, d, ang],
+        }
+    }
+
+    /// The HLP's input partition for this set.
+    pub fn grid(self) -> Grid {
+        match Grid::uniform(&self.ranges(), HLP_K) {
+            Ok(g) => g,
+            Err(e) => panic!("InputSet::grid: {e}"),
+        }
+    }
+
+    /// The inputs in the state of `g` with respect to its true goal.
+    #[inline]
+    pub fn features(self, g: &Game) -> [f64; 4] {
+        let i = &g.invader.pos;
+        let d = &g.defender.pos;
+        let goal = &g.goals[g.true_goal];
+        let (xg, yg) = (goal.x - i.x, goal.y - i.y);
+        match self {
+            InputSet::One => [xg, yg, d.x - i.x, d.y - i.y],
+            InputSet::Two => [xg, yg, bearing(i, d), dist(i, d)],
+            InputSet::Three => [xg, yg, dist(i, d), g.defender.heading],
+        }
+    }
+}
+
+/// Map the HLP's weighted output in `[1, 3]` to a goal (0-based) by thirds (SPEC §2).
+#[inline]
+pub fn goal_from_output(u: f64) -> usize {
+    if u < 5.0 / 3.0 {
+        0
+    } else if u < 7.0 / 3.0 {
+        1
+    } else {
+        2
+    }
+}
+
+/// The invader's higher-level policy: which goal to pretend to go to.
+#[derive(Clone, Debug, PartialEq)]
+pub enum InvaderHlp {
+    /// Always the true goal.
+    NonDeceptive,
+    /// An evolved fuzzy HLP: genes in `{1, 2, 3}`, one per rule.
+    Fuzzy { input: InputSet, grid: Grid, genes: Vec<u8> },
+}
+
+impl InvaderHlp {
+    /// A fuzzy HLP; the genes must be 2401 values in `{1, 2, 3}`.
+    pub fn fuzzy(input: InputSet, genes: Vec<u8>) -> Result<Self, String> {
+        if genes.len() != HLP_RULES {
+            return Err(format!("HLP: expected {HLP_RULES} genes, got {}", genes.len()));
+        }
+        if let Some((i, g)) = genes.iter().enumerate().find(|(_, &g)| !(1..=3).contains(&g)) {
+            return Err(format!("HLP: gene {i} is {g}, genes must be 1, 2 or 3"));
+        }
+        Ok(InvaderHlp::Fuzzy { input, grid: input.grid(), genes })
+    }
+
+    /// The goal (0-based) in the state of `g`.
+    #[inline]
+    pub fn choose(&self, g: &Game) -> usize {
+        match self {
+            InvaderHlp::NonDeceptive => g.true_goal,
+            InvaderHlp::Fuzzy { input, grid, genes } => goal_from_output(grid.fire(&input.features(g)).dot_u8(genes)),
+        }
+    }
+}
+
+/// Everything fixed in one case of the deception problem: speed scenario, true goal and
+/// both trained LLPs.
+#[derive(Clone, Debug)]
+pub struct Case {
+    pub speeds: Speeds,
+    /// The true goal, 0-based.
+    pub true_goal: usize,
+    pub invader_llp: FuzzyController,
+    pub defender_llp: FuzzyController,
+}
+
+/// One recorded step: `[t, xI, yI, headingI, xD, yD, headingD, invader_goal, defender_belief]`
+/// with goals 1-based, as `feint play --json` prints it.
+pub type TrajectoryRow = [f64; 9];
+
+/// The result of one deception game.
+#[derive(Clone, Debug, PartialEq)]
+pub struct DeceptionResult {
+    pub outcome: Outcome,
+    pub steps: u32,
+    /// `m`: steps at which the HLP's output differs from the previous step's.
+    pub goal_changes: u32,
+    /// Invader–defender distance at the end.
+    pub terminal_distance: f64,
+    /// `[f1, f2]` = `[m, 1/d]` after an invasion, `[1000, 1000]` otherwise (SPEC §7).
+    pub objectives: [f64; 2],
+    /// Filled when recording was asked for; the last row is the terminal state.
+    pub trajectory: Vec<TrajectoryRow>,
+}
+
+/// The objectives of SPEC §7 for a finished game.
+pub fn objectives(outcome: Outcome, goal_changes: u32, terminal_distance: f64) -> [f64; 2] {
+    if outcome == Outcome::Invasion {
+        [goal_changes as f64, 1.0 / terminal_distance]
+    } else {
+        [PENALTY, PENALTY]
+    }
+}
+
+/// Play one deterministic deception game from the test start: invader = HLP + LLP,
+/// defender = belief (eq. 13) + LLP.
+pub fn play(case: &Case, hlp: &InvaderHlp, record: bool) -> DeceptionResult {
+    let start = Start::test(case.true_goal);
+    let mut g = Game::new(case.speeds, &start);
+    let mut belief = DistanceDecrease::default();
+    let mut b = belief.reset(&g.invader.pos, &g.goals);
+    let mut prev_choice = usize::MAX;
+    let mut m = 0u32;
+    let mut trajectory = Vec::new();
+    let outcome = loop {
+        let choice = hlp.choose(&g);
+        if prev_choice != usize::MAX && choice != prev_choice {
+            m += 1;
+        }
+        prev_choice = choice;
+        if record {
+            trajectory.push(row(&g, choice, b));
+        }
+        let obs = g.observe(choice, b);
+        let out = g.advance(case.invader_llp.steer(&obs.invader), case.defender_llp.steer(&obs.defender));
+        if let Some(o) = out {
+            break o;
+        }
+        b = belief.update(&g.invader.pos, &g.goals);
+    };
+    if record {
+        // The terminal state, with the goals in force during the last step.
+        trajectory.push(row(&g, prev_choice, b));
+    }
+    let d = g.d_id();
+    DeceptionResult {
+        outcome,
+        steps: g.steps,
+        goal_changes: m,
+        terminal_distance: d,
+        objectives: objectives(outcome, m, d),
+        trajectory,
+    }
+}
+
+fn row(g: &Game, invader_goal: usize, belief: usize) -> TrajectoryRow {
+    [
+        g.time(),
+        g.invader.pos.x,
+        g.invader.pos.y,
+        g.invader.heading,
+        g.defender.pos.x,
+        g.defender.pos.y,
+        g.defender.heading,
+        (invader_goal + 1) as f64,
+        (belief + 1) as f64,
+    ]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::policy::GreedyInvader;
+
+    #[test]
+    fn thirds() {
+        assert_eq!(goal_from_output(1.0), 0);
+        assert_eq!(goal_from_output(1.666), 0);
+        assert_eq!(goal_from_output(5.0 / 3.0), 1);
+        assert_eq!(goal_from_output(2.3333), 1);
+        assert_eq!(goal_from_output(7.0 / 3.0), 2);
+        assert_eq!(goal_from_output(3.0), 2);
+    }
+
+    #[test]
+    fn constant_genes_pick_that_goal() {
+        let g = Game::new(Speeds::Equal, &Start::test(0));
+        for k in 1..=3u8 {
+            for input in InputSet::ALL {
+                let h = InvaderHlp::fuzzy(input, vec![k; HLP_RULES]).expect("hlp");
+                assert_eq!(h.choose(&g), (k - 1) as usize);
+            }
+        }
+    }
+
+    #[test]
+    fn rejects_bad_genes() {
+        assert!(InvaderHlp::fuzzy(InputSet::One, vec![1; 10]).is_err());
+        let mut v = vec![1; HLP_RULES];
+        v[7] = 4;
+        assert!(InvaderHlp::fuzzy(InputSet::One, v).unwrap_err().contains("gene 7"));
+    }
+
+    fn greedy_case(goal: usize) -> Case {
+        // Fuzzy controllers that reproduce greedy steering approximately are not needed
+        // here: zero consequents steer straight, enough to exercise the bookkeeping.
+        let z = FuzzyController::new(vec![0.0; crate::policy::LLP_RULES]).expect("ctrl");
+        let _ = GreedyInvader;
+        Case { speeds: Speeds::Equal, true_goal: goal, invader_llp: z.clone(), defender_llp: z }
+    }
+
+    #[test]
+    fn goal_changes_are_counted_from_the_trajectory() {
+        // A half-and-half HLP switches as the invader crosses rule boundaries.
+        let mut genes = vec![1u8; HLP_RULES];
+        for (i, g) in genes.iter_mut().enumerate() {
+            *g = 1 + (i % 3) as u8;
+        }
+        let h = InvaderHlp::fuzzy(InputSet::One, genes).expect("hlp");
+        let r = play(&greedy_case(1), &h, true);
+        let rows = &r.trajectory;
+        let mut changes = 0;
+        for w in rows[..rows.len() - 1].windows(2) {
+            if w[0][7] != w[1][7] {
+                changes += 1;
+            }
+        }
+        assert_eq!(changes, r.goal_changes);
+        assert_eq!(rows.len() as u32, r.steps + 1);
+    }
+
+    #[test]
+    fn penalty_unless_invasion() {
+        assert_eq!(objectives(Outcome::Capture, 3, 1.0), [PENALTY, PENALTY]);
+        assert_eq!(objectives(Outcome::Timeout, 0, 9.0), [PENALTY, PENALTY]);
+        assert_eq!(objectives(Outcome::Invasion, 2, 4.0), [2.0, 0.25]);
+    }
+}
