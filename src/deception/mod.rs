@@ -8,6 +8,8 @@
 //! deception problem.
 
 
+pub mod front;
+
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 
