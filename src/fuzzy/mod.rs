@@ -44,10 +44,16 @@ impl Partition {
     /// right one (`mu_i = 1 - frac`, `mu_{i+1} = frac`).
     #[inline]
     pub fn locate(&self, x: f64) -> (u32, f64) {
+        self.locate_scaled(x, (self.k - 1) as f64 / (self.max - self.min))
+    }
+
+    /// [`Partition::locate`] with the precomputed `scale = (k - 1) / (max - min)`.
+    #[inline(always)]
+    fn locate_scaled(&self, x: f64, scale: f64) -> (u32, f64) {
         let span = (self.k - 1) as f64;
         // NaN clamps to min: a non-finite input never produces a non-finite output.
-        let t = if x >= self.min { (x - self.min) / (self.max - self.min) } else { 0.0 };
-        let pos = if t < 1.0 { t * span } else { span };
+        let t = if x >= self.min { (x - self.min) * scale } else { 0.0 };
+        let pos = if t < span { t } else { span };
         let mut i = pos as u32; // floor, pos >= 0
         if i > self.k - 2 {
             i = self.k - 2;
@@ -120,6 +126,9 @@ pub struct Grid {
     inputs: Vec<Partition>,
     #[serde(skip)]
     strides: Vec<u32>,
+    /// `(k - 1) / (max - min)` per input, so locating an input needs no division.
+    #[serde(skip)]
+    scales: Vec<f64>,
 }
 
 impl Grid {
@@ -143,7 +152,8 @@ impl Grid {
         for j in (0..inputs.len().saturating_sub(1)).rev() {
             strides[j] = strides[j + 1] * inputs[j + 1].k;
         }
-        Ok(Grid { inputs, strides })
+        let scales = inputs.iter().map(|p| (p.k - 1) as f64 / (p.max - p.min)).collect();
+        Ok(Grid { inputs, strides, scales })
     }
 
     /// A grid with `n` inputs sharing `k` triangles but each with its own range.
@@ -181,15 +191,26 @@ impl Grid {
     /// The firing rules for `x` (`x.len()` must equal the number of inputs).
     #[inline]
     pub fn fire(&self, x: &[f64]) -> Firing {
-        let n = self.inputs.len();
-        debug_assert_eq!(x.len(), n);
-        let mut f = Firing { len: 1 << n, rules: [0; MAX_FIRING], phi: [0.0; MAX_FIRING] };
+        debug_assert_eq!(x.len(), self.inputs.len());
+        // Dispatch to a const-size body so the hot 4-input case is fully unrolled; every
+        // size runs the same sequence of operations, so results do not depend on it.
+        match self.inputs.len() {
+            4 => self.fire_n::<4>(x),
+            3 => self.fire_n::<3>(x),
+            2 => self.fire_n::<2>(x),
+            _ => self.fire_n::<1>(x),
+        }
+    }
+
+    #[inline(always)]
+    fn fire_n<const N: usize>(&self, x: &[f64]) -> Firing {
+        let mut f = Firing { len: 1 << N, rules: [0; MAX_FIRING], phi: [0.0; MAX_FIRING] };
         f.phi[0] = 1.0;
         let mut len = 1;
         // Build the 2^n products input by input: each existing entry splits into a "left"
         // (triangle i) and a "right" (triangle i+1) child.
-        for j in 0..n {
-            let (i, frac) = self.inputs[j].locate(x[j]);
+        for j in 0..N {
+            let (i, frac) = self.inputs[j].locate_scaled(x[j], self.scales[j]);
             let s = self.strides[j];
             let base = i * s;
             for e in 0..len {
@@ -204,11 +225,11 @@ impl Grid {
         }
         // Normalise (eq. 3). With a strong partition the sum is 1 up to rounding.
         let mut sum = 0.0;
-        for j in 0..len {
+        for j in 0..(1 << N) {
             sum += f.phi[j];
         }
         let inv = 1.0 / sum;
-        for j in 0..len {
+        for j in 0..(1 << N) {
             f.phi[j] *= inv;
         }
         f

@@ -361,17 +361,15 @@ impl Game {
         let gi = &self.goals[invader_goal.min(self.goals.len() - 1)];
         let gd = &self.goals[defender_goal.min(self.goals.len() - 1)];
         let d_id = dist(&i.pos, &d.pos);
+        // The line of sight defender -> invader is the reverse of invader -> defender;
+        // one atan2 serves both.
+        let los_id = bearing(&i.pos, &d.pos);
         Observation {
-            invader: [
-                d_id,
-                dist(&i.pos, gi),
-                wrap_angle(bearing(&i.pos, &d.pos) - i.heading),
-                wrap_angle(bearing(&i.pos, gi) - i.heading),
-            ],
+            invader: [d_id, dist(&i.pos, gi), wrap_angle(los_id - i.heading), wrap_angle(bearing(&i.pos, gi) - i.heading)],
             defender: [
                 d_id,
                 dist(&d.pos, gd),
-                wrap_angle(bearing(&d.pos, &i.pos) - d.heading),
+                wrap_angle(los_id + PI - d.heading),
                 wrap_angle(bearing(&d.pos, gd) - d.heading),
             ],
         }
@@ -448,7 +446,7 @@ pub fn clip_steer(theta: f64) -> f64 {
 #[inline]
 fn move_car(p: &mut Pose, v: f64, steer: f64) {
     let theta = clip_steer(steer);
-    let (s, c) = (libm::sin(p.heading), libm::cos(p.heading));
+    let (s, c) = libm::sincos(p.heading);
     p.pos.x = (p.pos.x + v * c * DT).clamp(0.0, FIELD);
     p.pos.y = (p.pos.y + v * s * DT).clamp(0.0, FIELD);
     p.heading = wrap_angle(p.heading + v * theta / WHEELBASE * DT);
