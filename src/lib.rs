@@ -15,6 +15,7 @@ pub mod policy;
 pub mod learn;
 pub mod belief;
 pub mod deception;
+pub mod moo;
 pub mod experiment;
 
 #[cfg(target_arch = "wasm32")]

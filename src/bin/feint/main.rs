@@ -6,7 +6,9 @@
 use clap::{Parser, Subcommand};
 
 mod bench;
+mod evolve;
 mod io;
+mod moo_bench;
 mod train;
 
 #[derive(Parser)]
@@ -22,6 +24,10 @@ enum Command {
     Bench(bench::Args),
     /// Train both lower-level policies with FACL for one speed scenario.
     TrainLlp(train::Args),
+    /// Evolve the invader's higher-level policy with NSGA-II for one case.
+    Evolve(evolve::Args),
+    /// NSGA-II on a standard test problem (ZDT1-3, DTLZ2): hypervolume of the final front.
+    MooBench(moo_bench::Args),
 }
 
 fn main() {
@@ -29,6 +35,8 @@ fn main() {
     let result = match cli.command {
         Command::Bench(a) => bench::run(a),
         Command::TrainLlp(a) => train::run(a),
+        Command::Evolve(a) => evolve::run(a),
+        Command::MooBench(a) => moo_bench::run(a),
     };
     if let Err(e) = result {
         eprintln!("feint: {e}");
