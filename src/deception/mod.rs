@@ -9,6 +9,7 @@
 
 
 pub mod front;
+pub mod problem;
 
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
@@ -130,7 +131,7 @@ impl InvaderHlp {
     pub fn choose(&self, g: &Game) -> usize {
         match self {
             InvaderHlp::NonDeceptive => g.true_goal,
-            InvaderHlp::Fuzzy { input, grid, genes } => goal_from_output(grid.fire(&input.features(g)).dot_u8(genes)),
+            InvaderHlp::Fuzzy { input, grid, genes } => choose_fuzzy(*input, grid, genes, g),
         }
     }
 }
@@ -177,6 +178,18 @@ pub fn objectives(outcome: Outcome, goal_changes: u32, terminal_distance: f64) -
 /// Play one deterministic deception game from the test start: invader = HLP + LLP,
 /// defender = belief (eq. 13) + LLP.
 pub fn play(case: &Case, hlp: &InvaderHlp, record: bool) -> DeceptionResult {
+    play_with(case, |g| hlp.choose(g), record)
+}
+
+/// The HLP of `genes` over `grid` (the grid of `input`), borrowed: the allocation-free
+/// form the optimiser evaluates with.
+#[inline]
+pub fn choose_fuzzy(input: InputSet, grid: &Grid, genes: &[u8], g: &Game) -> usize {
+    goal_from_output(grid.fire(&input.features(g)).dot_u8(genes))
+}
+
+/// [`play`] with any goal-choosing function of the game state.
+pub fn play_with(case: &Case, mut choose: impl FnMut(&Game) -> usize, record: bool) -> DeceptionResult {
     let start = Start::test(case.true_goal);
     let mut g = Game::new(case.speeds, &start);
     let mut belief = DistanceDecrease::default();
@@ -185,7 +198,7 @@ pub fn play(case: &Case, hlp: &InvaderHlp, record: bool) -> DeceptionResult {
     let mut m = 0u32;
     let mut trajectory = Vec::new();
     let outcome = loop {
-        let choice = hlp.choose(&g);
+        let choice = choose(&g);
         if prev_choice != usize::MAX && choice != prev_choice {
             m += 1;
         }

@@ -1,5 +1,7 @@
 //! The paper's runs, tables and workloads, shared by the CLI and the page.
 
 pub mod bench;
+pub mod capture;
+pub mod evolve;
 pub mod llp;
 pub mod trace;

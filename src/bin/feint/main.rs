@@ -6,8 +6,10 @@
 use clap::{Parser, Subcommand};
 
 mod bench;
+mod capture;
 mod evolve;
 mod io;
+mod policies;
 mod moo_bench;
 mod train;
 
@@ -24,6 +26,10 @@ enum Command {
     Bench(bench::Args),
     /// Train both lower-level policies with FACL for one speed scenario.
     TrainLlp(train::Args),
+    /// Play the shipped LLPs from the test start against each single goal (paper Fig. 4).
+    CaptureTest(capture::CaptureArgs),
+    /// Train over a grid of reward weights and seeds and report each setting's capture error.
+    SweepLlp(capture::SweepArgs),
     /// Evolve the invader's higher-level policy with NSGA-II for one case.
     Evolve(evolve::Args),
     /// NSGA-II on a standard test problem (ZDT1-3, DTLZ2): hypervolume of the final front.
@@ -35,6 +41,8 @@ fn main() {
     let result = match cli.command {
         Command::Bench(a) => bench::run(a),
         Command::TrainLlp(a) => train::run(a),
+        Command::CaptureTest(a) => capture::capture_test(a),
+        Command::SweepLlp(a) => capture::sweep(a),
         Command::Evolve(a) => evolve::run(a),
         Command::MooBench(a) => moo_bench::run(a),
     };

@@ -1,0 +1,143 @@
+//! `feint evolve`: NSGA-II on one deception case, with a checkpoint every generation.
+
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+use indicatif::{ProgressBar, ProgressStyle};
+
+use feint::deception::front::EvolveSettings;
+use feint::experiment::evolve::{llp_provenance, EvolveState};
+use feint::game::Speeds;
+use feint::learn::file::RuleBaseFile;
+use feint::moo::Parallel;
+
+use crate::policies::{load_llp, DEFAULT_POLICIES};
+use crate::io::{read_text, write_atomic};
+
+#[derive(clap::Args)]
+pub struct Args {
+    #[arg(long, value_parser = Speeds::parse)]
+    pub speeds: Speeds,
+    /// The invader's true goal: 1, 2 or 3.
+    #[arg(long, value_parser = clap::value_parser!(u8).range(1..=3))]
+    pub goal: u8,
+    /// HLP input set: 1, 2 or 3.
+    #[arg(long, value_parser = clap::value_parser!(u8).range(1..=3))]
+    pub input: u8,
+    #[arg(long, default_value_t = 1000)]
+    pub pop: u32,
+    /// Generations, the initial population counting as the first.
+    #[arg(long, default_value_t = 400)]
+    pub gens: u32,
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// Uniform-crossover probability per mating.
+    #[arg(long, default_value_t = 0.8)]
+    pub crossover: f64,
+    /// Insertion-mutation probability per child.
+    #[arg(long, default_value_t = 0.2)]
+    pub mutation: f64,
+    /// Folder with the LLP files (llp-<speeds>.json).
+    #[arg(long, default_value = DEFAULT_POLICIES)]
+    pub policies: PathBuf,
+    /// Output front file (feint-front JSON); the checkpoint is <out>.ckpt.
+    #[arg(long)]
+    pub out: PathBuf,
+    /// Continue from <out>.ckpt.
+    #[arg(long)]
+    pub resume: bool,
+    /// Stop after this many generations of this invocation (for tests of --resume).
+    #[arg(long, hide = true)]
+    pub stop_after: Option<u32>,
+    #[arg(long)]
+    pub quiet: bool,
+}
+
+pub fn checkpoint_path(out: &Path) -> PathBuf {
+    let mut s = out.as_os_str().to_owned();
+    s.push(".ckpt");
+    PathBuf::from(s)
+}
+
+pub fn settings(a: &Args, llp: &RuleBaseFile) -> EvolveSettings {
+    EvolveSettings {
+        speeds: a.speeds,
+        goal: a.goal,
+        input: a.input,
+        pop: a.pop,
+        gens: a.gens,
+        crossover: a.crossover,
+        mutation: a.mutation,
+        seed: a.seed,
+        llp: llp_provenance(llp),
+    }
+}
+
+/// Run (or continue) one case; returns the final state.
+pub fn evolve(a: &Args, llp: &RuleBaseFile, pb: &ProgressBar) -> Result<EvolveState, String> {
+    let ckpt = checkpoint_path(&a.out);
+    let wanted = settings(a, llp);
+    let mut st = if a.resume && ckpt.exists() {
+        let st: EvolveState = serde_json::from_str(&read_text(&ckpt)?)
+            .map_err(|e| format!("{}: not a valid checkpoint ({e})", ckpt.display()))?;
+        if st.settings != wanted {
+            return Err(format!("{}: was made with other settings ({:?}); run without --resume to start over", ckpt.display(), st.settings));
+        }
+        st
+    } else {
+        EvolveState::new(wanted)?
+    };
+    let problem = st.problem(llp)?;
+    let eval = Parallel(&problem);
+    pb.set_length(a.gens as u64);
+    pb.set_position(st.hypervolume.len() as u64);
+    let mut this_run = 0;
+    while !st.is_done() {
+        let t = Instant::now();
+        let before = st.nsga.evaluations();
+        st.nsga.next_generation(&eval)?;
+        st.record();
+        let dt = t.elapsed().as_secs_f64();
+        st.wall_s += dt;
+        write_atomic(&ckpt, serde_json::to_string(&st).map_err(|e| e.to_string())?.as_bytes())?;
+        let front = st.nsga.population().front_objectives().len();
+        pb.set_position(st.hypervolume.len() as u64);
+        pb.set_message(format!(
+            "{:.0} evals/s  front {}  HV {:.4}",
+            (st.nsga.evaluations() - before) as f64 / dt,
+            front,
+            st.hypervolume.last().copied().unwrap_or(0.0)
+        ));
+        this_run += 1;
+        if a.stop_after.is_some_and(|n| this_run >= n) {
+            return Ok(st);
+        }
+    }
+    Ok(st)
+}
+
+pub fn run(a: Args) -> Result<(), String> {
+    let llp = load_llp(&a.policies, a.speeds)?;
+    let pb = if a.quiet { ProgressBar::hidden() } else { ProgressBar::new(a.gens as u64) };
+    pb.set_style(
+        ProgressStyle::with_template("gen {pos}/{len} {bar:25} ETA {eta}  {msg}").map_err(|e| e.to_string())?,
+    );
+    let st = evolve(&a, &llp, &pb)?;
+    pb.finish();
+    if !st.is_done() {
+        eprintln!("stopped after generation {} (checkpoint {})", st.hypervolume.len(), checkpoint_path(&a.out).display());
+        return Ok(());
+    }
+    let f = st.front_file();
+    write_atomic(&a.out, f.to_json().as_bytes())?;
+    let _ = std::fs::remove_file(checkpoint_path(&a.out));
+    eprintln!(
+        "{} evaluations in {:.1} s; front of {} members, normalised hypervolume {:.4}; wrote {}",
+        f.evaluations,
+        f.wall_s,
+        f.members.len(),
+        f.hypervolume.last().copied().unwrap_or(0.0),
+        a.out.display()
+    );
+    Ok(())
+}

@@ -1,0 +1,46 @@
+//! The deception problem for the optimiser (SPEC §7): 2401 genes in `{1, 2, 3}`, two
+//! minimised objectives `[m, 1/d]`, one deterministic game per evaluation.
+
+use super::{choose_fuzzy, play_with, Case, InputSet, HLP_RULES};
+use crate::fuzzy::Grid;
+use crate::moo::{Problem, Space};
+
+/// One case (speed scenario, true goal, LLPs) with one HLP input set.
+pub struct DeceptionProblem {
+    pub case: Case,
+    pub input: InputSet,
+    grid: Grid,
+}
+
+impl DeceptionProblem {
+    pub fn new(case: Case, input: InputSet) -> Self {
+        DeceptionProblem { case, input, grid: input.grid() }
+    }
+
+    /// The objectives of one chromosome.
+    #[inline]
+    pub fn objectives(&self, genes: &[u8]) -> [f64; 2] {
+        play_with(&self.case, |g| choose_fuzzy(self.input, &self.grid, genes, g), false).objectives
+    }
+}
+
+impl Problem for DeceptionProblem {
+    type Gene = u8;
+
+    fn space(&self) -> Space<u8> {
+        match Space::uniform(HLP_RULES, 1, 3) {
+            Ok(s) => s,
+            Err(e) => panic!("DeceptionProblem::space: {e}"),
+        }
+    }
+
+    fn n_obj(&self) -> usize {
+        2
+    }
+
+    fn evaluate(&self, x: &[u8], f: &mut [f64]) {
+        let o = self.objectives(x);
+        f[0] = o[0];
+        f[1] = o[1];
+    }
+}
