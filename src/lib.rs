@@ -16,6 +16,7 @@ pub mod learn;
 pub mod belief;
 pub mod deception;
 pub mod moo;
+pub mod optimal;
 pub mod experiment;
 
 #[cfg(target_arch = "wasm32")]
@@ -23,5 +24,6 @@ pub mod web;
 
 pub use fuzzy::{Firing, Grid, Partition};
 pub use game::{Action, Game, Observation, Outcome, Point, Pose, RewardWeights, Speeds, Start, Step};
+pub use optimal::{Boundary, BoundaryModel, Solution};
 pub use policy::{FuzzyController, GreedyDefender, GreedyInvader, Steer};
 pub use rng::{rng_from_seed, Rng};
