@@ -1,0 +1,53 @@
+//! The web boundary in wasm (Node): a `WebGame` plays from the test start to an end, its
+//! frames have the documented layout, bad arguments are errors with a sentence.
+#![cfg(target_arch = "wasm32")]
+
+use feint::web::{WebGame, FRAME_LEN};
+use wasm_bindgen_test::wasm_bindgen_test;
+
+#[wasm_bindgen_test]
+fn a_game_plays_to_its_end_in_frames() {
+    for speeds in ["equal", "superior-invader", "superior-defender"] {
+        for goal in 1..=3 {
+            let mut g = WebGame::new(speeds, goal).expect("valid game");
+            assert_eq!(g.true_goal(), goal);
+            assert_eq!(g.frame().len(), FRAME_LEN);
+            assert!(g.outcome().is_none());
+            let mut steps = 0;
+            loop {
+                let buf = g.advance(37);
+                assert_eq!(buf.len() % FRAME_LEN, 0);
+                if buf.is_empty() {
+                    break;
+                }
+                for f in buf.chunks(FRAME_LEN) {
+                    assert!((0.0..=50.0).contains(&f[0]) && (0.0..=50.0).contains(&f[1]));
+                    assert!((0.0..=50.0).contains(&f[3]) && (0.0..=50.0).contains(&f[4]));
+                    assert_eq!(f[6], goal as f64);
+                    assert!((1.0..=3.0).contains(&f[7]));
+                }
+                steps += buf.len() / FRAME_LEN;
+            }
+            assert_eq!(steps as u32, g.steps());
+            assert!(matches!(g.outcome().as_deref(), Some("capture" | "invasion" | "timeout")));
+            // Reset replays the same game.
+            let end = g.frame();
+            g.reset();
+            assert_eq!(g.steps(), 0);
+            while !g.advance(500).is_empty() {}
+            assert_eq!(g.frame(), end);
+        }
+    }
+}
+
+#[wasm_bindgen_test]
+fn bad_arguments_are_errors() {
+    assert!(WebGame::new("fast", 1).is_err());
+    assert!(WebGame::new("equal", 0).is_err());
+    assert!(WebGame::new("equal", 4).is_err());
+    let mut g = WebGame::new("equal", 2).expect("valid game");
+    assert!(g.load_rule_base("{}").is_err());
+    assert!(g.load_rule_base("not json").is_err());
+    // A failed load changes nothing.
+    assert_eq!(g.steps(), 0);
+}

@@ -1,0 +1,343 @@
+//! End-to-end tests: the built page in a real headless Chromium, driven over WebDriver.
+//!
+//! The harness ([`run`]) writes the dist folder, serves it under a subpath from a local
+//! server on a free port, starts chromedriver on a free port, and gives each test a fresh
+//! browser session ([`Harness`]) with helpers: [`Harness::goto`], [`Harness::wait_for`],
+//! [`Harness::js`], [`Harness::screenshot`], [`Harness::console_errors`]. A test is one
+//! `async fn(&Harness) -> Result<()>` in [`tests`], listed in its `tests!` table.
+//!
+//! Cleanup is not optional: an orphaned Chromium hangs whoever started it. Every session
+//! is closed whatever the test did (a panic, an error, its timeout), and chromedriver runs
+//! in its own process group, which a guard kills on drop, on Ctrl-C and on SIGTERM.
+
+mod tests;
+
+use std::cell::RefCell;
+use std::future::Future;
+use std::net::TcpListener;
+use std::path::{Path, PathBuf};
+use std::pin::Pin;
+use std::process::{Child, Command, Stdio};
+use std::time::{Duration, Instant};
+
+use anyhow::{anyhow, bail, Context, Result};
+use fantoccini::wd::WebDriverCompatibleCommand;
+use fantoccini::{Client, ClientBuilder};
+use serde_json::{json, Value};
+
+use crate::serve::{self, Mount};
+use crate::tools::{CHROMEDRIVER, CHROMIUM};
+use crate::wasm;
+
+pub use tests::TESTS;
+
+/// The URL prefix the page is served under in the tests: not `/`, so any absolute path
+/// in the page would break a test.
+pub const SUBPATH: &str = "/feint/";
+/// The same site without its `.wasm`, to test that a loading failure shows on the page.
+pub const BROKEN_SUBPATH: &str = "/broken/";
+
+pub type TestFuture<'a> = Pin<Box<dyn Future<Output = Result<()>> + 'a>>;
+
+/// One end-to-end test.
+pub struct Test {
+    pub name: &'static str,
+    pub run: for<'a> fn(&'a Harness) -> TestFuture<'a>,
+    /// The whole test, page load included, must finish within this.
+    pub timeout: Duration,
+}
+
+/// What a test sees: a browser session and the site's address.
+pub struct Harness {
+    client: Client,
+    /// `http://127.0.0.1:PORT` (no trailing slash).
+    origin: String,
+    shots: PathBuf,
+    /// Browser-log entries already drained from chromedriver (reading them clears them).
+    browser_log: RefCell<Vec<String>>,
+}
+
+/// chromedriver's browser log (Chromium's console and network errors), enabled by the
+/// `goog:loggingPrefs` capability.
+#[derive(Debug)]
+struct BrowserLog;
+
+impl WebDriverCompatibleCommand for BrowserLog {
+    fn endpoint(&self, base: &url::Url, session: Option<&str>) -> Result<url::Url, url::ParseError> {
+        base.join(&format!("session/{}/se/log", session.unwrap_or_default()))
+    }
+    fn method_and_body(&self, _url: &url::Url) -> (http::Method, Option<String>) {
+        (http::Method::POST, Some(json!({ "type": "browser" }).to_string()))
+    }
+}
+
+impl Harness {
+    /// The page's URL under the test subpath, plus `rest` (e.g. `"#v=1&mode=watch"`).
+    pub fn url(&self, rest: &str) -> String {
+        format!("{}{SUBPATH}{rest}", self.origin)
+    }
+
+    /// A URL on the test server outside the main site (e.g. [`BROKEN_SUBPATH`]).
+    pub fn url_at(&self, path: &str) -> String {
+        format!("{}{path}", self.origin)
+    }
+
+    pub async fn goto(&self, url: &str) -> Result<()> {
+        self.client.goto(url).await.with_context(|| format!("loading {url}"))
+    }
+
+    /// Run `script` (a function body; use `return`) in the page.
+    pub async fn js(&self, script: &str) -> Result<Value> {
+        self.client.execute(script, vec![]).await.with_context(|| format!("running script `{}`", short(script)))
+    }
+
+    /// Wait until the JS expression `condition` is truthy; fails at once if the page
+    /// records an error meanwhile.
+    pub async fn wait_for(&self, condition: &str, timeout: Duration) -> Result<()> {
+        self.poll(condition, timeout, true).await
+    }
+
+    /// Like [`Harness::wait_for`], for tests that expect the page to report errors.
+    pub async fn wait_for_allowing_errors(&self, condition: &str, timeout: Duration) -> Result<()> {
+        self.poll(condition, timeout, false).await
+    }
+
+    async fn poll(&self, condition: &str, timeout: Duration, fail_on_errors: bool) -> Result<()> {
+        let script = format!(
+            "return {{ ok: !!({condition}), errors: (window.__feintErrors || []).map(String) }};"
+        );
+        let t = Instant::now();
+        loop {
+            // A script can fail while the page navigates; that is not an answer yet.
+            if let Ok(v) = self.client.execute(&script, vec![]).await {
+                if v["ok"].as_bool() == Some(true) {
+                    return Ok(());
+                }
+                if fail_on_errors {
+                    if let Some(errs) = v["errors"].as_array().filter(|e| !e.is_empty()) {
+                        bail!("the page reported errors while waiting for `{condition}`: {errs:?}");
+                    }
+                }
+            }
+            if t.elapsed() > timeout {
+                let errors = self.console_errors().await.unwrap_or_default();
+                bail!("timed out after {:.0} s waiting for `{condition}`; console errors: {errors:?}", timeout.as_secs_f64());
+            }
+            tokio::time::sleep(Duration::from_millis(100)).await;
+        }
+    }
+
+    /// The text content of the first element matching `css`.
+    pub async fn text(&self, css: &str) -> Result<String> {
+        let v = self.js(&format!("const e = document.querySelector({}); return e ? e.textContent : null;", json!(css))).await?;
+        v.as_str().map(str::to_string).ok_or_else(|| anyhow!("no element matches {css:?}"))
+    }
+
+    /// Save a PNG of the viewport as `target/e2e/NAME.png`.
+    pub async fn screenshot(&self, name: &str) -> Result<PathBuf> {
+        let png = self.client.screenshot().await.context("taking a screenshot")?;
+        let path = self.shots.join(format!("{name}.png"));
+        std::fs::write(&path, png).with_context(|| format!("writing {}", path.display()))?;
+        println!("    screenshot {}", path.display());
+        Ok(path)
+    }
+
+    /// Resize so that the *viewport* (not the window) is `width` x `height` CSS pixels.
+    pub async fn set_viewport(&self, width: u32, height: u32) -> Result<()> {
+        let (mut w, mut h) = (width, height);
+        for _ in 0..3 {
+            self.client.set_window_size(w, h).await.context("resizing the window")?;
+            let v = self.js("return [window.innerWidth, window.innerHeight];").await?;
+            let (iw, ih) = (v[0].as_i64().unwrap_or(0), v[1].as_i64().unwrap_or(0));
+            if iw == width as i64 && ih == height as i64 {
+                return Ok(());
+            }
+            w = (w as i64 + width as i64 - iw).max(100) as u32;
+            h = (h as i64 + height as i64 - ih).max(100) as u32;
+        }
+        bail!("could not make the viewport {width}x{height}")
+    }
+
+    /// Every error the page recorded (`window.__feintErrors`: uncaught errors, rejected
+    /// promises, `console.error`, CSP violations, failed resources) and every SEVERE
+    /// entry of the browser log (which also catches errors before the page's scripts ran).
+    pub async fn console_errors(&self) -> Result<Vec<String>> {
+        let mut errors: Vec<String> = match self.js("return (window.__feintErrors || []).map(String);").await?.as_array() {
+            Some(a) => a.iter().map(|e| format!("page: {}", e.as_str().unwrap_or_default())).collect(),
+            None => vec!["page: window.__feintErrors is not an array".into()],
+        };
+        let fresh = self.client.issue_cmd(BrowserLog).await.context("reading the browser log")?;
+        let mut log = self.browser_log.borrow_mut();
+        for e in fresh.as_array().into_iter().flatten() {
+            if e["level"].as_str() == Some("SEVERE") {
+                log.push(format!("browser: {}", e["message"].as_str().unwrap_or_default()));
+            }
+        }
+        errors.extend(log.iter().cloned());
+        Ok(errors)
+    }
+
+    pub async fn assert_no_console_errors(&self) -> Result<()> {
+        let errors = self.console_errors().await?;
+        if !errors.is_empty() {
+            bail!("console errors:\n  {}", errors.join("\n  "));
+        }
+        Ok(())
+    }
+}
+
+fn short(s: &str) -> String {
+    let s = s.split_whitespace().collect::<Vec<_>>().join(" ");
+    if s.len() > 80 {
+        format!("{}...", &s[..s.char_indices().nth(77).map_or(s.len(), |(i, _)| i)])
+    } else {
+        s
+    }
+}
+
+fn free_port() -> Result<u16> {
+    Ok(TcpListener::bind(("127.0.0.1", 0))?.local_addr()?.port())
+}
+
+/// chromedriver in its own process group; dropping the guard kills the group, Chromium
+/// and its helpers included.
+struct Chromedriver {
+    child: Child,
+    port: u16,
+}
+
+impl Chromedriver {
+    fn start(log: &Path) -> Result<Chromedriver> {
+        use std::os::unix::process::CommandExt;
+        let port = free_port()?;
+        let child = Command::new(CHROMEDRIVER)
+            .arg(format!("--port={port}"))
+            .arg(format!("--log-path={}", log.display()))
+            .stdin(Stdio::null())
+            .stdout(Stdio::null())
+            .stderr(Stdio::null())
+            .process_group(0)
+            .spawn()
+            .with_context(|| format!("starting {CHROMEDRIVER}"))?;
+        let driver = Chromedriver { child, port };
+        let t = Instant::now();
+        while std::net::TcpStream::connect(("127.0.0.1", port)).is_err() {
+            if t.elapsed() > Duration::from_secs(20) {
+                bail!("chromedriver did not listen on port {port} within 20 s (see {})", log.display());
+            }
+            std::thread::sleep(Duration::from_millis(50));
+        }
+        Ok(driver)
+    }
+}
+
+impl Drop for Chromedriver {
+    fn drop(&mut self) {
+        // The group id is chromedriver's pid (process_group(0)); this ends only what we started.
+        let pgid = self.child.id();
+        let _ = Command::new("kill").args(["-KILL", "--", &format!("-{pgid}")]).stderr(Stdio::null()).status();
+        let _ = self.child.kill();
+        let _ = self.child.wait();
+    }
+}
+
+async fn new_session(port: u16, profile: &Path) -> Result<Client> {
+    let _ = std::fs::remove_dir_all(profile);
+    std::fs::create_dir_all(profile)?;
+    let caps = json!({
+        "browserName": "chrome",
+        "goog:chromeOptions": {
+            "binary": CHROMIUM,
+            "args": [
+                "--headless",
+                "--no-sandbox",
+                "--disable-gpu",
+                "--disable-dev-shm-usage",
+                "--disable-background-networking",
+                "--disable-component-update",
+                "--disable-sync",
+                "--no-first-run",
+                "--disable-quic",
+                "--window-size=1280,900",
+                format!("--user-data-dir={}", profile.display()),
+            ],
+        },
+        "goog:loggingPrefs": { "browser": "ALL" },
+    });
+    let Value::Object(caps) = caps else { unreachable!("a JSON object literal") };
+    let client = ClientBuilder::new(hyper_util::client::legacy::connect::HttpConnector::new())
+        .capabilities(caps)
+        .connect(&format!("http://127.0.0.1:{port}"))
+        .await
+        .context("starting a Chromium session through chromedriver")?;
+    Ok(client)
+}
+
+/// Build the sites, start the server and chromedriver, run the selected tests.
+pub fn run(root: &Path, filter: &[String]) -> Result<()> {
+    let out = wasm::target_dir(root).join("e2e");
+    std::fs::create_dir_all(&out)?;
+    let site = out.join("site");
+    let broken = out.join("site-broken");
+    wasm::dist(root, &site)?;
+    wasm::dist(root, &broken)?;
+    std::fs::remove_file(broken.join("www/pkg/feint_bg.wasm"))?;
+    let mounts = vec![Mount::new(SUBPATH, &site, None)?, Mount::new(BROKEN_SUBPATH, &broken, None)?];
+    let addr = serve::spawn(serve::bind(0)?, mounts, false)?;
+
+    let selected: Vec<&Test> =
+        TESTS.iter().filter(|t| filter.is_empty() || filter.iter().any(|f| t.name.contains(f.as_str()))).collect();
+    if selected.is_empty() {
+        bail!("no e2e test matches {filter:?}; `cargo xtask test --list` shows them");
+    }
+    let driver = Chromedriver::start(&out.join("chromedriver.log"))?;
+    let rt = tokio::runtime::Builder::new_current_thread().enable_all().build()?;
+    let origin = format!("http://{addr}");
+    let result = rt.block_on(async {
+        let mut term = tokio::signal::unix::signal(tokio::signal::unix::SignalKind::terminate())?;
+        tokio::select! {
+            r = run_tests(&selected, driver.port, &origin, &out) => r,
+            _ = tokio::signal::ctrl_c() => Err(anyhow!("interrupted")),
+            _ = term.recv() => Err(anyhow!("terminated")),
+        }
+    });
+    drop(rt);
+    drop(driver);
+    result
+}
+
+async fn run_tests(tests: &[&Test], port: u16, origin: &str, out: &Path) -> Result<()> {
+    let (mut passed, mut failed) = (0, Vec::new());
+    for test in tests {
+        println!("e2e test {} ...", test.name);
+        let t = Instant::now();
+        let client = tokio::time::timeout(Duration::from_secs(60), new_session(port, &out.join("profiles").join(test.name)))
+            .await
+            .map_err(|_| anyhow!("starting a browser session took over 60 s"))??;
+        let h = Harness { client, origin: origin.to_string(), shots: out.to_path_buf(), browser_log: RefCell::new(Vec::new()) };
+        let r = match tokio::time::timeout(test.timeout, (test.run)(&h)).await {
+            Ok(r) => r,
+            Err(_) => Err(anyhow!("timed out after {} s", test.timeout.as_secs())),
+        };
+        if r.is_err() {
+            let _ = tokio::time::timeout(Duration::from_secs(10), h.screenshot(&format!("{}-failure", test.name))).await;
+        }
+        // Close the session whatever happened, so Chromium exits.
+        let _ = tokio::time::timeout(Duration::from_secs(15), h.client.close()).await;
+        match r {
+            Ok(()) => {
+                passed += 1;
+                println!("e2e test {} ... ok ({:.1} s)", test.name, t.elapsed().as_secs_f64());
+            }
+            Err(e) => {
+                println!("e2e test {} ... FAILED ({:.1} s): {e:#}", test.name, t.elapsed().as_secs_f64());
+                failed.push(test.name);
+            }
+        }
+    }
+    println!("e2e: {passed} passed, {} failed", failed.len());
+    if !failed.is_empty() {
+        bail!("failed e2e tests: {}", failed.join(", "));
+    }
+    Ok(())
+}

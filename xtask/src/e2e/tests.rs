@@ -1,0 +1,117 @@
+//! The end-to-end tests, one `async fn` each, registered in the `tests!` table at the end.
+//!
+//! The page's side of the contract (kept in sync with `www/main.js`, which comments the
+//! same names): `document.body.dataset.ready` is `"true"` once the wasm is loaded and a
+//! first frame drawn; `dataset.frames` counts drawn frames; `dataset.outcome` holds
+//! `capture` / `invasion` / `timeout` once the game has ended; `#outcome` says it in words;
+//! `#policy-note` names the policies in use; `#error` is the visible error box;
+//! `window.__feintErrors` collects every error the page saw (`www/errors.js`).
+
+use std::time::Duration;
+
+use anyhow::{bail, ensure, Result};
+
+use super::{Harness, Test, TestFuture, BROKEN_SUBPATH};
+
+const LOAD: Duration = Duration::from_secs(20);
+
+/// First load: the wasm loads, a game is drawn and played to its end, nothing logs an error.
+async fn first_load(h: &Harness) -> Result<()> {
+    h.goto(&h.url("")).await?;
+    h.wait_for("document.body.dataset.ready === 'true'", LOAD).await?;
+    h.wait_for("Number(document.body.dataset.frames) > 20", LOAD).await?;
+    h.screenshot("first-load-mid-game").await?;
+    h.wait_for("!!document.body.dataset.outcome", Duration::from_secs(90)).await?;
+    let outcome = h.js("return document.body.dataset.outcome;").await?;
+    let outcome = outcome.as_str().unwrap_or_default().to_string();
+    ensure!(["capture", "invasion", "timeout"].contains(&outcome.as_str()), "unexpected outcome {outcome:?}");
+    let text = h.text("#outcome").await?;
+    ensure!(text.to_lowercase().contains(&outcome), "#outcome says {text:?}, the game ended in {outcome}");
+    let note = h.text("#policy-note").await?;
+    ensure!(note.to_lowercase().contains("baseline"), "#policy-note must say baseline policies are in use: {note:?}");
+    // Both cars, the true goal and the fake goals are on the canvas in their palette colours.
+    let counts = h.js(COLOUR_COUNT).await?;
+    for key in ["invader", "defender", "trueGoal", "fakeGoal"] {
+        let n = counts[key].as_u64().unwrap_or(0);
+        ensure!(n >= 20, "too few {key} pixels on the canvas ({n}): {counts}");
+    }
+    h.screenshot("first-load").await?;
+    h.assert_no_console_errors().await
+}
+
+/// Counts canvas pixels close to the palette colours of `www/draw.js` (Okabe–Ito).
+const COLOUR_COUNT: &str = r#"
+const c = document.querySelector('#field');
+const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
+const want = { invader: [213, 94, 0], defender: [0, 114, 178], trueGoal: [0, 158, 115], fakeGoal: [230, 159, 0] };
+const n = { invader: 0, defender: 0, trueGoal: 0, fakeGoal: 0 };
+for (let i = 0; i < d.length; i += 4) {
+  for (const k in want) {
+    const w = want[k];
+    if (Math.abs(d[i] - w[0]) + Math.abs(d[i + 1] - w[1]) + Math.abs(d[i + 2] - w[2]) < 24 && d[i + 3] > 200) n[k]++;
+  }
+}
+return n;
+"#;
+
+/// Restart and the selectors start a new game with the chosen scenario and goal.
+async fn restart_with_selectors(h: &Harness) -> Result<()> {
+    h.goto(&h.url("")).await?;
+    h.wait_for("document.body.dataset.ready === 'true'", LOAD).await?;
+    h.js(
+        "const s = document.querySelector('#speeds'); s.value = 'superior-invader'; s.dispatchEvent(new Event('change'));
+         const g = document.querySelector('#goal'); g.value = '3'; g.dispatchEvent(new Event('change'));",
+    )
+    .await?;
+    h.wait_for("document.body.dataset.speeds === 'superior-invader' && document.body.dataset.goal === '3'", LOAD).await?;
+    h.wait_for("!!document.body.dataset.outcome", Duration::from_secs(90)).await?;
+    let games = h.js("return Number(document.body.dataset.games);").await?.as_u64().unwrap_or(0);
+    h.js("document.querySelector('#restart').click();").await?;
+    h.wait_for(&format!("Number(document.body.dataset.games) === {} && !document.body.dataset.outcome", games + 1), LOAD).await?;
+    h.assert_no_console_errors().await
+}
+
+/// A phone-sized viewport: the page fits without horizontal scrolling.
+async fn narrow_viewport(h: &Harness) -> Result<()> {
+    h.set_viewport(390, 844).await?;
+    h.goto(&h.url("")).await?;
+    h.wait_for("document.body.dataset.ready === 'true'", LOAD).await?;
+    h.wait_for("Number(document.body.dataset.frames) > 20", LOAD).await?;
+    let v = h.js("return [document.documentElement.scrollWidth, window.innerWidth, document.querySelector('#field').getBoundingClientRect().width];").await?;
+    let (scroll, inner, canvas) = (v[0].as_f64().unwrap_or(f64::MAX), v[1].as_f64().unwrap_or(0.0), v[2].as_f64().unwrap_or(0.0));
+    ensure!(scroll <= inner, "horizontal scrolling at 390 px: scrollWidth {scroll} > innerWidth {inner}");
+    ensure!(canvas >= 300.0 && canvas <= inner, "the field is {canvas} px wide in a {inner} px viewport");
+    h.screenshot("narrow-390x844").await?;
+    h.assert_no_console_errors().await
+}
+
+/// A failed wasm fetch shows in the page's error box, not only in the console.
+async fn load_error_is_visible(h: &Harness) -> Result<()> {
+    h.goto(&h.url_at(BROKEN_SUBPATH)).await?;
+    h.wait_for_allowing_errors("(() => { const e = document.querySelector('#error'); return e && !e.hidden && e.textContent.length > 0; })()", LOAD)
+        .await?;
+    let text = h.text("#error").await?;
+    if !text.to_lowercase().contains("wasm") && !text.to_lowercase().contains("webassembly") {
+        bail!("the error box does not say what failed: {text:?}");
+    }
+    h.screenshot("load-error").await?;
+    Ok(())
+}
+
+macro_rules! tests {
+    ($($name:ident: $secs:expr),* $(,)?) => {
+        /// Every e2e test, in the order they run.
+        pub const TESTS: &[Test] = &[$(Test {
+            name: stringify!($name),
+            run: |h| -> TestFuture<'_> { Box::pin($name(h)) },
+            timeout: Duration::from_secs($secs),
+        }),*];
+    };
+}
+
+tests! {
+    first_load: 150,
+    restart_with_selectors: 150,
+    narrow_viewport: 60,
+    load_error_is_visible: 60,
+}

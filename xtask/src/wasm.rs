@@ -1,0 +1,123 @@
+//! Building the wasm and its JS glue into `www/pkg/`, and writing the static dist folder.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+use anyhow::{bail, Context, Result};
+
+use crate::{sh, tools};
+
+/// The cargo target directory (honours `CARGO_TARGET_DIR`).
+pub fn target_dir(root: &Path) -> PathBuf {
+    match std::env::var_os("CARGO_TARGET_DIR") {
+        Some(d) => root.join(d),
+        None => root.join("target"),
+    }
+}
+
+/// `cargo build --lib --release` for wasm32, then `wasm-bindgen --target web` into
+/// `www/pkg/` (gitignored). Returns the path of the generated `.wasm`.
+pub fn build(root: &Path) -> Result<PathBuf> {
+    sh::run(sh::cargo().current_dir(root).args(["build", "-p", "feint", "--lib", "--release", "--target", tools::WASM_TARGET]))?;
+    let wasm = target_dir(root).join(tools::WASM_TARGET).join("release/feint.wasm");
+    if !wasm.is_file() {
+        bail!("the build succeeded but {} is missing", wasm.display());
+    }
+    let pkg = root.join("www/pkg");
+    sh::run(
+        Command::new("wasm-bindgen")
+            .current_dir(root)
+            .args(["--target", "web", "--no-typescript", "--out-dir"])
+            .arg(&pkg)
+            .arg(&wasm),
+    )?;
+    let out = pkg.join("feint_bg.wasm");
+    let (raw, gz) = sizes(&out)?;
+    eprintln!("wasm: {} ({} bytes raw, {} bytes gzipped)", out.display(), raw, gz.map_or("?".into(), |g| g.to_string()));
+    Ok(out)
+}
+
+/// Raw and `gzip -9` size of a file (the gzipped one if `gzip` is installed).
+pub fn sizes(path: &Path) -> Result<(u64, Option<u64>)> {
+    let raw = std::fs::metadata(path).with_context(|| format!("reading {}", path.display()))?.len();
+    let gz = Command::new("gzip")
+        .args(["-9", "-c"])
+        .arg(path)
+        .output()
+        .ok()
+        .filter(|o| o.status.success())
+        .map(|o| o.stdout.len() as u64);
+    Ok((raw, gz))
+}
+
+/// The file a dist folder carries so that `dist` only ever deletes its own output.
+const MARKER: &str = ".feint-dist";
+
+/// Copy the page into `out`: `index.html` and `www/` (with the built `www/pkg/`), nothing
+/// else. Every reference inside is relative, so the folder works under any subpath.
+pub fn dist(root: &Path, out: &Path) -> Result<()> {
+    if out.exists() {
+        let ours = out.join(MARKER).is_file() || std::fs::read_dir(out)?.next().is_none();
+        if !ours {
+            bail!("{} exists and is not a feint dist folder (no {MARKER}); refusing to overwrite it", out.display());
+        }
+        std::fs::remove_dir_all(out).with_context(|| format!("removing {}", out.display()))?;
+    }
+    std::fs::create_dir_all(out)?;
+    std::fs::write(out.join(MARKER), "written by `cargo xtask dist`; the whole folder is replaced on the next run\n")?;
+    std::fs::copy(root.join("index.html"), out.join("index.html")).context("copying index.html")?;
+    copy_tree(&root.join("www"), &out.join("www"))?;
+    if !out.join("www/pkg/feint_bg.wasm").is_file() {
+        bail!("{}: www/pkg/feint_bg.wasm is missing; build the wasm first", out.display());
+    }
+    check_relative(out)
+}
+
+fn copy_tree(from: &Path, to: &Path) -> Result<()> {
+    std::fs::create_dir_all(to)?;
+    for entry in std::fs::read_dir(from).with_context(|| format!("reading {}", from.display()))? {
+        let entry = entry?;
+        let name = entry.file_name();
+        let name_s = name.to_string_lossy();
+        // wasm-bindgen writes a .gitignore into pkg/; a static host needs none of the dotfiles.
+        if name_s.starts_with('.') {
+            continue;
+        }
+        let ty = entry.file_type()?;
+        if ty.is_dir() {
+            copy_tree(&entry.path(), &to.join(&name))?;
+        } else if ty.is_file() {
+            std::fs::copy(entry.path(), to.join(&name)).with_context(|| format!("copying {}", entry.path().display()))?;
+        }
+    }
+    Ok(())
+}
+
+/// Root-relative references (`src="/..."`, `from '/...'`) would break under a subpath.
+fn check_relative(dir: &Path) -> Result<()> {
+    let mut bad = Vec::new();
+    let mut stack = vec![dir.to_path_buf()];
+    while let Some(d) = stack.pop() {
+        for entry in std::fs::read_dir(&d)? {
+            let p = entry?.path();
+            if p.is_dir() {
+                stack.push(p);
+                continue;
+            }
+            let ext = p.extension().and_then(|e| e.to_str()).unwrap_or("");
+            if !matches!(ext, "html" | "js" | "css") {
+                continue;
+            }
+            let text = std::fs::read_to_string(&p)?;
+            for pat in ["src=\"/", "href=\"/", "from '/", "from \"/", "import('/", "url(/", "fetch('/"] {
+                if text.contains(pat) {
+                    bad.push(format!("{}: contains {pat:?}", p.display()));
+                }
+            }
+        }
+    }
+    if !bad.is_empty() {
+        bail!("the dist folder must use relative paths only:\n  {}", bad.join("\n  "));
+    }
+    Ok(())
+}
