@@ -4,4 +4,5 @@ pub mod bench;
 pub mod capture;
 pub mod evolve;
 pub mod llp;
+pub mod select;
 pub mod trace;

@@ -9,6 +9,7 @@ mod bench;
 mod capture;
 mod evolve;
 mod io;
+mod play;
 mod policies;
 mod moo_bench;
 mod train;
@@ -32,6 +33,10 @@ enum Command {
     SweepLlp(capture::SweepArgs),
     /// Evolve the invader's higher-level policy with NSGA-II for one case.
     Evolve(evolve::Args),
+    /// Play one game from the test start with the shipped policies.
+    Play(play::PlayArgs),
+    /// Show the shipped Pareto front of one case.
+    Front(play::FrontArgs),
     /// NSGA-II on a standard test problem (ZDT1-3, DTLZ2): hypervolume of the final front.
     MooBench(moo_bench::Args),
 }
@@ -44,6 +49,8 @@ fn main() {
         Command::CaptureTest(a) => capture::capture_test(a),
         Command::SweepLlp(a) => capture::sweep(a),
         Command::Evolve(a) => evolve::run(a),
+        Command::Play(a) => play::play_cmd(a),
+        Command::Front(a) => play::front_cmd(a),
         Command::MooBench(a) => moo_bench::run(a),
     };
     if let Err(e) = result {
