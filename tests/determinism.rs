@@ -3,7 +3,7 @@
 //! checks the same file in wasm, so both passing means the two targets agree bit for bit.
 //!
 //! After a deliberate change to the game or the generator, rewrite the golden file with
-//! `FEINT_UPDATE_GOLDEN=1 cargo test --release --test determinism` and say why in the commit.
+//! `FEINT_UPDATE_GOLDEN=1 cargo test --test determinism` and say why in the commit.
 #![cfg(not(target_arch = "wasm32"))]
 
 use feint::experiment::trace::seeded_trajectory_hash;
@@ -39,10 +39,17 @@ fn trajectory_hash_matches_golden() {
         eprintln!("wrote {}", path.display());
         return;
     }
-    let text = std::fs::read_to_string(&path)
-        .unwrap_or_else(|e| panic!("{}: {e}; create it with FEINT_UPDATE_GOLDEN=1", path.display()));
+    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| {
+        panic!(
+            "{}: {e}; create it with FEINT_UPDATE_GOLDEN=1",
+            path.display()
+        )
+    });
     let golden: Value = serde_json::from_str(&text).expect("golden file is JSON");
-    assert_eq!(golden["games"], now["games"], "game count differs from the golden file");
+    assert_eq!(
+        golden["games"], now["games"],
+        "game count differs from the golden file"
+    );
     assert_eq!(
         golden["hashes"], now["hashes"],
         "seeded trajectories changed; if deliberate, rerun with FEINT_UPDATE_GOLDEN=1 and say why in the commit"

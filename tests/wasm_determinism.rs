@@ -18,6 +18,9 @@ fn wasm_hashes_equal_native_golden() {
         let seed: u64 = h["seed"].as_str().expect("seed").parse().expect("u64 seed");
         let want = h["hash"].as_str().expect("hash");
         let got = feint::web::trajectory_hash(seed, games);
-        assert_eq!(got, want, "seed {seed}: wasm hash differs from the native golden hash");
+        assert_eq!(
+            got, want,
+            "seed {seed}: wasm hash differs from the native golden hash"
+        );
     }
 }

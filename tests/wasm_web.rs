@@ -29,7 +29,10 @@ fn a_game_plays_to_its_end_in_frames() {
                 steps += buf.len() / FRAME_LEN;
             }
             assert_eq!(steps as u32, g.steps());
-            assert!(matches!(g.outcome().as_deref(), Some("capture" | "invasion" | "timeout")));
+            assert!(matches!(
+                g.outcome().as_deref(),
+                Some("capture" | "invasion" | "timeout")
+            ));
             // Reset replays the same game.
             let end = g.frame();
             g.reset();

@@ -14,7 +14,9 @@ use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
 use crate::belief::{Belief, DistanceDecrease};
-use crate::game::{Game, Speeds, Start, CAPTURE_RADIUS, DT, FIELD, GOAL_RADIUS, MAX_STEER, MAX_STEPS, WHEELBASE};
+use crate::game::{
+    Game, Speeds, Start, CAPTURE_RADIUS, DT, FIELD, GOAL_RADIUS, MAX_STEER, MAX_STEPS, WHEELBASE,
+};
 use crate::learn::file::RuleBaseFile;
 use crate::policy::{FuzzyController, GreedyDefender, GreedyInvader, Steer};
 
@@ -30,7 +32,9 @@ static PANIC_HOOK: Once = Once::new();
 fn install_panic_hook() {
     PANIC_HOOK.call_once(|| {
         std::panic::set_hook(Box::new(|info| {
-            web_sys::console::error_1(&JsValue::from_str(&format!("feint (wasm) panicked: {info}")));
+            web_sys::console::error_1(&JsValue::from_str(&format!(
+                "feint (wasm) panicked: {info}"
+            )));
         }));
     });
 }
@@ -112,7 +116,9 @@ impl WebGame {
         install_panic_hook();
         let speeds = Speeds::parse(speeds).map_err(|e| js_error(format!("WebGame: {e}")))?;
         if !(1..=3).contains(&goal) {
-            return Err(js_error(format!("WebGame: goal must be 1, 2 or 3, got {goal}")));
+            return Err(js_error(format!(
+                "WebGame: goal must be 1, 2 or 3, got {goal}"
+            )));
         }
         let start = Start::test(goal as usize - 1);
         let mut g = WebGame {
@@ -215,7 +221,12 @@ impl WebGame {
         self.invader = Pilot::Fuzzy(Box::new(inv));
         self.defender = Pilot::Fuzzy(Box::new(def));
         let label = format!("trained LLP ({} epochs, seed {})", file.epochs, file.seed);
-        self.policies = PoliciesDto { trained: true, invader: label.clone(), defender: label, ..PoliciesDto::baseline() };
+        self.policies = PoliciesDto {
+            trained: true,
+            invader: label.clone(),
+            defender: label,
+            ..PoliciesDto::baseline()
+        };
         self.reset();
         Ok(())
     }
@@ -285,12 +296,19 @@ pub fn field_info() -> Result<JsValue, JsError> {
         max_steer: MAX_STEER,
         wheelbase: WHEELBASE,
         frame_len: FRAME_LEN,
-        goals: crate::game::TEST_GOALS.iter().map(|&(x, y)| [x, y]).collect(),
+        goals: crate::game::TEST_GOALS
+            .iter()
+            .map(|&(x, y)| [x, y])
+            .collect(),
         speed_scenarios: Speeds::ALL
             .iter()
             .map(|&s| {
                 let (invader, defender) = s.values();
-                SpeedsDto { name: s.name(), invader, defender }
+                SpeedsDto {
+                    name: s.name(),
+                    invader,
+                    defender,
+                }
             })
             .collect(),
         version: env!("CARGO_PKG_VERSION"),

@@ -63,7 +63,9 @@ fn run() -> Result<()> {
                 match a.as_str() {
                     "--port" | "-p" => {
                         let v = it.next().context("--port needs a number")?;
-                        port = v.parse().with_context(|| format!("--port: {v:?} is not a port number"))?;
+                        port = v
+                            .parse()
+                            .with_context(|| format!("--port: {v:?} is not a port number"))?;
                     }
                     other => bail!("serve: unknown option {other:?} (see `cargo xtask help`)"),
                 }
@@ -108,5 +110,6 @@ fn run() -> Result<()> {
 fn repo_root() -> Result<PathBuf> {
     let here = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
     let root = here.parent().context("xtask has no parent directory")?;
-    root.canonicalize().with_context(|| format!("cannot resolve {}", root.display()))
+    root.canonicalize()
+        .with_context(|| format!("cannot resolve {}", root.display()))
 }

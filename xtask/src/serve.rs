@@ -28,9 +28,19 @@ pub struct Mount {
 impl Mount {
     pub fn new(prefix: &str, root: &Path, only: Option<&[&str]>) -> Result<Mount> {
         let mut prefix = prefix.trim_matches('/').to_string();
-        prefix = if prefix.is_empty() { "/".into() } else { format!("/{prefix}/") };
-        let root = root.canonicalize().with_context(|| format!("cannot serve {}", root.display()))?;
-        Ok(Mount { prefix, root, only: only.map(|o| o.iter().map(|s| s.to_string()).collect()) })
+        prefix = if prefix.is_empty() {
+            "/".into()
+        } else {
+            format!("/{prefix}/")
+        };
+        let root = root
+            .canonicalize()
+            .with_context(|| format!("cannot serve {}", root.display()))?;
+        Ok(Mount {
+            prefix,
+            root,
+            only: only.map(|o| o.iter().map(|s| s.to_string()).collect()),
+        })
     }
 }
 
@@ -45,7 +55,12 @@ pub enum Resolved {
 }
 
 pub fn mime(path: &Path) -> &'static str {
-    match path.extension().and_then(|e| e.to_str()).map(str::to_ascii_lowercase).as_deref() {
+    match path
+        .extension()
+        .and_then(|e| e.to_str())
+        .map(str::to_ascii_lowercase)
+        .as_deref()
+    {
         Some("html") | Some("htm") => "text/html; charset=utf-8",
         Some("js") | Some("mjs") => "text/javascript; charset=utf-8",
         Some("wasm") => "application/wasm",
@@ -83,7 +98,9 @@ pub fn resolve(mounts: &[Mount], target: &str) -> Resolved {
     if !raw.starts_with('/') {
         return Resolved::BadRequest;
     }
-    let Some(path) = percent_decode(raw) else { return Resolved::BadRequest };
+    let Some(path) = percent_decode(raw) else {
+        return Resolved::BadRequest;
+    };
     // The longest prefix wins; `/feint` (no slash) redirects to `/feint/`.
     let mut mounts: Vec<&Mount> = mounts.iter().collect();
     mounts.sort_by_key(|m| std::cmp::Reverse(m.prefix.len()));
@@ -91,7 +108,9 @@ pub fn resolve(mounts: &[Mount], target: &str) -> Resolved {
         if m.prefix.len() > 1 && path == m.prefix[..m.prefix.len() - 1] {
             return Resolved::Redirect(m.prefix.clone());
         }
-        let Some(rest) = path.strip_prefix(&m.prefix) else { continue };
+        let Some(rest) = path.strip_prefix(&m.prefix) else {
+            continue;
+        };
         let mut file = m.root.clone();
         let mut first = true;
         for seg in rest.split('/') {
@@ -135,25 +154,28 @@ pub fn resolve(mounts: &[Mount], target: &str) -> Resolved {
 
 /// Bind on loopback (`port` 0 picks a free one).
 pub fn bind(port: u16) -> Result<TcpListener> {
-    TcpListener::bind(("127.0.0.1", port)).with_context(|| format!("cannot listen on 127.0.0.1:{port}"))
+    TcpListener::bind(("127.0.0.1", port))
+        .with_context(|| format!("cannot listen on 127.0.0.1:{port}"))
 }
 
 /// Accept connections on a background thread, one short-lived thread per connection.
 pub fn spawn(listener: TcpListener, mounts: Vec<Mount>, log: bool) -> Result<SocketAddr> {
     let addr = listener.local_addr()?;
     let mounts = Arc::new(mounts);
-    std::thread::Builder::new().name("static-server".into()).spawn(move || {
-        for stream in listener.incoming().flatten() {
-            let mounts = Arc::clone(&mounts);
-            let _ = std::thread::Builder::new().spawn(move || {
-                if let Err(e) = handle(stream, &mounts, log) {
-                    if log {
-                        eprintln!("serve: {e:#}");
+    std::thread::Builder::new()
+        .name("static-server".into())
+        .spawn(move || {
+            for stream in listener.incoming().flatten() {
+                let mounts = Arc::clone(&mounts);
+                let _ = std::thread::Builder::new().spawn(move || {
+                    if let Err(e) = handle(stream, &mounts, log) {
+                        if log {
+                            eprintln!("serve: {e:#}");
+                        }
                     }
-                }
-            });
-        }
-    })?;
+                });
+            }
+        })?;
     Ok(addr)
 }
 
@@ -167,7 +189,16 @@ fn handle(stream: TcpStream, mounts: &[Mount], log: bool) -> Result<()> {
             Ok(0) => return Ok(()),
             Ok(_) => {}
             // An idle keep-alive connection timing out or a client going away is normal.
-            Err(e) if matches!(e.kind(), std::io::ErrorKind::WouldBlock | std::io::ErrorKind::TimedOut | std::io::ErrorKind::ConnectionReset) => return Ok(()),
+            Err(e)
+                if matches!(
+                    e.kind(),
+                    std::io::ErrorKind::WouldBlock
+                        | std::io::ErrorKind::TimedOut
+                        | std::io::ErrorKind::ConnectionReset
+                ) =>
+            {
+                return Ok(())
+            }
             Err(e) => return Err(e.into()),
         }
         let mut headers_len = 0usize;
@@ -179,12 +210,18 @@ fn handle(stream: TcpStream, mounts: &[Mount], log: bool) -> Result<()> {
             if n == 0 || h == "\r\n" || h == "\n" || headers_len > 65536 {
                 break;
             }
-            if h.to_ascii_lowercase().starts_with("connection:") && h.to_ascii_lowercase().contains("close") {
+            if h.to_ascii_lowercase().starts_with("connection:")
+                && h.to_ascii_lowercase().contains("close")
+            {
                 close = true;
             }
         }
         let mut parts = line.split_whitespace();
-        let (method, target, version) = (parts.next().unwrap_or(""), parts.next().unwrap_or(""), parts.next().unwrap_or(""));
+        let (method, target, version) = (
+            parts.next().unwrap_or(""),
+            parts.next().unwrap_or(""),
+            parts.next().unwrap_or(""),
+        );
         if version == "HTTP/1.0" {
             close = true;
         }
@@ -219,7 +256,12 @@ fn respond(mut stream: &TcpStream, mounts: &[Mount], method: &str, target: &str)
     match resolve(mounts, target) {
         Resolved::BadRequest => simple(stream, 400, "Bad Request", ""),
         Resolved::NotFound => simple(stream, 404, "Not Found", ""),
-        Resolved::Redirect(to) => simple(stream, 301, "Moved Permanently", &format!("Location: {to}\r\n")),
+        Resolved::Redirect(to) => simple(
+            stream,
+            301,
+            "Moved Permanently",
+            &format!("Location: {to}\r\n"),
+        ),
         Resolved::File(path) => {
             let body = std::fs::read(&path)?;
             write!(
@@ -276,13 +318,33 @@ mod tests {
         let (dir, m) = site("resolve");
         let root = m[0].root.clone();
         assert_eq!(resolve(&m, "/"), Resolved::File(root.join("index.html")));
-        assert_eq!(resolve(&m, "/index.html?x=1"), Resolved::File(root.join("index.html")));
-        assert_eq!(resolve(&m, "/www/a%20b.js"), Resolved::File(root.join("www/a b.js")));
+        assert_eq!(
+            resolve(&m, "/index.html?x=1"),
+            Resolved::File(root.join("index.html"))
+        );
+        assert_eq!(
+            resolve(&m, "/www/a%20b.js"),
+            Resolved::File(root.join("www/a b.js"))
+        );
         assert_eq!(resolve(&m, "/www"), Resolved::Redirect("/www/".into()));
         assert_eq!(resolve(&m, "/sub"), Resolved::Redirect("/sub/".into()));
-        assert_eq!(resolve(&m, "/sub/"), Resolved::File(root.join("index.html")));
-        assert_eq!(resolve(&m, "/sub/src/lib.rs"), Resolved::File(root.join("src/lib.rs")));
-        for bad in ["/../outside.txt", "/www/../../outside.txt", "/%2e%2e/outside.txt", "/sub/..%2F..%2Foutside.txt", "/.secret", "/src/lib.rs", "/nope"] {
+        assert_eq!(
+            resolve(&m, "/sub/"),
+            Resolved::File(root.join("index.html"))
+        );
+        assert_eq!(
+            resolve(&m, "/sub/src/lib.rs"),
+            Resolved::File(root.join("src/lib.rs"))
+        );
+        for bad in [
+            "/../outside.txt",
+            "/www/../../outside.txt",
+            "/%2e%2e/outside.txt",
+            "/sub/..%2F..%2Foutside.txt",
+            "/.secret",
+            "/src/lib.rs",
+            "/nope",
+        ] {
             assert_eq!(resolve(&m, bad), Resolved::NotFound, "{bad}");
         }
         assert_eq!(resolve(&m, "/%zz"), Resolved::BadRequest);
@@ -311,16 +373,25 @@ mod tests {
     fn serves_get_head_404_and_405_over_tcp() {
         let (dir, m) = site("tcp");
         let addr = spawn(bind(0).expect("bind"), m, false).expect("spawn");
-        let get = request(addr, "GET /www/pkg/feint_bg.wasm HTTP/1.1\r\nHost: x\r\nConnection: close\r\n\r\n");
+        let get = request(
+            addr,
+            "GET /www/pkg/feint_bg.wasm HTTP/1.1\r\nHost: x\r\nConnection: close\r\n\r\n",
+        );
         assert!(get.starts_with("HTTP/1.1 200 OK"), "{get}");
         assert!(get.contains("Content-Type: application/wasm"));
         assert!(get.contains("Content-Length: 4"));
         let head = request(addr, "HEAD /index.html HTTP/1.0\r\n\r\n");
-        assert!(head.starts_with("HTTP/1.1 200 OK") && head.ends_with("\r\n\r\n"), "{head}");
+        assert!(
+            head.starts_with("HTTP/1.1 200 OK") && head.ends_with("\r\n\r\n"),
+            "{head}"
+        );
         let missing = request(addr, "GET /../outside.txt HTTP/1.0\r\n\r\n");
         assert!(missing.starts_with("HTTP/1.1 404"), "{missing}");
         let post = request(addr, "POST / HTTP/1.0\r\n\r\n");
-        assert!(post.starts_with("HTTP/1.1 405") && post.contains("Allow: GET, HEAD"), "{post}");
+        assert!(
+            post.starts_with("HTTP/1.1 405") && post.contains("Allow: GET, HEAD"),
+            "{post}"
+        );
         let _ = std::fs::remove_dir_all(dir);
     }
 }

@@ -19,7 +19,14 @@ pub enum Stage {
 }
 
 impl Stage {
-    pub const ALL: [Stage; 6] = [Stage::Fmt, Stage::Clippy, Stage::ClippyWasm, Stage::Native, Stage::Wasm, Stage::E2e];
+    pub const ALL: [Stage; 6] = [
+        Stage::Fmt,
+        Stage::Clippy,
+        Stage::ClippyWasm,
+        Stage::Native,
+        Stage::Wasm,
+        Stage::E2e,
+    ];
 
     pub fn name(self) -> &'static str {
         match self {
@@ -48,7 +55,10 @@ impl Stage {
             .filter(|p| !p.is_empty())
             .map(|p| match Stage::ALL.into_iter().find(|st| st.name() == p) {
                 Some(st) => Ok(st),
-                None => bail!("unknown stage {p:?}: expected one of {}", Stage::ALL.map(Stage::name).join(", ")),
+                None => bail!(
+                    "unknown stage {p:?}: expected one of {}",
+                    Stage::ALL.map(Stage::name).join(", ")
+                ),
             })
             .collect()
     }
@@ -70,9 +80,14 @@ impl Options {
         let mut list = false;
         let mut it = args.into_iter();
         while let Some(a) = it.next() {
-            let mut value = |name: &str| it.next().ok_or_else(|| anyhow::anyhow!("{name} needs a value"));
+            let mut value = |name: &str| {
+                it.next()
+                    .ok_or_else(|| anyhow::anyhow!("{name} needs a value"))
+            };
             match a.as_str() {
-                "--only" => only.get_or_insert_with(Vec::new).extend(Stage::parse_list(&value("--only")?)?),
+                "--only" => only
+                    .get_or_insert_with(Vec::new)
+                    .extend(Stage::parse_list(&value("--only")?)?),
                 "--skip" => skip.extend(Stage::parse_list(&value("--skip")?)?),
                 "--e2e-only" => only.get_or_insert_with(Vec::new).push(Stage::E2e),
                 "--e2e" => e2e_filter.push(value("--e2e")?),
@@ -84,7 +99,11 @@ impl Options {
             .into_iter()
             .filter(|s| only.as_ref().is_none_or(|o| o.contains(s)) && !skip.contains(s))
             .collect();
-        Ok(Options { stages, e2e_filter, list })
+        Ok(Options {
+            stages,
+            e2e_filter,
+            list,
+        })
     }
 }
 
@@ -105,7 +124,13 @@ pub fn run(root: &Path, opts: Options) -> Result<()> {
     let total = Instant::now();
     let mut times: Vec<(Stage, Duration)> = Vec::new();
     for (i, &stage) in opts.stages.iter().enumerate() {
-        println!("\n==> [{}/{}] {}: {}", i + 1, opts.stages.len(), stage.name(), stage.describe());
+        println!(
+            "\n==> [{}/{}] {}: {}",
+            i + 1,
+            opts.stages.len(),
+            stage.name(),
+            stage.describe()
+        );
         let t = Instant::now();
         let r = run_stage(root, stage, &opts);
         let dt = t.elapsed();
@@ -144,12 +169,29 @@ fn run_stage(root: &Path, stage: Stage, opts: &Options) -> Result<()> {
         }
         Stage::Clippy => {
             tools::ensure_components()?;
-            sh::run(cargo().args(["clippy", "--workspace", "--all-targets", "--", "-D", "warnings"]))
+            sh::run(cargo().args([
+                "clippy",
+                "--workspace",
+                "--all-targets",
+                "--",
+                "-D",
+                "warnings",
+            ]))
         }
         Stage::ClippyWasm => {
             tools::ensure_components()?;
             tools::ensure_wasm_target()?;
-            sh::run(cargo().args(["clippy", "-p", "feint", "--lib", "--target", tools::WASM_TARGET, "--", "-D", "warnings"]))
+            sh::run(cargo().args([
+                "clippy",
+                "-p",
+                "feint",
+                "--lib",
+                "--target",
+                tools::WASM_TARGET,
+                "--",
+                "-D",
+                "warnings",
+            ]))
         }
         Stage::Native => sh::run(cargo().args(["test", "--workspace", "--release"])),
         Stage::Wasm => {
@@ -161,9 +203,20 @@ fn run_stage(root: &Path, stage: Stage, opts: &Options) -> Result<()> {
                 bail!("no tests/wasm_*.rs found");
             }
             let mut c = cargo();
-            c.env("CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUNNER", "wasm-bindgen-test-runner");
+            c.env(
+                "CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUNNER",
+                "wasm-bindgen-test-runner",
+            );
             // Without the default `cli` feature cargo does not try to build the native CLI for wasm32.
-            c.args(["test", "-p", "feint", "--no-default-features", "--target", tools::WASM_TARGET, "--release"]);
+            c.args([
+                "test",
+                "-p",
+                "feint",
+                "--no-default-features",
+                "--target",
+                tools::WASM_TARGET,
+                "--release",
+            ]);
             for t in &tests {
                 c.args(["--test", t]);
             }

@@ -22,8 +22,13 @@ pub fn ensure_wasm_target() -> Result<()> {
         return sh::run(Command::new("rustup").args(["target", "add", WASM_TARGET]));
     }
     // No rustup: accept a toolchain that already has the target's standard library.
-    let sysroot = sh::probe(Command::new("rustc").args(["--print", "sysroot"])).context("rustc not found")?;
-    if Path::new(&sysroot).join("lib/rustlib").join(WASM_TARGET).is_dir() {
+    let sysroot =
+        sh::probe(Command::new("rustc").args(["--print", "sysroot"])).context("rustc not found")?;
+    if Path::new(&sysroot)
+        .join("lib/rustlib")
+        .join(WASM_TARGET)
+        .is_dir()
+    {
         return Ok(());
     }
     bail!("the {WASM_TARGET} target is missing and rustup is not available to add it")
@@ -41,7 +46,12 @@ pub fn ensure_components() -> Result<()> {
     if missing.is_empty() {
         return Ok(());
     }
-    sh::run(Command::new("rustup").arg("component").arg("add").args(&missing))
+    sh::run(
+        Command::new("rustup")
+            .arg("component")
+            .arg("add")
+            .args(&missing),
+    )
 }
 
 /// The wasm-bindgen version in `Cargo.lock`: the CLI must match the crate exactly, or the
@@ -51,7 +61,10 @@ pub fn wasm_bindgen_version(root: &Path) -> Result<String> {
     let mut lines = lock.lines();
     while let Some(l) = lines.next() {
         if l.trim() == r#"name = "wasm-bindgen""# {
-            if let Some(v) = lines.next().and_then(|v| v.trim().strip_prefix("version = \"")) {
+            if let Some(v) = lines
+                .next()
+                .and_then(|v| v.trim().strip_prefix("version = \""))
+            {
                 return Ok(v.trim_end_matches('"').to_string());
             }
         }
@@ -67,8 +80,18 @@ pub fn ensure_wasm_bindgen(root: &Path) -> Result<()> {
     if have == format!("wasm-bindgen {want}") && runner {
         return Ok(());
     }
-    eprintln!("wasm-bindgen CLI {want} is needed (found {:?}); installing it", if have.is_empty() { "none" } else { &have });
-    let locked = sh::run(sh::cargo().args(["install", "wasm-bindgen-cli", "--version", &want, "--locked", "--force"]));
+    eprintln!(
+        "wasm-bindgen CLI {want} is needed (found {:?}); installing it",
+        if have.is_empty() { "none" } else { &have }
+    );
+    let locked = sh::run(sh::cargo().args([
+        "install",
+        "wasm-bindgen-cli",
+        "--version",
+        &want,
+        "--locked",
+        "--force",
+    ]));
     if let Err(e) = locked {
         // The CLI's lock file can name a dependency version that a registry mirror lacks;
         // the unlocked resolution builds the same CLI.
@@ -94,13 +117,19 @@ fn apt_install(packages: &[&str], why: &str) -> Result<()> {
     }
     let install = || {
         let mut c = Command::new("apt-get");
-        c.env("DEBIAN_FRONTEND", "noninteractive").args(["install", "-y", "--no-install-recommends"]).args(packages);
+        c.env("DEBIAN_FRONTEND", "noninteractive")
+            .args(["install", "-y", "--no-install-recommends"])
+            .args(packages);
         sh::run(&mut c)
     };
     if install().is_ok() {
         return Ok(());
     }
-    sh::run(Command::new("apt-get").env("DEBIAN_FRONTEND", "noninteractive").arg("update"))?;
+    sh::run(
+        Command::new("apt-get")
+            .env("DEBIAN_FRONTEND", "noninteractive")
+            .arg("update"),
+    )?;
     install()
 }
 

@@ -18,8 +18,18 @@ pub fn target_dir(root: &Path) -> PathBuf {
 /// `cargo build --lib --release` for wasm32, then `wasm-bindgen --target web` into
 /// `www/pkg/` (gitignored). Returns the path of the generated `.wasm`.
 pub fn build(root: &Path) -> Result<PathBuf> {
-    sh::run(sh::cargo().current_dir(root).args(["build", "-p", "feint", "--lib", "--release", "--target", tools::WASM_TARGET]))?;
-    let wasm = target_dir(root).join(tools::WASM_TARGET).join("release/feint.wasm");
+    sh::run(sh::cargo().current_dir(root).args([
+        "build",
+        "-p",
+        "feint",
+        "--lib",
+        "--release",
+        "--target",
+        tools::WASM_TARGET,
+    ]))?;
+    let wasm = target_dir(root)
+        .join(tools::WASM_TARGET)
+        .join("release/feint.wasm");
     if !wasm.is_file() {
         bail!("the build succeeded but {} is missing", wasm.display());
     }
@@ -33,13 +43,20 @@ pub fn build(root: &Path) -> Result<PathBuf> {
     )?;
     let out = pkg.join("feint_bg.wasm");
     let (raw, gz) = sizes(&out)?;
-    eprintln!("wasm: {} ({} bytes raw, {} bytes gzipped)", out.display(), raw, gz.map_or("?".into(), |g| g.to_string()));
+    eprintln!(
+        "wasm: {} ({} bytes raw, {} bytes gzipped)",
+        out.display(),
+        raw,
+        gz.map_or("?".into(), |g| g.to_string())
+    );
     Ok(out)
 }
 
 /// Raw and `gzip -9` size of a file (the gzipped one if `gzip` is installed).
 pub fn sizes(path: &Path) -> Result<(u64, Option<u64>)> {
-    let raw = std::fs::metadata(path).with_context(|| format!("reading {}", path.display()))?.len();
+    let raw = std::fs::metadata(path)
+        .with_context(|| format!("reading {}", path.display()))?
+        .len();
     let gz = Command::new("gzip")
         .args(["-9", "-c"])
         .arg(path)
@@ -59,16 +76,25 @@ pub fn dist(root: &Path, out: &Path) -> Result<()> {
     if out.exists() {
         let ours = out.join(MARKER).is_file() || std::fs::read_dir(out)?.next().is_none();
         if !ours {
-            bail!("{} exists and is not a feint dist folder (no {MARKER}); refusing to overwrite it", out.display());
+            bail!(
+                "{} exists and is not a feint dist folder (no {MARKER}); refusing to overwrite it",
+                out.display()
+            );
         }
         std::fs::remove_dir_all(out).with_context(|| format!("removing {}", out.display()))?;
     }
     std::fs::create_dir_all(out)?;
-    std::fs::write(out.join(MARKER), "written by `cargo xtask dist`; the whole folder is replaced on the next run\n")?;
+    std::fs::write(
+        out.join(MARKER),
+        "written by `cargo xtask dist`; the whole folder is replaced on the next run\n",
+    )?;
     std::fs::copy(root.join("index.html"), out.join("index.html")).context("copying index.html")?;
     copy_tree(&root.join("www"), &out.join("www"))?;
     if !out.join("www/pkg/feint_bg.wasm").is_file() {
-        bail!("{}: www/pkg/feint_bg.wasm is missing; build the wasm first", out.display());
+        bail!(
+            "{}: www/pkg/feint_bg.wasm is missing; build the wasm first",
+            out.display()
+        );
     }
     check_relative(out)
 }
@@ -87,7 +113,8 @@ fn copy_tree(from: &Path, to: &Path) -> Result<()> {
         if ty.is_dir() {
             copy_tree(&entry.path(), &to.join(&name))?;
         } else if ty.is_file() {
-            std::fs::copy(entry.path(), to.join(&name)).with_context(|| format!("copying {}", entry.path().display()))?;
+            std::fs::copy(entry.path(), to.join(&name))
+                .with_context(|| format!("copying {}", entry.path().display()))?;
         }
     }
     Ok(())
@@ -109,7 +136,15 @@ fn check_relative(dir: &Path) -> Result<()> {
                 continue;
             }
             let text = std::fs::read_to_string(&p)?;
-            for pat in ["src=\"/", "href=\"/", "from '/", "from \"/", "import('/", "url(/", "fetch('/"] {
+            for pat in [
+                "src=\"/",
+                "href=\"/",
+                "from '/",
+                "from \"/",
+                "import('/",
+                "url(/",
+                "fetch('/",
+            ] {
                 if text.contains(pat) {
                     bad.push(format!("{}: contains {pat:?}", p.display()));
                 }
@@ -117,7 +152,10 @@ fn check_relative(dir: &Path) -> Result<()> {
         }
     }
     if !bad.is_empty() {
-        bail!("the dist folder must use relative paths only:\n  {}", bad.join("\n  "));
+        bail!(
+            "the dist folder must use relative paths only:\n  {}",
+            bad.join("\n  ")
+        );
     }
     Ok(())
 }

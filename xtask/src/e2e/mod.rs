@@ -63,11 +63,18 @@ pub struct Harness {
 struct BrowserLog;
 
 impl WebDriverCompatibleCommand for BrowserLog {
-    fn endpoint(&self, base: &url::Url, session: Option<&str>) -> Result<url::Url, url::ParseError> {
+    fn endpoint(
+        &self,
+        base: &url::Url,
+        session: Option<&str>,
+    ) -> Result<url::Url, url::ParseError> {
         base.join(&format!("session/{}/se/log", session.unwrap_or_default()))
     }
     fn method_and_body(&self, _url: &url::Url) -> (http::Method, Option<String>) {
-        (http::Method::POST, Some(json!({ "type": "browser" }).to_string()))
+        (
+            http::Method::POST,
+            Some(json!({ "type": "browser" }).to_string()),
+        )
     }
 }
 
@@ -83,12 +90,18 @@ impl Harness {
     }
 
     pub async fn goto(&self, url: &str) -> Result<()> {
-        self.client.goto(url).await.with_context(|| format!("loading {url}"))
+        self.client
+            .goto(url)
+            .await
+            .with_context(|| format!("loading {url}"))
     }
 
     /// Run `script` (a function body; use `return`) in the page.
     pub async fn js(&self, script: &str) -> Result<Value> {
-        self.client.execute(script, vec![]).await.with_context(|| format!("running script `{}`", short(script)))
+        self.client
+            .execute(script, vec![])
+            .await
+            .with_context(|| format!("running script `{}`", short(script)))
     }
 
     /// Wait until the JS expression `condition` is truthy; fails at once if the page
@@ -121,7 +134,10 @@ impl Harness {
             }
             if t.elapsed() > timeout {
                 let errors = self.console_errors().await.unwrap_or_default();
-                bail!("timed out after {:.0} s waiting for `{condition}`; console errors: {errors:?}", timeout.as_secs_f64());
+                bail!(
+                    "timed out after {:.0} s waiting for `{condition}`; console errors: {errors:?}",
+                    timeout.as_secs_f64()
+                );
             }
             tokio::time::sleep(Duration::from_millis(100)).await;
         }
@@ -129,13 +145,24 @@ impl Harness {
 
     /// The text content of the first element matching `css`.
     pub async fn text(&self, css: &str) -> Result<String> {
-        let v = self.js(&format!("const e = document.querySelector({}); return e ? e.textContent : null;", json!(css))).await?;
-        v.as_str().map(str::to_string).ok_or_else(|| anyhow!("no element matches {css:?}"))
+        let v = self
+            .js(&format!(
+                "const e = document.querySelector({}); return e ? e.textContent : null;",
+                json!(css)
+            ))
+            .await?;
+        v.as_str()
+            .map(str::to_string)
+            .ok_or_else(|| anyhow!("no element matches {css:?}"))
     }
 
     /// Save a PNG of the viewport as `target/e2e/NAME.png`.
     pub async fn screenshot(&self, name: &str) -> Result<PathBuf> {
-        let png = self.client.screenshot().await.context("taking a screenshot")?;
+        let png = self
+            .client
+            .screenshot()
+            .await
+            .context("taking a screenshot")?;
         let path = self.shots.join(format!("{name}.png"));
         std::fs::write(&path, png).with_context(|| format!("writing {}", path.display()))?;
         println!("    screenshot {}", path.display());
@@ -146,8 +173,13 @@ impl Harness {
     pub async fn set_viewport(&self, width: u32, height: u32) -> Result<()> {
         let (mut w, mut h) = (width, height);
         for _ in 0..3 {
-            self.client.set_window_size(w, h).await.context("resizing the window")?;
-            let v = self.js("return [window.innerWidth, window.innerHeight];").await?;
+            self.client
+                .set_window_size(w, h)
+                .await
+                .context("resizing the window")?;
+            let v = self
+                .js("return [window.innerWidth, window.innerHeight];")
+                .await?;
             let (iw, ih) = (v[0].as_i64().unwrap_or(0), v[1].as_i64().unwrap_or(0));
             if iw == width as i64 && ih == height as i64 {
                 return Ok(());
@@ -162,15 +194,29 @@ impl Harness {
     /// promises, `console.error`, CSP violations, failed resources) and every SEVERE
     /// entry of the browser log (which also catches errors before the page's scripts ran).
     pub async fn console_errors(&self) -> Result<Vec<String>> {
-        let mut errors: Vec<String> = match self.js("return (window.__feintErrors || []).map(String);").await?.as_array() {
-            Some(a) => a.iter().map(|e| format!("page: {}", e.as_str().unwrap_or_default())).collect(),
+        let mut errors: Vec<String> = match self
+            .js("return (window.__feintErrors || []).map(String);")
+            .await?
+            .as_array()
+        {
+            Some(a) => a
+                .iter()
+                .map(|e| format!("page: {}", e.as_str().unwrap_or_default()))
+                .collect(),
             None => vec!["page: window.__feintErrors is not an array".into()],
         };
-        let fresh = self.client.issue_cmd(BrowserLog).await.context("reading the browser log")?;
+        let fresh = self
+            .client
+            .issue_cmd(BrowserLog)
+            .await
+            .context("reading the browser log")?;
         let mut log = self.browser_log.borrow_mut();
         for e in fresh.as_array().into_iter().flatten() {
             if e["level"].as_str() == Some("SEVERE") {
-                log.push(format!("browser: {}", e["message"].as_str().unwrap_or_default()));
+                log.push(format!(
+                    "browser: {}",
+                    e["message"].as_str().unwrap_or_default()
+                ));
             }
         }
         errors.extend(log.iter().cloned());
@@ -189,7 +235,10 @@ impl Harness {
 fn short(s: &str) -> String {
     let s = s.split_whitespace().collect::<Vec<_>>().join(" ");
     if s.len() > 80 {
-        format!("{}...", &s[..s.char_indices().nth(77).map_or(s.len(), |(i, _)| i)])
+        format!(
+            "{}...",
+            &s[..s.char_indices().nth(77).map_or(s.len(), |(i, _)| i)]
+        )
     } else {
         s
     }
@@ -223,7 +272,10 @@ impl Chromedriver {
         let t = Instant::now();
         while std::net::TcpStream::connect(("127.0.0.1", port)).is_err() {
             if t.elapsed() > Duration::from_secs(20) {
-                bail!("chromedriver did not listen on port {port} within 20 s (see {})", log.display());
+                bail!(
+                    "chromedriver did not listen on port {port} within 20 s (see {})",
+                    log.display()
+                );
             }
             std::thread::sleep(Duration::from_millis(50));
         }
@@ -235,7 +287,10 @@ impl Drop for Chromedriver {
     fn drop(&mut self) {
         // The group id is chromedriver's pid (process_group(0)); this ends only what we started.
         let pgid = self.child.id();
-        let _ = Command::new("kill").args(["-KILL", "--", &format!("-{pgid}")]).stderr(Stdio::null()).status();
+        let _ = Command::new("kill")
+            .args(["-KILL", "--", &format!("-{pgid}")])
+            .stderr(Stdio::null())
+            .status();
         let _ = self.child.kill();
         let _ = self.child.wait();
     }
@@ -264,7 +319,9 @@ async fn new_session(port: u16, profile: &Path) -> Result<Client> {
         },
         "goog:loggingPrefs": { "browser": "ALL" },
     });
-    let Value::Object(caps) = caps else { unreachable!("a JSON object literal") };
+    let Value::Object(caps) = caps else {
+        unreachable!("a JSON object literal")
+    };
     let client = ClientBuilder::new(hyper_util::client::legacy::connect::HttpConnector::new())
         .capabilities(caps)
         .connect(&format!("http://127.0.0.1:{port}"))
@@ -282,16 +339,23 @@ pub fn run(root: &Path, filter: &[String]) -> Result<()> {
     wasm::dist(root, &site)?;
     wasm::dist(root, &broken)?;
     std::fs::remove_file(broken.join("www/pkg/feint_bg.wasm"))?;
-    let mounts = vec![Mount::new(SUBPATH, &site, None)?, Mount::new(BROKEN_SUBPATH, &broken, None)?];
+    let mounts = vec![
+        Mount::new(SUBPATH, &site, None)?,
+        Mount::new(BROKEN_SUBPATH, &broken, None)?,
+    ];
     let addr = serve::spawn(serve::bind(0)?, mounts, false)?;
 
-    let selected: Vec<&Test> =
-        TESTS.iter().filter(|t| filter.is_empty() || filter.iter().any(|f| t.name.contains(f.as_str()))).collect();
+    let selected: Vec<&Test> = TESTS
+        .iter()
+        .filter(|t| filter.is_empty() || filter.iter().any(|f| t.name.contains(f.as_str())))
+        .collect();
     if selected.is_empty() {
         bail!("no e2e test matches {filter:?}; `cargo xtask test --list` shows them");
     }
     let driver = Chromedriver::start(&out.join("chromedriver.log"))?;
-    let rt = tokio::runtime::Builder::new_current_thread().enable_all().build()?;
+    let rt = tokio::runtime::Builder::new_current_thread()
+        .enable_all()
+        .build()?;
     let origin = format!("http://{addr}");
     let result = rt.block_on(async {
         let mut term = tokio::signal::unix::signal(tokio::signal::unix::SignalKind::terminate())?;
@@ -311,26 +375,46 @@ async fn run_tests(tests: &[&Test], port: u16, origin: &str, out: &Path) -> Resu
     for test in tests {
         println!("e2e test {} ...", test.name);
         let t = Instant::now();
-        let client = tokio::time::timeout(Duration::from_secs(60), new_session(port, &out.join("profiles").join(test.name)))
-            .await
-            .map_err(|_| anyhow!("starting a browser session took over 60 s"))??;
-        let h = Harness { client, origin: origin.to_string(), shots: out.to_path_buf(), browser_log: RefCell::new(Vec::new()) };
+        let client = tokio::time::timeout(
+            Duration::from_secs(60),
+            new_session(port, &out.join("profiles").join(test.name)),
+        )
+        .await
+        .map_err(|_| anyhow!("starting a browser session took over 60 s"))??;
+        let h = Harness {
+            client,
+            origin: origin.to_string(),
+            shots: out.to_path_buf(),
+            browser_log: RefCell::new(Vec::new()),
+        };
         let r = match tokio::time::timeout(test.timeout, (test.run)(&h)).await {
             Ok(r) => r,
             Err(_) => Err(anyhow!("timed out after {} s", test.timeout.as_secs())),
         };
         if r.is_err() {
-            let _ = tokio::time::timeout(Duration::from_secs(10), h.screenshot(&format!("{}-failure", test.name))).await;
+            let _ = tokio::time::timeout(
+                Duration::from_secs(10),
+                h.screenshot(&format!("{}-failure", test.name)),
+            )
+            .await;
         }
         // Close the session whatever happened, so Chromium exits.
         let _ = tokio::time::timeout(Duration::from_secs(15), h.client.close()).await;
         match r {
             Ok(()) => {
                 passed += 1;
-                println!("e2e test {} ... ok ({:.1} s)", test.name, t.elapsed().as_secs_f64());
+                println!(
+                    "e2e test {} ... ok ({:.1} s)",
+                    test.name,
+                    t.elapsed().as_secs_f64()
+                );
             }
             Err(e) => {
-                println!("e2e test {} ... FAILED ({:.1} s): {e:#}", test.name, t.elapsed().as_secs_f64());
+                println!(
+                    "e2e test {} ... FAILED ({:.1} s): {e:#}",
+                    test.name,
+                    t.elapsed().as_secs_f64()
+                );
                 failed.push(test.name);
             }
         }

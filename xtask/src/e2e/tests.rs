@@ -18,22 +18,37 @@ const LOAD: Duration = Duration::from_secs(20);
 /// First load: the wasm loads, a game is drawn and played to its end, nothing logs an error.
 async fn first_load(h: &Harness) -> Result<()> {
     h.goto(&h.url("")).await?;
-    h.wait_for("document.body.dataset.ready === 'true'", LOAD).await?;
-    h.wait_for("Number(document.body.dataset.frames) > 20", LOAD).await?;
+    h.wait_for("document.body.dataset.ready === 'true'", LOAD)
+        .await?;
+    h.wait_for("Number(document.body.dataset.frames) > 20", LOAD)
+        .await?;
     h.screenshot("first-load-mid-game").await?;
-    h.wait_for("!!document.body.dataset.outcome", Duration::from_secs(90)).await?;
+    h.wait_for("!!document.body.dataset.outcome", Duration::from_secs(90))
+        .await?;
     let outcome = h.js("return document.body.dataset.outcome;").await?;
     let outcome = outcome.as_str().unwrap_or_default().to_string();
-    ensure!(["capture", "invasion", "timeout"].contains(&outcome.as_str()), "unexpected outcome {outcome:?}");
+    ensure!(
+        ["capture", "invasion", "timeout"].contains(&outcome.as_str()),
+        "unexpected outcome {outcome:?}"
+    );
     let text = h.text("#outcome").await?;
-    ensure!(text.to_lowercase().contains(&outcome), "#outcome says {text:?}, the game ended in {outcome}");
+    ensure!(
+        text.to_lowercase().contains(&outcome),
+        "#outcome says {text:?}, the game ended in {outcome}"
+    );
     let note = h.text("#policy-note").await?;
-    ensure!(note.to_lowercase().contains("baseline"), "#policy-note must say baseline policies are in use: {note:?}");
+    ensure!(
+        note.to_lowercase().contains("baseline"),
+        "#policy-note must say baseline policies are in use: {note:?}"
+    );
     // Both cars, the true goal and the fake goals are on the canvas in their palette colours.
     let counts = h.js(COLOUR_COUNT).await?;
     for key in ["invader", "defender", "trueGoal", "fakeGoal"] {
         let n = counts[key].as_u64().unwrap_or(0);
-        ensure!(n >= 20, "too few {key} pixels on the canvas ({n}): {counts}");
+        ensure!(
+            n >= 20,
+            "too few {key} pixels on the canvas ({n}): {counts}"
+        );
     }
     h.screenshot("first-load").await?;
     h.assert_no_console_errors().await
@@ -57,17 +72,34 @@ return n;
 /// Restart and the selectors start a new game with the chosen scenario and goal.
 async fn restart_with_selectors(h: &Harness) -> Result<()> {
     h.goto(&h.url("")).await?;
-    h.wait_for("document.body.dataset.ready === 'true'", LOAD).await?;
+    h.wait_for("document.body.dataset.ready === 'true'", LOAD)
+        .await?;
     h.js(
         "const s = document.querySelector('#speeds'); s.value = 'superior-invader'; s.dispatchEvent(new Event('change'));
          const g = document.querySelector('#goal'); g.value = '3'; g.dispatchEvent(new Event('change'));",
     )
     .await?;
-    h.wait_for("document.body.dataset.speeds === 'superior-invader' && document.body.dataset.goal === '3'", LOAD).await?;
-    h.wait_for("!!document.body.dataset.outcome", Duration::from_secs(90)).await?;
-    let games = h.js("return Number(document.body.dataset.games);").await?.as_u64().unwrap_or(0);
+    h.wait_for(
+        "document.body.dataset.speeds === 'superior-invader' && document.body.dataset.goal === '3'",
+        LOAD,
+    )
+    .await?;
+    h.wait_for("!!document.body.dataset.outcome", Duration::from_secs(90))
+        .await?;
+    let games = h
+        .js("return Number(document.body.dataset.games);")
+        .await?
+        .as_u64()
+        .unwrap_or(0);
     h.js("document.querySelector('#restart').click();").await?;
-    h.wait_for(&format!("Number(document.body.dataset.games) === {} && !document.body.dataset.outcome", games + 1), LOAD).await?;
+    h.wait_for(
+        &format!(
+            "Number(document.body.dataset.games) === {} && !document.body.dataset.outcome",
+            games + 1
+        ),
+        LOAD,
+    )
+    .await?;
     h.assert_no_console_errors().await
 }
 
@@ -75,12 +107,24 @@ async fn restart_with_selectors(h: &Harness) -> Result<()> {
 async fn narrow_viewport(h: &Harness) -> Result<()> {
     h.set_viewport(390, 844).await?;
     h.goto(&h.url("")).await?;
-    h.wait_for("document.body.dataset.ready === 'true'", LOAD).await?;
-    h.wait_for("Number(document.body.dataset.frames) > 20", LOAD).await?;
+    h.wait_for("document.body.dataset.ready === 'true'", LOAD)
+        .await?;
+    h.wait_for("Number(document.body.dataset.frames) > 20", LOAD)
+        .await?;
     let v = h.js("return [document.documentElement.scrollWidth, window.innerWidth, document.querySelector('#field').getBoundingClientRect().width];").await?;
-    let (scroll, inner, canvas) = (v[0].as_f64().unwrap_or(f64::MAX), v[1].as_f64().unwrap_or(0.0), v[2].as_f64().unwrap_or(0.0));
-    ensure!(scroll <= inner, "horizontal scrolling at 390 px: scrollWidth {scroll} > innerWidth {inner}");
-    ensure!(canvas >= 300.0 && canvas <= inner, "the field is {canvas} px wide in a {inner} px viewport");
+    let (scroll, inner, canvas) = (
+        v[0].as_f64().unwrap_or(f64::MAX),
+        v[1].as_f64().unwrap_or(0.0),
+        v[2].as_f64().unwrap_or(0.0),
+    );
+    ensure!(
+        scroll <= inner,
+        "horizontal scrolling at 390 px: scrollWidth {scroll} > innerWidth {inner}"
+    );
+    ensure!(
+        canvas >= 300.0 && canvas <= inner,
+        "the field is {canvas} px wide in a {inner} px viewport"
+    );
     h.screenshot("narrow-390x844").await?;
     h.assert_no_console_errors().await
 }

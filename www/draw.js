@@ -1,0 +1,272 @@
+// Rendering of the game field on a canvas. Pure drawing: no game logic, no DOM outside the
+// canvas it is given. `main.js` owns the game and calls `renderer.draw(scene)`.
+//
+// Colours: the Okabe–Ito palette (distinguishable with the common colour-vision
+// deficiencies). The legend in index.html (`#legend`, classes in style.css) and the
+// colour-count check of the e2e test `first_load` (xtask/src/e2e/tests.rs) use the same
+// values; change them together.
+
+export const PALETTE = Object.freeze({
+  invader: '#D55E00', // vermillion
+  defender: '#0072B2', // blue
+  trueGoal: '#009E73', // bluish green
+  fakeGoal: '#E69F00', // orange
+  belief: '#CC79A7', // reddish purple
+  ink: '#222222',
+  grid: '#e2e2dc',
+  field: '#fbfbf7',
+  muted: '#6b6b66',
+});
+
+// Layout of one frame as produced by the wasm `WebGame` (src/web/mod.rs, FRAME_LEN):
+// [xI, yI, headingI, xD, yD, headingD, invaderGoal, defenderBelief], goals 1-based.
+export const FRAME = Object.freeze({ XI: 0, YI: 1, HI: 2, XD: 3, YD: 4, HD: 5, GOAL: 6, BELIEF: 7, LEN: 8 });
+
+// Trails fade over this many seconds of game time, down to TRAIL_MIN_ALPHA.
+const TRAIL_FADE_S = 40;
+const TRAIL_MIN_ALPHA = 0.18;
+
+/**
+ * A renderer for one canvas. `resize()` matches the backing store to the element's size
+ * in device pixels (sharp on high-DPI screens); `draw(scene)` paints a whole frame.
+ *
+ * scene = {
+ *   info,        // fieldInfo() from the wasm: size, goalRadius, captureRadius, dt, ...
+ *   goals,       // [[x, y], ...]
+ *   trueGoal,    // 1-based, or 0 to hide which goal is true
+ *   frame,       // the current frame (FRAME layout)
+ *   trails,      // { invader: Float64Array-like [x0, y0, x1, y1, ...], defender: ..., count }
+ *   time,        // game time, s
+ *   outcome,     // undefined | 'capture' | 'invasion' | 'timeout'
+ * }
+ */
+export function createRenderer(canvas) {
+  const ctx = canvas.getContext('2d');
+  if (!ctx) throw new Error('this browser gives no 2D canvas context');
+  let cssSize = 0;
+  let dpr = 1;
+
+  function resize(entry) {
+    dpr = window.devicePixelRatio || 1;
+    let w;
+    let pw;
+    if (entry && entry.devicePixelContentBoxSize && entry.devicePixelContentBoxSize[0]) {
+      pw = entry.devicePixelContentBoxSize[0].inlineSize;
+      w = pw / dpr;
+    } else {
+      w = canvas.getBoundingClientRect().width;
+      pw = Math.round(w * dpr);
+    }
+    cssSize = w;
+    if (canvas.width !== pw || canvas.height !== pw) {
+      canvas.width = pw;
+      canvas.height = pw;
+      return true;
+    }
+    return false;
+  }
+
+  function draw(scene) {
+    const px = canvas.width;
+    if (px === 0) return;
+    const { info } = scene;
+    const unit = px / Math.max(cssSize, 1); // device pixels per CSS pixel
+    const margin = Math.round(22 * unit);
+    const s = (px - 2 * margin) / info.size; // device pixels per field unit
+    const X = (x) => margin + x * s;
+    const Y = (y) => px - margin - y * s;
+    const lw = (cssPx) => cssPx * unit;
+
+    ctx.setTransform(1, 0, 0, 1, 0, 0);
+    ctx.clearRect(0, 0, px, px);
+    drawField(ctx, info, X, Y, s, lw, unit);
+    drawGoals(ctx, scene, X, Y, s, lw, unit);
+    drawTrail(ctx, scene.trails.invader, scene.trails.count, scene, PALETTE.invader, X, Y, lw);
+    drawTrail(ctx, scene.trails.defender, scene.trails.count, scene, PALETTE.defender, X, Y, lw);
+    const f = scene.frame;
+    drawBelief(ctx, scene, X, Y, lw);
+    // Capture radius around the defender, to scale.
+    ctx.save();
+    ctx.setLineDash([lw(4), lw(3)]);
+    ctx.strokeStyle = PALETTE.defender;
+    ctx.lineWidth = lw(1.5);
+    ctx.beginPath();
+    ctx.arc(X(f[FRAME.XD]), Y(f[FRAME.YD]), Math.max(info.captureRadius * s, lw(3)), 0, 2 * Math.PI);
+    ctx.stroke();
+    ctx.restore();
+    const carLen = Math.max(1.7 * s, lw(16));
+    drawCar(ctx, X(f[FRAME.XD]), Y(f[FRAME.YD]), f[FRAME.HD], carLen, PALETTE.defender, lw);
+    drawCar(ctx, X(f[FRAME.XI]), Y(f[FRAME.YI]), f[FRAME.HI], carLen, PALETTE.invader, lw);
+    if (scene.outcome) drawOutcome(ctx, scene, X, Y, s, lw, unit, px);
+  }
+
+  return { resize, draw, get canvas() { return canvas; } };
+}
+
+function drawField(ctx, info, X, Y, s, lw, unit) {
+  ctx.fillStyle = PALETTE.field;
+  ctx.fillRect(X(0), Y(info.size), info.size * s, info.size * s);
+  ctx.strokeStyle = PALETTE.grid;
+  ctx.lineWidth = lw(1);
+  ctx.beginPath();
+  for (let v = 10; v < info.size; v += 10) {
+    ctx.moveTo(X(v), Y(0));
+    ctx.lineTo(X(v), Y(info.size));
+    ctx.moveTo(X(0), Y(v));
+    ctx.lineTo(X(info.size), Y(v));
+  }
+  ctx.stroke();
+  ctx.strokeStyle = PALETTE.ink;
+  ctx.lineWidth = lw(1.5);
+  ctx.strokeRect(X(0), Y(info.size), info.size * s, info.size * s);
+  ctx.fillStyle = PALETTE.muted;
+  ctx.font = `${Math.round(10 * unit)}px system-ui, sans-serif`;
+  ctx.textAlign = 'center';
+  ctx.textBaseline = 'top';
+  for (let v = 0; v <= info.size; v += 10) ctx.fillText(String(v), X(v), Y(0) + lw(4));
+  ctx.textAlign = 'right';
+  ctx.textBaseline = 'middle';
+  for (let v = 0; v <= info.size; v += 10) ctx.fillText(String(v), X(0) - lw(4), Y(v));
+}
+
+function drawGoals(ctx, scene, X, Y, s, lw, unit) {
+  const r = Math.max(scene.info.goalRadius * s, lw(4));
+  scene.goals.forEach(([gx, gy], i) => {
+    const isTrue = scene.trueGoal === i + 1;
+    const colour = isTrue ? PALETTE.trueGoal : PALETTE.fakeGoal;
+    ctx.save();
+    ctx.globalAlpha = 0.3;
+    ctx.fillStyle = colour;
+    ctx.beginPath();
+    ctx.arc(X(gx), Y(gy), r, 0, 2 * Math.PI);
+    ctx.fill();
+    ctx.restore();
+    ctx.strokeStyle = colour;
+    ctx.lineWidth = lw(isTrue ? 3 : 2);
+    ctx.beginPath();
+    ctx.arc(X(gx), Y(gy), r, 0, 2 * Math.PI);
+    ctx.stroke();
+    if (isTrue) {
+      // A second ring: the true goal differs by shape as well as by colour.
+      ctx.lineWidth = lw(1.5);
+      ctx.beginPath();
+      ctx.arc(X(gx), Y(gy), r + lw(5), 0, 2 * Math.PI);
+      ctx.stroke();
+    }
+    ctx.fillStyle = colour;
+    ctx.font = `600 ${Math.round(12 * unit)}px system-ui, sans-serif`;
+    ctx.textAlign = 'left';
+    ctx.textBaseline = 'bottom';
+    ctx.fillText(isTrue ? `G${i + 1} true goal` : `G${i + 1}`, X(gx) + r + lw(6), Y(gy) - lw(2));
+  });
+}
+
+// Older segments are fainter: alpha falls with the game time since they were drawn.
+function drawTrail(ctx, pts, count, scene, colour, X, Y, lw) {
+  if (count < 2) return;
+  const dt = scene.info.dt;
+  const chunk = 8;
+  ctx.save();
+  ctx.strokeStyle = colour;
+  ctx.lineWidth = lw(2);
+  ctx.lineCap = 'round';
+  ctx.lineJoin = 'round';
+  for (let start = 0; start < count - 1; start += chunk) {
+    const end = Math.min(start + chunk, count - 1);
+    const age = (count - 1 - end) * dt;
+    ctx.globalAlpha = Math.max(TRAIL_MIN_ALPHA, 1 - age / TRAIL_FADE_S) * 0.85;
+    ctx.beginPath();
+    ctx.moveTo(X(pts[2 * start]), Y(pts[2 * start + 1]));
+    for (let k = start + 1; k <= end; k++) ctx.lineTo(X(pts[2 * k]), Y(pts[2 * k + 1]));
+    ctx.stroke();
+  }
+  ctx.restore();
+}
+
+// The defender's belief (eq. 13): a dotted line to the goal it thinks the invader wants.
+function drawBelief(ctx, scene, X, Y, lw) {
+  const f = scene.frame;
+  const b = f[FRAME.BELIEF];
+  const goal = scene.goals[b - 1];
+  if (!goal) return;
+  ctx.save();
+  ctx.strokeStyle = PALETTE.belief;
+  ctx.lineWidth = lw(1.5);
+  ctx.setLineDash([lw(2), lw(4)]);
+  ctx.beginPath();
+  ctx.moveTo(X(f[FRAME.XD]), Y(f[FRAME.YD]));
+  ctx.lineTo(X(goal[0]), Y(goal[1]));
+  ctx.stroke();
+  ctx.restore();
+}
+
+// A car seen from above, nose along the heading (world frame, y up; the canvas y is down).
+function drawCar(ctx, x, y, heading, len, colour, lw) {
+  const w = len * 0.55;
+  ctx.save();
+  ctx.translate(x, y);
+  ctx.rotate(-heading);
+  ctx.fillStyle = colour;
+  ctx.strokeStyle = PALETTE.ink;
+  ctx.lineWidth = lw(1.2);
+  ctx.beginPath();
+  ctx.moveTo(len * 0.55, 0); // nose
+  ctx.lineTo(len * 0.25, -w / 2);
+  ctx.lineTo(-len * 0.45, -w / 2);
+  ctx.lineTo(-len * 0.45, w / 2);
+  ctx.lineTo(len * 0.25, w / 2);
+  ctx.closePath();
+  ctx.fill();
+  ctx.stroke();
+  // Windscreen: shows which end is the front even when the car is small.
+  ctx.fillStyle = 'rgba(255, 255, 255, 0.85)';
+  ctx.beginPath();
+  ctx.moveTo(len * 0.2, -w * 0.32);
+  ctx.lineTo(len * 0.32, 0);
+  ctx.lineTo(len * 0.2, w * 0.32);
+  ctx.lineTo(len * 0.05, w * 0.32);
+  ctx.lineTo(len * 0.05, -w * 0.32);
+  ctx.closePath();
+  ctx.fill();
+  ctx.restore();
+}
+
+function drawOutcome(ctx, scene, X, Y, s, lw, unit, px) {
+  const f = scene.frame;
+  const label = {
+    capture: `Captured at t = ${scene.time.toFixed(1)} s`,
+    invasion: `Invasion of G${scene.trueGoal} at t = ${scene.time.toFixed(1)} s`,
+    timeout: `Timeout at t = ${scene.time.toFixed(1)} s`,
+  }[scene.outcome];
+  if (scene.outcome === 'capture') {
+    // Mark the capture point (midway between the cars).
+    const cx = X((f[FRAME.XI] + f[FRAME.XD]) / 2);
+    const cy = Y((f[FRAME.YI] + f[FRAME.YD]) / 2);
+    const r = lw(9);
+    ctx.save();
+    ctx.strokeStyle = PALETTE.ink;
+    ctx.lineWidth = lw(2.5);
+    ctx.beginPath();
+    ctx.moveTo(cx - r, cy - r);
+    ctx.lineTo(cx + r, cy + r);
+    ctx.moveTo(cx + r, cy - r);
+    ctx.lineTo(cx - r, cy + r);
+    ctx.stroke();
+    ctx.restore();
+  }
+  ctx.save();
+  ctx.font = `600 ${Math.round(14 * unit)}px system-ui, sans-serif`;
+  const tw = ctx.measureText(label).width;
+  const bx = (px - tw) / 2 - lw(10);
+  const by = lw(28);
+  ctx.fillStyle = 'rgba(255, 255, 255, 0.92)';
+  ctx.strokeStyle = PALETTE.ink;
+  ctx.lineWidth = lw(1);
+  ctx.fillRect(bx, by, tw + lw(20), lw(26));
+  ctx.strokeRect(bx, by, tw + lw(20), lw(26));
+  ctx.fillStyle = PALETTE.ink;
+  ctx.textAlign = 'center';
+  ctx.textBaseline = 'middle';
+  ctx.fillText(label, px / 2, by + lw(13));
+  ctx.restore();
+}

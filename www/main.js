@@ -1,0 +1,197 @@
+// The playground's wiring: load the wasm core, own the running game, connect the controls,
+// drive the animation. Drawing lives in draw.js; error capture in errors.js.
+//
+// Contract with the e2e tests (xtask/src/e2e/tests.rs), kept in sync on both sides:
+//   document.body.dataset.ready    'true' once the wasm is loaded and a first frame drawn
+//   document.body.dataset.frames   number of frames drawn so far
+//   document.body.dataset.games    number of games started
+//   document.body.dataset.speeds / .goal   the running game's scenario and true goal
+//   document.body.dataset.outcome  'capture' | 'invasion' | 'timeout' once the game ended
+//   #outcome, #clock, #policy-note, #error   (index.html)
+
+import init, { WebGame, fieldInfo } from './pkg/feint.js';
+import { createRenderer, FRAME } from './draw.js';
+
+// Game seconds per second of wall-clock time at each playback tier.
+const STEPS_PER_SECOND = 10; // 1 / dt: real time
+
+const $ = (id) => {
+  const el = document.getElementById(id);
+  if (!el) throw new Error(`index.html has no #${id}`);
+  return el;
+};
+
+// Show a failure on the page (errors.js) and say in the status line that nothing runs.
+function report(message) {
+  if (typeof window.feintReportError === 'function') window.feintReportError(message);
+  else console.error(message);
+  const outcome = document.getElementById('outcome');
+  if (outcome) outcome.textContent = 'Not running: see the message above.';
+}
+
+class Trail {
+  constructor(capacity) {
+    this.invader = new Float64Array(2 * capacity);
+    this.defender = new Float64Array(2 * capacity);
+    this.count = 0;
+  }
+  push(f, k) {
+    if (this.count * 2 >= this.invader.length) return;
+    const i = 2 * this.count;
+    this.invader[i] = f[k + FRAME.XI];
+    this.invader[i + 1] = f[k + FRAME.YI];
+    this.defender[i] = f[k + FRAME.XD];
+    this.defender[i + 1] = f[k + FRAME.YD];
+    this.count++;
+  }
+}
+
+function policyText(p) {
+  if (p.trained) return `Trained policies. Invader: ${p.invader}. Defender: ${p.defender}.`;
+  return (
+    `Baseline policies in use. Invader: ${p.invader}. Defender: ${p.defender}. ` +
+    'Trained fuzzy rule bases are not shipped yet; until they are, no learned or deceptive play is shown.'
+  );
+}
+
+function outcomeText(outcome, time, goal) {
+  switch (outcome) {
+    case 'capture':
+      return `Capture: the defender caught the invader at t = ${time.toFixed(1)} s.`;
+    case 'invasion':
+      return `Invasion: the invader reached its true goal G${goal} at t = ${time.toFixed(1)} s.`;
+    case 'timeout':
+      return `Timeout: nobody won within ${time.toFixed(0)} s.`;
+    default:
+      return 'Playing…';
+  }
+}
+
+function start(info) {
+  const canvas = $('field');
+  const renderer = createRenderer(canvas);
+  const body = document.body;
+  const controls = { speeds: $('speeds'), goal: $('goal'), playback: $('playback'), restart: $('restart') };
+  const clock = $('clock');
+  const outcomeEl = $('outcome');
+  const goals = info.goals;
+  let game = null;
+  let trail = null;
+  let frame = null;
+  let carry = 0;
+  let last = 0;
+  let dirty = true;
+  let frames = 0;
+  let games = 0;
+
+  function newGame() {
+    if (game) game.free();
+    const speeds = controls.speeds.value;
+    const goal = Number(controls.goal.value);
+    game = new WebGame(speeds, goal);
+    trail = new Trail(info.maxSteps + 1);
+    frame = game.frame();
+    trail.push(frame, 0);
+    carry = 0;
+    games++;
+    body.dataset.games = String(games);
+    body.dataset.speeds = speeds;
+    body.dataset.goal = String(goal);
+    delete body.dataset.outcome;
+    outcomeEl.textContent = outcomeText(undefined);
+    $('policy-note').textContent = policyText(game.policies());
+    dirty = true;
+  }
+
+  function advance(dtSeconds) {
+    if (!game || game.outcome) return;
+    carry += dtSeconds * STEPS_PER_SECOND * Number(controls.playback.value);
+    const n = Math.floor(carry);
+    if (n <= 0) return;
+    carry -= n;
+    // One typed array per animation frame: FRAME.LEN values for each step taken.
+    const buf = game.advance(n);
+    for (let k = 0; k < buf.length; k += FRAME.LEN) trail.push(buf, k);
+    if (buf.length > 0) {
+      frame = buf.subarray(buf.length - FRAME.LEN);
+      dirty = true;
+    }
+    const outcome = game.outcome;
+    if (outcome) {
+      body.dataset.outcome = outcome;
+      outcomeEl.textContent = outcomeText(outcome, game.time, game.trueGoal);
+    }
+  }
+
+  function render() {
+    renderer.draw({
+      info,
+      goals,
+      trueGoal: game.trueGoal,
+      frame,
+      trails: trail,
+      time: game.time,
+      outcome: game.outcome,
+    });
+    clock.textContent = `t = ${game.time.toFixed(1)} s · distance ${game.distance.toFixed(1)}`;
+    frames++;
+    body.dataset.frames = String(frames);
+    if (body.dataset.ready !== 'true') body.dataset.ready = 'true';
+  }
+
+  function tick(now) {
+    // Clamp the step after a background tab or a breakpoint: never a burst of many seconds.
+    const dt = last ? Math.min((now - last) / 1000, 0.25) : 0;
+    last = now;
+    try {
+      advance(dt);
+      if (dirty) {
+        dirty = false;
+        render();
+      }
+    } catch (e) {
+      report(`The playground stopped: ${e && e.message ? e.message : e}`);
+      return;
+    }
+    requestAnimationFrame(tick);
+  }
+
+  const observer = new ResizeObserver((entries) => {
+    if (renderer.resize(entries[0])) dirty = true;
+  });
+  try {
+    observer.observe(canvas, { box: 'device-pixel-content-box' });
+  } catch {
+    observer.observe(canvas); // browsers without device-pixel-content-box
+  }
+  window.addEventListener('resize', () => {
+    if (renderer.resize()) dirty = true;
+  });
+
+  controls.restart.addEventListener('click', newGame);
+  controls.speeds.addEventListener('change', newGame);
+  controls.goal.addEventListener('change', newGame);
+
+  renderer.resize();
+  newGame();
+  requestAnimationFrame(tick);
+}
+
+async function main() {
+  try {
+    await init();
+  } catch (e) {
+    report(
+      `Could not load the WebAssembly core (www/pkg/feint_bg.wasm): ${e && e.message ? e.message : e}. ` +
+        'If you serve the page yourself, build it first with `cargo xtask serve` or `cargo xtask dist`.'
+    );
+    return;
+  }
+  try {
+    start(fieldInfo());
+  } catch (e) {
+    report(`The playground failed to start: ${e && e.message ? e.message : e}`);
+  }
+}
+
+main();
