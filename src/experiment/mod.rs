@@ -4,5 +4,8 @@ pub mod bench;
 pub mod capture;
 pub mod evolve;
 pub mod llp;
+pub mod paper;
+pub mod report;
 pub mod select;
+pub mod svg;
 pub mod trace;

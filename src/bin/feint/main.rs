@@ -11,6 +11,7 @@ mod evolve;
 mod io;
 mod play;
 mod policies;
+mod repro;
 mod moo_bench;
 mod train;
 
@@ -37,6 +38,8 @@ enum Command {
     Play(play::PlayArgs),
     /// Show the shipped Pareto front of one case.
     Front(play::FrontArgs),
+    /// Every table and figure of the paper for all 27 cases: REPORT.md, SVG figures, results.json.
+    Repro(repro::Args),
     /// NSGA-II on a standard test problem (ZDT1-3, DTLZ2): hypervolume of the final front.
     MooBench(moo_bench::Args),
 }
@@ -51,6 +54,7 @@ fn main() {
         Command::Evolve(a) => evolve::run(a),
         Command::Play(a) => play::play_cmd(a),
         Command::Front(a) => play::front_cmd(a),
+        Command::Repro(a) => repro::run(a),
         Command::MooBench(a) => moo_bench::run(a),
     };
     if let Err(e) = result {

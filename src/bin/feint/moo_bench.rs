@@ -63,7 +63,9 @@ struct Outcome {
 }
 
 fn solve<P: Problem<Gene = f64>>(problem: &P, a: &Args) -> Result<Outcome, String> {
-    let config = Nsga2Config::real_coded().with_population(a.pop).with_generations(a.gens);
+    let config = Nsga2Config::real_coded()
+        .with_population(a.pop)
+        .with_generations(a.gens);
     let start = Instant::now();
     let mut nsga = Nsga2::new(config, problem.space(), problem.n_obj(), a.seed)?;
     nsga.run(problem)?;
@@ -71,7 +73,13 @@ fn solve<P: Problem<Gene = f64>>(problem: &P, a: &Args) -> Result<Outcome, Strin
     let reference = vec![1.1; problem.n_obj()];
     let front = nsga.population().front_objectives();
     let hypervolume = hypervolume(&front, &reference)?;
-    Ok(Outcome { evaluations: nsga.evaluations(), hypervolume, reference, front, wall_s })
+    Ok(Outcome {
+        evaluations: nsga.evaluations(),
+        hypervolume,
+        reference,
+        front,
+        wall_s,
+    })
 }
 
 pub fn run(a: Args) -> Result<(), String> {
@@ -98,7 +106,10 @@ pub fn run(a: Args) -> Result<(), String> {
     } else {
         let best = a.problem.best_hypervolume();
         println!("problem        {}", a.problem.name());
-        println!("budget         pop {} x {} generations, seed {}", a.pop, a.gens, a.seed);
+        println!(
+            "budget         pop {} x {} generations, seed {}",
+            a.pop, a.gens, a.seed
+        );
         println!("evaluations    {}", o.evaluations);
         println!(
             "hypervolume    {:.6} (reference {:?}; true front {:.4}, {:.2}%)",

@@ -1,0 +1,249 @@
+//! `feint repro`: every table and figure of the paper, for all 27 cases, into one folder.
+
+use std::path::PathBuf;
+use std::time::Instant;
+
+use indicatif::ProgressBar;
+
+use feint::deception::front::{FrontFile, Member};
+use feint::deception::{play, InputSet, InvaderHlp, PENALTY};
+use feint::experiment::capture::{capture_cases, CaptureCase, CAPTURE_TOLERANCE};
+use feint::experiment::evolve::case_for;
+use feint::experiment::llp::play_single_goal;
+use feint::experiment::report;
+use feint::experiment::select::select_members;
+use feint::game::{Outcome, Speeds};
+
+use crate::evolve::{evolve, Args as EvolveArgs};
+use crate::io::write_atomic;
+use crate::policies::{front_path, load_front, load_llp, DEFAULT_POLICIES};
+
+#[derive(clap::Args)]
+pub struct Args {
+    /// A small budget (population 24, 6 generations) for tests.
+    #[arg(long)]
+    quick: bool,
+    /// Output folder: REPORT.md, results.json, figures/*.svg, fronts/*.json.
+    #[arg(long)]
+    out: PathBuf,
+    /// Folder with the LLP files (and the fronts, with --use-shipped-fronts).
+    #[arg(long, default_value = DEFAULT_POLICIES)]
+    policies: PathBuf,
+    /// Report on the fronts in <policies>/fronts instead of evolving new ones.
+    #[arg(long)]
+    use_shipped_fronts: bool,
+    /// Override the population (default: 1000, or 24 with --quick).
+    #[arg(long)]
+    pop: Option<u32>,
+    /// Override the generations (default: 400, or 6 with --quick).
+    #[arg(long)]
+    gens: Option<u32>,
+    #[arg(long, default_value_t = 1)]
+    seed: u64,
+}
+
+fn idx(s: Speeds) -> usize {
+    Speeds::ALL.iter().position(|&x| x == s).unwrap_or(0)
+}
+
+pub fn run(a: Args) -> Result<(), String> {
+    let t0 = Instant::now();
+    let (pop, gens) = match (a.quick, a.pop, a.gens) {
+        (_, Some(p), Some(g)) => (p, g),
+        (true, p, g) => (p.unwrap_or(24), g.unwrap_or(6)),
+        (false, p, g) => (p.unwrap_or(1000), g.unwrap_or(400)),
+    };
+    let figs = a.out.join("figures");
+    let llps = Speeds::ALL.iter().map(|&s| load_llp(&a.policies, s)).collect::<Result<Vec<_>, _>>()?;
+
+    // Fig. 4: the capture test.
+    let mut capture: Vec<CaptureCase> = Vec::new();
+    let mut paths = Vec::new();
+    for f in &llps {
+        capture.extend(capture_cases(f));
+        let (i, d) = f.controllers();
+        for goal in 0..3 {
+            let r = play_single_goal(f.speeds, &i, &d, goal);
+            paths.push(r.path.iter().map(|(p, q)| (p.x, p.y, q.x, q.y)).collect::<Vec<_>>());
+        }
+    }
+    write_atomic(&figs.join("fig4-capture-test.svg"), report::fig4(&capture, &paths).as_bytes())?;
+
+    // Figs 5-6: the non-deceptive invader.
+    let mut non_deceptive = Vec::new();
+    for f in &llps {
+        let games: Vec<_> = (1..=3u8).map(|g| case_for(f, g).map(|c| (g, play(&c, &InvaderHlp::NonDeceptive, true)))).collect::<Result<_, _>>()?;
+        let refs: Vec<(u8, &_)> = games.iter().map(|(g, r)| (*g, r)).collect();
+        let name = format!("fig5-6-non-deceptive-{}.svg", f.speeds.name());
+        write_atomic(&figs.join(name), report::trajectories(&format!("Non-deceptive invader, {}", f.speeds), &refs).as_bytes())?;
+        non_deceptive.push((f.speeds, games));
+    }
+
+    // Fig. 7 and Table 2: the fronts of all 27 cases.
+    let mut fronts: Vec<Vec<Vec<FrontFile>>> = Vec::new();
+    let pb = ProgressBar::hidden();
+    for f in &llps {
+        let mut per_goal = Vec::new();
+        for goal in 1..=3u8 {
+            let mut per_input = Vec::new();
+            for input in 1..=3u8 {
+                let front = if a.use_shipped_fronts {
+                    load_front(&a.policies, f.speeds, goal, input)?
+                } else {
+                    let out = front_path(&a.out, f.speeds, goal, input);
+                    let ea = EvolveArgs {
+                        speeds: f.speeds,
+                        goal,
+                        input,
+                        pop,
+                        gens,
+                        seed: a.seed,
+                        crossover: 0.8,
+                        mutation: 0.2,
+                        policies: a.policies.clone(),
+                        out: out.clone(),
+                        resume: false,
+                        stop_after: None,
+                        quiet: true,
+                    };
+                    let st = evolve(&ea, f, &pb)?;
+                    let ff = st.front_file();
+                    write_atomic(&out, ff.to_json().as_bytes())?;
+                    let _ = std::fs::remove_file(crate::evolve::checkpoint_path(&out));
+                    eprintln!(
+                        "{} G{goal} input {input}: HV {:.4}, {} members, {:.1} s",
+                        f.speeds,
+                        ff.hypervolume.last().copied().unwrap_or(0.0),
+                        ff.members.len(),
+                        ff.wall_s
+                    );
+                    ff
+                };
+                per_input.push(front);
+            }
+            per_goal.push(per_input);
+        }
+        fronts.push(per_goal);
+    }
+    let mut hv = [[[0.0; 3]; 3]; 3];
+    let mut sel = [[[None; 3]; 3]; 3];
+    let mut selected_idx = [[[0usize; 3]; 3]; 3];
+    for (si, per_goal) in fronts.iter().enumerate() {
+        let mut objs: [[Vec<[f64; 2]>; 3]; 3] = Default::default();
+        for (g, per_input) in per_goal.iter().enumerate() {
+            let refs: Vec<&[Member]> = per_input.iter().map(|f| f.members.as_slice()).collect();
+            let chosen = select_members(&refs);
+            for (i, f) in per_input.iter().enumerate() {
+                hv[si][g][i] = f.hypervolume.last().copied().unwrap_or(0.0);
+                objs[g][i] = f.members.iter().map(|m| m.objectives).collect();
+                selected_idx[si][g][i] = chosen[i];
+                sel[si][g][i] = f.members.get(chosen[i]).map(|m| m.objectives);
+            }
+        }
+        write_atomic(&figs.join(format!("fig7-fronts-{}.svg", Speeds::ALL[si].name())), report::fronts_figure(Speeds::ALL[si], &objs).as_bytes())?;
+    }
+
+    // Figs 8-13: the selected deceptive members played.
+    let mut deceptive = Vec::new();
+    for f in &llps {
+        let si = idx(f.speeds);
+        for input in 1..=3u8 {
+            let mut games = Vec::new();
+            for goal in 1..=3u8 {
+                let front = &fronts[si][(goal - 1) as usize][(input - 1) as usize];
+                let k = selected_idx[si][(goal - 1) as usize][(input - 1) as usize];
+                let hlp = InvaderHlp::fuzzy(InputSet::from_number(input)?, front.genes(k)?)?;
+                games.push((goal, k, play(&case_for(f, goal)?, &hlp, true)));
+            }
+            let refs: Vec<(u8, &_)> = games.iter().map(|(g, _, r)| (*g, r)).collect();
+            let name = format!("fig8-13-deceptive-{}-input{input}.svg", f.speeds.name());
+            write_atomic(&figs.join(name), report::trajectories(&format!("Deceptive invader, {}, Input {input}", f.speeds), &refs).as_bytes())?;
+            deceptive.push((f.speeds, input, games));
+        }
+    }
+
+    // REPORT.md and results.json.
+    let mut md = String::new();
+    md.push_str("# feint: reproduction report\n\n");
+    md.push_str(&format!(
+        "Budget: population {pop}, {gens} generations (initial population = generation 1), seed {}; fronts {}.\nWall time {:.1} s. LLPs from `{}`.\n\n",
+        a.seed,
+        if a.use_shipped_fronts { "loaded from the shipped files" } else { "evolved by this run" },
+        t0.elapsed().as_secs_f64(),
+        a.policies.display()
+    ));
+    md.push_str("## Fig. 4: capture test of the LLPs\n\n![Fig. 4](figures/fig4-capture-test.svg)\n\n| scenario | goal | outcome | capture point | optimal | error |\n|---|---|---|---|---|---|\n");
+    for c in &capture {
+        let pt = |p: Option<[f64; 2]>| p.map_or("–".into(), |p| format!("({:.2}, {:.2})", p[0], p[1]));
+        md.push_str(&format!(
+            "| {} | G{} | {} | {} | {} | {} |\n",
+            c.speeds,
+            c.goal,
+            c.outcome.name(),
+            pt(c.capture_point),
+            pt(c.optimal_capture_point),
+            c.distance_to_optimal.map_or("–".into(), |d| format!("{d:.3}"))
+        ));
+    }
+    let pass = capture.iter().filter(|c| c.passes(CAPTURE_TOLERANCE)).count();
+    md.push_str(&format!("\n{pass}/9 captured within {CAPTURE_TOLERANCE} of the optimal capture point (paper: \"close\" in all cases).\n\n"));
+    md.push_str("## Figs 5–6: the non-deceptive invader\n\nThe paper: captured in every case.\n\n| scenario | G1 | G2 | G3 |\n|---|---|---|---|\n");
+    for (s, games) in &non_deceptive {
+        md.push_str(&format!("| {s} |"));
+        for (_, r) in games {
+            md.push_str(&format!(" {} at {:.1} s |", r.outcome.name(), r.steps as f64 / 10.0));
+        }
+        md.push('\n');
+    }
+    for s in Speeds::ALL {
+        md.push_str(&format!("\n![{s}](figures/fig5-6-non-deceptive-{}.svg)\n", s.name()));
+    }
+    md.push_str("\n## Table 2: normalised hypervolume (reference (40, 1), divided by 40); bold where ours ≥ the paper's\n\n");
+    md.push_str(&report::table2_md(&hv));
+    for s in Speeds::ALL {
+        md.push_str(&format!("\n![Fig. 7 {s}](figures/fig7-fronts-{}.svg)\n", s.name()));
+    }
+    md.push_str("\n## Table 3: selected members (f1 = goal changes, f2 = 1/terminal distance)\n\n");
+    md.push_str("Selection rule (`experiment::select`): m* = the largest of the three fronts' smallest m; each front gives its member with the smallest f2 among m ≤ m*.\n\n");
+    md.push_str(&report::table3_md(&sel));
+    md.push_str("\n## Figs 8–13: the selected deceptive members\n\n| scenario | input | G1 | G2 | G3 |\n|---|---|---|---|---|\n");
+    let mut invasions = 0;
+    for (s, input, games) in &deceptive {
+        md.push_str(&format!("| {s} | {input} |"));
+        for (_, k, r) in games {
+            if r.outcome == Outcome::Invasion {
+                invasions += 1;
+            }
+            md.push_str(&format!(" member {k}: {} at {:.1} s, m = {} |", r.outcome.name(), r.steps as f64 / 10.0, r.goal_changes));
+        }
+        md.push('\n');
+    }
+    md.push_str(&format!("\n{invasions}/27 selected deceptive members invade (the paper: most of its 18).\n"));
+    for (s, input, _) in &deceptive {
+        md.push_str(&format!("\n![{s} input {input}](figures/fig8-13-deceptive-{}-input{input}.svg)\n", s.name()));
+    }
+    write_atomic(&a.out.join("REPORT.md"), md.as_bytes())?;
+
+    let results = serde_json::json!({
+        "budget": {"pop": pop, "gens": gens, "seed": a.seed, "shipped_fronts": a.use_shipped_fronts},
+        "capture_test": capture,
+        "non_deceptive": non_deceptive.iter().flat_map(|(s, games)| games.iter().map(move |(g, r)| serde_json::json!({
+            "speeds": s.name(), "goal": g, "outcome": r.outcome.name(), "time_s": r.steps as f64 / 10.0,
+            "terminal_distance": r.terminal_distance}))).collect::<Vec<_>>(),
+        "cases": fronts.iter().enumerate().flat_map(|(si, per_goal)| per_goal.iter().enumerate().flat_map(move |(g, per_input)| per_input.iter().enumerate().map(move |(i, f)| serde_json::json!({
+            "speeds": Speeds::ALL[si].name(), "goal": g + 1, "input": i + 1,
+            "hypervolume": f.hypervolume.last().copied().unwrap_or(0.0),
+            "paper_hypervolume": feint::experiment::paper::table2(Speeds::ALL[si]).map(|t| t[g][i]),
+            "front": f.members.iter().map(|m| m.objectives).filter(|o| o[0] < PENALTY).collect::<Vec<_>>(),
+            "evaluations": f.evaluations, "wall_s": f.wall_s,
+        })))).collect::<Vec<_>>(),
+        "deceptive": deceptive.iter().flat_map(|(s, input, games)| games.iter().map(move |(g, k, r)| serde_json::json!({
+            "speeds": s.name(), "goal": g, "input": input, "member": k, "outcome": r.outcome.name(),
+            "goal_changes": r.goal_changes, "terminal_distance": r.terminal_distance, "objectives": r.objectives,
+            "time_s": r.steps as f64 / 10.0}))).collect::<Vec<_>>(),
+        "wall_s": t0.elapsed().as_secs_f64(),
+    });
+    write_atomic(&a.out.join("results.json"), serde_json::to_string_pretty(&results).map_err(|e| e.to_string())?.as_bytes())?;
+    eprintln!("wrote {} ({:.1} s)", a.out.join("REPORT.md").display(), t0.elapsed().as_secs_f64());
+    Ok(())
+}
