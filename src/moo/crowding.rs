@@ -72,7 +72,7 @@ pub fn crowding_distance_into(
         let lo = row(reps[0])[m];
         let hi = row(reps[u - 1])[m];
         let range = hi - lo;
-        if !(range > 0.0) {
+        if range.is_nan() || range <= 0.0 {
             continue;
         }
         out[reps[0] as usize] = f64::INFINITY;
@@ -96,9 +96,18 @@ pub fn crowding_distance_into(
 /// ```
 pub fn crowding_distance<P: AsRef<[f64]>>(front: &[P]) -> Vec<f64> {
     let n_obj = front.first().map_or(0, |p| p.as_ref().len());
-    let flat: Vec<f64> = front.iter().flat_map(|p| p.as_ref().iter().copied()).collect();
+    let flat: Vec<f64> = front
+        .iter()
+        .flat_map(|p| p.as_ref().iter().copied())
+        .collect();
     let members: Vec<u32> = (0..front.len() as u32).collect();
     let mut out = vec![0.0; front.len()];
-    crowding_distance_into(&flat, n_obj, &members, &mut out, &mut CrowdingScratch::default());
+    crowding_distance_into(
+        &flat,
+        n_obj,
+        &members,
+        &mut out,
+        &mut CrowdingScratch::default(),
+    );
     out
 }

@@ -53,9 +53,14 @@ pub mod problems;
 pub mod sort;
 
 pub use crowding::crowding_distance;
-pub use hypervolume::{deception_hypervolume, hypervolume, normalised_hypervolume, DECEPTION_REFERENCE};
+pub use hypervolume::{
+    deception_hypervolume, hypervolume, normalised_hypervolume, DECEPTION_REFERENCE,
+};
 pub use nsga2::{Nsga2, Nsga2Config};
-pub use operators::{Crossover, InsertionMutation, Mutation, PolynomialMutation, RandomResetting, Sbx, UniformCrossover};
+pub use operators::{
+    Crossover, InsertionMutation, Mutation, PolynomialMutation, RandomResetting, Sbx,
+    UniformCrossover,
+};
 pub use population::{Individual, Population};
 #[cfg(not(target_arch = "wasm32"))]
 pub use problem::Parallel;

@@ -31,7 +31,9 @@ use serde::{Deserialize, Deserializer, Serialize, Serializer};
 use crate::moo::crowding::{crowding_distance_into, CrowdingScratch};
 use crate::moo::hypervolume::hypervolume;
 use crate::moo::operators::selection::{binary_tournament, shuffle};
-use crate::moo::operators::{Crossover, InsertionMutation, Mutation, PolynomialMutation, Sbx, UniformCrossover};
+use crate::moo::operators::{
+    Crossover, InsertionMutation, Mutation, PolynomialMutation, Sbx, UniformCrossover,
+};
 use crate::moo::population::{Individual, Population};
 use crate::moo::problem::{Evaluator, Gene, Space};
 use crate::moo::sort::Sorter;
@@ -110,10 +112,16 @@ impl Nsga2Config {
     /// Checks the settings against the gene type and the decision space.
     pub fn validate<G: Gene>(&self, space: &Space<G>) -> Result<(), String> {
         if self.population < 4 {
-            return Err(format!("Nsga2Config: population must be >= 4, got {}", self.population));
+            return Err(format!(
+                "Nsga2Config: population must be >= 4, got {}",
+                self.population
+            ));
         }
         if self.offspring < 2 {
-            return Err(format!("Nsga2Config: offspring must be >= 2, got {}", self.offspring));
+            return Err(format!(
+                "Nsga2Config: offspring must be >= 2, got {}",
+                self.offspring
+            ));
         }
         let max = (u32::MAX / 4) as usize;
         if self.population > max || self.offspring > max {
@@ -194,10 +202,14 @@ struct Scratch<G> {
     order: Vec<u32>,
     perm: Vec<u32>,
     parents: Vec<u32>,
-    c1: Vec<G>,
-    c2: Vec<G>,
-    seen: HashMap<u64, Loc, BuildHasherDefault<FingerprintHasher>>,
+    pop_fp: Vec<u64>,
+    off_fp: Vec<u64>,
+    next_fp: Vec<u64>,
+    seen: SeenMap,
 }
+
+/// Known genomes by fingerprint.
+type SeenMap = HashMap<u64, Loc, BuildHasherDefault<FingerprintHasher>>;
 
 impl<G> Default for Scratch<G> {
     fn default() -> Self {
@@ -214,8 +226,9 @@ impl<G> Default for Scratch<G> {
             order: Vec::new(),
             perm: Vec::new(),
             parents: Vec::new(),
-            c1: Vec::new(),
-            c2: Vec::new(),
+            pop_fp: Vec::new(),
+            off_fp: Vec::new(),
+            next_fp: Vec::new(),
             seen: HashMap::default(),
         }
     }
@@ -241,14 +254,28 @@ pub struct Nsga2<G: Gene> {
 
 impl<G: Gene> Nsga2<G> {
     /// A run that has not evaluated anything yet.
-    pub fn new(config: Nsga2Config, space: Space<G>, n_obj: usize, seed: u64) -> Result<Self, String> {
+    pub fn new(
+        config: Nsga2Config,
+        space: Space<G>,
+        n_obj: usize,
+        seed: u64,
+    ) -> Result<Self, String> {
         config.validate(&space)?;
         if n_obj < 1 {
             return Err("Nsga2: the problem must have at least one objective, got 0".into());
         }
         let population = Population::empty(space.n_var(), n_obj);
         Ok(Nsga2 {
-            s: State { config, space, n_obj, seed, generation: 0, evaluations: 0, population, pending: None },
+            s: State {
+                config,
+                space,
+                n_obj,
+                seed,
+                generation: 0,
+                evaluations: 0,
+                population,
+                pending: None,
+            },
             x: Scratch::default(),
         })
     }
@@ -268,10 +295,17 @@ impl<G: Gene> Nsga2<G> {
         }
         if let Some(q) = &s.pending {
             if q.len() % s.space.n_var() != 0 {
-                return Err(format!("Nsga2: pending genomes must be a multiple of {} genes, got {}", s.space.n_var(), q.len()));
+                return Err(format!(
+                    "Nsga2: pending genomes must be a multiple of {} genes, got {}",
+                    s.space.n_var(),
+                    q.len()
+                ));
             }
         }
-        Ok(Nsga2 { s, x: Scratch::default() })
+        Ok(Nsga2 {
+            s,
+            x: Scratch::default(),
+        })
     }
 
     /// The settings.
@@ -321,7 +355,12 @@ impl<G: Gene> Nsga2<G> {
 
     /// The hypervolume of the population's non-dominated members.
     pub fn hypervolume(&self, reference: &[f64]) -> Result<f64, String> {
-        let f: Vec<&[f64]> = self.s.population.pareto_front().map(|m| m.objectives).collect();
+        let f: Vec<&[f64]> = self
+            .s
+            .population
+            .pareto_front()
+            .map(|m| m.objectives)
+            .collect();
         hypervolume(&f, reference)
     }
 
@@ -339,14 +378,24 @@ impl<G: Gene> Nsga2<G> {
     /// The genomes to evaluate next, one `Vec` each (see [`Nsga2::ask_flat`]).
     pub fn ask(&mut self) -> Vec<Vec<G>> {
         let n_var = self.s.space.n_var();
-        self.ask_flat().chunks_exact(n_var).map(<[G]>::to_vec).collect()
+        self.ask_flat()
+            .chunks_exact(n_var)
+            .map(<[G]>::to_vec)
+            .collect()
     }
 
     /// Takes the objectives of the asked genomes, in order, and completes the generation.
     pub fn tell(&mut self, objectives: Vec<Vec<f64>>) -> Result<(), String> {
         let n_obj = self.s.n_obj;
-        if let Some((i, f)) = objectives.iter().enumerate().find(|(_, f)| f.len() != n_obj) {
-            return Err(format!("Nsga2::tell: individual {i} has {} objectives, the problem has {n_obj}", f.len()));
+        if let Some((i, f)) = objectives
+            .iter()
+            .enumerate()
+            .find(|(_, f)| f.len() != n_obj)
+        {
+            return Err(format!(
+                "Nsga2::tell: individual {i} has {} objectives, the problem has {n_obj}",
+                f.len()
+            ));
         }
         let flat: Vec<f64> = objectives.into_iter().flatten().collect();
         self.tell_flat(&flat)
@@ -371,7 +420,11 @@ impl<G: Gene> Nsga2<G> {
         }
         if let Some(k) = objectives.iter().position(|v| v.is_nan()) {
             self.s.pending = Some(batch);
-            return Err(format!("Nsga2::tell: objective {} of individual {} is NaN", k % n_obj, k / n_obj));
+            return Err(format!(
+                "Nsga2::tell: objective {} of individual {} is NaN",
+                k % n_obj,
+                k / n_obj
+            ));
         }
         self.survive(&batch, objectives);
         self.x.spare = batch;
@@ -403,23 +456,32 @@ impl<G: Gene> Nsga2<G> {
         Ok(())
     }
 
-    /// Whether `x` equals a known genome; if not, remembers it as offspring `slot`.
-    fn is_duplicate(seen: &mut HashMap<u64, Loc, BuildHasherDefault<FingerprintHasher>>, pop: &Population<G>, out: &[G], x: &[G], slot: u32) -> bool {
-        let n_var = x.len();
+    /// Whether `out[slot]` equals a known genome (a population member or an earlier child);
+    /// if not, remembers it as offspring `slot`. Returns the verdict and the fingerprint.
+    fn check_child(
+        seen: &mut SeenMap,
+        pop: &Population<G>,
+        out: &[G],
+        n_var: usize,
+        slot: usize,
+    ) -> (bool, u64) {
+        let x = &out[slot * n_var..(slot + 1) * n_var];
         let fp = G::fingerprint(x);
-        match seen.get(&fp) {
+        let dup = match seen.get(&fp) {
             Some(&Loc::Population(i)) => pop.genome(i as usize) == x,
             Some(&Loc::Offspring(i)) => &out[i as usize * n_var..(i as usize + 1) * n_var] == x,
             None => {
-                seen.insert(fp, Loc::Offspring(slot));
+                seen.insert(fp, Loc::Offspring(slot as u32));
                 false
             }
-        }
+        };
         // A fingerprint collision between different genomes (about 2^-64) only means the
         // second genome is not remembered; it is still accepted.
+        (dup, fp)
     }
 
-    /// The next batch to evaluate: the initial population or the offspring.
+    /// The next batch to evaluate: the initial population or the offspring. Children are
+    /// built in place at the end of the batch and dropped again if they are duplicates.
     fn make_batch(&mut self) -> Vec<G> {
         let s = &self.s;
         let x = &mut self.x;
@@ -428,31 +490,41 @@ impl<G: Gene> Nsga2<G> {
         let mut rng: Rng = rng_from_seed(child_seed(s.seed, 2 * generation));
         let dedup = s.config.eliminate_duplicates;
         let pop = &s.population;
-        let target = if pop.is_empty() { s.config.population } else { s.config.offspring };
+        let target = if pop.is_empty() {
+            s.config.population
+        } else {
+            s.config.offspring
+        };
         let mut out = std::mem::take(&mut x.spare);
         out.clear();
-        out.reserve(target * n_var);
+        out.reserve((target + 1) * n_var);
+        x.off_fp.clear();
         x.seen.clear();
         if dedup {
-            for i in 0..pop.len() {
-                x.seen.entry(G::fingerprint(pop.genome(i))).or_insert(Loc::Population(i as u32));
+            if x.pop_fp.len() != pop.len() {
+                x.pop_fp.clear();
+                x.pop_fp
+                    .extend((0..pop.len()).map(|i| G::fingerprint(pop.genome(i))));
+            }
+            for (i, &fp) in x.pop_fp.iter().enumerate() {
+                x.seen.entry(fp).or_insert(Loc::Population(i as u32));
             }
         }
-        x.c1.clear();
-        x.c1.resize(n_var, s.space.lower()[0]);
-        x.c2.clear();
-        x.c2.resize(n_var, s.space.lower()[0]);
         let mut count = 0usize;
         if pop.is_empty() {
             while count < target {
+                out.resize((count + 1) * n_var, s.space.lower()[0]);
                 for attempt in 0..MAX_DEDUP_ROUNDS {
-                    s.space.sample_into(&mut rng, &mut x.c1);
-                    let last = attempt + 1 == MAX_DEDUP_ROUNDS;
-                    if !dedup || last || !Self::is_duplicate(&mut x.seen, pop, &out, &x.c1, count as u32) {
+                    s.space.sample_into(&mut rng, &mut out[count * n_var..]);
+                    if !dedup {
+                        break;
+                    }
+                    let (dup, fp) = Self::check_child(&mut x.seen, pop, &out, n_var, count);
+                    if !dup || attempt + 1 == MAX_DEDUP_ROUNDS {
+                        x.off_fp.push(fp);
                         break;
                     }
                 }
-                out.extend_from_slice(&x.c1);
                 count += 1;
             }
             return out;
@@ -463,24 +535,58 @@ impl<G: Gene> Nsga2<G> {
             let last = round >= MAX_DEDUP_ROUNDS;
             let pairs = (target - count).div_ceil(2);
             x.parents.clear();
-            binary_tournament(&mut rng, &pop.rank, &pop.crowding, 2 * pairs, &mut x.perm, &mut x.parents);
+            binary_tournament(
+                &mut rng,
+                &pop.rank,
+                &pop.crowding,
+                2 * pairs,
+                &mut x.perm,
+                &mut x.parents,
+            );
             for k in 0..pairs {
-                x.c1.copy_from_slice(pop.genome(x.parents[2 * k] as usize));
-                x.c2.copy_from_slice(pop.genome(x.parents[2 * k + 1] as usize));
-                s.config.crossover.apply(&mut rng, s.space.lower(), s.space.upper(), &mut x.c1, &mut x.c2);
-                for m in &s.config.mutations {
-                    m.apply(&mut rng, &s.space, &mut x.c1);
+                if count == target {
+                    break;
                 }
-                for m in &s.config.mutations {
-                    m.apply(&mut rng, &s.space, &mut x.c2);
+                let base = count * n_var;
+                out.truncate(base);
+                out.extend_from_slice(pop.genome(x.parents[2 * k] as usize));
+                out.extend_from_slice(pop.genome(x.parents[2 * k + 1] as usize));
+                {
+                    let (c1, c2) = out[base..].split_at_mut(n_var);
+                    s.config
+                        .crossover
+                        .apply(&mut rng, s.space.lower(), s.space.upper(), c1, c2);
+                    for m in &s.config.mutations {
+                        m.apply(&mut rng, &s.space, c1);
+                    }
+                    for m in &s.config.mutations {
+                        m.apply(&mut rng, &s.space, c2);
+                    }
                 }
-                for c in [&x.c1, &x.c2] {
-                    if count < target && (!dedup || last || !Self::is_duplicate(&mut x.seen, pop, &out, c, count as u32)) {
-                        out.extend_from_slice(c);
+                // Keep each child that is new (or any child in the last round).
+                for _ in 0..2 {
+                    if count == target || out.len() <= count * n_var {
+                        break;
+                    }
+                    let (dup, fp) = if dedup {
+                        Self::check_child(&mut x.seen, pop, &out, n_var, count)
+                    } else {
+                        (false, 0)
+                    };
+                    if dup && !last {
+                        // Drop the child: move the next one (if any) into its place.
+                        let start = count * n_var;
+                        out.copy_within(start + n_var.., start);
+                        out.truncate(out.len() - n_var);
+                    } else {
+                        if dedup {
+                            x.off_fp.push(fp);
+                        }
                         count += 1;
                     }
                 }
             }
+            out.truncate(count * n_var);
         }
         out
     }
@@ -509,14 +615,24 @@ impl<G: Gene> Nsga2<G> {
             crowding_distance_into(&x.merged, n_obj, front, &mut x.front_cd, &mut x.crowd);
             let room = keep - x.selected.len();
             if front.len() <= room {
-                x.selected.extend(front.iter().zip(&x.front_cd).map(|(&i, &d)| (i, k as u32, d)));
+                x.selected.extend(
+                    front
+                        .iter()
+                        .zip(&x.front_cd)
+                        .map(|(&i, &d)| (i, k as u32, d)),
+                );
             } else {
                 x.order.clear();
                 x.order.extend(0..front.len() as u32);
                 shuffle(&mut rng, &mut x.order);
                 let cd = &x.front_cd;
-                x.order.sort_by(|&a, &b| cd[b as usize].total_cmp(&cd[a as usize]));
-                x.selected.extend(x.order[..room].iter().map(|&p| (front[p as usize], k as u32, cd[p as usize])));
+                x.order
+                    .sort_by(|&a, &b| cd[b as usize].total_cmp(&cd[a as usize]));
+                x.selected.extend(
+                    x.order[..room]
+                        .iter()
+                        .map(|&p| (front[p as usize], k as u32, cd[p as usize])),
+                );
             }
             if x.selected.len() == keep {
                 break;
@@ -526,6 +642,10 @@ impl<G: Gene> Nsga2<G> {
         x.selected.sort_unstable_by_key(|t| t.0);
         x.next_genomes.clear();
         x.next_obj.clear();
+        x.next_fp.clear();
+        // Fingerprints carry over when both sides have them (duplicate elimination on).
+        let n_off = batch.len() / n_var;
+        let carry_fp = x.pop_fp.len() == n_pop && x.off_fp.len() == n_off;
         let pop = &mut s.population;
         pop.rank.clear();
         pop.crowding.clear();
@@ -537,12 +657,22 @@ impl<G: Gene> Nsga2<G> {
                 &batch[(i - n_pop) * n_var..(i - n_pop + 1) * n_var]
             };
             x.next_genomes.extend_from_slice(g);
-            x.next_obj.extend_from_slice(&x.merged[i * n_obj..(i + 1) * n_obj]);
+            x.next_obj
+                .extend_from_slice(&x.merged[i * n_obj..(i + 1) * n_obj]);
+            if carry_fp {
+                x.next_fp.push(if i < n_pop {
+                    x.pop_fp[i]
+                } else {
+                    x.off_fp[i - n_pop]
+                });
+            }
             pop.rank.push(r);
             pop.crowding.push(d);
         }
         std::mem::swap(&mut pop.genomes, &mut x.next_genomes);
         std::mem::swap(&mut pop.objectives, &mut x.next_obj);
+        std::mem::swap(&mut x.pop_fp, &mut x.next_fp);
+        x.off_fp.clear();
     }
 }
 
@@ -561,7 +691,10 @@ impl<'de, G: Gene> Deserialize<'de> for Nsga2<G> {
 
 impl<G: Gene> Clone for Nsga2<G> {
     fn clone(&self) -> Self {
-        Nsga2 { s: self.s.clone(), x: Scratch::default() }
+        Nsga2 {
+            s: self.s.clone(),
+            x: Scratch::default(),
+        }
     }
 }
 

@@ -37,7 +37,14 @@ pub struct Individual<'a, G> {
 
 impl<G: Gene> Population<G> {
     pub(crate) fn empty(n_var: usize, n_obj: usize) -> Self {
-        Population { n_var, n_obj, genomes: Vec::new(), objectives: Vec::new(), rank: Vec::new(), crowding: Vec::new() }
+        Population {
+            n_var,
+            n_obj,
+            genomes: Vec::new(),
+            objectives: Vec::new(),
+            rank: Vec::new(),
+            crowding: Vec::new(),
+        }
     }
 
     /// The number of individuals.
@@ -72,7 +79,12 @@ impl<G: Gene> Population<G> {
 
     /// Individual `i`.
     pub fn get(&self, i: usize) -> Individual<'_, G> {
-        Individual { genome: self.genome(i), objectives: self.objectives(i), rank: self.rank[i], crowding: self.crowding[i] }
+        Individual {
+            genome: self.genome(i),
+            objectives: self.objectives(i),
+            rank: self.rank[i],
+            crowding: self.crowding[i],
+        }
     }
 
     /// Every individual, in storage order.
@@ -110,7 +122,11 @@ impl<G: Gene> Population<G> {
     pub fn front_objectives(&self) -> Vec<Vec<f64>> {
         let mut f: Vec<Vec<f64>> = self.pareto_front().map(|m| m.objectives.to_vec()).collect();
         f.sort_by(|a, b| {
-            a.iter().zip(b).map(|(x, y)| x.total_cmp(y)).find(|o| o.is_ne()).unwrap_or(std::cmp::Ordering::Equal)
+            a.iter()
+                .zip(b)
+                .map(|(x, y)| x.total_cmp(y))
+                .find(|o| o.is_ne())
+                .unwrap_or(std::cmp::Ordering::Equal)
         });
         f.dedup();
         f
@@ -119,7 +135,10 @@ impl<G: Gene> Population<G> {
     /// Checks that the buffers agree with each other.
     pub(crate) fn check(&self) -> Result<(), String> {
         let n = self.rank.len();
-        if self.genomes.len() != n * self.n_var || self.objectives.len() != n * self.n_obj || self.crowding.len() != n {
+        if self.genomes.len() != n * self.n_var
+            || self.objectives.len() != n * self.n_obj
+            || self.crowding.len() != n
+        {
             return Err(format!(
                 "Population: buffers must hold {n} individuals of {} genes and {} objectives, got {} genes, {} objectives, {} crowding values",
                 self.n_var,
@@ -138,7 +157,10 @@ mod inf_as_null {
     use serde::{Deserialize, Deserializer, Serialize, Serializer};
 
     pub fn serialize<S: Serializer>(xs: &[f64], s: S) -> Result<S::Ok, S::Error> {
-        let v: Vec<Option<f64>> = xs.iter().map(|&x| if x == f64::INFINITY { None } else { Some(x) }).collect();
+        let v: Vec<Option<f64>> = xs
+            .iter()
+            .map(|&x| if x == f64::INFINITY { None } else { Some(x) })
+            .collect();
         v.serialize(s)
     }
 

@@ -17,7 +17,15 @@ use rand::Rng as _;
 /// The trait is sealed in spirit: the operators know these three types; the real-only
 /// ones (SBX, polynomial mutation) reach the `f64` genes through [`Gene::as_real_mut`].
 pub trait Gene:
-    Copy + PartialEq + PartialOrd + std::fmt::Debug + Send + Sync + Serialize + DeserializeOwned + 'static
+    Copy
+    + PartialEq
+    + PartialOrd
+    + std::fmt::Debug
+    + Send
+    + Sync
+    + Serialize
+    + DeserializeOwned
+    + 'static
 {
     /// `true` for real-valued genes.
     const REAL: bool;
@@ -34,7 +42,35 @@ pub trait Gene:
     fn fingerprint(xs: &[Self]) -> u64;
     /// Whether the value is usable as a bound (finite for reals).
     fn is_valid_bound(self) -> bool;
+    /// Swaps `a[i]` and `b[i]` where bit `i` of `bits` is set (at most 64 genes), without
+    /// data-dependent branches.
+    #[inline]
+    fn swap_where(a: &mut [Self], b: &mut [Self], bits: u64) {
+        for (i, (x, y)) in a.iter_mut().zip(b.iter_mut()).enumerate() {
+            let s = (bits >> i) & 1 == 1;
+            let (u, v) = (*x, *y);
+            *x = if s { v } else { u };
+            *y = if s { u } else { v };
+        }
+    }
 }
+
+/// `BYTE_MASKS[b]` has byte `k` set to 0xFF where bit `k` of `b` is set.
+const BYTE_MASKS: [u64; 256] = {
+    let mut t = [0u64; 256];
+    let mut b = 0;
+    while b < 256 {
+        let mut k = 0;
+        while k < 8 {
+            if (b >> k) & 1 == 1 {
+                t[b] |= 0xFF << (8 * k);
+            }
+            k += 1;
+        }
+        b += 1;
+    }
+    t
+};
 
 /// One step of a 64-bit multiply–xor hash (the wyhash mixer); deterministic everywhere.
 #[inline]
@@ -57,21 +93,61 @@ impl Gene for u8 {
         None
     }
     fn fingerprint(xs: &[u8]) -> u64 {
-        let mut h = xs.len() as u64;
-        let mut chunks = xs.chunks_exact(8);
+        // Four independent lanes of 8 bytes, so the multiplies overlap.
+        let mut h = [xs.len() as u64, 1, 2, 3];
+        let mut chunks = xs.chunks_exact(32);
         for c in &mut chunks {
-            let mut b = [0u8; 8];
-            b.copy_from_slice(c);
-            h = mix(h, u64::from_le_bytes(b));
+            for (lane, w) in h.iter_mut().zip(c.chunks_exact(8)) {
+                *lane = mix(*lane, word(w));
+            }
+        }
+        let mut t = h[0];
+        for &l in &h[1..] {
+            t = mix(t, l);
         }
         for &x in chunks.remainder() {
-            h = mix(h, u64::from(x) | 0x100);
+            t = mix(t, u64::from(x) | 0x100);
         }
-        h
+        t
     }
     fn is_valid_bound(self) -> bool {
         true
     }
+    #[inline]
+    fn swap_where(a: &mut [u8], b: &mut [u8], bits: u64) {
+        // Eight genes per word: swap the bytes selected by a mask with one xor.
+        let mut ca = a.chunks_exact_mut(8);
+        let mut cb = b.chunks_exact_mut(8);
+        let mut shift = 0;
+        for (x, y) in (&mut ca).zip(&mut cb) {
+            let m = BYTE_MASKS[((bits >> shift) & 0xFF) as usize];
+            let (u, v) = (word(x), word(y));
+            let d = (u ^ v) & m;
+            x.copy_from_slice(&(u ^ d).to_le_bytes());
+            y.copy_from_slice(&(v ^ d).to_le_bytes());
+            shift += 8;
+        }
+        let rest = if shift < 64 { bits >> shift } else { 0 };
+        for (i, (x, y)) in ca
+            .into_remainder()
+            .iter_mut()
+            .zip(cb.into_remainder().iter_mut())
+            .enumerate()
+        {
+            let m = 0u8.wrapping_sub(((rest >> i) & 1) as u8);
+            let d = (*x ^ *y) & m;
+            *x ^= d;
+            *y ^= d;
+        }
+    }
+}
+
+/// Eight bytes as a little-endian word.
+#[inline]
+fn word(b: &[u8]) -> u64 {
+    let mut w = [0u8; 8];
+    w.copy_from_slice(b);
+    u64::from_le_bytes(w)
 }
 
 impl Gene for i32 {
@@ -91,7 +167,8 @@ impl Gene for i32 {
         None
     }
     fn fingerprint(xs: &[i32]) -> u64 {
-        xs.iter().fold(xs.len() as u64, |h, &x| mix(h, x as u32 as u64))
+        xs.iter()
+            .fold(xs.len() as u64, |h, &x| mix(h, x as u32 as u64))
     }
     fn is_valid_bound(self) -> bool {
         true
@@ -113,7 +190,8 @@ impl Gene for f64 {
     }
     fn fingerprint(xs: &[f64]) -> u64 {
         // Adding 0.0 turns -0.0 into 0.0, so numerically equal genomes hash alike.
-        xs.iter().fold(xs.len() as u64, |h, &x| mix(h, (x + 0.0).to_bits()))
+        xs.iter()
+            .fold(xs.len() as u64, |h, &x| mix(h, (x + 0.0).to_bits()))
     }
     fn is_valid_bound(self) -> bool {
         self.is_finite()
@@ -144,14 +222,21 @@ impl<G: Gene> Space<G> {
         }
         for (i, (&lo, &hi)) in lower.iter().zip(&upper).enumerate() {
             if !lo.is_valid_bound() || !hi.is_valid_bound() {
-                return Err(format!("Space: bounds of variable {i} must be finite, got [{lo:?}, {hi:?}]"));
+                return Err(format!(
+                    "Space: bounds of variable {i} must be finite, got [{lo:?}, {hi:?}]"
+                ));
             }
             if lo > hi {
-                return Err(format!("Space: variable {i} must have lower <= upper, got [{lo:?}, {hi:?}]"));
+                return Err(format!(
+                    "Space: variable {i} must have lower <= upper, got [{lo:?}, {hi:?}]"
+                ));
             }
         }
         if lower.len() > u32::MAX as usize {
-            return Err(format!("Space: at most 2^32 - 1 variables, got {}", lower.len()));
+            return Err(format!(
+                "Space: at most 2^32 - 1 variables, got {}",
+                lower.len()
+            ));
         }
         Ok(Space { lower, upper })
     }
@@ -185,7 +270,11 @@ impl<G: Gene> Space<G> {
 
     /// Whether a genome has the right length and every gene is within its bounds.
     pub fn contains(&self, x: &[G]) -> bool {
-        x.len() == self.n_var() && x.iter().zip(&self.lower).zip(&self.upper).all(|((v, lo), hi)| lo <= v && v <= hi)
+        x.len() == self.n_var()
+            && x.iter()
+                .zip(&self.lower)
+                .zip(&self.upper)
+                .all(|((v, lo), hi)| lo <= v && v <= hi)
     }
 
     /// Fills `x` with a uniform sample of the space.
@@ -227,7 +316,10 @@ impl<P: Problem> Evaluator for P {
     type Gene = P::Gene;
     fn evaluate_batch(&self, genomes: &[P::Gene], n_var: usize, objectives: &mut [f64]) {
         let n_obj = self.n_obj();
-        for (x, f) in genomes.chunks_exact(n_var).zip(objectives.chunks_exact_mut(n_obj)) {
+        for (x, f) in genomes
+            .chunks_exact(n_var)
+            .zip(objectives.chunks_exact_mut(n_obj))
+        {
             self.evaluate(x, f);
         }
     }
@@ -265,4 +357,60 @@ pub fn dominates(a: &[f64], b: &[f64]) -> bool {
         }
     }
     better
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::rng::rng_from_seed;
+
+    #[test]
+    fn byte_swap_equals_the_generic_swap() {
+        let mut rng = rng_from_seed(5);
+        for len in 0..=64usize {
+            for _ in 0..20 {
+                let bits = rng.next_u64();
+                let a0: Vec<u8> = (0..len).map(|_| u8::sample(&mut rng, 0, 255)).collect();
+                let b0: Vec<u8> = (0..len).map(|_| u8::sample(&mut rng, 0, 255)).collect();
+                let (mut a, mut b) = (a0.clone(), b0.clone());
+                u8::swap_where(&mut a, &mut b, bits);
+                for i in 0..len {
+                    let s = (bits >> i) & 1 == 1;
+                    assert_eq!(a[i], if s { b0[i] } else { a0[i] }, "len {len} gene {i}");
+                    assert_eq!(b[i], if s { a0[i] } else { b0[i] }, "len {len} gene {i}");
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn fingerprints_agree_on_equal_genomes() {
+        assert_eq!(
+            f64::fingerprint(&[0.0, 1.0]),
+            f64::fingerprint(&[-0.0, 1.0])
+        );
+        assert_ne!(f64::fingerprint(&[0.0, 1.0]), f64::fingerprint(&[1.0, 0.0]));
+        let a: Vec<u8> = (0..2401).map(|i| (i % 3 + 1) as u8).collect();
+        let mut b = a.clone();
+        assert_eq!(u8::fingerprint(&a), u8::fingerprint(&b));
+        b[2400] = 2;
+        assert_ne!(u8::fingerprint(&a), u8::fingerprint(&b));
+        assert_ne!(u8::fingerprint(&a[..2400]), u8::fingerprint(&a));
+    }
+
+    #[test]
+    fn samples_cover_inclusive_bounds() {
+        let mut rng = rng_from_seed(2);
+        let mut seen = [false; 3];
+        for _ in 0..300 {
+            let g = u8::sample(&mut rng, 1, 3);
+            assert!((1..=3).contains(&g));
+            seen[(g - 1) as usize] = true;
+        }
+        assert!(seen.iter().all(|&s| s));
+        for _ in 0..300 {
+            let v = i32::sample(&mut rng, -2, 2);
+            assert!((-2..=2).contains(&v));
+        }
+    }
 }

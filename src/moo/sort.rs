@@ -54,7 +54,9 @@ impl Fronts {
 
     /// The fronts as vectors of `usize` indices.
     pub fn to_vecs(&self) -> Vec<Vec<usize>> {
-        self.iter().map(|f| f.iter().map(|&i| i as usize).collect()).collect()
+        self.iter()
+            .map(|f| f.iter().map(|&i| i as usize).collect())
+            .collect()
     }
 
     /// Rebuilds `order` and `starts` from `rank` (a counting sort by rank, stable in index).
@@ -113,7 +115,7 @@ impl Sorter {
 
     /// Deb's fast non-dominated sort, `O(M N^2)` comparisons.
     pub fn sort_deb(&mut self, objectives: &[f64], n_obj: usize) -> &Fronts {
-        let n = if n_obj == 0 { 0 } else { objectives.len() / n_obj };
+        let n = objectives.len().checked_div(n_obj).unwrap_or(0);
         self.count.clear();
         self.count.resize(n, 0);
         if self.dominated.len() < n {
@@ -145,7 +147,8 @@ impl Sorter {
         rank.resize(n, 0);
         // `idx` holds the current front, then the next one is appended after it.
         self.idx.clear();
-        self.idx.extend((0..n as u32).filter(|&i| self.count[i as usize] == 0));
+        self.idx
+            .extend((0..n as u32).filter(|&i| self.count[i as usize] == 0));
         let mut start = 0;
         let mut k = 0u32;
         while start < self.idx.len() {
@@ -189,7 +192,9 @@ impl Sorter {
             // Every earlier point has f1 <= x, so the last member (lowest f2) of a front
             // dominates (x, y) iff its f2 is lower, or equal with a lower f1. That holds for
             // a prefix of the fronts.
-            let k = self.last.partition_point(|&(lx, ly)| ly < y || (ly == y && lx < x));
+            let k = self
+                .last
+                .partition_point(|&(lx, ly)| ly < y || (ly == y && lx < x));
             if k == self.last.len() {
                 self.last.push((x, y));
             } else {
@@ -222,6 +227,10 @@ pub fn non_dominated_sort(objectives: &[f64], n_obj: usize) -> Fronts {
 /// reference for tests and small sets.
 pub fn non_dominated_brute_force<P: AsRef<[f64]>>(points: &[P]) -> Vec<usize> {
     (0..points.len())
-        .filter(|&i| !points.iter().any(|q| dominates(q.as_ref(), points[i].as_ref())))
+        .filter(|&i| {
+            !points
+                .iter()
+                .any(|q| dominates(q.as_ref(), points[i].as_ref()))
+        })
         .collect()
 }

@@ -23,7 +23,10 @@ impl UniformCrossover {
     /// Uniform crossover with mating probability `prob` and the classic swap probability
     /// 0.5.
     pub fn new(prob: f64) -> Self {
-        UniformCrossover { prob, swap_prob: 0.5 }
+        UniformCrossover {
+            prob,
+            swap_prob: 0.5,
+        }
     }
 
     /// Checks the probabilities.
@@ -40,13 +43,7 @@ impl UniformCrossover {
         if self.swap_prob == 0.5 {
             // One fair coin per bit: 64 genes per draw.
             for (a, b) in c1.chunks_mut(64).zip(c2.chunks_mut(64)) {
-                let mut bits = rng.next_u64();
-                for (x, y) in a.iter_mut().zip(b.iter_mut()) {
-                    if bits & 1 == 1 {
-                        std::mem::swap(x, y);
-                    }
-                    bits >>= 1;
-                }
+                G::swap_where(a, b, rng.next_u64());
             }
         } else {
             for (x, y) in c1.iter_mut().zip(c2.iter_mut()) {
@@ -79,7 +76,11 @@ pub struct Sbx {
 impl Sbx {
     /// pymoo's and Deb's default for NSGA-II: `prob` 0.9, `eta` 15, `var_prob` 0.5.
     pub fn default_nsga2() -> Self {
-        Sbx { prob: 0.9, eta: 15.0, var_prob: 0.5 }
+        Sbx {
+            prob: 0.9,
+            eta: 15.0,
+            var_prob: 0.5,
+        }
     }
 
     /// Checks the parameters.
@@ -90,7 +91,14 @@ impl Sbx {
     }
 
     /// Recombines `c1` and `c2` (copies of the parents) in place, within `[lower, upper]`.
-    pub fn apply(&self, rng: &mut Rng, lower: &[f64], upper: &[f64], c1: &mut [f64], c2: &mut [f64]) {
+    pub fn apply(
+        &self,
+        rng: &mut Rng,
+        lower: &[f64],
+        upper: &[f64],
+        c1: &mut [f64],
+        c2: &mut [f64],
+    ) {
         if uniform01(rng) >= self.prob {
             return;
         }
@@ -149,7 +157,10 @@ impl Crossover {
             Crossover::Uniform(c) => c.validate(),
             Crossover::Sbx(c) => {
                 if !G::REAL {
-                    return Err(format!("Sbx: needs real (f64) genes, the problem has {} genes", G::NAME));
+                    return Err(format!(
+                        "Sbx: needs real (f64) genes, the problem has {} genes",
+                        G::NAME
+                    ));
                 }
                 c.validate()
             }
@@ -157,15 +168,25 @@ impl Crossover {
     }
 
     /// Recombines `c1` and `c2` (copies of the parents) in place.
-    pub fn apply<G: Gene>(&self, rng: &mut Rng, lower: &[G], upper: &[G], c1: &mut [G], c2: &mut [G]) {
+    pub fn apply<G: Gene>(
+        &self,
+        rng: &mut Rng,
+        lower: &[G],
+        upper: &[G],
+        c1: &mut [G],
+        c2: &mut [G],
+    ) {
         match self {
             Crossover::None => {}
             Crossover::Uniform(c) => c.apply(rng, c1, c2),
             Crossover::Sbx(c) => {
                 // `validate` guarantees real genes; other types are left unchanged.
-                if let (Some(lo), Some(hi), Some(a), Some(b)) =
-                    (G::as_real(lower), G::as_real(upper), G::as_real_mut(c1), G::as_real_mut(c2))
-                {
+                if let (Some(lo), Some(hi), Some(a), Some(b)) = (
+                    G::as_real(lower),
+                    G::as_real(upper),
+                    G::as_real_mut(c1),
+                    G::as_real_mut(c2),
+                ) {
                     c.apply(rng, lo, hi, a, b);
                 }
             }

@@ -23,6 +23,8 @@ pub(crate) fn check_eta(owner: &str, eta: f64) -> Result<(), String> {
     if eta.is_finite() && eta >= 0.0 {
         Ok(())
     } else {
-        Err(format!("{owner}: distribution index eta must be finite and >= 0, got {eta}"))
+        Err(format!(
+            "{owner}: distribution index eta must be finite and >= 0, got {eta}"
+        ))
     }
 }

@@ -97,7 +97,9 @@ impl RandomResetting {
         }
         let p = self.var_prob.unwrap_or(1.0 / x.len() as f64);
         let (lo, hi) = (space.lower(), space.upper());
-        for_each_picked(rng, x.len(), p, |rng, i| x[i] = G::sample(rng, lo[i], hi[i]));
+        for_each_picked(rng, x.len(), p, |rng, i| {
+            x[i] = G::sample(rng, lo[i], hi[i])
+        });
     }
 }
 
@@ -121,7 +123,11 @@ pub struct PolynomialMutation {
 impl PolynomialMutation {
     /// pymoo's and Deb's default for NSGA-II: `eta` 20, `var_prob` `1 / n_var`.
     pub fn default_nsga2() -> Self {
-        PolynomialMutation { prob: 1.0, eta: 20.0, var_prob: None }
+        PolynomialMutation {
+            prob: 1.0,
+            eta: 20.0,
+            var_prob: None,
+        }
     }
 
     /// Checks the parameters.
@@ -198,11 +204,74 @@ impl Mutation {
             Mutation::RandomResetting(m) => m.apply(rng, space, x),
             Mutation::Polynomial(m) => {
                 // `validate` guarantees real genes; other types are left unchanged.
-                if let (Some(lo), Some(hi), Some(v)) =
-                    (G::as_real(space.lower()), G::as_real(space.upper()), G::as_real_mut(x))
-                {
+                if let (Some(lo), Some(hi), Some(v)) = (
+                    G::as_real(space.lower()),
+                    G::as_real(space.upper()),
+                    G::as_real_mut(x),
+                ) {
                     m.apply(rng, lo, hi, v);
                 }
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::rng::rng_from_seed;
+
+    #[test]
+    fn geometric_skips_pick_each_index_with_the_given_probability() {
+        let mut rng = rng_from_seed(3);
+        let n = 1000;
+        let mut hits = vec![0u32; n];
+        let trials = 2000;
+        for _ in 0..trials {
+            for_each_picked(&mut rng, n, 0.01, |_, i| hits[i] += 1);
+        }
+        let total: u32 = hits.iter().sum();
+        let expected = 0.01 * (n * trials) as f64;
+        assert!(
+            (f64::from(total) - expected).abs() < 4.0 * expected.sqrt(),
+            "{total} vs {expected}"
+        );
+        // Both ends are reachable, and p = 1 / p = 0 are exact.
+        assert!(hits[0] > 0 && hits[n - 1] > 0);
+        let mut all = 0;
+        for_each_picked(&mut rng, 7, 1.0, |_, _| all += 1);
+        assert_eq!(all, 7);
+        for_each_picked(&mut rng, 7, 0.0, |_, _| unreachable!());
+    }
+
+    #[test]
+    fn polynomial_mutation_and_sbx_stay_in_bounds() {
+        use crate::moo::operators::Sbx;
+        let mut rng = rng_from_seed(8);
+        let (lo, hi) = (vec![-1.0, 0.0, 5.0], vec![1.0, 0.0, 6.0]);
+        let pm = PolynomialMutation {
+            prob: 1.0,
+            eta: 20.0,
+            var_prob: Some(1.0),
+        };
+        let sbx = Sbx {
+            prob: 1.0,
+            eta: 2.0,
+            var_prob: 1.0,
+        };
+        for _ in 0..10_000 {
+            let mut a = vec![-1.0, 0.0, 6.0];
+            let mut b = vec![1.0, 0.0, 5.5];
+            sbx.apply(&mut rng, &lo, &hi, &mut a, &mut b);
+            pm.apply(&mut rng, &lo, &hi, &mut a);
+            for v in [&a, &b] {
+                assert!(
+                    v.iter()
+                        .zip(&lo)
+                        .zip(&hi)
+                        .all(|((x, l), h)| l <= x && x <= h),
+                    "{v:?}"
+                );
             }
         }
     }

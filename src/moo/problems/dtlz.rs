@@ -22,13 +22,18 @@ pub struct Dtlz2 {
 impl Dtlz2 {
     /// DTLZ2 with 3 objectives and 12 variables (k = 10).
     pub fn standard() -> Self {
-        Dtlz2 { n_var: 12, n_obj: 3 }
+        Dtlz2 {
+            n_var: 12,
+            n_obj: 3,
+        }
     }
 
     /// DTLZ2 with the given sizes; needs `n_var >= n_obj >= 2`.
     pub fn new(n_var: usize, n_obj: usize) -> Result<Self, String> {
         if n_obj < 2 || n_var < n_obj {
-            return Err(format!("Dtlz2: needs n_var >= n_obj >= 2, got n_var {n_var}, n_obj {n_obj}"));
+            return Err(format!(
+                "Dtlz2: needs n_var >= n_obj >= 2, got n_var {n_var}, n_obj {n_obj}"
+            ));
         }
         Ok(Dtlz2 { n_var, n_obj })
     }
@@ -38,7 +43,8 @@ impl Problem for Dtlz2 {
     type Gene = f64;
 
     fn space(&self) -> Space<f64> {
-        Space::uniform(self.n_var.max(1), 0.0, 1.0).unwrap_or_else(|_| unreachable!("finite ordered bounds"))
+        Space::uniform(self.n_var.max(1), 0.0, 1.0)
+            .unwrap_or_else(|_| unreachable!("finite ordered bounds"))
     }
 
     fn n_obj(&self) -> usize {

@@ -32,17 +32,26 @@ pub struct Zdt {
 impl Zdt {
     /// ZDT1 with 30 variables.
     pub fn zdt1() -> Self {
-        Zdt { kind: ZdtKind::Zdt1, n_var: 30 }
+        Zdt {
+            kind: ZdtKind::Zdt1,
+            n_var: 30,
+        }
     }
 
     /// ZDT2 with 30 variables.
     pub fn zdt2() -> Self {
-        Zdt { kind: ZdtKind::Zdt2, n_var: 30 }
+        Zdt {
+            kind: ZdtKind::Zdt2,
+            n_var: 30,
+        }
     }
 
     /// ZDT3 with 30 variables.
     pub fn zdt3() -> Self {
-        Zdt { kind: ZdtKind::Zdt3, n_var: 30 }
+        Zdt {
+            kind: ZdtKind::Zdt3,
+            n_var: 30,
+        }
     }
 }
 
@@ -51,7 +60,8 @@ impl Problem for Zdt {
 
     fn space(&self) -> Space<f64> {
         // Infallible for n_var >= 1; a zero-variable ZDT degenerates to one variable.
-        Space::uniform(self.n_var.max(1), 0.0, 1.0).unwrap_or_else(|_| unreachable!("finite ordered bounds"))
+        Space::uniform(self.n_var.max(1), 0.0, 1.0)
+            .unwrap_or_else(|_| unreachable!("finite ordered bounds"))
     }
 
     fn n_obj(&self) -> usize {
@@ -61,7 +71,11 @@ impl Problem for Zdt {
     fn evaluate(&self, x: &[f64], f: &mut [f64]) {
         let f1 = x[0];
         let rest = &x[1..];
-        let g = if rest.is_empty() { 1.0 } else { 1.0 + 9.0 * rest.iter().sum::<f64>() / rest.len() as f64 };
+        let g = if rest.is_empty() {
+            1.0
+        } else {
+            1.0 + 9.0 * rest.iter().sum::<f64>() / rest.len() as f64
+        };
         let r = f1 / g;
         let h = match self.kind {
             ZdtKind::Zdt1 => 1.0 - r.sqrt(),
