@@ -5,8 +5,10 @@
 //   document.body.dataset.ready    'true' once the wasm is loaded and a first frame drawn
 //   document.body.dataset.frames   number of frames drawn so far
 //   document.body.dataset.games    number of games started
+//   document.body.dataset.time     game time of the frame on screen, s
 //   document.body.dataset.speeds / .goal   the running game's scenario and true goal
 //   document.body.dataset.outcome  'capture' | 'invasion' | 'timeout' once the game ended
+//   document.body.dataset.firstFrameMs / .drawMs   time to first frame, mean draw time
 //   #outcome, #clock, #policy-note, #error   (index.html)
 
 import init, { WebGame, fieldInfo } from './pkg/feint.js';
@@ -82,6 +84,7 @@ function start(info) {
   let last = 0;
   let dirty = true;
   let frames = 0;
+  let drawMs = 0;
   let games = 0;
 
   function newGame() {
@@ -124,6 +127,7 @@ function start(info) {
   }
 
   function render() {
+    const t0 = performance.now();
     renderer.draw({
       info,
       goals,
@@ -135,8 +139,15 @@ function start(info) {
     });
     clock.textContent = `t = ${game.time.toFixed(1)} s · distance ${game.distance.toFixed(1)}`;
     frames++;
+    drawMs += performance.now() - t0;
     body.dataset.frames = String(frames);
-    if (body.dataset.ready !== 'true') body.dataset.ready = 'true';
+    body.dataset.time = game.time.toFixed(1);
+    // Mean draw time per frame and time to the first frame since navigation, in ms.
+    body.dataset.drawMs = (drawMs / frames).toFixed(2);
+    if (body.dataset.ready !== 'true') {
+      body.dataset.firstFrameMs = performance.now().toFixed(0);
+      body.dataset.ready = 'true';
+    }
   }
 
   function tick(now) {

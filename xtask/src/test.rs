@@ -193,7 +193,18 @@ fn run_stage(root: &Path, stage: Stage, opts: &Options) -> Result<()> {
                 "warnings",
             ]))
         }
-        Stage::Native => sh::run(cargo().args(["test", "--workspace", "--release"])),
+        Stage::Native => {
+            // Release speed for the heavy science tests, but the release profile's
+            // `panic = "abort"` cannot build tests: with a cdylib it makes cargo build the
+            // lib twice (abort for the CLI, unwind for the test harness), and the two
+            // collide (cargo#6313). Tests unwind, and skip fat LTO, which only slows linking.
+            let mut c = cargo();
+            c.env("CARGO_PROFILE_RELEASE_PANIC", "unwind")
+                .env("CARGO_PROFILE_RELEASE_LTO", "off")
+                .env("CARGO_PROFILE_RELEASE_CODEGEN_UNITS", "16")
+                .args(["test", "--workspace", "--release"]);
+            sh::run(&mut c)
+        }
         Stage::Wasm => {
             tools::ensure_wasm_target()?;
             tools::ensure_wasm_bindgen(root)?;

@@ -3,7 +3,8 @@
 //! The page's side of the contract (kept in sync with `www/main.js`, which comments the
 //! same names): `document.body.dataset.ready` is `"true"` once the wasm is loaded and a
 //! first frame drawn; `dataset.frames` counts drawn frames; `dataset.outcome` holds
-//! `capture` / `invasion` / `timeout` once the game has ended; `#outcome` says it in words;
+//! `capture` / `invasion` / `timeout` once the game has ended; `dataset.firstFrameMs` and
+//! `dataset.drawMs` time the first frame and the mean draw; `#outcome` says it in words;
 //! `#policy-note` names the policies in use; `#error` is the visible error box;
 //! `window.__feintErrors` collects every error the page saw (`www/errors.js`).
 
@@ -51,6 +52,14 @@ async fn first_load(h: &Harness) -> Result<()> {
         );
     }
     h.screenshot("first-load").await?;
+    let t = h
+        .js("return [document.body.dataset.firstFrameMs, document.body.dataset.drawMs];")
+        .await?;
+    println!(
+        "    time to first frame {} ms, mean draw time {} ms per frame",
+        t[0].as_str().unwrap_or("?"),
+        t[1].as_str().unwrap_or("?")
+    );
     h.assert_no_console_errors().await
 }
 
@@ -139,6 +148,19 @@ async fn load_error_is_visible(h: &Harness) -> Result<()> {
         bail!("the error box does not say what failed: {text:?}");
     }
     h.screenshot("load-error").await?;
+    // The harness must see the failure too, both in the page's record and in the browser
+    // log (the 404): otherwise `assert_no_console_errors` would prove nothing elsewhere.
+    let errors = h.console_errors().await?;
+    ensure!(
+        errors.iter().any(|e| e.starts_with("page:")),
+        "the page recorded no error: {errors:?}"
+    );
+    ensure!(
+        errors
+            .iter()
+            .any(|e| e.starts_with("browser:") && e.contains("404")),
+        "the browser log has no 404: {errors:?}"
+    );
     Ok(())
 }
 
