@@ -2,7 +2,7 @@
 //!
 //! The page's side of the contract (kept in sync with `www/main.js`, which comments the
 //! same names): `document.body.dataset.ready` is `"true"` once the wasm is loaded and a
-//! first frame drawn; `dataset.frames` counts drawn frames; `dataset.outcome` holds
+//! first frame drawn; `dataset.frames` counts drawn frames; `dataset.time` is the game time on screen; `dataset.outcome` holds
 //! `capture` / `invasion` / `timeout` once the game has ended; `dataset.firstFrameMs` and
 //! `dataset.drawMs` time the first frame and the mean draw; `#outcome` says it in words;
 //! `#policy-note` names the policies in use; `#error` is the visible error box;
@@ -21,7 +21,7 @@ async fn first_load(h: &Harness) -> Result<()> {
     h.goto(&h.url("")).await?;
     h.wait_for("document.body.dataset.ready === 'true'", LOAD)
         .await?;
-    h.wait_for("Number(document.body.dataset.frames) > 20", LOAD)
+    h.wait_for("Number(document.body.dataset.time) >= 15", LOAD)
         .await?;
     h.screenshot("first-load-mid-game").await?;
     h.wait_for("!!document.body.dataset.outcome", Duration::from_secs(90))
