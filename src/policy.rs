@@ -83,6 +83,6 @@ impl FuzzyController {
 impl Steer for FuzzyController {
     #[inline]
     fn steer(&self, f: &[f64; 4]) -> f64 {
-        clip_steer(self.grid.fire(f).dot(&self.weights))
+        clip_steer(self.grid.dot4(&self.weights, f))
     }
 }

@@ -185,7 +185,7 @@ pub fn play(case: &Case, hlp: &InvaderHlp, record: bool) -> DeceptionResult {
 /// form the optimiser evaluates with.
 #[inline]
 pub fn choose_fuzzy(input: InputSet, grid: &Grid, genes: &[u8], g: &Game) -> usize {
-    goal_from_output(grid.fire(&input.features(g)).dot_u8(genes))
+    goal_from_output(grid.dot4(genes, &input.features(g)))
 }
 
 /// [`play`] with any goal-choosing function of the game state.

@@ -235,6 +235,44 @@ impl Grid {
         f
     }
 
+    /// `u = sum_l Phi_l w_l` for a 4-input grid without building a [`Firing`]: the hot
+    /// path of every game (both LLPs and the HLP). The products and the normalising sum
+    /// are formed in a fixed order, so the result is the same on every target; it equals
+    /// `fire(x).dot(w)` up to rounding.
+    #[inline]
+    pub fn dot4<T: Copy + Into<f64>>(&self, w: &[T], x: &[f64; 4]) -> f64 {
+        debug_assert_eq!(self.inputs.len(), 4);
+        let mut base = 0u32;
+        let mut m = [[0.0f64; 2]; 4];
+        let mut off = [[0u32; 2]; 4];
+        for j in 0..4 {
+            let (i, frac) = self.inputs[j].locate_scaled(x[j], self.scales[j]);
+            base += i * self.strides[j];
+            m[j] = [1.0 - frac, frac];
+            off[j] = [0, self.strides[j]];
+        }
+        let mut num = 0.0;
+        let mut den = 0.0;
+        for a in 0..2 {
+            let pa = m[0][a];
+            let ra = base + off[0][a];
+            for b in 0..2 {
+                let pb = pa * m[1][b];
+                let rb = ra + off[1][b];
+                for c in 0..2 {
+                    let pc = pb * m[2][c];
+                    let rc = rb + off[2][c];
+                    for d in 0..2 {
+                        let p = pc * m[3][d];
+                        num += p * w[(rc + off[3][d]) as usize].into();
+                        den += p;
+                    }
+                }
+            }
+        }
+        num / den
+    }
+
     /// `u = sum_l Phi_l w_l`, with the firing rules.
     #[inline]
     pub fn eval(&self, w: &[f64], x: &[f64]) -> (f64, Firing) {
@@ -295,6 +333,17 @@ mod tests {
         assert_eq!(f.len, 2);
         assert!((u - 12.5).abs() < 1e-12);
         assert_eq!((f.rules[0], f.rules[1]), (1, 2));
+    }
+
+    #[test]
+    fn dot4_equals_firing_dot() {
+        let g = grid();
+        let w: Vec<f64> = (0..g.rule_count()).map(|i| (i as f64 * 0.37).sin()).collect();
+        for x in [[3.3, 0.2, 2.9, -7.0], [0.0, -1.0, 3.0, 5.0], [10.0, 1.0, 1.5, 0.0], [f64::NAN, 0.5, 9.0, -2.5]] {
+            let a = g.fire(&x).dot(&w);
+            let b = g.dot4(&w, &x);
+            assert!((a - b).abs() < 1e-12, "{a} {b}");
+        }
     }
 
     #[test]

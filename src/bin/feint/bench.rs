@@ -1,9 +1,16 @@
-//! `feint bench`: throughput of the most complete game, as the median of several repeats
-//! after a warm-up, on one core.
+//! `feint bench`: throughput of the full deception game on one core, as the median of
+//! several repeats after a warm-up; and the wall time of the paper's full budget (27 cases
+//! × population 1000 × 400 generations), estimated from that rate and, when the shipped
+//! fronts were evolved at that budget, measured.
 
+use std::path::PathBuf;
 use std::time::Instant;
 
 use feint::experiment::bench::{bench_workload, BenchWorkload};
+use feint::experiment::evolve::case_for;
+use feint::game::Speeds;
+
+use crate::policies::{load_front, load_llp, DEFAULT_POLICIES};
 
 #[derive(clap::Args)]
 pub struct Args {
@@ -16,37 +23,79 @@ pub struct Args {
     /// Game steps per repeat.
     #[arg(long, default_value_t = 2_000_000)]
     steps: u64,
+    /// Folder with the shipped LLPs and fronts (for realistic game lengths and the measured budget).
+    #[arg(long, default_value = DEFAULT_POLICIES)]
+    policies: PathBuf,
+}
+
+/// The paper's budget: 27 cases × 1000 × 400 evaluations (the initial population is the first generation).
+const PAPER_EVALUATIONS: f64 = 27.0 * 1000.0 * 400.0;
+
+fn median_rate(w: &BenchWorkload, steps: u64, repeats: usize) -> (f64, f64, f64, f64) {
+    bench_workload(w, steps / 4); // warm-up: caches, branch predictors, CPU frequency
+    let mut rates = Vec::with_capacity(repeats);
+    let mut steps_per_game = 0.0;
+    for _ in 0..repeats.max(1) {
+        let t = Instant::now();
+        let done = bench_workload(w, steps);
+        rates.push(done.steps as f64 / t.elapsed().as_secs_f64());
+        steps_per_game = done.steps as f64 / done.games as f64;
+        std::hint::black_box(done.checksum);
+    }
+    rates.sort_by(f64::total_cmp);
+    (rates[rates.len() / 2], rates[0], rates[rates.len() - 1], steps_per_game)
 }
 
 pub fn run(a: Args) -> Result<(), String> {
-    let w = BenchWorkload::new();
-    // Warm-up: caches, branch predictors, CPU frequency.
-    bench_workload(&w, a.steps / 4);
-    let mut rates = Vec::with_capacity(a.repeats);
-    for _ in 0..a.repeats.max(1) {
-        let t = Instant::now();
-        let done = bench_workload(&w, a.steps);
-        let s = t.elapsed().as_secs_f64();
-        rates.push(done.steps as f64 / s);
+    // With the shipped LLPs when present (realistic games); otherwise pseudo-random ones.
+    let w = match load_llp(&a.policies, Speeds::Equal) {
+        Ok(f) => BenchWorkload::with_llps(case_for(&f, 1)?),
+        Err(_) => BenchWorkload::new(),
+    };
+    let (median, lo, hi, steps_per_game) = median_rate(&w, a.steps, a.repeats);
+    let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
+    // Mean game length of the shipped runs' evaluations is not stored; random chromosomes
+    // (what the first generations are made of) give the estimate's game length.
+    let estimated = PAPER_EVALUATIONS * steps_per_game / (median * threads as f64);
+    let mut measured: Option<f64> = Some(0.0);
+    for s in Speeds::ALL {
+        for g in 1..=3 {
+            for i in 1..=3 {
+                match load_front(&a.policies, s, g, i) {
+                    Ok(f) if f.settings.pop == 1000 && f.settings.gens == 400 => {
+                        measured = measured.map(|m| m + f.wall_s)
+                    }
+                    _ => measured = None,
+                }
+            }
+        }
     }
-    rates.sort_by(f64::total_cmp);
-    let median = rates[rates.len() / 2];
     if a.json {
         println!(
             "{}",
             serde_json::json!({
                 "workload": w.describe(),
                 "game_steps_per_s": median,
-                "repeats": rates.len(),
+                "repeats": a.repeats,
                 "steps_per_repeat": a.steps,
-                "min_steps_per_s": rates[0],
-                "max_steps_per_s": rates[rates.len() - 1],
+                "min_steps_per_s": lo,
+                "max_steps_per_s": hi,
+                "mean_steps_per_game": steps_per_game,
+                "threads": threads,
+                "paper_budget_evaluations": PAPER_EVALUATIONS,
+                "paper_budget_estimated_s": estimated,
+                "paper_budget_measured_s": measured,
             })
         );
     } else {
-        println!("workload          {}", w.describe());
-        println!("game steps/s      {:.0} (median of {})", median, rates.len());
-        println!("range             {:.0} .. {:.0}", rates[0], rates[rates.len() - 1]);
+        println!("workload               {}", w.describe());
+        println!("game steps/s (1 core)  {median:.0} (median of {}; range {lo:.0} .. {hi:.0})", a.repeats);
+        println!("mean steps per game    {steps_per_game:.0}");
+        println!("paper budget estimate  {estimated:.0} s on {threads} threads (27 × 1000 × 400 games)");
+        match measured {
+            Some(m) => println!("paper budget measured  {m:.0} s (sum of the shipped fronts' wall times)"),
+            None => println!("paper budget measured  - (shipped fronts missing or not at the paper's budget)"),
+        }
     }
     Ok(())
 }
