@@ -188,42 +188,114 @@ pub fn choose_fuzzy(input: InputSet, grid: &Grid, genes: &[u8], g: &Game) -> usi
     goal_from_output(grid.dot4(genes, &input.features(g)))
 }
 
+/// A deception game stepped from outside: the browser's play and watch modes and
+/// [`play_with`] all run through it, so a game in the page is the native game bit for bit.
+#[derive(Clone, Debug)]
+pub struct DeceptionGame {
+    pub game: Game,
+    belief: DistanceDecrease,
+    /// The defender's current belief (0-based).
+    pub belief_goal: usize,
+    /// The invader's goal in the last step (0-based); `None` before the first step.
+    pub invader_goal: Option<usize>,
+    /// `m`: changes of the invader's goal so far.
+    pub goal_changes: u32,
+}
+
+impl DeceptionGame {
+    /// A game from the test start for `case`.
+    pub fn new(case: &Case) -> Self {
+        Self::from_start(case, &Start::test(case.true_goal))
+    }
+
+    /// A game from any (validated) start.
+    pub fn from_start(case: &Case, start: &Start) -> Self {
+        let game = Game::new(case.speeds, start);
+        let mut belief = DistanceDecrease::default();
+        let belief_goal = belief.reset(&game.invader.pos, &game.goals);
+        DeceptionGame { game, belief, belief_goal, invader_goal: None, goal_changes: 0 }
+    }
+
+    fn note_goal(&mut self, choice: usize) {
+        if self.invader_goal.is_some_and(|p| p != choice) {
+            self.goal_changes += 1;
+        }
+        self.invader_goal = Some(choice);
+    }
+
+    fn after_step(&mut self, out: Option<Outcome>) -> Option<Outcome> {
+        if out.is_none() {
+            self.belief_goal = self.belief.update(&self.game.invader.pos, &self.game.goals);
+        }
+        out
+    }
+
+    /// One step in which the invader heads for `choice` (0-based) with its LLP: what an
+    /// HLP, or a visitor being the HLP, does.
+    #[inline]
+    pub fn step_goal(&mut self, case: &Case, choice: usize) -> Option<Outcome> {
+        if let Some(o) = self.game.outcome {
+            return Some(o);
+        }
+        let choice = choice.min(self.game.goals.len() - 1);
+        self.note_goal(choice);
+        let obs = self.game.observe(choice, self.belief_goal);
+        let out = self.game.advance(case.invader_llp.steer(&obs.invader), case.defender_llp.steer(&obs.defender));
+        self.after_step(out)
+    }
+
+    /// One step in which the invader is steered directly (a visitor at the wheel). Its
+    /// "goal" for `m` is the goal it appears to head for: the one its heading points
+    /// closest to.
+    pub fn step_steer(&mut self, case: &Case, steer: f64) -> Option<Outcome> {
+        if let Some(o) = self.game.outcome {
+            return Some(o);
+        }
+        let apparent = (0..self.game.goals.len())
+            .map(|k| (k, self.game.observe(k, 0).invader[3].abs()))
+            .fold((0, f64::INFINITY), |best, (k, a)| if a < best.1 { (k, a) } else { best })
+            .0;
+        self.note_goal(apparent);
+        let obs = self.game.observe(apparent, self.belief_goal);
+        let out = self.game.advance(steer, case.defender_llp.steer(&obs.defender));
+        self.after_step(out)
+    }
+
+    /// The trajectory row of the current state.
+    pub fn row(&self) -> TrajectoryRow {
+        row(&self.game, self.invader_goal.unwrap_or(self.game.true_goal), self.belief_goal)
+    }
+
+    /// `[m, 1/d]` or the penalty, once the game is over.
+    pub fn objectives(&self) -> Option<[f64; 2]> {
+        self.game.outcome.map(|o| objectives(o, self.goal_changes, self.game.d_id()))
+    }
+}
+
 /// [`play`] with any goal-choosing function of the game state.
 pub fn play_with(case: &Case, mut choose: impl FnMut(&Game) -> usize, record: bool) -> DeceptionResult {
-    let start = Start::test(case.true_goal);
-    let mut g = Game::new(case.speeds, &start);
-    let mut belief = DistanceDecrease::default();
-    let mut b = belief.reset(&g.invader.pos, &g.goals);
-    let mut prev_choice = usize::MAX;
-    let mut m = 0u32;
+    let mut dg = DeceptionGame::new(case);
     let mut trajectory = Vec::new();
     let outcome = loop {
-        let choice = choose(&g);
-        if prev_choice != usize::MAX && choice != prev_choice {
-            m += 1;
-        }
-        prev_choice = choice;
+        let choice = choose(&dg.game);
         if record {
-            trajectory.push(row(&g, choice, b));
+            trajectory.push(row(&dg.game, choice, dg.belief_goal));
         }
-        let obs = g.observe(choice, b);
-        let out = g.advance(case.invader_llp.steer(&obs.invader), case.defender_llp.steer(&obs.defender));
-        if let Some(o) = out {
+        if let Some(o) = dg.step_goal(case, choice) {
             break o;
         }
-        b = belief.update(&g.invader.pos, &g.goals);
     };
     if record {
         // The terminal state, with the goals in force during the last step.
-        trajectory.push(row(&g, prev_choice, b));
+        trajectory.push(dg.row());
     }
-    let d = g.d_id();
+    let d = dg.game.d_id();
     DeceptionResult {
         outcome,
-        steps: g.steps,
-        goal_changes: m,
+        steps: dg.game.steps,
+        goal_changes: dg.goal_changes,
         terminal_distance: d,
-        objectives: objectives(outcome, m, d),
+        objectives: objectives(outcome, dg.goal_changes, d),
         trajectory,
     }
 }
