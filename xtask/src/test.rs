@@ -194,13 +194,10 @@ fn run_stage(root: &Path, stage: Stage, opts: &Options) -> Result<()> {
             ]))
         }
         Stage::Native => {
-            // Release speed for the heavy science tests, but the release profile's
-            // `panic = "abort"` cannot build tests: with a cdylib it makes cargo build the
-            // lib twice (abort for the CLI, unwind for the test harness), and the two
-            // collide (cargo#6313). Tests unwind, and skip fat LTO, which only slows linking.
+            // Release speed for the heavy science tests, without fat LTO and one codegen
+            // unit: those only make linking each of the many test binaries slow.
             let mut c = cargo();
-            c.env("CARGO_PROFILE_RELEASE_PANIC", "unwind")
-                .env("CARGO_PROFILE_RELEASE_LTO", "off")
+            c.env("CARGO_PROFILE_RELEASE_LTO", "off")
                 .env("CARGO_PROFILE_RELEASE_CODEGEN_UNITS", "16")
                 .args(["test", "--workspace", "--release"]);
             sh::run(&mut c)
