@@ -3,7 +3,8 @@
 //! The harness ([`run`]) writes the dist folder, serves it under a subpath from a local
 //! server on a free port, starts chromedriver on a free port, and gives each test a fresh
 //! browser session ([`Harness`]) with helpers: [`Harness::goto`], [`Harness::wait_for`],
-//! [`Harness::js`], [`Harness::screenshot`], [`Harness::console_errors`]. A test is one
+//! [`Harness::js`], [`Harness::click`], [`Harness::keys`], [`Harness::set_viewport`],
+//! [`Harness::screenshot`], [`Harness::console_errors`]. A test is one
 //! `async fn(&Harness) -> Result<()>` in [`tests`], listed in its `tests!` table.
 //!
 //! Cleanup is not optional: an orphaned Chromium hangs whoever started it. Every session
@@ -154,6 +155,31 @@ impl Harness {
         v.as_str()
             .map(str::to_string)
             .ok_or_else(|| anyhow!("no element matches {css:?}"))
+    }
+
+    /// Click the first element matching `css` (a real WebDriver click, not a JS event).
+    pub async fn click(&self, css: &str) -> Result<()> {
+        let e = self
+            .client
+            .find(fantoccini::Locator::Css(css))
+            .await
+            .with_context(|| format!("no element matches {css:?}"))?;
+        e.click()
+            .await
+            .with_context(|| format!("clicking {css:?}"))?;
+        Ok(())
+    }
+
+    /// Type real key events into the focused element (the page body if nothing has
+    /// focus); special keys from `fantoccini::key::Key`, e.g. `Key::Left.into()`.
+    pub async fn keys(&self, text: &str) -> Result<()> {
+        let e = self
+            .client
+            .active_element()
+            .await
+            .context("finding the focused element")?;
+        e.send_keys(text).await.context("sending keys")?;
+        Ok(())
     }
 
     /// Save a PNG of the viewport as `target/e2e/NAME.png`.

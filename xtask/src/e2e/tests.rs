@@ -11,6 +11,7 @@
 use std::time::Duration;
 
 use anyhow::{bail, ensure, Result};
+use fantoccini::key::Key;
 
 use super::{Harness, Test, TestFuture, BROKEN_SUBPATH};
 
@@ -100,12 +101,20 @@ async fn restart_with_selectors(h: &Harness) -> Result<()> {
         .await?
         .as_u64()
         .unwrap_or(0);
-    h.js("document.querySelector('#restart').click();").await?;
+    h.click("#restart").await?;
     h.wait_for(
         &format!(
             "Number(document.body.dataset.games) === {} && !document.body.dataset.outcome",
             games + 1
         ),
+        LOAD,
+    )
+    .await?;
+    // The keyboard works too: Enter on the focused Restart button starts another game.
+    h.js("document.querySelector('#restart').focus();").await?;
+    h.keys(&char::from(Key::Enter).to_string()).await?;
+    h.wait_for(
+        &format!("Number(document.body.dataset.games) === {}", games + 2),
         LOAD,
     )
     .await?;
