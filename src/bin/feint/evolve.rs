@@ -46,6 +46,9 @@ pub struct Args {
     /// Continue from <out>.ckpt.
     #[arg(long)]
     pub resume: bool,
+    /// Do not write <out>.ckpt every generation (a killed run then cannot be resumed).
+    #[arg(long)]
+    pub no_checkpoint: bool,
     /// Stop after this many generations of this invocation (for tests of --resume).
     #[arg(long, hide = true)]
     pub stop_after: Option<u32>,
@@ -99,7 +102,9 @@ pub fn evolve(a: &Args, llp: &RuleBaseFile, pb: &ProgressBar) -> Result<EvolveSt
         st.record();
         let dt = t.elapsed().as_secs_f64();
         st.wall_s += dt;
-        write_atomic(&ckpt, serde_json::to_string(&st).map_err(|e| e.to_string())?.as_bytes())?;
+        if !a.no_checkpoint {
+            write_atomic(&ckpt, serde_json::to_string(&st).map_err(|e| e.to_string())?.as_bytes())?;
+        }
         let front = st.nsga.population().front_objectives().len();
         pb.set_position(st.hypervolume.len() as u64);
         pb.set_message(format!(

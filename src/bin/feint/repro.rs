@@ -103,6 +103,7 @@ pub fn run(a: Args) -> Result<(), String> {
                         policies: a.policies.clone(),
                         out: out.clone(),
                         resume: false,
+                        no_checkpoint: true,
                         stop_after: None,
                         quiet: true,
                     };
