@@ -5,7 +5,7 @@
 #![allow(clippy::unwrap_used)]
 
 use feint::moo::operators::{
-    Crossover, InsertionMutation, Mutation, RandomResetting, UniformCrossover,
+    Crossover, InsertionMutation, Mutation, RandomResetting, Tournament, UniformCrossover,
 };
 use feint::moo::{
     dominates, hypervolume, non_dominated_brute_force, Evaluator, Gene, Nsga2, Nsga2Config,
@@ -129,9 +129,19 @@ fn integer_checkpoint_resumes_exactly_too() {
     for _ in 0..6 {
         a.next_generation(&p).unwrap();
     }
-    let mut b: Nsga2<u8> = serde_json::from_str(&serde_json::to_string(&a).unwrap()).unwrap();
+    let saved = serde_json::to_string(&a).unwrap();
+    // Genes in {1, 2, 3} are stored one character each.
+    assert!(saved.contains(r#"{"Digits":"#), "{}", &saved[..200]);
+    let mut b: Nsga2<u8> = serde_json::from_str(&saved).unwrap();
     b.run(&p).unwrap();
     assert_eq!(b, full);
+    // A corrupted checkpoint is an error, not a panic.
+    let at = saved.find(r#"{"Digits":""#).unwrap() + r#"{"Digits":""#.len();
+    let corrupt = format!("{}*{}", &saved[..at], &saved[at + 1..]);
+    assert!(serde_json::from_str::<Nsga2<u8>>(&corrupt)
+        .unwrap_err()
+        .to_string()
+        .contains("not a gene digit"));
 }
 
 #[test]
@@ -270,6 +280,7 @@ fn integer_genes_stay_in_bounds() {
         population: 30,
         offspring: 30,
         generations: 15,
+        tournament: Tournament::DominanceAndCrowding,
         crossover: Crossover::Uniform(UniformCrossover {
             prob: 0.9,
             swap_prob: 0.3,

@@ -45,6 +45,7 @@ proptest! {
         let reference = peel(&points);
         let mut s = Sorter::new();
         prop_assert_eq!(s.sort_2d(&flat(&points)).to_vecs(), reference.clone());
+        prop_assert_eq!(s.sort_ens(&flat(&points), 2).to_vecs(), reference.clone());
         prop_assert_eq!(s.sort_deb(&flat(&points), 2).to_vecs(), reference);
     }
 
@@ -52,6 +53,10 @@ proptest! {
     fn deb_agrees_with_brute_force_in_three_and_four_objectives(p3 in grid_points(3), p4 in grid_points(4)) {
         prop_assert_eq!(non_dominated_sort(&flat(&p3), 3).to_vecs(), peel(&p3));
         prop_assert_eq!(non_dominated_sort(&flat(&p4), 4).to_vecs(), peel(&p4));
+        let mut s = Sorter::new();
+        prop_assert_eq!(s.sort_deb(&flat(&p3), 3).to_vecs(), peel(&p3));
+        prop_assert_eq!(s.sort_ens(&flat(&p4), 4).to_vecs(), peel(&p4));
+        prop_assert_eq!(s.sort_ens(&flat(&p3), 3).to_vecs(), peel(&p3));
     }
 
     #[test]

@@ -58,12 +58,12 @@ pub use hypervolume::{
 };
 pub use nsga2::{Nsga2, Nsga2Config};
 pub use operators::{
-    Crossover, InsertionMutation, Mutation, PolynomialMutation, RandomResetting, Sbx,
+    Crossover, InsertionMutation, Mutation, PolynomialMutation, RandomResetting, Sbx, Tournament,
     UniformCrossover,
 };
 pub use population::{Individual, Population};
 #[cfg(not(target_arch = "wasm32"))]
 pub use problem::Parallel;
-pub use problem::{dominates, Evaluator, Gene, Problem, Space};
+pub use problem::{dominates, Evaluator, Gene, PackedGenes, Problem, Space};
 pub use problems::{Dtlz2, Zdt, ZdtKind};
 pub use sort::{non_dominated_brute_force, non_dominated_sort, Fronts, Sorter};

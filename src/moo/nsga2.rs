@@ -1,5 +1,6 @@
-//! NSGA-II (Deb et al. 2002): binary tournament on (rank, crowding), variation, and
-//! elitist (mu + lambda) survival by non-dominated sorting and crowding distance.
+//! NSGA-II (Deb et al. 2002): binary tournament (on rank or dominance, then crowding),
+//! variation, and elitist (mu + lambda) survival by non-dominated sorting and crowding
+//! distance.
 //!
 //! The optimiser only knows how to take one step. Two ways to drive it:
 //! - [`Nsga2::next_generation`] with an [`Evaluator`] (any [`crate::moo::Problem`] in
@@ -30,12 +31,12 @@ use serde::{Deserialize, Deserializer, Serialize, Serializer};
 
 use crate::moo::crowding::{crowding_distance_into, CrowdingScratch};
 use crate::moo::hypervolume::hypervolume;
-use crate::moo::operators::selection::{binary_tournament, shuffle};
+use crate::moo::operators::selection::{binary_tournament, shuffle, Contestants, Tournament};
 use crate::moo::operators::{
     Crossover, InsertionMutation, Mutation, PolynomialMutation, Sbx, UniformCrossover,
 };
 use crate::moo::population::{Individual, Population};
-use crate::moo::problem::{Evaluator, Gene, Space};
+use crate::moo::problem::{Evaluator, Gene, Problem, Space};
 use crate::moo::sort::Sorter;
 use crate::rng::{child_seed, rng_from_seed, Rng};
 
@@ -53,6 +54,8 @@ pub struct Nsga2Config {
     /// The budget in generations, the initial population being generation 1; used by
     /// [`Nsga2::is_done`] and [`Nsga2::run`].
     pub generations: usize,
+    /// How parents are chosen (binary tournaments, then crowding distance).
+    pub tournament: Tournament,
     /// Recombination of two parents.
     pub crossover: Crossover,
     /// Mutations, applied to each child in this order.
@@ -65,7 +68,8 @@ pub struct Nsga2Config {
 impl Nsga2Config {
     /// The paper's settings (SPEC §7): population 1000, 400 generations, uniform crossover
     /// with probability 0.8 per mating (genes swapped with probability 0.5), insertion
-    /// mutation with probability 0.2 per child, binary tournament, elitist survival.
+    /// mutation with probability 0.2 per child, binary tournament on (rank, crowding),
+    /// elitist survival.
     ///
     /// Duplicate elimination is on, which the paper does not state: without it about
     /// 16% of the children (no crossover and no mutation: 0.2 * 0.8) are copies of a
@@ -76,20 +80,24 @@ impl Nsga2Config {
             population: 1000,
             offspring: 1000,
             generations: 400,
+            tournament: Tournament::RankAndCrowding,
             crossover: Crossover::Uniform(UniformCrossover::new(0.8)),
             mutations: vec![Mutation::Insertion(InsertionMutation { prob: 0.2 })],
             eliminate_duplicates: true,
         }
     }
 
-    /// The usual real-coded NSGA-II (Deb et al. 2002; pymoo's defaults): population 100,
-    /// 250 generations, SBX (eta 15, probability 0.9, per variable 0.5), polynomial
-    /// mutation (eta 20, per variable 1 / n_var), duplicate elimination.
+    /// The usual real-coded NSGA-II, as in Deb's NSGA-II C code and pymoo: population
+    /// 100, 250 generations, binary tournament on dominance then crowding, SBX (eta 15,
+    /// probability 0.9, per variable 0.5), polynomial mutation of every child (eta 20, per
+    /// variable 1 / n_var; pymoo mutates 90% of the children), duplicate elimination
+    /// (pymoo's default).
     pub fn real_coded() -> Self {
         Nsga2Config {
             population: 100,
             offspring: 100,
             generations: 250,
+            tournament: Tournament::DominanceAndCrowding,
             crossover: Crossover::Sbx(Sbx::default_nsga2()),
             mutations: vec![Mutation::Polynomial(PolynomialMutation::default_nsga2())],
             eliminate_duplicates: true,
@@ -185,6 +193,7 @@ struct State<G> {
     evaluations: u64,
     population: Population<G>,
     /// Genomes asked for and not yet told (row-major).
+    #[serde(with = "crate::moo::population::packed::option")]
     pending: Option<Vec<G>>,
 }
 
@@ -241,7 +250,7 @@ impl<G> Default for Scratch<G> {
 /// use feint::moo::{Nsga2, Nsga2Config, Problem, Zdt};
 /// let problem = Zdt::zdt1();
 /// let config = Nsga2Config::real_coded().with_population(20).with_generations(5);
-/// let mut nsga = Nsga2::new(config, problem.space(), problem.n_obj(), 42).unwrap();
+/// let mut nsga = Nsga2::for_problem(config, &problem, 42).unwrap();
 /// nsga.run(&problem).unwrap();
 /// assert_eq!(nsga.evaluations(), 100);
 /// let front = nsga.population().front_objectives();
@@ -278,6 +287,15 @@ impl<G: Gene> Nsga2<G> {
             },
             x: Scratch::default(),
         })
+    }
+
+    /// A run for `problem`'s decision space and number of objectives.
+    pub fn for_problem<P: Problem<Gene = G>>(
+        config: Nsga2Config,
+        problem: &P,
+        seed: u64,
+    ) -> Result<Self, String> {
+        Nsga2::new(config, problem.space(), problem.n_obj(), seed)
     }
 
     fn from_state(s: State<G>) -> Result<Self, String> {
@@ -535,10 +553,16 @@ impl<G: Gene> Nsga2<G> {
             let last = round >= MAX_DEDUP_ROUNDS;
             let pairs = (target - count).div_ceil(2);
             x.parents.clear();
+            let contestants = Contestants {
+                rank: &pop.rank,
+                crowding: &pop.crowding,
+                objectives: &pop.objectives,
+                n_obj: pop.n_obj,
+            };
             binary_tournament(
                 &mut rng,
-                &pop.rank,
-                &pop.crowding,
+                s.config.tournament,
+                &contestants,
                 2 * pairs,
                 &mut x.perm,
                 &mut x.parents,

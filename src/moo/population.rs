@@ -14,6 +14,7 @@ use crate::moo::problem::Gene;
 pub struct Population<G> {
     pub(crate) n_var: usize,
     pub(crate) n_obj: usize,
+    #[serde(with = "packed")]
     pub(crate) genomes: Vec<G>,
     pub(crate) objectives: Vec<f64>,
     pub(crate) rank: Vec<u32>,
@@ -149,6 +150,42 @@ impl<G: Gene> Population<G> {
             ));
         }
         Ok(())
+    }
+}
+
+/// Serialises gene buffers in their compact form ([`crate::moo::problem::PackedGenes`]).
+pub(crate) mod packed {
+    use serde::{Deserialize, Deserializer, Serialize, Serializer};
+
+    use crate::moo::problem::{Gene, PackedGenes};
+
+    pub fn serialize<G: Gene, S: Serializer>(xs: &[G], s: S) -> Result<S::Ok, S::Error> {
+        G::pack(xs).serialize(s)
+    }
+
+    pub fn deserialize<'de, G: Gene, D: Deserializer<'de>>(d: D) -> Result<Vec<G>, D::Error> {
+        G::unpack(PackedGenes::deserialize(d)?).map_err(serde::de::Error::custom)
+    }
+
+    /// The same for an optional buffer.
+    pub mod option {
+        use super::*;
+
+        pub fn serialize<G: Gene, S: Serializer>(
+            xs: &Option<Vec<G>>,
+            s: S,
+        ) -> Result<S::Ok, S::Error> {
+            xs.as_deref().map(G::pack).serialize(s)
+        }
+
+        pub fn deserialize<'de, G: Gene, D: Deserializer<'de>>(
+            d: D,
+        ) -> Result<Option<Vec<G>>, D::Error> {
+            Option::<PackedGenes>::deserialize(d)?
+                .map(G::unpack)
+                .transpose()
+                .map_err(serde::de::Error::custom)
+        }
     }
 }
 

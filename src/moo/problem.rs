@@ -42,6 +42,10 @@ pub trait Gene:
     fn fingerprint(xs: &[Self]) -> u64;
     /// Whether the value is usable as a bound (finite for reals).
     fn is_valid_bound(self) -> bool;
+    /// The compact checkpoint form of a gene buffer.
+    fn pack(xs: &[Self]) -> PackedGenes;
+    /// The gene buffer back from its checkpoint form.
+    fn unpack(p: PackedGenes) -> Result<Vec<Self>, String>;
     /// Swaps `a[i]` and `b[i]` where bit `i` of `bits` is set (at most 64 genes), without
     /// data-dependent branches.
     #[inline]
@@ -52,6 +56,36 @@ pub trait Gene:
             *x = if s { v } else { u };
             *y = if s { u } else { v };
         }
+    }
+}
+
+/// A gene buffer in checkpoint form. Small integers (`u8` below 64, such as the deception
+/// problem's `{1, 2, 3}`) are one character each, so a population of 1000 x 2401 genes
+/// is a 2.4 MB string that JSON writes and reads in a few milliseconds; everything else
+/// is a plain array.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub enum PackedGenes {
+    /// `u8` genes below 64, one character of [`DIGITS`] each (`1` is `'1'`).
+    Digits(String),
+    /// Any `u8` genes.
+    Bytes(Vec<u8>),
+    /// `i32` genes.
+    I32(Vec<i32>),
+    /// `f64` genes.
+    F64(Vec<f64>),
+}
+
+/// The characters of [`PackedGenes::Digits`], in value order.
+pub const DIGITS: &[u8; 64] = b"0123456789ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz-_";
+
+fn digit_value(c: u8) -> Option<u8> {
+    match c {
+        b'0'..=b'9' => Some(c - b'0'),
+        b'A'..=b'Z' => Some(c - b'A' + 10),
+        b'a'..=b'z' => Some(c - b'a' + 36),
+        b'-' => Some(62),
+        b'_' => Some(63),
+        _ => None,
     }
 }
 
@@ -113,6 +147,29 @@ impl Gene for u8 {
     fn is_valid_bound(self) -> bool {
         true
     }
+    fn pack(xs: &[u8]) -> PackedGenes {
+        if xs.iter().all(|&g| g < 64) {
+            let ascii: Vec<u8> = xs.iter().map(|&g| DIGITS[g as usize]).collect();
+            // DIGITS is ASCII, so this cannot fail; bytes are the fallback all the same.
+            String::from_utf8(ascii)
+                .map_or_else(|e| PackedGenes::Bytes(e.into_bytes()), PackedGenes::Digits)
+        } else {
+            PackedGenes::Bytes(xs.to_vec())
+        }
+    }
+    fn unpack(p: PackedGenes) -> Result<Vec<u8>, String> {
+        match p {
+            PackedGenes::Digits(s) => s
+                .bytes()
+                .map(|c| {
+                    digit_value(c)
+                        .ok_or_else(|| format!("PackedGenes: {:?} is not a gene digit", c as char))
+                })
+                .collect(),
+            PackedGenes::Bytes(v) => Ok(v),
+            _ => Err("PackedGenes: expected u8 genes".into()),
+        }
+    }
     #[inline]
     fn swap_where(a: &mut [u8], b: &mut [u8], bits: u64) {
         // Eight genes per word: swap the bytes selected by a mask with one xor.
@@ -173,6 +230,15 @@ impl Gene for i32 {
     fn is_valid_bound(self) -> bool {
         true
     }
+    fn pack(xs: &[i32]) -> PackedGenes {
+        PackedGenes::I32(xs.to_vec())
+    }
+    fn unpack(p: PackedGenes) -> Result<Vec<i32>, String> {
+        match p {
+            PackedGenes::I32(v) => Ok(v),
+            _ => Err("PackedGenes: expected i32 genes".into()),
+        }
+    }
 }
 
 impl Gene for f64 {
@@ -195,6 +261,15 @@ impl Gene for f64 {
     }
     fn is_valid_bound(self) -> bool {
         self.is_finite()
+    }
+    fn pack(xs: &[f64]) -> PackedGenes {
+        PackedGenes::F64(xs.to_vec())
+    }
+    fn unpack(p: PackedGenes) -> Result<Vec<f64>, String> {
+        match p {
+            PackedGenes::F64(v) => Ok(v),
+            _ => Err("PackedGenes: expected f64 genes".into()),
+        }
     }
 }
 

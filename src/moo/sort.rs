@@ -104,13 +104,67 @@ impl Sorter {
     }
 
     /// Sorts `objectives` (row-major, `n_obj` per point) with the fastest exact method:
-    /// the sweep for two objectives, Deb's sort otherwise.
+    /// the sweep for two objectives, the efficient non-dominated sort otherwise. All
+    /// methods give identical [`Fronts`].
     pub fn sort(&mut self, objectives: &[f64], n_obj: usize) -> &Fronts {
         if n_obj == 2 {
             self.sort_2d(objectives)
         } else {
-            self.sort_deb(objectives, n_obj)
+            self.sort_ens(objectives, n_obj)
         }
+    }
+
+    /// The efficient non-dominated sort with sequential search (ENS-SS, Zhang et al.
+    /// 2015): points in lexicographic order (so every dominator of a point comes before
+    /// it) each join the first front none of whose members dominates them. `O(M N^2)` in
+    /// the worst case like Deb's, without the domination lists, and far fewer comparisons
+    /// in practice.
+    ///
+    /// ## References
+    /// - X. Zhang, Y. Tian, R. Cheng, Y. Jin, "An efficient approach to nondominated
+    ///   sorting for evolutionary multiobjective optimization", IEEE TEVC 19(2), 2015.
+    pub fn sort_ens(&mut self, objectives: &[f64], n_obj: usize) -> &Fronts {
+        let n = objectives.len().checked_div(n_obj).unwrap_or(0);
+        let row = |i: u32| &objectives[i as usize * n_obj..(i as usize + 1) * n_obj];
+        self.idx.clear();
+        self.idx.extend(0..n as u32);
+        self.idx.sort_unstable_by(|&a, &b| {
+            row(a)
+                .iter()
+                .zip(row(b))
+                .map(|(&x, &y)| cmp_obj(x, y))
+                .find(|o| o.is_ne())
+                .unwrap_or(Ordering::Equal)
+                .then(a.cmp(&b))
+        });
+        let rank = &mut self.fronts.rank;
+        rank.clear();
+        rank.resize(n, 0);
+        // `dominated` doubles as the members of each front, in insertion order.
+        let mut n_fronts = 0;
+        for &p in &self.idx {
+            let x = row(p);
+            let mut k = 0;
+            while k < n_fronts
+                && self.dominated[k]
+                    .iter()
+                    .rev()
+                    .any(|&q| dominates(row(q), x))
+            {
+                k += 1;
+            }
+            if k == n_fronts {
+                if self.dominated.len() == n_fronts {
+                    self.dominated.push(Vec::new());
+                }
+                self.dominated[k].clear();
+                n_fronts += 1;
+            }
+            self.dominated[k].push(p);
+            rank[p as usize] = k as u32;
+        }
+        self.fronts.group_by_rank(n_fronts);
+        &self.fronts
     }
 
     /// Deb's fast non-dominated sort, `O(M N^2)` comparisons.

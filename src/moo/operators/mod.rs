@@ -7,7 +7,7 @@ pub mod selection;
 
 pub use crossover::{Crossover, Sbx, UniformCrossover};
 pub use mutation::{InsertionMutation, Mutation, PolynomialMutation, RandomResetting};
-pub use selection::binary_tournament;
+pub use selection::{binary_tournament, Contestants, Tournament};
 
 /// Checks that a probability is in `[0, 1]`.
 pub(crate) fn check_prob(owner: &str, what: &str, p: f64) -> Result<(), String> {
