@@ -8,7 +8,7 @@ use feint::moo::operators::{
     Crossover, InsertionMutation, Mutation, RandomResetting, Tournament, UniformCrossover,
 };
 use feint::moo::{
-    dominates, hypervolume, non_dominated_brute_force, Evaluator, Gene, Nsga2, Nsga2Config,
+    dominates, non_dominated_brute_force, Evaluator, Gene, Nsga2, Nsga2Config,
     Parallel, Problem, Space, Zdt,
 };
 use feint::rng::rng_from_seed;
