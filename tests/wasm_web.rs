@@ -54,3 +54,36 @@ fn bad_arguments_are_errors() {
     // A failed load changes nothing.
     assert_eq!(g.steps(), 0);
 }
+
+/// The shipped rule bases load in wasm, drive a game to its end, and are refused for
+/// another speed scenario.
+#[wasm_bindgen_test]
+fn shipped_rule_bases_load_and_play() {
+    let files = [
+        ("equal", include_str!("../www/policies/llp-equal.json")),
+        (
+            "superior-invader",
+            include_str!("../www/policies/llp-superior-invader.json"),
+        ),
+        (
+            "superior-defender",
+            include_str!("../www/policies/llp-superior-defender.json"),
+        ),
+    ];
+    for (speeds, text) in files {
+        let mut g = WebGame::new(speeds, 1).expect("valid game");
+        g.load_rule_base(text).expect("the shipped file loads");
+        while !g.advance(500).is_empty() {}
+        assert!(g.outcome().is_some(), "{speeds}: the game ends");
+        let other = if speeds == "equal" {
+            "superior-invader"
+        } else {
+            "equal"
+        };
+        let mut wrong = WebGame::new(other, 1).expect("valid game");
+        assert!(
+            wrong.load_rule_base(text).is_err(),
+            "a {speeds} file must not load into a {other} game"
+        );
+    }
+}

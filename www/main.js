@@ -7,6 +7,7 @@
 //   document.body.dataset.games    number of games started
 //   document.body.dataset.time     game time of the frame on screen, s
 //   document.body.dataset.speeds / .goal   the running game's scenario and true goal
+//   document.body.dataset.trained  'true' when the shipped trained LLPs drive, else 'false'
 //   document.body.dataset.outcome  'capture' | 'invasion' | 'timeout' once the game ended
 //   document.body.dataset.firstFrameMs / .drawMs   time to first frame, mean draw time
 //   #outcome, #clock, #policy-note, #error   (index.html)
@@ -23,12 +24,33 @@ const $ = (id) => {
   return el;
 };
 
-// Show a failure on the page (errors.js) and say in the status line that nothing runs.
-function report(message) {
+// Show a failure on the page (errors.js); if nothing can run, say so in the status line.
+function report(message, { stopped = true } = {}) {
   if (typeof window.feintReportError === 'function') window.feintReportError(message);
   else console.error(message);
   const outcome = document.getElementById('outcome');
-  if (outcome) outcome.textContent = 'Not running: see the message above.';
+  if (outcome && stopped) outcome.textContent = 'Not running: see the message above.';
+}
+
+// The trained lower-level policies shipped with the page, one `feint-llp` rule-base file
+// per speed scenario (www/policies/, written by `feint train-llp`; the format belongs to
+// src/learn/file.rs and is checked by WebGame.loadRuleBase). Relative to this module, so
+// the page works under any subpath.
+const policyUrl = (speeds) => new URL(`./policies/llp-${speeds}.json`, import.meta.url);
+const policyTexts = new Map(); // speeds -> Promise<string>
+
+function policyText(speeds) {
+  if (!policyTexts.has(speeds)) {
+    const url = policyUrl(speeds);
+    const p = fetch(url).then((r) => {
+      if (!r.ok) throw new Error(`HTTP ${r.status}`);
+      return r.text();
+    });
+    // A failed fetch is retried on the next game rather than cached.
+    p.catch(() => policyTexts.delete(speeds));
+    policyTexts.set(speeds, p);
+  }
+  return policyTexts.get(speeds);
 }
 
 class Trail {
@@ -48,11 +70,16 @@ class Trail {
   }
 }
 
-function policyText(p) {
-  if (p.trained) return `Trained policies. Invader: ${p.invader}. Defender: ${p.defender}.`;
+function policyNote(p) {
+  if (p.trained) {
+    return (
+      `Trained policies in use: both cars are driven by ${p.source}; the defender steers by its belief ` +
+      `(${p.belief}). This game is not deceptive: the invader heads straight for its true goal.`
+    );
+  }
   return (
     `Baseline policies in use. Invader: ${p.invader}. Defender: ${p.defender}. ` +
-    'Trained fuzzy rule bases are not shipped yet; until they are, no learned or deceptive play is shown.'
+    'No trained rule base is loaded, so no learned or deceptive play is shown.'
   );
 }
 
@@ -87,11 +114,38 @@ function start(info) {
   let drawMs = 0;
   let games = 0;
 
-  function newGame() {
-    if (game) game.free();
+  // Games start asynchronously (the policy file may still be on its way); a newer
+  // request supersedes an older one still waiting.
+  let request = 0;
+  async function newGame() {
+    const mine = ++request;
     const speeds = controls.speeds.value;
     const goal = Number(controls.goal.value);
-    game = new WebGame(speeds, goal);
+    let text = null;
+    let failure = null;
+    try {
+      text = await policyText(speeds);
+    } catch (e) {
+      failure = e && e.message ? e.message : String(e);
+    }
+    if (mine !== request) return;
+    const next = new WebGame(speeds, goal);
+    if (text !== null) {
+      try {
+        next.loadRuleBase(text);
+      } catch (e) {
+        failure = e && e.message ? e.message : String(e);
+      }
+    }
+    if (failure !== null) {
+      report(
+        `Could not load the trained policies for ${speeds} speeds (${policyUrl(speeds).pathname}): ${failure}. ` +
+          'The greedy baselines drive instead.',
+        { stopped: false }
+      );
+    }
+    if (game) game.free();
+    game = next;
     trail = new Trail(info.maxSteps + 1);
     frame = game.frame();
     trail.push(frame, 0);
@@ -100,10 +154,15 @@ function start(info) {
     body.dataset.games = String(games);
     body.dataset.speeds = speeds;
     body.dataset.goal = String(goal);
+    body.dataset.trained = String(game.policies().trained);
     delete body.dataset.outcome;
     outcomeEl.textContent = outcomeText(undefined);
-    $('policy-note').textContent = policyText(game.policies());
+    $('policy-note').textContent = policyNote(game.policies());
     dirty = true;
+  }
+
+  function restart() {
+    newGame().catch((e) => report(`Could not start a game: ${e && e.message ? e.message : e}`));
   }
 
   function advance(dtSeconds) {
@@ -156,7 +215,7 @@ function start(info) {
     last = now;
     try {
       advance(dt);
-      if (dirty) {
+      if (dirty && game) {
         dirty = false;
         render();
       }
@@ -179,12 +238,12 @@ function start(info) {
     if (renderer.resize()) dirty = true;
   });
 
-  controls.restart.addEventListener('click', newGame);
-  controls.speeds.addEventListener('change', newGame);
-  controls.goal.addEventListener('change', newGame);
+  controls.restart.addEventListener('click', restart);
+  controls.speeds.addEventListener('change', restart);
+  controls.goal.addEventListener('change', restart);
 
   renderer.resize();
-  newGame();
+  restart();
   requestAnimationFrame(tick);
 }
 

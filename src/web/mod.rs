@@ -8,6 +8,10 @@
 //! JS side: `www/main.js` (wiring) and `www/draw.js` (rendering) consume these exports;
 //! the frame layout [`FRAME_LEN`] is shared with them and commented on both sides.
 
+// Evolve and train in the browser (issue 6; www/evolve/).
+pub mod evolve;
+pub mod train;
+
 use std::sync::Once;
 
 use serde::Serialize;
@@ -75,6 +79,8 @@ impl Pilot {
 struct PoliciesDto {
     /// `false` while the greedy baselines drive.
     trained: bool,
+    /// Where the controllers come from, in a few words.
+    source: String,
     invader: String,
     defender: String,
     belief: String,
@@ -84,6 +90,7 @@ impl PoliciesDto {
     fn baseline() -> PoliciesDto {
         PoliciesDto {
             trained: false,
+            source: "the greedy baselines".into(),
             invader: "greedy baseline: steers straight at its goal".into(),
             defender: "greedy baseline: steers straight at the invader".into(),
             belief: "eq. 13: the goal the invader's distance shrank most toward".into(),
@@ -200,7 +207,8 @@ impl WebGame {
         self.game.speeds.name().to_string()
     }
 
-    /// `{ trained, invader, defender, belief }`: what drives the cars, for the page to say.
+    /// `{ trained, source, invader, defender, belief }`: what drives the cars, for the
+    /// page to say.
     pub fn policies(&self) -> Result<JsValue, JsError> {
         to_js(&self.policies)
     }
@@ -220,11 +228,15 @@ impl WebGame {
         let (inv, def) = file.controllers();
         self.invader = Pilot::Fuzzy(Box::new(inv));
         self.defender = Pilot::Fuzzy(Box::new(def));
-        let label = format!("trained LLP ({} epochs, seed {})", file.epochs, file.seed);
+        let source = format!(
+            "FACL-trained LLPs ({} epochs, seed {}, W_I = {}, W_D = {})",
+            file.epochs, file.seed, file.facl.weights.wi, file.facl.weights.wd
+        );
         self.policies = PoliciesDto {
             trained: true,
-            invader: label.clone(),
-            defender: label,
+            source,
+            invader: "trained LLP heading for its true goal (no deception)".into(),
+            defender: "trained LLP steering by its belief".into(),
             ..PoliciesDto::baseline()
         };
         self.reset();

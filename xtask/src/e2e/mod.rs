@@ -37,6 +37,8 @@ pub use tests::TESTS;
 pub const SUBPATH: &str = "/feint/";
 /// The same site without its `.wasm`, to test that a loading failure shows on the page.
 pub const BROKEN_SUBPATH: &str = "/broken/";
+/// The same site without `www/policies/`, to test the fallback to the baseline policies.
+pub const NO_POLICIES_SUBPATH: &str = "/no-policies/";
 
 pub type TestFuture<'a> = Pin<Box<dyn Future<Output = Result<()>> + 'a>>;
 
@@ -360,15 +362,27 @@ async fn new_session(port: u16, profile: &Path) -> Result<Client> {
 pub fn run(root: &Path, filter: &[String]) -> Result<()> {
     let out = wasm::target_dir(root).join("e2e");
     std::fs::create_dir_all(&out)?;
-    let site = out.join("site");
-    let broken = out.join("site-broken");
-    wasm::dist(root, &site)?;
-    wasm::dist(root, &broken)?;
-    std::fs::remove_file(broken.join("www/pkg/feint_bg.wasm"))?;
-    let mounts = vec![
-        Mount::new(SUBPATH, &site, None)?,
-        Mount::new(BROKEN_SUBPATH, &broken, None)?,
+    // The site, and variants with a part missing: (URL prefix, folder, what to remove).
+    let variants: [(&str, &str, &str); 3] = [
+        (SUBPATH, "site", ""),
+        (BROKEN_SUBPATH, "site-broken", "www/pkg/feint_bg.wasm"),
+        (NO_POLICIES_SUBPATH, "site-no-policies", "www/policies"),
     ];
+    let mut mounts = Vec::new();
+    for (prefix, dir, remove) in variants {
+        let site = out.join(dir);
+        wasm::dist(root, &site)?;
+        if !remove.is_empty() {
+            let victim = site.join(remove);
+            if victim.is_dir() {
+                std::fs::remove_dir_all(&victim)?;
+            } else {
+                std::fs::remove_file(&victim)
+                    .with_context(|| format!("removing {}", victim.display()))?;
+            }
+        }
+        mounts.push(Mount::new(prefix, &site, None)?);
+    }
     let addr = serve::spawn(serve::bind(0)?, mounts, false)?;
 
     let selected: Vec<&Test> = TESTS

@@ -13,7 +13,7 @@ use std::time::Duration;
 use anyhow::{bail, ensure, Result};
 use fantoccini::key::Key;
 
-use super::{Harness, Test, TestFuture, BROKEN_SUBPATH};
+use super::{Harness, Test, TestFuture, BROKEN_SUBPATH, NO_POLICIES_SUBPATH};
 
 const LOAD: Duration = Duration::from_secs(20);
 
@@ -40,9 +40,11 @@ async fn first_load(h: &Harness) -> Result<()> {
     );
     let note = h.text("#policy-note").await?;
     ensure!(
-        note.to_lowercase().contains("baseline"),
-        "#policy-note must say baseline policies are in use: {note:?}"
+        note.starts_with("Trained policies"),
+        "#policy-note must say the shipped trained LLPs drive: {note:?}"
     );
+    let trained = h.js("return document.body.dataset.trained;").await?;
+    ensure!(trained == "true", "dataset.trained is {trained}");
     // Both cars, the true goal and the fake goals are on the canvas in their palette colours.
     let counts = h.js(COLOUR_COUNT).await?;
     for key in ["invader", "defender", "trueGoal", "fakeGoal"] {
@@ -173,6 +175,30 @@ async fn load_error_is_visible(h: &Harness) -> Result<()> {
     Ok(())
 }
 
+/// Without the shipped rule bases the page still plays, with the greedy baselines, says
+/// so in `#policy-note`, and shows why in the error box.
+async fn missing_policies_fall_back_to_baseline(h: &Harness) -> Result<()> {
+    h.goto(&h.url_at(NO_POLICIES_SUBPATH)).await?;
+    h.wait_for_allowing_errors("document.body.dataset.ready === 'true'", LOAD)
+        .await?;
+    let trained = h.js("return document.body.dataset.trained;").await?;
+    ensure!(trained == "false", "dataset.trained is {trained}");
+    let note = h.text("#policy-note").await?;
+    ensure!(
+        note.starts_with("Baseline policies"),
+        "#policy-note must say baseline policies are in use: {note:?}"
+    );
+    let error = h.text("#error").await?;
+    ensure!(
+        error.contains("trained policies") && error.contains("baselines drive instead"),
+        "the error box does not explain the fallback: {error:?}"
+    );
+    h.wait_for_allowing_errors("Number(document.body.dataset.time) >= 5", LOAD)
+        .await?;
+    h.screenshot("baseline-fallback").await?;
+    Ok(())
+}
+
 macro_rules! tests {
     ($($name:ident: $secs:expr),* $(,)?) => {
         /// Every e2e test, in the order they run.
@@ -189,4 +215,5 @@ tests! {
     restart_with_selectors: 150,
     narrow_viewport: 60,
     load_error_is_visible: 60,
+    missing_policies_fall_back_to_baseline: 60,
 }
