@@ -8,22 +8,24 @@
 //! Modules in reading order. Everything but [`web`] is the pure core: deterministic, seeded,
 //! no I/O, no platform crate (see `ARCHITECTURE.md`).
 
-pub mod rng;
-pub mod game;
-pub mod fuzzy;
-pub mod policy;
-pub mod learn;
 pub mod belief;
 pub mod deception;
+pub mod experiment;
+pub mod fuzzy;
+pub mod game;
+pub mod learn;
 pub mod moo;
 pub mod optimal;
-pub mod experiment;
+pub mod policy;
+pub mod rng;
 
 #[cfg(target_arch = "wasm32")]
 pub mod web;
 
 pub use fuzzy::{Firing, Grid, Partition};
-pub use game::{Action, Game, Observation, Outcome, Point, Pose, RewardWeights, Speeds, Start, Step};
+pub use game::{
+    Action, Game, Observation, Outcome, Point, Pose, RewardWeights, Speeds, Start, Step,
+};
 pub use optimal::{Boundary, BoundaryModel, Solution};
 pub use policy::{FuzzyController, GreedyDefender, GreedyInvader, Steer};
 pub use rng::{rng_from_seed, Rng};

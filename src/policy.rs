@@ -19,7 +19,10 @@ pub const LLP_RULES: usize = 625;
 /// `[0, 50 sqrt 2]` and angles in `[-pi, pi]`, five triangles each.
 pub fn llp_grid() -> Grid {
     // The ranges are constants that satisfy Grid::new's checks; a failure here is a bug.
-    match Grid::uniform(&[(0.0, MAX_DIST), (0.0, MAX_DIST), (-PI, PI), (-PI, PI)], LLP_K) {
+    match Grid::uniform(
+        &[(0.0, MAX_DIST), (0.0, MAX_DIST), (-PI, PI), (-PI, PI)],
+        LLP_K,
+    ) {
         Ok(g) => g,
         Err(e) => panic!("llp_grid: {e}"),
     }

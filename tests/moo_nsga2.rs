@@ -8,8 +8,8 @@ use feint::moo::operators::{
     Crossover, InsertionMutation, Mutation, RandomResetting, Tournament, UniformCrossover,
 };
 use feint::moo::{
-    dominates, non_dominated_brute_force, Evaluator, Gene, Nsga2, Nsga2Config,
-    Parallel, Problem, Space, Zdt,
+    dominates, non_dominated_brute_force, Evaluator, Gene, Nsga2, Nsga2Config, Parallel, Problem,
+    Space, Zdt,
 };
 use feint::rng::rng_from_seed;
 use proptest::prelude::*;
@@ -413,4 +413,3 @@ fn tell_rejects_bad_objectives_and_keeps_the_batch() {
     n.tell(vec![vec![1.0, 2.0]; 6]).unwrap();
     assert_eq!(n.generation(), 1);
 }
-

@@ -29,7 +29,10 @@ pub struct DistanceDecrease {
 
 impl Default for DistanceDecrease {
     fn default() -> Self {
-        DistanceDecrease { prev: [0.0; MAX_GOALS], current: 0 }
+        DistanceDecrease {
+            prev: [0.0; MAX_GOALS],
+            current: 0,
+        }
     }
 }
 

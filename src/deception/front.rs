@@ -61,15 +61,24 @@ impl FrontFile {
     }
 
     pub fn parse(text: &str) -> Result<Self, String> {
-        let v: serde_json::Value = serde_json::from_str(text).map_err(|e| format!("front file: not valid JSON ({e})"))?;
+        let v: serde_json::Value =
+            serde_json::from_str(text).map_err(|e| format!("front file: not valid JSON ({e})"))?;
         match v.get("format").and_then(|f| f.as_str()) {
             Some(FORMAT) => {}
-            Some(other) => return Err(format!("front file: format is {other:?}, expected {FORMAT:?}")),
+            Some(other) => {
+                return Err(format!(
+                    "front file: format is {other:?}, expected {FORMAT:?}"
+                ))
+            }
             None => return Err(format!("front file: missing \"format\": {FORMAT:?}")),
         }
         match v.get("version").and_then(|f| f.as_u64()) {
             Some(n) if n == VERSION as u64 => {}
-            Some(n) => return Err(format!("front file: version {n} is not supported (this build reads version {VERSION})")),
+            Some(n) => {
+                return Err(format!(
+                    "front file: version {n} is not supported (this build reads version {VERSION})"
+                ))
+            }
             None => return Err("front file: missing or non-integer \"version\"".into()),
         }
         let f: FrontFile = serde_json::from_value(v).map_err(|e| format!("front file: {e}"))?;
@@ -80,7 +89,10 @@ impl FrontFile {
     pub fn validate(&self) -> Result<(), String> {
         let s = &self.settings;
         if !(1..=3).contains(&s.goal) {
-            return Err(format!("front file: goal must be 1, 2 or 3, got {}", s.goal));
+            return Err(format!(
+                "front file: goal must be 1, 2 or 3, got {}",
+                s.goal
+            ));
         }
         InputSet::from_number(s.input).map_err(|e| format!("front file: {e}"))?;
         if s.pop < 4 || s.gens < 1 {
@@ -90,12 +102,23 @@ impl FrontFile {
             return Err("front file: no members".into());
         }
         for (k, m) in self.members.iter().enumerate() {
-            if !m.objectives.iter().all(|x| x.is_finite() && *x >= 0.0 && *x <= PENALTY) {
-                return Err(format!("front file: member {k} has objectives {:?} outside [0, 1000]", m.objectives));
+            if !m
+                .objectives
+                .iter()
+                .all(|x| x.is_finite() && *x >= 0.0 && *x <= PENALTY)
+            {
+                return Err(format!(
+                    "front file: member {k} has objectives {:?} outside [0, 1000]",
+                    m.objectives
+                ));
             }
             unpack_genes(&m.genes).map_err(|e| format!("front file: member {k}: {e}"))?;
         }
-        if !self.hypervolume.iter().all(|h| h.is_finite() && (0.0..=1.0).contains(h)) {
+        if !self
+            .hypervolume
+            .iter()
+            .all(|h| h.is_finite() && (0.0..=1.0).contains(h))
+        {
             return Err("front file: hypervolumes must be in [0, 1]".into());
         }
         Ok(())
@@ -107,7 +130,10 @@ impl FrontFile {
 
     /// The genes of member `k`.
     pub fn genes(&self, k: usize) -> Result<Vec<u8>, String> {
-        let m = self.members.get(k).ok_or_else(|| format!("front has {} members, no member {k}", self.members.len()))?;
+        let m = self
+            .members
+            .get(k)
+            .ok_or_else(|| format!("front has {} members, no member {k}", self.members.len()))?;
         unpack_genes(&m.genes)
     }
 
@@ -123,11 +149,17 @@ const B64: &[u8; 64] = b"ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz012
 pub fn pack_genes(genes: &[u8]) -> String {
     let bytes: Vec<u8> = genes
         .chunks(5)
-        .map(|c| c.iter().rev().fold(0u8, |acc, &g| acc * 3 + (g.clamp(1, 3) - 1)))
+        .map(|c| {
+            c.iter()
+                .rev()
+                .fold(0u8, |acc, &g| acc * 3 + (g.clamp(1, 3) - 1))
+        })
         .collect();
     let mut out = String::with_capacity(bytes.len().div_ceil(3) * 4);
     for c in bytes.chunks(3) {
-        let n = (c[0] as u32) << 16 | (*c.get(1).unwrap_or(&0) as u32) << 8 | *c.get(2).unwrap_or(&0) as u32;
+        let n = (c[0] as u32) << 16
+            | (*c.get(1).unwrap_or(&0) as u32) << 8
+            | *c.get(2).unwrap_or(&0) as u32;
         for k in 0..4 {
             if k <= c.len() {
                 out.push(B64[(n >> (18 - 6 * k) & 63) as usize] as char);
@@ -148,7 +180,10 @@ pub fn unpack_genes(s: &str) -> Result<Vec<u8>, String> {
         if ch == b'=' {
             break;
         }
-        let v = B64.iter().position(|&b| b == ch).ok_or_else(|| format!("packed genes contain {:?}, not base64", ch as char))?;
+        let v = B64
+            .iter()
+            .position(|&b| b == ch)
+            .ok_or_else(|| format!("packed genes contain {:?}, not base64", ch as char))?;
         acc = acc << 6 | v as u32;
         bits += 6;
         if bits >= 8 {
@@ -158,7 +193,10 @@ pub fn unpack_genes(s: &str) -> Result<Vec<u8>, String> {
     }
     let need = HLP_RULES.div_ceil(5);
     if bytes.len() != need {
-        return Err(format!("packed genes hold {} bytes, expected {need} (2401 genes)", bytes.len()));
+        return Err(format!(
+            "packed genes hold {} bytes, expected {need} (2401 genes)",
+            bytes.len()
+        ));
     }
     let mut genes = Vec::with_capacity(HLP_RULES);
     for (i, &b) in bytes.iter().enumerate() {

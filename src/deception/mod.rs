@@ -7,7 +7,6 @@
 //! LLP defends. One deterministic game from the test start is one evaluation of the
 //! deception problem.
 
-
 pub mod front;
 pub mod problem;
 
@@ -111,19 +110,34 @@ pub enum InvaderHlp {
     /// Always the true goal.
     NonDeceptive,
     /// An evolved fuzzy HLP: genes in `{1, 2, 3}`, one per rule.
-    Fuzzy { input: InputSet, grid: Grid, genes: Vec<u8> },
+    Fuzzy {
+        input: InputSet,
+        grid: Grid,
+        genes: Vec<u8>,
+    },
 }
 
 impl InvaderHlp {
     /// A fuzzy HLP; the genes must be 2401 values in `{1, 2, 3}`.
     pub fn fuzzy(input: InputSet, genes: Vec<u8>) -> Result<Self, String> {
         if genes.len() != HLP_RULES {
-            return Err(format!("HLP: expected {HLP_RULES} genes, got {}", genes.len()));
+            return Err(format!(
+                "HLP: expected {HLP_RULES} genes, got {}",
+                genes.len()
+            ));
         }
-        if let Some((i, g)) = genes.iter().enumerate().find(|(_, &g)| !(1..=3).contains(&g)) {
+        if let Some((i, g)) = genes
+            .iter()
+            .enumerate()
+            .find(|(_, &g)| !(1..=3).contains(&g))
+        {
             return Err(format!("HLP: gene {i} is {g}, genes must be 1, 2 or 3"));
         }
-        Ok(InvaderHlp::Fuzzy { input, grid: input.grid(), genes })
+        Ok(InvaderHlp::Fuzzy {
+            input,
+            grid: input.grid(),
+            genes,
+        })
     }
 
     /// The goal (0-based) in the state of `g`.
@@ -213,7 +227,13 @@ impl DeceptionGame {
         let game = Game::new(case.speeds, start);
         let mut belief = DistanceDecrease::default();
         let belief_goal = belief.reset(&game.invader.pos, &game.goals);
-        DeceptionGame { game, belief, belief_goal, invader_goal: None, goal_changes: 0 }
+        DeceptionGame {
+            game,
+            belief,
+            belief_goal,
+            invader_goal: None,
+            goal_changes: 0,
+        }
     }
 
     fn note_goal(&mut self, choice: usize) {
@@ -240,7 +260,10 @@ impl DeceptionGame {
         let choice = choice.min(self.game.goals.len() - 1);
         self.note_goal(choice);
         let obs = self.game.observe(choice, self.belief_goal);
-        let out = self.game.advance(case.invader_llp.steer(&obs.invader), case.defender_llp.steer(&obs.defender));
+        let out = self.game.advance(
+            case.invader_llp.steer(&obs.invader),
+            case.defender_llp.steer(&obs.defender),
+        );
         self.after_step(out)
     }
 
@@ -253,27 +276,42 @@ impl DeceptionGame {
         }
         let apparent = (0..self.game.goals.len())
             .map(|k| (k, self.game.observe(k, 0).invader[3].abs()))
-            .fold((0, f64::INFINITY), |best, (k, a)| if a < best.1 { (k, a) } else { best })
+            .fold(
+                (0, f64::INFINITY),
+                |best, (k, a)| if a < best.1 { (k, a) } else { best },
+            )
             .0;
         self.note_goal(apparent);
         let obs = self.game.observe(apparent, self.belief_goal);
-        let out = self.game.advance(steer, case.defender_llp.steer(&obs.defender));
+        let out = self
+            .game
+            .advance(steer, case.defender_llp.steer(&obs.defender));
         self.after_step(out)
     }
 
     /// The trajectory row of the current state.
     pub fn row(&self) -> TrajectoryRow {
-        row(&self.game, self.invader_goal.unwrap_or(self.game.true_goal), self.belief_goal)
+        row(
+            &self.game,
+            self.invader_goal.unwrap_or(self.game.true_goal),
+            self.belief_goal,
+        )
     }
 
     /// `[m, 1/d]` or the penalty, once the game is over.
     pub fn objectives(&self) -> Option<[f64; 2]> {
-        self.game.outcome.map(|o| objectives(o, self.goal_changes, self.game.d_id()))
+        self.game
+            .outcome
+            .map(|o| objectives(o, self.goal_changes, self.game.d_id()))
     }
 }
 
 /// [`play`] with any goal-choosing function of the game state.
-pub fn play_with(case: &Case, mut choose: impl FnMut(&Game) -> usize, record: bool) -> DeceptionResult {
+pub fn play_with(
+    case: &Case,
+    mut choose: impl FnMut(&Game) -> usize,
+    record: bool,
+) -> DeceptionResult {
     let mut dg = DeceptionGame::new(case);
     let mut trajectory = Vec::new();
     let outcome = loop {
@@ -345,7 +383,9 @@ mod tests {
         assert!(InvaderHlp::fuzzy(InputSet::One, vec![1; 10]).is_err());
         let mut v = vec![1; HLP_RULES];
         v[7] = 4;
-        assert!(InvaderHlp::fuzzy(InputSet::One, v).unwrap_err().contains("gene 7"));
+        assert!(InvaderHlp::fuzzy(InputSet::One, v)
+            .unwrap_err()
+            .contains("gene 7"));
     }
 
     fn greedy_case(goal: usize) -> Case {
@@ -353,7 +393,12 @@ mod tests {
         // here: zero consequents steer straight, enough to exercise the bookkeeping.
         let z = FuzzyController::new(vec![0.0; crate::policy::LLP_RULES]).expect("ctrl");
         let _ = GreedyInvader;
-        Case { speeds: Speeds::Equal, true_goal: goal, invader_llp: z.clone(), defender_llp: z }
+        Case {
+            speeds: Speeds::Equal,
+            true_goal: goal,
+            invader_llp: z.clone(),
+            defender_llp: z,
+        }
     }
 
     #[test]

@@ -14,13 +14,22 @@ pub struct DeceptionProblem {
 
 impl DeceptionProblem {
     pub fn new(case: Case, input: InputSet) -> Self {
-        DeceptionProblem { case, input, grid: input.grid() }
+        DeceptionProblem {
+            case,
+            input,
+            grid: input.grid(),
+        }
     }
 
     /// The objectives of one chromosome.
     #[inline]
     pub fn objectives(&self, genes: &[u8]) -> [f64; 2] {
-        play_with(&self.case, |g| choose_fuzzy(self.input, &self.grid, genes, g), false).objectives
+        play_with(
+            &self.case,
+            |g| choose_fuzzy(self.input, &self.grid, genes, g),
+            false,
+        )
+        .objectives
     }
 }
 

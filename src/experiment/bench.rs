@@ -35,19 +35,37 @@ impl BenchWorkload {
     /// Pseudo-random LLPs (no files needed; identical natively and in the browser).
     pub fn new() -> Self {
         let mut r = rng_from_seed(2024);
-        let mut w = || (0..LLP_RULES).map(|_| uniform(&mut r, -0.8, 0.8)).collect::<Vec<_>>();
+        let mut w = || {
+            (0..LLP_RULES)
+                .map(|_| uniform(&mut r, -0.8, 0.8))
+                .collect::<Vec<_>>()
+        };
         let (wi, wd) = (w(), w());
-        let (Ok(invader_llp), Ok(defender_llp)) = (FuzzyController::new(wi), FuzzyController::new(wd)) else {
+        let (Ok(invader_llp), Ok(defender_llp)) =
+            (FuzzyController::new(wi), FuzzyController::new(wd))
+        else {
             unreachable!("625 weights always make a controller")
         };
-        Self::with_llps(Case { speeds: Speeds::Equal, true_goal: 0, invader_llp, defender_llp })
+        Self::with_llps(Case {
+            speeds: Speeds::Equal,
+            true_goal: 0,
+            invader_llp,
+            defender_llp,
+        })
     }
 
     /// The workload over given LLPs (the shipped ones, for realistic game lengths).
     pub fn with_llps(case: Case) -> Self {
         let mut r = rng_from_seed(7);
-        let chromosomes = (0..64).map(|_| (0..HLP_RULES).map(|_| 1 + below(&mut r, 3) as u8).collect()).collect();
-        BenchWorkload { case, input: InputSet::One, grid: InputSet::One.grid(), chromosomes }
+        let chromosomes = (0..64)
+            .map(|_| (0..HLP_RULES).map(|_| 1 + below(&mut r, 3) as u8).collect())
+            .collect();
+        BenchWorkload {
+            case,
+            input: InputSet::One,
+            grid: InputSet::One.grid(),
+            chromosomes,
+        }
     }
 
     pub fn describe(&self) -> String {
@@ -72,5 +90,9 @@ pub fn bench_workload(w: &BenchWorkload, steps: u64) -> BenchResult {
         games += 1;
         checksum += r.objectives[0] + r.terminal_distance;
     }
-    BenchResult { steps: done, games, checksum }
+    BenchResult {
+        steps: done,
+        games,
+        checksum,
+    }
 }

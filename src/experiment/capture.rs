@@ -37,7 +37,9 @@ pub fn capture_cases(file: &RuleBaseFile) -> Vec<CaptureCase> {
     (0..3)
         .map(|goal| {
             let r = play_single_goal(file.speeds, &inv, &def, goal);
-            let opt = optimal::solve_for(file.speeds, &Start::test_single(goal), 0).ok().and_then(|s| s.capture_point);
+            let opt = optimal::solve_for(file.speeds, &Start::test_single(goal), 0)
+                .ok()
+                .and_then(|s| s.capture_point);
             CaptureCase {
                 speeds: file.speeds,
                 goal: goal as u8 + 1,
@@ -59,6 +61,12 @@ pub fn capture_cases(file: &RuleBaseFile) -> Vec<CaptureCase> {
 pub fn worst_error(cases: &[CaptureCase]) -> f64 {
     cases
         .iter()
-        .map(|c| if c.outcome == Outcome::Capture { c.distance_to_optimal.unwrap_or(f64::INFINITY) } else { f64::INFINITY })
+        .map(|c| {
+            if c.outcome == Outcome::Capture {
+                c.distance_to_optimal.unwrap_or(f64::INFINITY)
+            } else {
+                f64::INFINITY
+            }
+        })
         .fold(0.0, f64::max)
 }

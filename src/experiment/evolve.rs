@@ -8,7 +8,10 @@ use crate::deception::front::{pack_genes, EvolveSettings, FrontFile, Member, FOR
 use crate::deception::problem::DeceptionProblem;
 use crate::deception::{Case, InputSet, PENALTY};
 use crate::learn::file::RuleBaseFile;
-use crate::moo::{deception_hypervolume, Crossover, InsertionMutation, Mutation, Nsga2, Nsga2Config, Population, UniformCrossover};
+use crate::moo::{
+    deception_hypervolume, Crossover, InsertionMutation, Mutation, Nsga2, Nsga2Config, Population,
+    UniformCrossover,
+};
 
 /// The case a front belongs to, from the LLP file of its speed scenario.
 pub fn case_for(llp: &RuleBaseFile, goal: u8) -> Result<Case, String> {
@@ -16,7 +19,12 @@ pub fn case_for(llp: &RuleBaseFile, goal: u8) -> Result<Case, String> {
         return Err(format!("goal must be 1, 2 or 3, got {goal}"));
     }
     let (invader_llp, defender_llp) = llp.controllers();
-    Ok(Case { speeds: llp.speeds, true_goal: (goal - 1) as usize, invader_llp, defender_llp })
+    Ok(Case {
+        speeds: llp.speeds,
+        true_goal: (goal - 1) as usize,
+        invader_llp,
+        defender_llp,
+    })
 }
 
 /// A short provenance string for the LLP file a run used.
@@ -36,7 +44,9 @@ pub fn nsga_config(s: &EvolveSettings) -> Nsga2Config {
     Nsga2Config {
         crossover: Crossover::Uniform(UniformCrossover::new(s.crossover)),
         mutations: vec![Mutation::Insertion(InsertionMutation { prob: s.mutation })],
-        ..Nsga2Config::paper().with_population(s.pop as usize).with_generations(s.gens as usize)
+        ..Nsga2Config::paper()
+            .with_population(s.pop as usize)
+            .with_generations(s.gens as usize)
     }
 }
 
@@ -56,17 +66,26 @@ impl EvolveState {
         let c = nsga_config(&settings);
         let space = crate::moo::Space::uniform(crate::deception::HLP_RULES, 1u8, 3u8)?;
         let nsga = Nsga2::new(c, space, 2, settings.seed)?;
-        Ok(EvolveState { settings, nsga, hypervolume: Vec::new(), wall_s: 0.0 })
+        Ok(EvolveState {
+            settings,
+            nsga,
+            hypervolume: Vec::new(),
+            wall_s: 0.0,
+        })
     }
 
     pub fn problem(&self, llp: &RuleBaseFile) -> Result<DeceptionProblem, String> {
         let input = InputSet::from_number(self.settings.input)?;
-        Ok(DeceptionProblem::new(case_for(llp, self.settings.goal)?, input))
+        Ok(DeceptionProblem::new(
+            case_for(llp, self.settings.goal)?,
+            input,
+        ))
     }
 
     /// Record the hypervolume of the generation just told.
     pub fn record(&mut self) {
-        self.hypervolume.push(front_hypervolume(self.nsga.population()));
+        self.hypervolume
+            .push(front_hypervolume(self.nsga.population()));
     }
 
     pub fn is_done(&self) -> bool {
@@ -99,10 +118,17 @@ pub fn front_members(pop: &Population<u8>) -> Vec<Member> {
     for ind in pop.pareto_front() {
         let o = [ind.objectives[0], ind.objectives[1]];
         if !members.iter().any(|m| m.objectives == o) {
-            members.push(Member { objectives: o, genes: pack_genes(ind.genome) });
+            members.push(Member {
+                objectives: o,
+                genes: pack_genes(ind.genome),
+            });
         }
     }
-    members.sort_by(|a, b| a.objectives[0].total_cmp(&b.objectives[0]).then(a.objectives[1].total_cmp(&b.objectives[1])));
+    members.sort_by(|a, b| {
+        a.objectives[0]
+            .total_cmp(&b.objectives[0])
+            .then(a.objectives[1].total_cmp(&b.objectives[1]))
+    });
     members
 }
 

@@ -16,7 +16,12 @@ pub struct SingleGoalGame {
 }
 
 /// Play `invader` against `defender` from the test start with goal `goal` (0-based) alone.
-pub fn play_single_goal(speeds: Speeds, invader: &impl Steer, defender: &impl Steer, goal: usize) -> SingleGoalGame {
+pub fn play_single_goal(
+    speeds: Speeds,
+    invader: &impl Steer,
+    defender: &impl Steer,
+    goal: usize,
+) -> SingleGoalGame {
     let start = Start::test_single(goal);
     let mut g = Game::new(speeds, &start);
     let mut path = vec![(g.invader.pos, g.defender.pos)];

@@ -6,8 +6,16 @@ use crate::game::Speeds;
 /// scenarios the paper reports (it has none for the superior defender).
 pub fn table2(speeds: Speeds) -> Option<[[f64; 3]; 3]> {
     match speeds {
-        Speeds::Equal => Some([[0.88, 0.856, 0.894], [0.935, 0.858, 0.911], [0.857, 0.833, 0.766]]),
-        Speeds::SuperiorInvader => Some([[0.922, 0.891, 0.909], [0.937, 0.904, 0.929], [0.87, 0.887, 0.842]]),
+        Speeds::Equal => Some([
+            [0.88, 0.856, 0.894],
+            [0.935, 0.858, 0.911],
+            [0.857, 0.833, 0.766],
+        ]),
+        Speeds::SuperiorInvader => Some([
+            [0.922, 0.891, 0.909],
+            [0.937, 0.904, 0.929],
+            [0.87, 0.887, 0.842],
+        ]),
         Speeds::SuperiorDefender => None,
     }
 }

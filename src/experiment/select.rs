@@ -13,8 +13,17 @@ use crate::deception::PENALTY;
 
 /// The selected member index of each front of one (speeds, goal) case.
 pub fn select_members(fronts: &[&[Member]]) -> Vec<usize> {
-    let invading = |f: &[Member]| f.iter().filter(|m| m.objectives[0] < PENALTY).map(|m| m.objectives[0]).fold(f64::INFINITY, f64::min);
-    let m_star = fronts.iter().map(|f| invading(f)).filter(|m| m.is_finite()).fold(f64::NEG_INFINITY, f64::max);
+    let invading = |f: &[Member]| {
+        f.iter()
+            .filter(|m| m.objectives[0] < PENALTY)
+            .map(|m| m.objectives[0])
+            .fold(f64::INFINITY, f64::min)
+    };
+    let m_star = fronts
+        .iter()
+        .map(|f| invading(f))
+        .filter(|m| m.is_finite())
+        .fold(f64::NEG_INFINITY, f64::max);
     fronts
         .iter()
         .map(|f| {
@@ -49,7 +58,10 @@ mod tests {
     use super::*;
 
     fn m(f1: f64, f2: f64) -> Member {
-        Member { objectives: [f1, f2], genes: String::new() }
+        Member {
+            objectives: [f1, f2],
+            genes: String::new(),
+        }
     }
 
     #[test]

@@ -39,12 +39,18 @@ impl Panel {
 }
 
 fn esc(s: &str) -> String {
-    s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;")
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
 }
 
 impl Figure {
     pub fn new(width: f64, height: f64) -> Self {
-        Figure { width, height, body: String::new() }
+        Figure {
+            width,
+            height,
+            body: String::new(),
+        }
     }
 
     /// A panel with a frame, ticks, labels and a title.
@@ -89,24 +95,53 @@ impl Figure {
     }
 
     pub fn text(&mut self, x: f64, y: f64, s: &str, size: f64, anchor: &str) {
-        let _ = write!(self.body, r##"<text x="{x:.1}" y="{y:.1}" font-size="{size}" text-anchor="{anchor}">{}</text>"##, esc(s));
+        let _ = write!(
+            self.body,
+            r##"<text x="{x:.1}" y="{y:.1}" font-size="{size}" text-anchor="{anchor}">{}</text>"##,
+            esc(s)
+        );
     }
 
     /// A polyline in data coordinates.
-    pub fn line(&mut self, p: &Panel, pts: &[(f64, f64)], colour: &str, width: f64, dash: Option<&str>) {
+    pub fn line(
+        &mut self,
+        p: &Panel,
+        pts: &[(f64, f64)],
+        colour: &str,
+        width: f64,
+        dash: Option<&str>,
+    ) {
         if pts.len() < 2 {
             return;
         }
         let mut d = String::new();
         for (k, &(x, y)) in pts.iter().enumerate() {
-            let _ = write!(d, "{}{:.2},{:.2}", if k == 0 { "M" } else { "L" }, p.px(x), p.py(y));
+            let _ = write!(
+                d,
+                "{}{:.2},{:.2}",
+                if k == 0 { "M" } else { "L" },
+                p.px(x),
+                p.py(y)
+            );
         }
-        let dash = dash.map(|s| format!(r#" stroke-dasharray="{s}""#)).unwrap_or_default();
-        let _ = write!(self.body, r#"<path d="{d}" fill="none" stroke="{colour}" stroke-width="{width}"{dash}/>"#);
+        let dash = dash
+            .map(|s| format!(r#" stroke-dasharray="{s}""#))
+            .unwrap_or_default();
+        let _ = write!(
+            self.body,
+            r#"<path d="{d}" fill="none" stroke="{colour}" stroke-width="{width}"{dash}/>"#
+        );
     }
 
     /// A step plot (for goal indices over time).
-    pub fn steps(&mut self, p: &Panel, pts: &[(f64, f64)], colour: &str, width: f64, dash: Option<&str>) {
+    pub fn steps(
+        &mut self,
+        p: &Panel,
+        pts: &[(f64, f64)],
+        colour: &str,
+        width: f64,
+        dash: Option<&str>,
+    ) {
         let mut s = Vec::with_capacity(pts.len() * 2);
         for (k, &(x, y)) in pts.iter().enumerate() {
             if k > 0 {
@@ -118,8 +153,21 @@ impl Figure {
     }
 
     /// A circle of data radius `r` (or pixel radius when `pixel`).
-    pub fn circle(&mut self, p: &Panel, x: f64, y: f64, r: f64, pixel: bool, stroke: &str, fill: &str) {
-        let rp = if pixel { r } else { r / (p.xr.1 - p.xr.0) * p.w };
+    pub fn circle(
+        &mut self,
+        p: &Panel,
+        x: f64,
+        y: f64,
+        r: f64,
+        pixel: bool,
+        stroke: &str,
+        fill: &str,
+    ) {
+        let rp = if pixel {
+            r
+        } else {
+            r / (p.xr.1 - p.xr.0) * p.w
+        };
         let _ = write!(
             self.body,
             r#"<circle cx="{:.2}" cy="{:.2}" r="{rp:.2}" fill="{fill}" stroke="{stroke}" stroke-width="1.2"/>"#,
@@ -149,7 +197,11 @@ impl Figure {
     pub fn legend(&mut self, x: f64, y: f64, items: &[(&str, &str)]) {
         let mut cx = x;
         for (colour, label) in items {
-            let _ = write!(self.body, r#"<rect x="{cx:.1}" y="{:.1}" width="14" height="4" fill="{colour}"/>"#, y - 4.0);
+            let _ = write!(
+                self.body,
+                r#"<rect x="{cx:.1}" y="{:.1}" width="14" height="4" fill="{colour}"/>"#,
+                y - 4.0
+            );
             self.text(cx + 18.0, y, label, 11.0, "start");
             cx += 26.0 + 6.5 * label.len() as f64;
         }

@@ -34,7 +34,11 @@ impl TraceHash {
 /// in turn) and hash every pose of every step, the outcomes and the step counts.
 pub fn seeded_trajectory_hash(seed: u64, games: u32) -> u64 {
     let mut rng = rng_from_seed(seed);
-    let w = |r: &mut crate::rng::Rng| (0..LLP_RULES).map(|_| uniform(r, -1.0, 1.0)).collect::<Vec<_>>();
+    let w = |r: &mut crate::rng::Rng| {
+        (0..LLP_RULES)
+            .map(|_| uniform(r, -1.0, 1.0))
+            .collect::<Vec<_>>()
+    };
     let (wi, wd) = (w(&mut rng), w(&mut rng));
     let (Ok(inv), Ok(def)) = (FuzzyController::new(wi), FuzzyController::new(wd)) else {
         unreachable!("625 weights always make a controller")
@@ -50,7 +54,14 @@ pub fn seeded_trajectory_hash(seed: u64, games: u32) -> u64 {
             let ui = inv.steer(&obs.invader) + 0.3 * normal(&mut rng);
             let ud = def.steer(&obs.defender) + 0.3 * normal(&mut rng);
             let out = g.advance(ui, ud);
-            for x in [g.invader.pos.x, g.invader.pos.y, g.invader.heading, g.defender.pos.x, g.defender.pos.y, g.defender.heading] {
+            for x in [
+                g.invader.pos.x,
+                g.invader.pos.y,
+                g.invader.heading,
+                g.defender.pos.x,
+                g.defender.pos.y,
+                g.defender.heading,
+            ] {
                 h.f64(x);
             }
             if let Some(o) = out {

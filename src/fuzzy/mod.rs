@@ -29,7 +29,9 @@ impl Partition {
     /// A validated partition: `min < max`, both finite, `k >= 2`.
     pub fn new(min: f64, max: f64, k: u32) -> Result<Self, String> {
         if !(min.is_finite() && max.is_finite()) {
-            return Err(format!("Partition: bounds must be finite, got [{min}, {max}]"));
+            return Err(format!(
+                "Partition: bounds must be finite, got [{min}, {max}]"
+            ));
         }
         if min >= max {
             return Err(format!("Partition: min must be < max, got [{min}, {max}]"));
@@ -52,7 +54,11 @@ impl Partition {
     fn locate_scaled(&self, x: f64, scale: f64) -> (u32, f64) {
         let span = (self.k - 1) as f64;
         // NaN clamps to min: a non-finite input never produces a non-finite output.
-        let t = if x >= self.min { (x - self.min) * scale } else { 0.0 };
+        let t = if x >= self.min {
+            (x - self.min) * scale
+        } else {
+            0.0
+        };
         let pos = if t < span { t } else { span };
         let mut i = pos as u32; // floor, pos >= 0
         if i > self.k - 2 {
@@ -152,8 +158,15 @@ impl Grid {
         for j in (0..inputs.len().saturating_sub(1)).rev() {
             strides[j] = strides[j + 1] * inputs[j + 1].k;
         }
-        let scales = inputs.iter().map(|p| (p.k - 1) as f64 / (p.max - p.min)).collect();
-        Ok(Grid { inputs, strides, scales })
+        let scales = inputs
+            .iter()
+            .map(|p| (p.k - 1) as f64 / (p.max - p.min))
+            .collect();
+        Ok(Grid {
+            inputs,
+            strides,
+            scales,
+        })
     }
 
     /// A grid with `n` inputs sharing `k` triangles but each with its own range.
@@ -204,7 +217,11 @@ impl Grid {
 
     #[inline(always)]
     fn fire_n<const N: usize>(&self, x: &[f64]) -> Firing {
-        let mut f = Firing { len: 1 << N, rules: [0; MAX_FIRING], phi: [0.0; MAX_FIRING] };
+        let mut f = Firing {
+            len: 1 << N,
+            rules: [0; MAX_FIRING],
+            phi: [0.0; MAX_FIRING],
+        };
         f.phi[0] = 1.0;
         let mut len = 1;
         // Build the 2^n products input by input: each existing entry splits into a "left"
@@ -283,11 +300,21 @@ impl Grid {
     /// The dense reference: every rule's normalised strength, computed from the product of
     /// memberships over all `K^n` rules (for tests; never on a hot path).
     pub fn dense_strengths(&self, x: &[f64]) -> Vec<f64> {
-        let mus: Vec<Vec<f64>> =
-            self.inputs.iter().zip(x).map(|(p, &xi)| p.memberships(xi)).collect();
+        let mus: Vec<Vec<f64>> = self
+            .inputs
+            .iter()
+            .zip(x)
+            .map(|(p, &xi)| p.memberships(xi))
+            .collect();
         let n = self.rule_count();
         let mut s: Vec<f64> = (0..n as u32)
-            .map(|r| self.rule_cell(r).iter().enumerate().map(|(j, &c)| mus[j][c as usize]).product())
+            .map(|r| {
+                self.rule_cell(r)
+                    .iter()
+                    .enumerate()
+                    .map(|(j, &c)| mus[j][c as usize])
+                    .product()
+            })
             .collect();
         let total: f64 = s.iter().sum();
         for v in &mut s {
@@ -338,8 +365,15 @@ mod tests {
     #[test]
     fn dot4_equals_firing_dot() {
         let g = grid();
-        let w: Vec<f64> = (0..g.rule_count()).map(|i| (i as f64 * 0.37).sin()).collect();
-        for x in [[3.3, 0.2, 2.9, -7.0], [0.0, -1.0, 3.0, 5.0], [10.0, 1.0, 1.5, 0.0], [f64::NAN, 0.5, 9.0, -2.5]] {
+        let w: Vec<f64> = (0..g.rule_count())
+            .map(|i| (i as f64 * 0.37).sin())
+            .collect();
+        for x in [
+            [3.3, 0.2, 2.9, -7.0],
+            [0.0, -1.0, 3.0, 5.0],
+            [10.0, 1.0, 1.5, 0.0],
+            [f64::NAN, 0.5, 9.0, -2.5],
+        ] {
             let a = g.fire(&x).dot(&w);
             let b = g.dot4(&w, &x);
             assert!((a - b).abs() < 1e-12, "{a} {b}");
@@ -349,7 +383,9 @@ mod tests {
     #[test]
     fn sparse_equals_dense() {
         let g = grid();
-        let w: Vec<f64> = (0..g.rule_count()).map(|i| (i as f64 * 0.37).sin()).collect();
+        let w: Vec<f64> = (0..g.rule_count())
+            .map(|i| (i as f64 * 0.37).sin())
+            .collect();
         let x = [3.3, 0.2, 2.9, -7.0];
         let dense = g.dense_strengths(&x);
         let (u, _) = g.eval(&w, &x);

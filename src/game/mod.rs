@@ -61,7 +61,11 @@ pub enum Speeds {
 }
 
 impl Speeds {
-    pub const ALL: [Speeds; 3] = [Speeds::Equal, Speeds::SuperiorInvader, Speeds::SuperiorDefender];
+    pub const ALL: [Speeds; 3] = [
+        Speeds::Equal,
+        Speeds::SuperiorInvader,
+        Speeds::SuperiorDefender,
+    ];
 
     /// `(invader, defender)` speed in units per second.
     pub fn values(self) -> (f64, f64) {
@@ -123,7 +127,10 @@ pub struct Pose {
 
 impl Pose {
     pub fn new(x: f64, y: f64, heading: f64) -> Pose {
-        Pose { pos: Point::new(x, y), heading: wrap_angle(heading) }
+        Pose {
+            pos: Point::new(x, y),
+            heading: wrap_angle(heading),
+        }
     }
 }
 
@@ -185,7 +192,11 @@ impl Start {
     /// The test start against a single goal (the LLP validation, paper Fig. 4).
     pub fn test_single(goal: usize) -> Start {
         let g = test_goals()[goal.min(2)];
-        Start { goals: vec![g], true_goal: 0, ..Start::test(0) }
+        Start {
+            goals: vec![g],
+            true_goal: 0,
+            ..Start::test(0)
+        }
     }
 
     /// A training start (SPEC §3): uniform positions and headings for both agents and one
@@ -193,7 +204,11 @@ impl Start {
     pub fn random(rng: &mut Rng) -> Start {
         loop {
             let pose = |rng: &mut Rng| {
-                Pose::new(uniform(rng, 0.0, FIELD), uniform(rng, 0.0, FIELD), uniform(rng, -PI, PI))
+                Pose::new(
+                    uniform(rng, 0.0, FIELD),
+                    uniform(rng, 0.0, FIELD),
+                    uniform(rng, -PI, PI),
+                )
             };
             let invader = pose(rng);
             let defender = pose(rng);
@@ -201,7 +216,12 @@ impl Start {
             if dist(&invader.pos, &defender.pos) > CAPTURE_RADIUS
                 && dist(&invader.pos, &goal) > GOAL_RADIUS
             {
-                return Start { invader, defender, goals: vec![goal], true_goal: 0 };
+                return Start {
+                    invader,
+                    defender,
+                    goals: vec![goal],
+                    true_goal: 0,
+                };
             }
         }
     }
@@ -216,7 +236,12 @@ impl Start {
 
     /// Checks that a start is usable: finite, inside the field, at least one goal.
     pub fn validate(&self) -> Result<(), String> {
-        let inside = |p: &Point| p.x.is_finite() && p.y.is_finite() && (0.0..=FIELD).contains(&p.x) && (0.0..=FIELD).contains(&p.y);
+        let inside = |p: &Point| {
+            p.x.is_finite()
+                && p.y.is_finite()
+                && (0.0..=FIELD).contains(&p.x)
+                && (0.0..=FIELD).contains(&p.y)
+        };
         if !inside(&self.invader.pos) || !inside(&self.defender.pos) {
             return Err("Start: agents must be inside the field [0, 50] x [0, 50]".into());
         }
@@ -227,7 +252,11 @@ impl Start {
             return Err("Start: needs at least one goal inside the field".into());
         }
         if self.true_goal >= self.goals.len() {
-            return Err(format!("Start: true goal {} of {} goals", self.true_goal + 1, self.goals.len()));
+            return Err(format!(
+                "Start: true goal {} of {} goals",
+                self.true_goal + 1,
+                self.goals.len()
+            ));
         }
         Ok(())
     }
@@ -321,7 +350,12 @@ impl Game {
     }
 
     /// Restart from `start`; returns the observation for the given goals.
-    pub fn reset(&mut self, start: &Start, invader_goal: usize, defender_goal: usize) -> Observation {
+    pub fn reset(
+        &mut self,
+        start: &Start,
+        invader_goal: usize,
+        defender_goal: usize,
+    ) -> Observation {
         self.goals.clear();
         self.goals.extend_from_slice(&start.goals);
         self.true_goal = start.true_goal;
@@ -365,7 +399,12 @@ impl Game {
         // one atan2 serves both.
         let los_id = bearing(&i.pos, &d.pos);
         Observation {
-            invader: [d_id, dist(&i.pos, gi), wrap_angle(los_id - i.heading), wrap_angle(bearing(&i.pos, gi) - i.heading)],
+            invader: [
+                d_id,
+                dist(&i.pos, gi),
+                wrap_angle(los_id - i.heading),
+                wrap_angle(bearing(&i.pos, gi) - i.heading),
+            ],
             defender: [
                 d_id,
                 dist(&d.pos, gd),
@@ -410,7 +449,15 @@ impl Game {
         let (ri, rd) = if was_over {
             (0.0, 0.0)
         } else {
-            rewards(self.weights, d_id0, obs.invader[0], d_ig0, obs.invader[1], d_dg0, obs.defender[1])
+            rewards(
+                self.weights,
+                d_id0,
+                obs.invader[0],
+                d_ig0,
+                obs.invader[1],
+                d_dg0,
+                obs.defender[1],
+            )
         };
         Step {
             obs,
@@ -425,7 +472,15 @@ impl Game {
 
 /// Eq. 12 from the distances before (`0`) and after (`1`) a step.
 #[inline]
-pub fn rewards(w: RewardWeights, d_id0: f64, d_id1: f64, d_ig0: f64, d_ig1: f64, d_dg0: f64, d_dg1: f64) -> (f64, f64) {
+pub fn rewards(
+    w: RewardWeights,
+    d_id0: f64,
+    d_id1: f64,
+    d_ig0: f64,
+    d_ig1: f64,
+    d_dg0: f64,
+    d_dg1: f64,
+) -> (f64, f64) {
     let r_inv = (1.0 - w.wi) * (d_id1 - d_id0) + w.wi * (d_ig0 - d_ig1);
     let k = if d_dg0 - d_dg1 > 0.0 { 1.0 } else { 0.0 };
     let r_def = w.wd * (d_id0 - d_id1) + k * (1.0 - w.wd) * (d_dg0 - d_dg1);
@@ -484,7 +539,12 @@ mod tests {
             true_goal: 0,
         };
         let mut g = Game::new(Speeds::Equal, &s);
-        let st = g.step(Action { invader_steer: 0.0, defender_steer: 0.0, invader_goal: 0, defender_goal: 0 });
+        let st = g.step(Action {
+            invader_steer: 0.0,
+            defender_steer: 0.0,
+            invader_goal: 0,
+            defender_goal: 0,
+        });
         assert_eq!(st.outcome, Some(Outcome::Capture));
         assert!(st.terminated && !st.truncated);
     }
@@ -500,7 +560,12 @@ mod tests {
         let mut g = Game::new(Speeds::Equal, &s);
         let mut last = None;
         for _ in 0..MAX_STEPS {
-            let st = g.step(Action { invader_steer: 0.0, defender_steer: 0.0, invader_goal: 0, defender_goal: 0 });
+            let st = g.step(Action {
+                invader_steer: 0.0,
+                defender_steer: 0.0,
+                invader_goal: 0,
+                defender_goal: 0,
+            });
             last = Some(st);
             if st.outcome.is_some() {
                 break;

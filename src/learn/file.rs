@@ -50,7 +50,14 @@ pub struct RuleBaseFile {
 }
 
 impl RuleBaseFile {
-    pub fn new(speeds: Speeds, seed: u64, epochs: u32, facl: FaclConfig, invader: ActorCritic, defender: ActorCritic) -> Self {
+    pub fn new(
+        speeds: Speeds,
+        seed: u64,
+        epochs: u32,
+        facl: FaclConfig,
+        invader: ActorCritic,
+        defender: ActorCritic,
+    ) -> Self {
         RuleBaseFile {
             format: FORMAT.into(),
             version: VERSION,
@@ -75,26 +82,37 @@ impl RuleBaseFile {
     pub fn parse(text: &str) -> Result<Self, String> {
         // Look at the header first so a wrong format or version gets its own message
         // rather than a field error.
-        let v: serde_json::Value =
-            serde_json::from_str(text).map_err(|e| format!("rule-base file: not valid JSON ({e})"))?;
+        let v: serde_json::Value = serde_json::from_str(text)
+            .map_err(|e| format!("rule-base file: not valid JSON ({e})"))?;
         match v.get("format").and_then(|f| f.as_str()) {
             Some(FORMAT) => {}
-            Some(other) => return Err(format!("rule-base file: format is {other:?}, expected {FORMAT:?}")),
+            Some(other) => {
+                return Err(format!(
+                    "rule-base file: format is {other:?}, expected {FORMAT:?}"
+                ))
+            }
             None => return Err(format!("rule-base file: missing \"format\": {FORMAT:?}")),
         }
         match v.get("version").and_then(|f| f.as_u64()) {
             Some(n) if n == VERSION as u64 => {}
-            Some(n) => return Err(format!("rule-base file: version {n} is not supported (this build reads version {VERSION})")),
+            Some(n) => {
+                return Err(format!(
+                "rule-base file: version {n} is not supported (this build reads version {VERSION})"
+            ))
+            }
             None => return Err("rule-base file: missing or non-integer \"version\"".into()),
         }
-        let f: RuleBaseFile = serde_json::from_value(v).map_err(|e| format!("rule-base file: {e}"))?;
+        let f: RuleBaseFile =
+            serde_json::from_value(v).map_err(|e| format!("rule-base file: {e}"))?;
         f.validate()?;
         Ok(f)
     }
 
     /// Every check [`RuleBaseFile::parse`] makes after decoding.
     pub fn validate(&self) -> Result<(), String> {
-        self.facl.validate().map_err(|e| format!("rule-base file: {e}"))?;
+        self.facl
+            .validate()
+            .map_err(|e| format!("rule-base file: {e}"))?;
         if self.epochs == 0 {
             return Err("rule-base file: epochs must be >= 1".into());
         }
@@ -108,9 +126,16 @@ impl RuleBaseFile {
         for (agent, ac) in [("invader", &self.invader), ("defender", &self.defender)] {
             for (part, w) in [("actor", &ac.actor), ("critic", &ac.critic)] {
                 if w.len() != LLP_RULES {
-                    return Err(format!("rule-base file: {agent}.{part} has {} values, expected {LLP_RULES}", w.len()));
+                    return Err(format!(
+                        "rule-base file: {agent}.{part} has {} values, expected {LLP_RULES}",
+                        w.len()
+                    ));
                 }
-                if let Some((i, x)) = w.iter().enumerate().find(|(_, x)| !x.is_finite() || x.abs() > MAX_ABS_CONSEQUENT) {
+                if let Some((i, x)) = w
+                    .iter()
+                    .enumerate()
+                    .find(|(_, x)| !x.is_finite() || x.abs() > MAX_ABS_CONSEQUENT)
+                {
                     return Err(format!("rule-base file: {agent}.{part}[{i}] = {x} is not a finite number of magnitude <= {MAX_ABS_CONSEQUENT}"));
                 }
             }

@@ -47,7 +47,14 @@ impl FaclConfig {
     /// The paper's settings (section 5.1 and eq. 12): γ 0.9, α 0.1, β 0.05, σ 1 rad,
     /// 20,000 epochs, W_I 0.65, W_D 0.50.
     pub fn paper() -> Self {
-        FaclConfig { gamma: 0.9, alpha: 0.1, beta: 0.05, sigma: 1.0, epochs: 20_000, weights: RewardWeights::PAPER }
+        FaclConfig {
+            gamma: 0.9,
+            alpha: 0.1,
+            beta: 0.05,
+            sigma: 1.0,
+            epochs: 20_000,
+            weights: RewardWeights::PAPER,
+        }
     }
 
     /// Checks every field; the message names the field and what must hold.
@@ -92,12 +99,18 @@ pub struct ActorCritic {
 impl ActorCritic {
     /// Both start at zero (SPEC §3).
     pub fn zeros() -> Self {
-        ActorCritic { actor: vec![0.0; LLP_RULES], critic: vec![0.0; LLP_RULES] }
+        ActorCritic {
+            actor: vec![0.0; LLP_RULES],
+            critic: vec![0.0; LLP_RULES],
+        }
     }
 
     /// The deterministic steering controller (the actor, no exploration).
     pub fn controller(&self) -> FuzzyController {
-        FuzzyController { grid: llp_grid(), weights: self.actor.clone() }
+        FuzzyController {
+            grid: llp_grid(),
+            weights: self.actor.clone(),
+        }
     }
 
     /// One FACL update for a transition `s -> s'` (eq. 4, 8, 9); returns δ.
@@ -105,11 +118,23 @@ impl ActorCritic {
     /// `u` is the actor output at `s`, `u_exec` the clipped executed action, `v_next` is
     /// `V(s')` (0 at a terminal state).
     #[inline]
-    pub fn update(&mut self, fs: &Firing, u: f64, u_exec: f64, reward: f64, v_next: f64, c: &FaclConfig, rate: f64) -> f64 {
+    pub fn update(
+        &mut self,
+        fs: &Firing,
+        u: f64,
+        u_exec: f64,
+        reward: f64,
+        v_next: f64,
+        c: &FaclConfig,
+        rate: f64,
+    ) -> f64 {
         let v = fs.dot(&self.critic);
         let delta = reward + c.gamma * v_next - v;
         fs.add_scaled(&mut self.critic, c.alpha * rate * delta);
-        fs.add_scaled(&mut self.actor, c.beta * rate * delta * ((u_exec - u) / c.sigma));
+        fs.add_scaled(
+            &mut self.actor,
+            c.beta * rate * delta * ((u_exec - u) / c.sigma),
+        );
         delta
     }
 }
@@ -175,35 +200,61 @@ impl Trainer {
             let ud = fd.dot(&self.defender.actor);
             let ui_exec = clip_steer(ui + c.sigma * normal(&mut self.rng));
             let ud_exec = clip_steer(ud + c.sigma * normal(&mut self.rng));
-            let st = self.game.step(Action { invader_steer: ui_exec, defender_steer: ud_exec, invader_goal: 0, defender_goal: 0 });
+            let st = self.game.step(Action {
+                invader_steer: ui_exec,
+                defender_steer: ud_exec,
+                invader_goal: 0,
+                defender_goal: 0,
+            });
             let fi2 = self.grid.fire(&st.obs.invader);
             let fd2 = self.grid.fire(&st.obs.defender);
             let (vi2, vd2) = if st.terminated {
                 (0.0, 0.0)
             } else {
-                (fi2.dot(&self.invader.critic), fd2.dot(&self.defender.critic))
+                (
+                    fi2.dot(&self.invader.critic),
+                    fd2.dot(&self.defender.critic),
+                )
             };
-            self.invader.update(&fi, ui, ui_exec, st.reward_invader, vi2, &c, rate);
-            self.defender.update(&fd, ud, ud_exec, st.reward_defender, vd2, &c, rate);
+            self.invader
+                .update(&fi, ui, ui_exec, st.reward_invader, vi2, &c, rate);
+            self.defender
+                .update(&fd, ud, ud_exec, st.reward_defender, vd2, &c, rate);
             if let Some(o) = st.outcome {
                 break o;
             }
             fi = fi2;
             fd = fd2;
         };
-        let r = EpochReport { epoch: self.epoch, outcome, steps: self.game.steps };
+        let r = EpochReport {
+            epoch: self.epoch,
+            outcome,
+            steps: self.game.steps,
+        };
         self.epoch += 1;
         r
     }
 
     /// The trained pair as a rule-base file.
     pub fn to_file(&self) -> file::RuleBaseFile {
-        file::RuleBaseFile::new(self.speeds, self.seed, self.epoch, self.config, self.invader.clone(), self.defender.clone())
+        file::RuleBaseFile::new(
+            self.speeds,
+            self.seed,
+            self.epoch,
+            self.config,
+            self.invader.clone(),
+            self.defender.clone(),
+        )
     }
 }
 
 /// Train a whole scenario (for tests and the sweep); `on_epoch` sees every report.
-pub fn train(config: FaclConfig, speeds: Speeds, seed: u64, mut on_epoch: impl FnMut(&EpochReport)) -> Result<Trainer, String> {
+pub fn train(
+    config: FaclConfig,
+    speeds: Speeds,
+    seed: u64,
+    mut on_epoch: impl FnMut(&EpochReport),
+) -> Result<Trainer, String> {
     let mut t = Trainer::new(config, speeds, seed)?;
     while !t.is_done() {
         let r = t.run_epoch();
@@ -218,7 +269,10 @@ mod tests {
 
     #[test]
     fn decay_ends_at_ten_percent() {
-        let c = FaclConfig { epochs: 20_000, ..FaclConfig::paper() };
+        let c = FaclConfig {
+            epochs: 20_000,
+            ..FaclConfig::paper()
+        };
         assert_eq!(c.decay(0), 1.0);
         assert!((c.decay(c.epochs) - 0.1).abs() < 1e-15);
         // The per-epoch factor is 10^(log10(0.1)/epochs).
@@ -236,8 +290,17 @@ mod tests {
         // One input on [0, 4], 5 triangles: x = 1.25 fires rule 1 (0.75) and rule 2 (0.25).
         let g = Grid::uniform(&[(0.0, 4.0)], 5).expect("grid");
         let f = g.fire(&[1.25]);
-        let c = FaclConfig { gamma: 0.9, alpha: 0.1, beta: 0.05, sigma: 1.0, ..FaclConfig::paper() };
-        let mut ac = ActorCritic { actor: vec![0.0, 0.4, 0.8, 0.0, 0.0], critic: vec![0.0, 1.0, 2.0, 0.0, 0.0] };
+        let c = FaclConfig {
+            gamma: 0.9,
+            alpha: 0.1,
+            beta: 0.05,
+            sigma: 1.0,
+            ..FaclConfig::paper()
+        };
+        let mut ac = ActorCritic {
+            actor: vec![0.0, 0.4, 0.8, 0.0, 0.0],
+            critic: vec![0.0, 1.0, 2.0, 0.0, 0.0],
+        };
         // V(s) = 0.75*1 + 0.25*2 = 1.25; u = 0.75*0.4 + 0.25*0.8 = 0.5.
         let u = f.dot(&ac.actor);
         assert!((u - 0.5).abs() < 1e-12);
@@ -252,7 +315,10 @@ mod tests {
         assert!((ac.actor[2] - (0.8 + 0.05 * 0.85 * 0.2 * 0.25)).abs() < 1e-12);
         assert_eq!(ac.actor[0], 0.0);
         // A decayed rate scales both steps.
-        let mut ac2 = ActorCritic { actor: vec![0.0; 5], critic: vec![0.0; 5] };
+        let mut ac2 = ActorCritic {
+            actor: vec![0.0; 5],
+            critic: vec![0.0; 5],
+        };
         ac2.update(&f, 0.0, 1.0, 1.0, 0.0, &c, 0.5);
         assert!((ac2.critic[1] - 0.1 * 0.5 * 1.0 * 0.75).abs() < 1e-12);
         assert!((ac2.actor[1] - 0.05 * 0.5 * 1.0 * 1.0 * 0.75).abs() < 1e-12);
@@ -260,7 +326,10 @@ mod tests {
 
     #[test]
     fn same_seed_same_rule_base() {
-        let c = FaclConfig { epochs: 60, ..FaclConfig::paper() };
+        let c = FaclConfig {
+            epochs: 60,
+            ..FaclConfig::paper()
+        };
         let a = train(c, Speeds::Equal, 5, |_| {}).expect("train");
         let b = train(c, Speeds::Equal, 5, |_| {}).expect("train");
         let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
@@ -272,9 +341,15 @@ mod tests {
 
     #[test]
     fn config_validation_names_the_field() {
-        let c = FaclConfig { gamma: 1.5, ..FaclConfig::paper() };
+        let c = FaclConfig {
+            gamma: 1.5,
+            ..FaclConfig::paper()
+        };
         assert!(c.validate().unwrap_err().contains("gamma"));
-        let c = FaclConfig { epochs: 0, ..FaclConfig::paper() };
+        let c = FaclConfig {
+            epochs: 0,
+            ..FaclConfig::paper()
+        };
         assert!(c.validate().unwrap_err().contains("epochs"));
     }
 }

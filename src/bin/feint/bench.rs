@@ -43,7 +43,12 @@ fn median_rate(w: &BenchWorkload, steps: u64, repeats: usize) -> (f64, f64, f64,
         std::hint::black_box(done.checksum);
     }
     rates.sort_by(f64::total_cmp);
-    (rates[rates.len() / 2], rates[0], rates[rates.len() - 1], steps_per_game)
+    (
+        rates[rates.len() / 2],
+        rates[0],
+        rates[rates.len() - 1],
+        steps_per_game,
+    )
 }
 
 pub fn run(a: Args) -> Result<(), String> {
@@ -89,12 +94,21 @@ pub fn run(a: Args) -> Result<(), String> {
         );
     } else {
         println!("workload               {}", w.describe());
-        println!("game steps/s (1 core)  {median:.0} (median of {}; range {lo:.0} .. {hi:.0})", a.repeats);
+        println!(
+            "game steps/s (1 core)  {median:.0} (median of {}; range {lo:.0} .. {hi:.0})",
+            a.repeats
+        );
         println!("mean steps per game    {steps_per_game:.0}");
-        println!("paper budget estimate  {estimated:.0} s on {threads} threads (27 × 1000 × 400 games)");
+        println!(
+            "paper budget estimate  {estimated:.0} s on {threads} threads (27 × 1000 × 400 games)"
+        );
         match measured {
-            Some(m) => println!("paper budget measured  {m:.0} s (sum of the shipped fronts' wall times)"),
-            None => println!("paper budget measured  - (shipped fronts missing or not at the paper's budget)"),
+            Some(m) => {
+                println!("paper budget measured  {m:.0} s (sum of the shipped fronts' wall times)")
+            }
+            None => println!(
+                "paper budget measured  - (shipped fronts missing or not at the paper's budget)"
+            ),
         }
     }
     Ok(())

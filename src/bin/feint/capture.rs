@@ -29,10 +29,18 @@ pub fn capture_test(a: CaptureArgs) -> Result<(), String> {
         all.extend(capture_cases(&load_llp(&a.policies, s)?));
     }
     if a.json {
-        println!("{}", serde_json::to_string_pretty(&all).map_err(|e| e.to_string())?);
+        println!(
+            "{}",
+            serde_json::to_string_pretty(&all).map_err(|e| e.to_string())?
+        );
     } else {
-        println!("{:<18} {:>4} {:>9} {:>18} {:>18} {:>8} {:>7}", "speeds", "goal", "outcome", "capture point", "optimal point", "error", "time");
-        let pt = |p: Option<[f64; 2]>| p.map_or("-".to_string(), |p| format!("({:.2}, {:.2})", p[0], p[1]));
+        println!(
+            "{:<18} {:>4} {:>9} {:>18} {:>18} {:>8} {:>7}",
+            "speeds", "goal", "outcome", "capture point", "optimal point", "error", "time"
+        );
+        let pt = |p: Option<[f64; 2]>| {
+            p.map_or("-".to_string(), |p| format!("({:.2}, {:.2})", p[0], p[1]))
+        };
         for c in &all {
             println!(
                 "{:<18} {:>4} {:>9} {:>18} {:>18} {:>8} {:>6.1}s",
@@ -41,19 +49,29 @@ pub fn capture_test(a: CaptureArgs) -> Result<(), String> {
                 c.outcome.name(),
                 pt(c.capture_point),
                 pt(c.optimal_capture_point),
-                c.distance_to_optimal.map_or("-".into(), |d| format!("{d:.3}")),
+                c.distance_to_optimal
+                    .map_or("-".into(), |d| format!("{d:.3}")),
                 c.time_s
             );
         }
         let pass = all.iter().filter(|c| c.passes(CAPTURE_TOLERANCE)).count();
-        println!("{pass}/{} cases captured within {CAPTURE_TOLERANCE} of the optimal capture point", all.len());
+        println!(
+            "{pass}/{} cases captured within {CAPTURE_TOLERANCE} of the optimal capture point",
+            all.len()
+        );
     }
     Ok(())
 }
 
 /// A comma-separated list of values.
 fn list<T: std::str::FromStr>(s: &str) -> Result<Vec<T>, String> {
-    s.split(',').map(|x| x.trim().parse::<T>().map_err(|_| format!("cannot parse {x:?} in list {s:?}"))).collect()
+    s.split(',')
+        .map(|x| {
+            x.trim()
+                .parse::<T>()
+                .map_err(|_| format!("cannot parse {x:?} in list {s:?}"))
+        })
+        .collect()
 }
 
 #[derive(clap::Args)]
@@ -94,7 +112,12 @@ pub fn sweep(a: SweepArgs) -> Result<(), String> {
     for &(wi, wd, _) in &settings {
         crate::train::config(a.epochs, wi, wd).validate()?;
     }
-    eprintln!("sweeping {} settings of {} epochs on {} threads", settings.len(), a.epochs, rayon::current_num_threads());
+    eprintln!(
+        "sweeping {} settings of {} epochs on {} threads",
+        settings.len(),
+        a.epochs,
+        rayon::current_num_threads()
+    );
     // Each setting is independent and seeded, so the results do not depend on the threads.
     let mut results: Vec<(f64, f64, u64, Vec<CaptureCase>, RuleBaseFile)> = settings
         .par_iter()
@@ -109,17 +132,43 @@ pub fn sweep(a: SweepArgs) -> Result<(), String> {
         .collect::<Result<_, String>>()?;
     results.sort_by(|x, y| worst_error(&x.3).total_cmp(&worst_error(&y.3)));
     for (wi, wd, seed, cases, _) in &results {
-        let errs: Vec<Option<f64>> = cases.iter().map(|c| if c.outcome == feint::game::Outcome::Capture { c.distance_to_optimal } else { None }).collect();
+        let errs: Vec<Option<f64>> = cases
+            .iter()
+            .map(|c| {
+                if c.outcome == feint::game::Outcome::Capture {
+                    c.distance_to_optimal
+                } else {
+                    None
+                }
+            })
+            .collect();
         if a.json {
-            println!("{}", serde_json::json!({"speeds": a.speeds.name(), "wi": wi, "wd": wd, "seed": seed, "epochs": a.epochs, "worst_error": worst_error(cases), "errors": errs}));
+            println!(
+                "{}",
+                serde_json::json!({"speeds": a.speeds.name(), "wi": wi, "wd": wd, "seed": seed, "epochs": a.epochs, "worst_error": worst_error(cases), "errors": errs})
+            );
         } else {
-            let e = errs.iter().map(|e| e.map_or(" lost".into(), |d| format!("{d:5.2}"))).collect::<Vec<_>>().join(" ");
-            println!("wi {wi:.3} wd {wd:.3} seed {seed:>3}  worst {:6.3}  G1..G3 {e}", worst_error(cases));
+            let e = errs
+                .iter()
+                .map(|e| e.map_or(" lost".into(), |d| format!("{d:5.2}")))
+                .collect::<Vec<_>>()
+                .join(" ");
+            println!(
+                "wi {wi:.3} wd {wd:.3} seed {seed:>3}  worst {:6.3}  G1..G3 {e}",
+                worst_error(cases)
+            );
         }
     }
     if let (Some(path), Some(best)) = (a.out_best, results.first()) {
         write_atomic(&path, best.4.to_json().as_bytes())?;
-        eprintln!("best: W_I {} W_D {} seed {} (worst error {:.3}) written to {}", best.0, best.1, best.2, worst_error(&best.3), path.display());
+        eprintln!(
+            "best: W_I {} W_D {} seed {} (worst error {:.3}) written to {}",
+            best.0,
+            best.1,
+            best.2,
+            worst_error(&best.3),
+            path.display()
+        );
     }
     Ok(())
 }

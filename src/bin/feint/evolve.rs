@@ -11,8 +11,8 @@ use feint::game::Speeds;
 use feint::learn::file::RuleBaseFile;
 use feint::moo::Parallel;
 
-use crate::policies::{load_llp, DEFAULT_POLICIES};
 use crate::io::{read_text, write_atomic};
+use crate::policies::{load_llp, DEFAULT_POLICIES};
 
 #[derive(clap::Args)]
 pub struct Args {
@@ -84,7 +84,11 @@ pub fn evolve(a: &Args, llp: &RuleBaseFile, pb: &ProgressBar) -> Result<EvolveSt
         let st: EvolveState = serde_json::from_str(&read_text(&ckpt)?)
             .map_err(|e| format!("{}: not a valid checkpoint ({e})", ckpt.display()))?;
         if st.settings != wanted {
-            return Err(format!("{}: was made with other settings ({:?}); run without --resume to start over", ckpt.display(), st.settings));
+            return Err(format!(
+                "{}: was made with other settings ({:?}); run without --resume to start over",
+                ckpt.display(),
+                st.settings
+            ));
         }
         st
     } else {
@@ -103,7 +107,12 @@ pub fn evolve(a: &Args, llp: &RuleBaseFile, pb: &ProgressBar) -> Result<EvolveSt
         let dt = t.elapsed().as_secs_f64();
         st.wall_s += dt;
         if !a.no_checkpoint {
-            write_atomic(&ckpt, serde_json::to_string(&st).map_err(|e| e.to_string())?.as_bytes())?;
+            write_atomic(
+                &ckpt,
+                serde_json::to_string(&st)
+                    .map_err(|e| e.to_string())?
+                    .as_bytes(),
+            )?;
         }
         let front = st.nsga.population().front_objectives().len();
         pb.set_position(st.hypervolume.len() as u64);
@@ -123,14 +132,23 @@ pub fn evolve(a: &Args, llp: &RuleBaseFile, pb: &ProgressBar) -> Result<EvolveSt
 
 pub fn run(a: Args) -> Result<(), String> {
     let llp = load_llp(&a.policies, a.speeds)?;
-    let pb = if a.quiet { ProgressBar::hidden() } else { ProgressBar::new(a.gens as u64) };
+    let pb = if a.quiet {
+        ProgressBar::hidden()
+    } else {
+        ProgressBar::new(a.gens as u64)
+    };
     pb.set_style(
-        ProgressStyle::with_template("gen {pos}/{len} {bar:25} ETA {eta}  {msg}").map_err(|e| e.to_string())?,
+        ProgressStyle::with_template("gen {pos}/{len} {bar:25} ETA {eta}  {msg}")
+            .map_err(|e| e.to_string())?,
     );
     let st = evolve(&a, &llp, &pb)?;
     pb.finish();
     if !st.is_done() {
-        eprintln!("stopped after generation {} (checkpoint {})", st.hypervolume.len(), checkpoint_path(&a.out).display());
+        eprintln!(
+            "stopped after generation {} (checkpoint {})",
+            st.hypervolume.len(),
+            checkpoint_path(&a.out).display()
+        );
         return Ok(());
     }
     let f = st.front_file();

@@ -9,14 +9,18 @@ mod bench;
 mod capture;
 mod evolve;
 mod io;
+mod moo_bench;
 mod play;
 mod policies;
 mod repro;
-mod moo_bench;
 mod train;
 
 #[derive(Parser)]
-#[command(name = "feint", version, about = "Multi-objective deception in a two-player differential game")]
+#[command(
+    name = "feint",
+    version,
+    about = "Multi-objective deception in a two-player differential game"
+)]
 struct Cli {
     #[command(subcommand)]
     command: Command,

@@ -33,9 +33,17 @@ pub struct PlayArgs {
 }
 
 /// The Table 3 selection of a case's front, from the three shipped fronts of its goal.
-pub fn selected_member(policies: &std::path::Path, speeds: Speeds, goal: u8, input: u8) -> Result<usize, String> {
-    let fronts: Vec<FrontFile> = (1..=3).map(|i| load_front(policies, speeds, goal, i)).collect::<Result<_, _>>()?;
-    let refs: Vec<&[feint::deception::front::Member]> = fronts.iter().map(|f| f.members.as_slice()).collect();
+pub fn selected_member(
+    policies: &std::path::Path,
+    speeds: Speeds,
+    goal: u8,
+    input: u8,
+) -> Result<usize, String> {
+    let fronts: Vec<FrontFile> = (1..=3)
+        .map(|i| load_front(policies, speeds, goal, i))
+        .collect::<Result<_, _>>()?;
+    let refs: Vec<&[feint::deception::front::Member]> =
+        fronts.iter().map(|f| f.members.as_slice()).collect();
     Ok(select_members(&refs)[(input - 1) as usize])
 }
 
@@ -98,11 +106,25 @@ pub fn front_cmd(a: FrontArgs) -> Result<(), String> {
     let hv = f.hypervolume.last().copied().unwrap_or(0.0);
     if a.json {
         let objectives: Vec<[f64; 2]> = f.members.iter().map(|m| m.objectives).collect();
-        println!("{}", serde_json::json!({"hypervolume": hv, "objectives": objectives, "selected": selected}));
+        println!(
+            "{}",
+            serde_json::json!({"hypervolume": hv, "objectives": objectives, "selected": selected})
+        );
     } else {
-        println!("{} G{} input {}: normalised hypervolume {hv:.4}, {} members", a.speeds, a.goal, a.input, f.members.len());
+        println!(
+            "{} G{} input {}: normalised hypervolume {hv:.4}, {} members",
+            a.speeds,
+            a.goal,
+            a.input,
+            f.members.len()
+        );
         for (k, m) in f.members.iter().enumerate() {
-            println!("{}{k:>3}  f1 = {:>4}  f2 = {:.4}", if k == selected { "*" } else { " " }, m.objectives[0], m.objectives[1]);
+            println!(
+                "{}{k:>3}  f1 = {:>4}  f2 = {:.4}",
+                if k == selected { "*" } else { " " },
+                m.objectives[0],
+                m.objectives[1]
+            );
         }
     }
     Ok(())

@@ -18,14 +18,20 @@ pub fn llp_path(dir: &Path, speeds: Speeds) -> PathBuf {
 
 /// The front file of a case inside a policy folder.
 pub fn front_path(dir: &Path, speeds: Speeds, goal: u8, input: u8) -> PathBuf {
-    dir.join("fronts").join(format!("front-{}-g{goal}-i{input}.json", speeds.name()))
+    dir.join("fronts")
+        .join(format!("front-{}-g{goal}-i{input}.json", speeds.name()))
 }
 
 pub fn load_llp(dir: &Path, speeds: Speeds) -> Result<RuleBaseFile, String> {
     let p = llp_path(dir, speeds);
     let f = RuleBaseFile::parse(&read_text(&p)?).map_err(|e| format!("{}: {e}", p.display()))?;
     if f.speeds != speeds {
-        return Err(format!("{}: holds the {} scenario, expected {}", p.display(), f.speeds, speeds));
+        return Err(format!(
+            "{}: holds the {} scenario, expected {}",
+            p.display(),
+            f.speeds,
+            speeds
+        ));
     }
     Ok(f)
 }
@@ -35,7 +41,14 @@ pub fn load_front(dir: &Path, speeds: Speeds, goal: u8, input: u8) -> Result<Fro
     let f = FrontFile::parse(&read_text(&p)?).map_err(|e| format!("{}: {e}", p.display()))?;
     let s = &f.settings;
     if s.speeds != speeds || s.goal != goal || s.input != input {
-        return Err(format!("{}: holds case {} G{} input {}, expected {} G{goal} input {input}", p.display(), s.speeds, s.goal, s.input, speeds));
+        return Err(format!(
+            "{}: holds case {} G{} input {}, expected {} G{goal} input {input}",
+            p.display(),
+            s.speeds,
+            s.goal,
+            s.input,
+            speeds
+        ));
     }
     Ok(f)
 }

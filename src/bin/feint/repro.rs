@@ -54,7 +54,10 @@ pub fn run(a: Args) -> Result<(), String> {
         (false, p, g) => (p.unwrap_or(1000), g.unwrap_or(400)),
     };
     let figs = a.out.join("figures");
-    let llps = Speeds::ALL.iter().map(|&s| load_llp(&a.policies, s)).collect::<Result<Vec<_>, _>>()?;
+    let llps = Speeds::ALL
+        .iter()
+        .map(|&s| load_llp(&a.policies, s))
+        .collect::<Result<Vec<_>, _>>()?;
 
     // Fig. 4: the capture test.
     let mut capture: Vec<CaptureCase> = Vec::new();
@@ -64,18 +67,31 @@ pub fn run(a: Args) -> Result<(), String> {
         let (i, d) = f.controllers();
         for goal in 0..3 {
             let r = play_single_goal(f.speeds, &i, &d, goal);
-            paths.push(r.path.iter().map(|(p, q)| (p.x, p.y, q.x, q.y)).collect::<Vec<_>>());
+            paths.push(
+                r.path
+                    .iter()
+                    .map(|(p, q)| (p.x, p.y, q.x, q.y))
+                    .collect::<Vec<_>>(),
+            );
         }
     }
-    write_atomic(&figs.join("fig4-capture-test.svg"), report::fig4(&capture, &paths).as_bytes())?;
+    write_atomic(
+        &figs.join("fig4-capture-test.svg"),
+        report::fig4(&capture, &paths).as_bytes(),
+    )?;
 
     // Figs 5-6: the non-deceptive invader.
     let mut non_deceptive = Vec::new();
     for f in &llps {
-        let games: Vec<_> = (1..=3u8).map(|g| case_for(f, g).map(|c| (g, play(&c, &InvaderHlp::NonDeceptive, true)))).collect::<Result<_, _>>()?;
+        let games: Vec<_> = (1..=3u8)
+            .map(|g| case_for(f, g).map(|c| (g, play(&c, &InvaderHlp::NonDeceptive, true))))
+            .collect::<Result<_, _>>()?;
         let refs: Vec<(u8, &_)> = games.iter().map(|(g, r)| (*g, r)).collect();
         let name = format!("fig5-6-non-deceptive-{}.svg", f.speeds.name());
-        write_atomic(&figs.join(name), report::trajectories(&format!("Non-deceptive invader, {}", f.speeds), &refs).as_bytes())?;
+        write_atomic(
+            &figs.join(name),
+            report::trajectories(&format!("Non-deceptive invader, {}", f.speeds), &refs).as_bytes(),
+        )?;
         non_deceptive.push((f.speeds, games));
     }
 
@@ -141,7 +157,10 @@ pub fn run(a: Args) -> Result<(), String> {
                 sel[si][g][i] = f.members.get(chosen[i]).map(|m| m.objectives);
             }
         }
-        write_atomic(&figs.join(format!("fig7-fronts-{}.svg", Speeds::ALL[si].name())), report::fronts_figure(Speeds::ALL[si], &objs).as_bytes())?;
+        write_atomic(
+            &figs.join(format!("fig7-fronts-{}.svg", Speeds::ALL[si].name())),
+            report::fronts_figure(Speeds::ALL[si], &objs).as_bytes(),
+        )?;
     }
 
     // Figs 8-13: the selected deceptive members played.
@@ -158,7 +177,14 @@ pub fn run(a: Args) -> Result<(), String> {
             }
             let refs: Vec<(u8, &_)> = games.iter().map(|(g, _, r)| (*g, r)).collect();
             let name = format!("fig8-13-deceptive-{}-input{input}.svg", f.speeds.name());
-            write_atomic(&figs.join(name), report::trajectories(&format!("Deceptive invader, {}, Input {input}", f.speeds), &refs).as_bytes())?;
+            write_atomic(
+                &figs.join(name),
+                report::trajectories(
+                    &format!("Deceptive invader, {}, Input {input}", f.speeds),
+                    &refs,
+                )
+                .as_bytes(),
+            )?;
             deceptive.push((f.speeds, input, games));
         }
     }
@@ -175,7 +201,8 @@ pub fn run(a: Args) -> Result<(), String> {
     ));
     md.push_str("## Fig. 4: capture test of the LLPs\n\n![Fig. 4](figures/fig4-capture-test.svg)\n\n| scenario | goal | outcome | capture point | optimal | error |\n|---|---|---|---|---|---|\n");
     for c in &capture {
-        let pt = |p: Option<[f64; 2]>| p.map_or("–".into(), |p| format!("({:.2}, {:.2})", p[0], p[1]));
+        let pt =
+            |p: Option<[f64; 2]>| p.map_or("–".into(), |p| format!("({:.2}, {:.2})", p[0], p[1]));
         md.push_str(&format!(
             "| {} | G{} | {} | {} | {} | {} |\n",
             c.speeds,
@@ -183,26 +210,40 @@ pub fn run(a: Args) -> Result<(), String> {
             c.outcome.name(),
             pt(c.capture_point),
             pt(c.optimal_capture_point),
-            c.distance_to_optimal.map_or("–".into(), |d| format!("{d:.3}"))
+            c.distance_to_optimal
+                .map_or("–".into(), |d| format!("{d:.3}"))
         ));
     }
-    let pass = capture.iter().filter(|c| c.passes(CAPTURE_TOLERANCE)).count();
+    let pass = capture
+        .iter()
+        .filter(|c| c.passes(CAPTURE_TOLERANCE))
+        .count();
     md.push_str(&format!("\n{pass}/9 captured within {CAPTURE_TOLERANCE} of the optimal capture point (paper: \"close\" in all cases).\n\n"));
     md.push_str("## Figs 5–6: the non-deceptive invader\n\nThe paper: captured in every case.\n\n| scenario | G1 | G2 | G3 |\n|---|---|---|---|\n");
     for (s, games) in &non_deceptive {
         md.push_str(&format!("| {s} |"));
         for (_, r) in games {
-            md.push_str(&format!(" {} at {:.1} s |", r.outcome.name(), r.steps as f64 / 10.0));
+            md.push_str(&format!(
+                " {} at {:.1} s |",
+                r.outcome.name(),
+                r.steps as f64 / 10.0
+            ));
         }
         md.push('\n');
     }
     for s in Speeds::ALL {
-        md.push_str(&format!("\n![{s}](figures/fig5-6-non-deceptive-{}.svg)\n", s.name()));
+        md.push_str(&format!(
+            "\n![{s}](figures/fig5-6-non-deceptive-{}.svg)\n",
+            s.name()
+        ));
     }
     md.push_str("\n## Table 2: normalised hypervolume (reference (40, 1), divided by 40); bold where ours ≥ the paper's\n\n");
     md.push_str(&report::table2_md(&hv));
     for s in Speeds::ALL {
-        md.push_str(&format!("\n![Fig. 7 {s}](figures/fig7-fronts-{}.svg)\n", s.name()));
+        md.push_str(&format!(
+            "\n![Fig. 7 {s}](figures/fig7-fronts-{}.svg)\n",
+            s.name()
+        ));
     }
     md.push_str("\n## Table 3: selected members (f1 = goal changes, f2 = 1/terminal distance)\n\n");
     md.push_str("Selection rule (`experiment::select`): m* = the largest of the three fronts' smallest m; each front gives its member with the smallest f2 among m ≤ m*.\n\n");
@@ -215,13 +256,23 @@ pub fn run(a: Args) -> Result<(), String> {
             if r.outcome == Outcome::Invasion {
                 invasions += 1;
             }
-            md.push_str(&format!(" member {k}: {} at {:.1} s, m = {} |", r.outcome.name(), r.steps as f64 / 10.0, r.goal_changes));
+            md.push_str(&format!(
+                " member {k}: {} at {:.1} s, m = {} |",
+                r.outcome.name(),
+                r.steps as f64 / 10.0,
+                r.goal_changes
+            ));
         }
         md.push('\n');
     }
-    md.push_str(&format!("\n{invasions}/27 selected deceptive members invade (the paper: most of its 18).\n"));
+    md.push_str(&format!(
+        "\n{invasions}/27 selected deceptive members invade (the paper: most of its 18).\n"
+    ));
     for (s, input, _) in &deceptive {
-        md.push_str(&format!("\n![{s} input {input}](figures/fig8-13-deceptive-{}-input{input}.svg)\n", s.name()));
+        md.push_str(&format!(
+            "\n![{s} input {input}](figures/fig8-13-deceptive-{}-input{input}.svg)\n",
+            s.name()
+        ));
     }
     write_atomic(&a.out.join("REPORT.md"), md.as_bytes())?;
 
@@ -244,7 +295,16 @@ pub fn run(a: Args) -> Result<(), String> {
             "time_s": r.steps as f64 / 10.0}))).collect::<Vec<_>>(),
         "wall_s": t0.elapsed().as_secs_f64(),
     });
-    write_atomic(&a.out.join("results.json"), serde_json::to_string_pretty(&results).map_err(|e| e.to_string())?.as_bytes())?;
-    eprintln!("wrote {} ({:.1} s)", a.out.join("REPORT.md").display(), t0.elapsed().as_secs_f64());
+    write_atomic(
+        &a.out.join("results.json"),
+        serde_json::to_string_pretty(&results)
+            .map_err(|e| e.to_string())?
+            .as_bytes(),
+    )?;
+    eprintln!(
+        "wrote {} ({:.1} s)",
+        a.out.join("REPORT.md").display(),
+        t0.elapsed().as_secs_f64()
+    );
     Ok(())
 }

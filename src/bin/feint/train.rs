@@ -35,13 +35,21 @@ pub struct Args {
 }
 
 pub fn config(epochs: u32, wi: f64, wd: f64) -> FaclConfig {
-    FaclConfig { epochs, weights: RewardWeights { wi, wd }, ..FaclConfig::paper() }
+    FaclConfig {
+        epochs,
+        weights: RewardWeights { wi, wd },
+        ..FaclConfig::paper()
+    }
 }
 
 pub fn run(a: Args) -> Result<(), String> {
     let c = config(a.epochs, a.wi, a.wd);
     let mut t = Trainer::new(c, a.speeds, a.seed)?;
-    let pb = if a.quiet { ProgressBar::hidden() } else { ProgressBar::new(a.epochs as u64) };
+    let pb = if a.quiet {
+        ProgressBar::hidden()
+    } else {
+        ProgressBar::new(a.epochs as u64)
+    };
     pb.set_style(
         ProgressStyle::with_template("{bar:30} {pos}/{len} epochs  {per_sec}  ETA {eta}  {msg}")
             .map_err(|e| e.to_string())?,

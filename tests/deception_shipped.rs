@@ -1,0 +1,234 @@
+//! The shipped fronts (issue 4): they load, replaying a member reproduces its stored
+//! objectives, the non-deceptive invader is captured in all nine cases, the CLI's JSON has
+//! the documented keys, and `feint repro --quick` writes the whole report.
+
+use std::process::Command;
+
+use feint::deception::front::FrontFile;
+use feint::deception::{play, InputSet, InvaderHlp};
+use feint::experiment::evolve::case_for;
+use feint::game::{Outcome, Speeds};
+use feint::learn::file::RuleBaseFile;
+
+fn root() -> &'static str {
+    env!("CARGO_MANIFEST_DIR")
+}
+
+fn llp(s: Speeds) -> RuleBaseFile {
+    RuleBaseFile::parse(
+        &std::fs::read_to_string(format!("{}/www/policies/llp-{}.json", root(), s.name()))
+            .expect("read"),
+    )
+    .expect("parse")
+}
+
+fn front(s: Speeds, g: u8, i: u8) -> FrontFile {
+    let p = format!(
+        "{}/www/policies/fronts/front-{}-g{g}-i{i}.json",
+        root(),
+        s.name()
+    );
+    FrontFile::parse(&std::fs::read_to_string(&p).expect("read")).expect("parse")
+}
+
+#[test]
+fn non_deceptive_invader_is_always_captured() {
+    for s in Speeds::ALL {
+        let f = llp(s);
+        for g in 1..=3 {
+            let r = play(
+                &case_for(&f, g).expect("case"),
+                &InvaderHlp::NonDeceptive,
+                false,
+            );
+            assert_eq!(r.outcome, Outcome::Capture, "{s} G{g}");
+        }
+    }
+}
+
+#[test]
+fn shipped_members_replay_to_their_objectives() {
+    let mut invading_cases = 0;
+    for s in Speeds::ALL {
+        let f = llp(s);
+        for g in 1..=3u8 {
+            for i in 1..=3u8 {
+                let fr = front(s, g, i);
+                assert_eq!(
+                    (fr.settings.speeds, fr.settings.goal, fr.settings.input),
+                    (s, g, i)
+                );
+                assert_eq!(fr.hypervolume.len() as u32, fr.settings.gens);
+                // Hypervolume never drops under elitist survival.
+                assert!(
+                    fr.hypervolume.windows(2).all(|w| w[1] >= w[0]),
+                    "{s} G{g} i{i}"
+                );
+                let case = case_for(&f, g).expect("case");
+                for k in 0..fr.members.len() {
+                    let hlp = InvaderHlp::fuzzy(
+                        InputSet::from_number(i).expect("input"),
+                        fr.genes(k).expect("genes"),
+                    )
+                    .expect("hlp");
+                    let r = play(&case, &hlp, false);
+                    assert_eq!(
+                        r.objectives, fr.members[k].objectives,
+                        "{s} G{g} input {i} member {k}"
+                    );
+                }
+                if fr.invades() {
+                    invading_cases += 1;
+                }
+            }
+        }
+    }
+    // What the shipped run reached (see REPORT.md): 15 of 27 cases invade.
+    assert!(invading_cases >= 15, "{invading_cases}");
+}
+
+fn feint(args: &[&str]) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_feint"))
+        .current_dir(root())
+        .args(args)
+        .output()
+        .expect("run feint")
+}
+
+#[test]
+fn play_and_front_json_have_the_documented_keys() {
+    let o = feint(&[
+        "play",
+        "--speeds",
+        "superior-invader",
+        "--goal",
+        "3",
+        "--input",
+        "1",
+        "--json",
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).expect("json");
+    for k in [
+        "outcome",
+        "time_s",
+        "goal_changes",
+        "terminal_distance",
+        "objectives",
+        "trajectory",
+    ] {
+        assert!(v.get(k).is_some(), "missing {k}");
+    }
+    assert_eq!(v["trajectory"][0].as_array().expect("row").len(), 9);
+    let o = feint(&[
+        "play",
+        "--speeds",
+        "equal",
+        "--goal",
+        "2",
+        "--non-deceptive",
+        "--json",
+    ]);
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).expect("json");
+    assert_eq!(v["outcome"], "capture");
+    let o = feint(&[
+        "front", "--speeds", "equal", "--goal", "1", "--input", "2", "--json",
+    ]);
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).expect("json");
+    for k in ["hypervolume", "objectives", "selected"] {
+        assert!(v.get(k).is_some(), "missing {k}");
+    }
+    let o = feint(&["play", "--speeds", "equal", "--goal", "1"]);
+    assert!(!o.status.success(), "needs --input or --non-deceptive");
+}
+
+#[test]
+fn capture_test_json_has_nine_rows() {
+    let o = feint(&["capture-test", "--json"]);
+    assert!(o.status.success());
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).expect("json");
+    let rows = v.as_array().expect("array");
+    assert_eq!(rows.len(), 9);
+    for r in rows {
+        for k in [
+            "speeds",
+            "goal",
+            "outcome",
+            "capture_point",
+            "optimal_capture_point",
+            "distance_to_optimal",
+            "time_s",
+        ] {
+            assert!(r.get(k).is_some(), "missing {k}");
+        }
+        assert_eq!(r["outcome"], "capture");
+        assert!(r["distance_to_optimal"].as_f64().expect("number") <= 1.0);
+    }
+}
+
+#[test]
+fn repro_quick_writes_the_report() {
+    let out = format!("{}/repro-quick", env!("CARGO_TARGET_TMPDIR"));
+    let o = feint(&["repro", "--quick", "--out", &out]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let md = std::fs::read_to_string(format!("{out}/REPORT.md")).expect("report");
+    for needle in ["Table 2", "Table 3", "Fig. 4", "0.935"] {
+        assert!(md.contains(needle), "REPORT.md lacks {needle}");
+    }
+    let v: serde_json::Value = serde_json::from_str(
+        &std::fs::read_to_string(format!("{out}/results.json")).expect("json"),
+    )
+    .expect("parse");
+    assert_eq!(v["cases"].as_array().expect("cases").len(), 27);
+    assert_eq!(v["capture_test"].as_array().expect("rows").len(), 9);
+    assert_eq!(
+        std::fs::read_dir(format!("{out}/figures"))
+            .expect("figures")
+            .count(),
+        16
+    );
+    assert_eq!(
+        std::fs::read_dir(format!("{out}/fronts"))
+            .expect("fronts")
+            .count(),
+        27
+    );
+}
+
+#[test]
+fn evolve_is_identical_on_one_and_many_threads() {
+    use feint::deception::front::EvolveSettings;
+    use feint::experiment::evolve::EvolveState;
+    use feint::moo::Parallel;
+    let f = llp(Speeds::SuperiorInvader);
+    let settings = EvolveSettings {
+        speeds: Speeds::SuperiorInvader,
+        goal: 1,
+        input: 3,
+        pop: 30,
+        gens: 5,
+        crossover: 0.8,
+        mutation: 0.2,
+        seed: 42,
+        llp: "test".into(),
+    };
+    let run = |threads: usize| {
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .expect("pool");
+        pool.install(|| {
+            let mut st = EvolveState::new(settings.clone()).expect("state");
+            let p = st.problem(&f).expect("problem");
+            while !st.is_done() {
+                st.nsga.next_generation(&Parallel(&p)).expect("generation");
+                st.record();
+            }
+            let ff = st.front_file();
+            (ff.members, ff.hypervolume)
+        })
+    };
+    let one = run(1);
+    assert_eq!(one, run(2));
+    assert_eq!(one, run(4));
+}
