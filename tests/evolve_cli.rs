@@ -18,14 +18,23 @@ fn dir(name: &str) -> PathBuf {
     d
 }
 
-const ARGS: [&str; 12] = ["evolve", "--speeds", "equal", "--goal", "3", "--input", "2", "--pop", "40", "--gens", "25", "--quiet"];
+const ARGS: [&str; 12] = [
+    "evolve", "--speeds", "equal", "--goal", "3", "--input", "2", "--pop", "40", "--gens", "25",
+    "--quiet",
+];
 
 fn policies() -> String {
     format!("{}/www/policies", env!("CARGO_MANIFEST_DIR"))
 }
 
 fn run_to_end(out: &Path, extra: &[&str]) -> FrontFile {
-    let st = feint().args(ARGS).args(["--policies", &policies(), "--out"]).arg(out).args(extra).status().expect("run feint");
+    let st = feint()
+        .args(ARGS)
+        .args(["--policies", &policies(), "--out"])
+        .arg(out)
+        .args(extra)
+        .status()
+        .expect("run feint");
     assert!(st.success());
     FrontFile::parse(&std::fs::read_to_string(out).expect("front written")).expect("valid front")
 }
@@ -42,7 +51,13 @@ fn stop_and_resume_equals_uninterrupted() {
     let d = dir("evolve-stop");
     let whole = run_to_end(&d.join("whole.json"), &[]);
     let out = d.join("parts.json");
-    let st = feint().args(ARGS).args(["--policies", &policies(), "--out"]).arg(&out).args(["--stop-after", "7"]).status().expect("run");
+    let st = feint()
+        .args(ARGS)
+        .args(["--policies", &policies(), "--out"])
+        .arg(&out)
+        .args(["--stop-after", "7"])
+        .status()
+        .expect("run");
     assert!(st.success());
     assert!(!out.exists(), "no front before the end");
     let resumed = run_to_end(&out, &["--resume"]);
@@ -56,7 +71,12 @@ fn killed_run_resumes_to_the_same_front() {
     let whole = run_to_end(&d.join("whole.json"), &[]);
     let out = d.join("killed.json");
     let ckpt = d.join("killed.json.ckpt");
-    let mut child = feint().args(ARGS).args(["--policies", &policies(), "--out"]).arg(&out).spawn().expect("spawn");
+    let mut child = feint()
+        .args(ARGS)
+        .args(["--policies", &policies(), "--out"])
+        .arg(&out)
+        .spawn()
+        .expect("spawn");
     // Kill it (SIGKILL: no chance to clean up) once a checkpoint exists.
     let t = Instant::now();
     while !ckpt.exists() && t.elapsed() < Duration::from_secs(60) {
@@ -70,27 +90,66 @@ fn killed_run_resumes_to_the_same_front() {
         same_front(&whole, &resumed);
     } else {
         // The run finished before the kill landed; its front must still be the same.
-        same_front(&whole, &FrontFile::parse(&std::fs::read_to_string(&out).expect("read")).expect("parse"));
+        same_front(
+            &whole,
+            &FrontFile::parse(&std::fs::read_to_string(&out).expect("read")).expect("parse"),
+        );
     }
 }
 
 #[test]
 fn bad_flags_and_files_give_clear_errors() {
-    let o = feint().args(["evolve", "--speeds", "fast", "--goal", "1", "--input", "1", "--out", "/tmp/x.json"]).output().expect("run");
+    let o = feint()
+        .args([
+            "evolve",
+            "--speeds",
+            "fast",
+            "--goal",
+            "1",
+            "--input",
+            "1",
+            "--out",
+            "/tmp/x.json",
+        ])
+        .output()
+        .expect("run");
     assert!(!o.status.success());
     assert!(String::from_utf8_lossy(&o.stderr).contains("unknown speed scenario \"fast\""));
-    let o = feint().args(["evolve", "--speeds", "equal", "--goal", "4", "--input", "1", "--out", "/tmp/x.json"]).output().expect("run");
+    let o = feint()
+        .args([
+            "evolve",
+            "--speeds",
+            "equal",
+            "--goal",
+            "4",
+            "--input",
+            "1",
+            "--out",
+            "/tmp/x.json",
+        ])
+        .output()
+        .expect("run");
     assert!(!o.status.success());
     let d = dir("evolve-bad");
-    std::fs::write(d.join("llp-equal.json"), "{\"format\": \"feint-llp\", \"version\": 9}").expect("write");
+    std::fs::write(
+        d.join("llp-equal.json"),
+        "{\"format\": \"feint-llp\", \"version\": 9}",
+    )
+    .expect("write");
     let o = feint()
-        .args(["evolve", "--speeds", "equal", "--goal", "1", "--input", "1", "--out"])
+        .args([
+            "evolve", "--speeds", "equal", "--goal", "1", "--input", "1", "--out",
+        ])
         .arg(d.join("f.json"))
         .arg("--policies")
         .arg(&d)
         .output()
         .expect("run");
     assert!(!o.status.success());
-    assert!(String::from_utf8_lossy(&o.stderr).contains("version 9 is not supported"), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(
+        String::from_utf8_lossy(&o.stderr).contains("version 9 is not supported"),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
     assert!(!d.join("f.json").exists());
 }

@@ -7,7 +7,11 @@ use feint::learn::file::RuleBaseFile;
 use proptest::prelude::*;
 
 fn shipped(s: Speeds) -> String {
-    let p = format!("{}/www/policies/llp-{}.json", env!("CARGO_MANIFEST_DIR"), s.name());
+    let p = format!(
+        "{}/www/policies/llp-{}.json",
+        env!("CARGO_MANIFEST_DIR"),
+        s.name()
+    );
     std::fs::read_to_string(&p).unwrap_or_else(|e| panic!("{p}: {e}"))
 }
 
@@ -20,7 +24,11 @@ fn shipped_files_load_and_pass_the_capture_test() {
         for c in capture_cases(&f) {
             assert_eq!(c.outcome, Outcome::Capture, "{s} G{}", c.goal);
             let d = c.distance_to_optimal.expect("optimal point");
-            assert!(d <= CAPTURE_TOLERANCE, "{s} G{}: {d:.3} from the optimal capture point", c.goal);
+            assert!(
+                d <= CAPTURE_TOLERANCE,
+                "{s} G{}: {d:.3} from the optimal capture point",
+                c.goal
+            );
         }
     }
 }
@@ -55,7 +63,10 @@ fn rejects_nan_and_huge_values() {
     let mut v: serde_json::Value = serde_json::from_str(&valid()).expect("json");
     v["invader"]["actor"][3] = serde_json::Value::Null; // what NaN serialises to
     let e = err(&v.to_string());
-    assert!(e.contains("invader") || e.contains("null") || e.contains("f64"), "{e}");
+    assert!(
+        e.contains("invader") || e.contains("null") || e.contains("f64"),
+        "{e}"
+    );
     let mut v: serde_json::Value = serde_json::from_str(&valid()).expect("json");
     v["defender"]["critic"][7] = serde_json::json!(1e300);
     let e = err(&v.to_string());
@@ -67,7 +78,10 @@ fn rejects_wrong_sizes() {
     let mut v: serde_json::Value = serde_json::from_str(&valid()).expect("json");
     v["invader"]["critic"].as_array_mut().expect("array").pop();
     let e = err(&v.to_string());
-    assert!(e.contains("invader.critic has 624 values, expected 625"), "{e}");
+    assert!(
+        e.contains("invader.critic has 624 values, expected 625"),
+        "{e}"
+    );
     let mut v: serde_json::Value = serde_json::from_str(&valid()).expect("json");
     v["partition"].as_array_mut().expect("array").pop();
     assert!(err(&v.to_string()).contains("partition"));
