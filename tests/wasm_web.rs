@@ -87,3 +87,49 @@ fn shipped_rule_bases_load_and_play() {
         );
     }
 }
+
+/// With a trained rule base, the page's game is the core's non-deceptive deception game
+/// (what `feint play --non-deceptive` records) frame for frame, bit for bit.
+#[wasm_bindgen_test]
+fn trained_game_equals_the_core_deception_game() {
+    use feint::deception::{play, Case, InvaderHlp};
+    use feint::learn::file::RuleBaseFile;
+    use feint::Speeds;
+
+    let text = include_str!("../www/policies/llp-superior-invader.json");
+    let file = RuleBaseFile::parse(text).expect("shipped file");
+    let (invader_llp, defender_llp) = file.controllers();
+    for goal in 1..=3u32 {
+        let case = Case {
+            speeds: Speeds::SuperiorInvader,
+            true_goal: goal as usize - 1,
+            invader_llp: invader_llp.clone(),
+            defender_llp: defender_llp.clone(),
+        };
+        let core = play(&case, &InvaderHlp::NonDeceptive, true);
+        let mut g = WebGame::new("superior-invader", goal).expect("valid game");
+        g.load_rule_base(text).expect("loads");
+        let mut frames = vec![g.frame()];
+        loop {
+            let buf = g.advance(64);
+            if buf.is_empty() {
+                break;
+            }
+            frames.extend(buf.chunks(FRAME_LEN).map(<[f64]>::to_vec));
+        }
+        assert_eq!(
+            frames.len(),
+            core.trajectory.len(),
+            "goal {goal}: step count"
+        );
+        for (k, (f, row)) in frames.iter().zip(&core.trajectory).enumerate() {
+            // A row is [t, xI, yI, hI, xD, yD, hD, invader goal, belief]; a frame drops t.
+            let same = f
+                .iter()
+                .zip(&row[1..])
+                .all(|(a, b)| a.to_bits() == b.to_bits());
+            assert!(same, "goal {goal}, step {k}: page {f:?} vs core {row:?}");
+        }
+        assert_eq!(g.outcome().as_deref(), Some(core.outcome.name()));
+    }
+}
