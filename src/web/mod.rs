@@ -8,8 +8,10 @@
 //! JS side: `www/main.js` (wiring) and `www/draw.js` (rendering) consume these exports;
 //! the frame layout [`FRAME_LEN`] is shared with them and commented on both sides.
 
-// Evolve and train in the browser (issue 6; www/evolve/).
+// Evolve and train in the browser (issue 6; www/evolve/), in the workers' module only.
+#[cfg(feature = "lab")]
 pub mod evolve;
+#[cfg(feature = "lab")]
 pub mod train;
 
 use std::sync::Once;

@@ -16,17 +16,30 @@ pub fn target_dir(root: &Path) -> PathBuf {
 }
 
 /// `cargo build --lib --release` for wasm32, then `wasm-bindgen --target web` into
-/// `www/pkg/` (gitignored). Returns the path of the generated `.wasm`.
+/// `www/pkg/` (gitignored), twice: the page's module `feint` (without the `lab` feature,
+/// so the main thread loads little) and `feint_lab` (with it) for the evolve and train
+/// workers (`www/evolve/`). Returns the path of the page's `.wasm`.
 pub fn build(root: &Path) -> Result<PathBuf> {
-    sh::run(sh::cargo().current_dir(root).args([
-        "build",
-        "-p",
-        "feint",
-        "--lib",
-        "--release",
-        "--target",
-        tools::WASM_TARGET,
-    ]))?;
+    let out = build_module(root, "feint", &["--no-default-features"])?;
+    build_module(root, "feint_lab", &[])?;
+    Ok(out)
+}
+
+fn build_module(root: &Path, name: &str, features: &[&str]) -> Result<PathBuf> {
+    sh::run(
+        sh::cargo()
+            .current_dir(root)
+            .args([
+                "build",
+                "-p",
+                "feint",
+                "--lib",
+                "--release",
+                "--target",
+                tools::WASM_TARGET,
+            ])
+            .args(features),
+    )?;
     let wasm = target_dir(root)
         .join(tools::WASM_TARGET)
         .join("release/feint.wasm");
@@ -37,11 +50,11 @@ pub fn build(root: &Path) -> Result<PathBuf> {
     sh::run(
         Command::new("wasm-bindgen")
             .current_dir(root)
-            .args(["--target", "web", "--no-typescript", "--out-dir"])
+            .args(["--target", "web", "--no-typescript", "--out-name", name, "--out-dir"])
             .arg(&pkg)
             .arg(&wasm),
     )?;
-    let out = pkg.join("feint_bg.wasm");
+    let out = pkg.join(format!("{name}_bg.wasm"));
     let (raw, gz) = sizes(&out)?;
     eprintln!(
         "wasm: {} ({} bytes raw, {} bytes gzipped)",
