@@ -20,11 +20,12 @@ use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
 use crate::belief::{Belief, DistanceDecrease};
+use crate::deception::{Case, DeceptionGame};
 use crate::game::{
     Game, Speeds, Start, CAPTURE_RADIUS, DT, FIELD, GOAL_RADIUS, MAX_STEER, MAX_STEPS, WHEELBASE,
 };
 use crate::learn::file::RuleBaseFile;
-use crate::policy::{FuzzyController, GreedyDefender, GreedyInvader, Steer};
+use crate::policy::{GreedyDefender, GreedyInvader, Steer};
 
 /// Values per step in the buffers [`WebGame::advance`] and [`WebGame::frame`] return:
 /// `[xI, yI, headingI, xD, yD, headingD, invaderGoal, defenderBelief]`, goals 1-based.
@@ -55,24 +56,18 @@ fn to_js<T: Serialize>(value: &T) -> Result<JsValue, JsError> {
         .map_err(|e| js_error(format!("feint: cannot convert a result for JS: {e}")))
 }
 
-/// A steering policy the page can drive a car with.
+/// Who drives the cars.
 #[derive(Clone, Debug)]
-enum Pilot {
-    Invader(GreedyInvader),
-    Defender(GreedyDefender),
-    /// A trained LLP (the actor of a `feint-llp` rule-base file).
-    Fuzzy(Box<FuzzyController>),
-}
-
-impl Pilot {
-    #[inline]
-    fn steer(&self, f: &[f64; 4]) -> f64 {
-        match self {
-            Pilot::Invader(p) => p.steer(f),
-            Pilot::Defender(p) => p.steer(f),
-            Pilot::Fuzzy(p) => p.steer(f),
-        }
-    }
+enum Driver {
+    /// The greedy baselines, with the defender's belief (eq. 13) kept for drawing.
+    Baseline {
+        game: Game,
+        belief: DistanceDecrease,
+        believed: usize,
+    },
+    /// Trained LLPs through the core's step-wise deception game, so that a game here is
+    /// the native `feint play` game bit for bit.
+    Trained { case: Box<Case>, dg: DeceptionGame },
 }
 
 /// What the page says about the policies in use (`#policy-note`).
@@ -107,12 +102,8 @@ impl PoliciesDto {
 /// loaded with [`WebGame::load_rule_base`].
 #[wasm_bindgen]
 pub struct WebGame {
-    game: Game,
     start: Start,
-    belief: DistanceDecrease,
-    believed: usize,
-    invader: Pilot,
-    defender: Pilot,
+    driver: Driver,
     policies: PoliciesDto,
 }
 
@@ -131,12 +122,12 @@ impl WebGame {
         }
         let start = Start::test(goal as usize - 1);
         let mut g = WebGame {
-            game: Game::new(speeds, &start),
+            driver: Driver::Baseline {
+                game: Game::new(speeds, &start),
+                belief: DistanceDecrease::default(),
+                believed: 0,
+            },
             start,
-            belief: DistanceDecrease::default(),
-            believed: 0,
-            invader: Pilot::Invader(GreedyInvader),
-            defender: Pilot::Defender(GreedyDefender { toward_goal: false }),
             policies: PoliciesDto::baseline(),
         };
         g.reset();
@@ -145,8 +136,17 @@ impl WebGame {
 
     /// Back to the start, same scenario, goal and policies.
     pub fn reset(&mut self) {
-        self.game.reset(&self.start, self.start.true_goal, 0);
-        self.believed = self.belief.reset(&self.game.invader.pos, &self.game.goals);
+        match &mut self.driver {
+            Driver::Baseline {
+                game,
+                belief,
+                believed,
+            } => {
+                game.reset(&self.start, self.start.true_goal, 0);
+                *believed = belief.reset(&game.invader.pos, &game.goals);
+            }
+            Driver::Trained { case, dg } => *dg = DeceptionGame::new(case),
+        }
     }
 
     /// Take up to `max_steps` steps (fewer if the game ends) and return the state after
@@ -154,7 +154,7 @@ impl WebGame {
     pub fn advance(&mut self, max_steps: u32) -> Vec<f64> {
         let mut out = Vec::with_capacity(max_steps.min(MAX_STEPS) as usize * FRAME_LEN);
         for _ in 0..max_steps {
-            if self.game.is_over() {
+            if self.game().is_over() {
                 break;
             }
             self.step_once();
@@ -172,41 +172,41 @@ impl WebGame {
 
     /// Goal centres, flat `[x1, y1, x2, y2, x3, y3]`.
     pub fn goals(&self) -> Vec<f64> {
-        self.game.goals.iter().flat_map(|g| [g.x, g.y]).collect()
+        self.game().goals.iter().flat_map(|g| [g.x, g.y]).collect()
     }
 
     #[wasm_bindgen(getter)]
     pub fn steps(&self) -> u32 {
-        self.game.steps
+        self.game().steps
     }
 
     /// Game time in seconds.
     #[wasm_bindgen(getter)]
     pub fn time(&self) -> f64 {
-        self.game.time()
+        self.game().time()
     }
 
     /// `"capture"`, `"invasion"`, `"timeout"`, or `undefined` while the game runs.
     #[wasm_bindgen(getter)]
     pub fn outcome(&self) -> Option<String> {
-        self.game.outcome.map(|o| o.name().to_string())
+        self.game().outcome.map(|o| o.name().to_string())
     }
 
     /// Invader–defender distance now.
     #[wasm_bindgen(getter)]
     pub fn distance(&self) -> f64 {
-        self.game.d_id()
+        self.game().d_id()
     }
 
     /// The true goal, 1-based.
     #[wasm_bindgen(getter, js_name = trueGoal)]
     pub fn true_goal(&self) -> u32 {
-        self.game.true_goal as u32 + 1
+        self.game().true_goal as u32 + 1
     }
 
     #[wasm_bindgen(getter)]
     pub fn speeds(&self) -> String {
-        self.game.speeds.name().to_string()
+        self.game().speeds.name().to_string()
     }
 
     /// `{ trained, source, invader, defender, belief }`: what drives the cars, for the
@@ -221,15 +221,24 @@ impl WebGame {
     #[wasm_bindgen(js_name = loadRuleBase)]
     pub fn load_rule_base(&mut self, json: &str) -> Result<(), JsError> {
         let file = RuleBaseFile::parse(json).map_err(js_error)?;
-        if file.speeds != self.game.speeds {
+        let speeds = self.game().speeds;
+        if file.speeds != speeds {
             return Err(js_error(format!(
                 "rule-base file: trained for {} speeds, but this game is {}",
-                file.speeds, self.game.speeds
+                file.speeds, speeds
             )));
         }
-        let (inv, def) = file.controllers();
-        self.invader = Pilot::Fuzzy(Box::new(inv));
-        self.defender = Pilot::Fuzzy(Box::new(def));
+        let (invader_llp, defender_llp) = file.controllers();
+        let case = Box::new(Case {
+            speeds,
+            true_goal: self.start.true_goal,
+            invader_llp,
+            defender_llp,
+        });
+        self.driver = Driver::Trained {
+            dg: DeceptionGame::new(&case),
+            case,
+        };
         let source = format!(
             "FACL-trained LLPs ({} epochs, seed {}, W_I = {}, W_D = {})",
             file.epochs, file.seed, file.facl.weights.wi, file.facl.weights.wd
@@ -247,18 +256,45 @@ impl WebGame {
 }
 
 impl WebGame {
+    fn game(&self) -> &Game {
+        match &self.driver {
+            Driver::Baseline { game, .. } => game,
+            Driver::Trained { dg, .. } => &dg.game,
+        }
+    }
+
+    /// The defender's current belief (0-based).
+    fn believed(&self) -> usize {
+        match &self.driver {
+            Driver::Baseline { believed, .. } => *believed,
+            Driver::Trained { dg, .. } => dg.belief_goal,
+        }
+    }
+
     /// One step: the invader heads for its true goal, the defender's LLP uses its belief.
     fn step_once(&mut self) {
-        let obs = self.game.observe(self.game.true_goal, self.believed);
-        let ui = self.invader.steer(&obs.invader);
-        let ud = self.defender.steer(&obs.defender);
-        if self.game.advance(ui, ud).is_none() {
-            self.believed = self.belief.update(&self.game.invader.pos, &self.game.goals);
+        match &mut self.driver {
+            Driver::Baseline {
+                game,
+                belief,
+                believed,
+            } => {
+                let obs = game.observe(game.true_goal, *believed);
+                let ui = GreedyInvader.steer(&obs.invader);
+                let ud = GreedyDefender { toward_goal: false }.steer(&obs.defender);
+                if game.advance(ui, ud).is_none() {
+                    *believed = belief.update(&game.invader.pos, &game.goals);
+                }
+            }
+            Driver::Trained { case, dg } => {
+                dg.step_goal(case, case.true_goal);
+            }
         }
     }
 
     fn push_frame(&self, out: &mut Vec<f64>) {
-        let (i, d) = (&self.game.invader, &self.game.defender);
+        let g = self.game();
+        let (i, d) = (&g.invader, &g.defender);
         out.extend_from_slice(&[
             i.pos.x,
             i.pos.y,
@@ -266,8 +302,8 @@ impl WebGame {
             d.pos.x,
             d.pos.y,
             d.heading,
-            (self.game.true_goal + 1) as f64,
-            (self.believed + 1) as f64,
+            (g.true_goal + 1) as f64,
+            (self.believed() + 1) as f64,
         ]);
     }
 }
