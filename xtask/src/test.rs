@@ -194,13 +194,13 @@ fn run_stage(root: &Path, stage: Stage, opts: &Options) -> Result<()> {
             ]))
         }
         Stage::Native => {
-            // Release speed for the heavy science tests, without fat LTO and one codegen
-            // unit: those only make linking each of the many test binaries slow.
-            let mut c = cargo();
-            c.env("CARGO_PROFILE_RELEASE_LTO", "off")
-                .env("CARGO_PROFILE_RELEASE_CODEGEN_UNITS", "16")
-                .args(["test", "--workspace", "--release"]);
-            sh::run(&mut c)
+            // Every test target in release, with the release profile exactly as
+            // `cargo build --release` uses it: an override (LTO, codegen units) would build
+            // a second libfeint at the same unhashed path (a cdylib) and the two would
+            // overwrite each other (cargo#6313). Doctests cannot link against a fat-LTO
+            // rlib ("failed to get bitcode"), so they run in the test profile.
+            sh::run(cargo().args(["test", "--workspace", "--release", "--all-targets"]))?;
+            sh::run(cargo().args(["test", "--workspace", "--doc"]))
         }
         Stage::Wasm => {
             tools::ensure_wasm_target()?;

@@ -50,7 +50,14 @@ fn build_module(root: &Path, name: &str, features: &[&str]) -> Result<PathBuf> {
     sh::run(
         Command::new("wasm-bindgen")
             .current_dir(root)
-            .args(["--target", "web", "--no-typescript", "--out-name", name, "--out-dir"])
+            .args([
+                "--target",
+                "web",
+                "--no-typescript",
+                "--out-name",
+                name,
+                "--out-dir",
+            ])
             .arg(&pkg)
             .arg(&wasm),
     )?;
