@@ -10,6 +10,7 @@
 //! Each module does one thing: [`tools`] installs, [`wasm`] builds, [`serve`] serves,
 //! [`test`] sequences the stages, [`e2e`] drives a real Chromium.
 
+mod bench_web;
 mod e2e;
 mod serve;
 mod sh;
@@ -34,6 +35,10 @@ commands:
     --e2e-only           the same as --only e2e
     --e2e NAME           run only the end-to-end tests whose name contains NAME (repeatable)
     --list               list the stages and end-to-end tests, run nothing
+  bench-web [--json]     the `feint bench` workload natively and in headless Chromium, their ratio,
+                         and one paper-scale evolve run (1000 x 400) in the browser's worker pool
+    --steps N, --repeats N   the workload size (default 2000000 steps, 7 repeats, as feint bench)
+    --no-evolve          skip the paper-scale evolve run
   help                   this text
 ";
 
@@ -95,6 +100,7 @@ fn run() -> Result<()> {
             Ok(())
         }
         "test" => test::run(&root, test::Options::parse(args)?),
+        "bench-web" => bench_web::run(&root, args),
         "help" | "--help" | "-h" => {
             print!("{HELP}");
             Ok(())

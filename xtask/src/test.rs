@@ -113,7 +113,7 @@ pub fn run(root: &Path, opts: Options) -> Result<()> {
             println!("{:<12} {}", s.name(), s.describe());
         }
         println!("\ne2e tests:");
-        for t in e2e::TESTS {
+        for t in e2e::all_tests() {
             println!("  {}", t.name);
         }
         return Ok(());

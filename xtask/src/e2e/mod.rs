@@ -11,6 +11,7 @@
 //! is closed whatever the test did (a panic, an error, its timeout), and chromedriver runs
 //! in its own process group, which a guard kills on drop, on Ctrl-C and on SIGTERM.
 
+mod evolve_tests;
 mod tests;
 
 use std::cell::RefCell;
@@ -30,7 +31,10 @@ use crate::serve::{self, Mount};
 use crate::tools::{CHROMEDRIVER, CHROMIUM};
 use crate::wasm;
 
-pub use tests::TESTS;
+/// Every e2e test: the playground's (`tests.rs`), then evolve and train's (`evolve_tests.rs`).
+pub fn all_tests() -> impl Iterator<Item = &'static Test> {
+    tests::TESTS.iter().chain(evolve_tests::TESTS)
+}
 
 /// The URL prefix the page is served under in the tests: not `/`, so any absolute path
 /// in the page would break a test.
@@ -358,8 +362,20 @@ async fn new_session(port: u16, profile: &Path) -> Result<Client> {
     Ok(client)
 }
 
-/// Build the sites, start the server and chromedriver, run the selected tests.
+/// Run the end-to-end tests whose name contains one of `filter` (all if it is empty).
 pub fn run(root: &Path, filter: &[String]) -> Result<()> {
+    let selected: Vec<&Test> = all_tests()
+        .filter(|t| filter.is_empty() || filter.iter().any(|f| t.name.contains(f.as_str())))
+        .collect();
+    if selected.is_empty() {
+        bail!("no e2e test matches {filter:?}; `cargo xtask test --list` shows them");
+    }
+    run_selected(root, &selected)
+}
+
+/// Build the sites, start the server and chromedriver, run `selected` (also used by
+/// `cargo xtask bench-web`, whose browser half is a [`Test`]).
+pub fn run_selected(root: &Path, selected: &[&Test]) -> Result<()> {
     let out = wasm::target_dir(root).join("e2e");
     std::fs::create_dir_all(&out)?;
     // The site, and variants with a part missing: (URL prefix, folder, what to remove).
@@ -384,14 +400,6 @@ pub fn run(root: &Path, filter: &[String]) -> Result<()> {
         mounts.push(Mount::new(prefix, &site, None)?);
     }
     let addr = serve::spawn(serve::bind(0)?, mounts, false)?;
-
-    let selected: Vec<&Test> = TESTS
-        .iter()
-        .filter(|t| filter.is_empty() || filter.iter().any(|f| t.name.contains(f.as_str())))
-        .collect();
-    if selected.is_empty() {
-        bail!("no e2e test matches {filter:?}; `cargo xtask test --list` shows them");
-    }
     let driver = Chromedriver::start(&out.join("chromedriver.log"))?;
     let rt = tokio::runtime::Builder::new_current_thread()
         .enable_all()
@@ -400,7 +408,7 @@ pub fn run(root: &Path, filter: &[String]) -> Result<()> {
     let result = rt.block_on(async {
         let mut term = tokio::signal::unix::signal(tokio::signal::unix::SignalKind::terminate())?;
         tokio::select! {
-            r = run_tests(&selected, driver.port, &origin, &out) => r,
+            r = run_tests(selected, driver.port, &origin, &out) => r,
             _ = tokio::signal::ctrl_c() => Err(anyhow!("interrupted")),
             _ = term.recv() => Err(anyhow!("terminated")),
         }

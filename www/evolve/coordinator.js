@@ -1,0 +1,235 @@
+// The evolve coordinator: a worker that owns the NSGA-II run (WebEvolve, src/web/evolve.rs)
+// and the worker pool (pool.js). It asks for a generation, has the pool evaluate it,
+// tells the objectives back, and reports to the page (evolve.js). The page's main thread
+// only draws; nothing here runs on it.
+//
+// Messages in (from evolve.js):
+//   {type: 'start', settings: {speeds, goal, input, pop, gens, crossover, mutation, seed}, llp, workers}
+//   {type: 'resume-saved', checkpoint, llp, workers}
+//   {type: 'pause'} {type: 'resume'} {type: 'stop'} {type: 'workers', n}
+//   {type: 'export'} {type: 'import', text, restored}
+// Messages out:
+//   {type: 'ready'}
+//   {type: 'started', settings, generation, resumed}
+//   {type: 'progress', generation, gens, evaluations, evalsPerS, hypervolume, front, wallS, workers}
+//   {type: 'status', status: 'running' | 'paused' | 'stopped', evaluations}
+//   {type: 'checkpoint', text, generation, gens, settings, ms}
+//   {type: 'done', json, wallS, generation, evaluations}
+//   {type: 'exported', json} {type: 'imported', front, restored} {type: 'import-error', message}
+//   {type: 'error', message}
+
+import init, { WebEvolve, parseFront } from '../pkg/feint_lab.js';
+import { Pool, GENES, errorMessage } from './pool.js';
+
+const post = (m, transfer) => self.postMessage(m, transfer || []);
+
+let pool = null;
+let run = null; // the current run: {ev, status, pausedAt, pausedMs, ...}
+let lastFront = null; // the front of the last finished, stopped or imported run (JSON)
+
+// Progress reaches the page at most this often (and at every pause, stop and end).
+const PROGRESS_MS = 80;
+// Checkpoints cost at most this share of the run's time (at population 1000 one takes
+// some 10-20 ms), and are taken at least every generation for small runs.
+const CHECKPOINT_SHARE = 0.05;
+
+function ensurePool(workers) {
+  if (!pool) {
+    pool = new Pool((text) => fail(text));
+  }
+  pool.resize(workers);
+}
+
+function fail(text) {
+  const r = run;
+  if (r) {
+    r.status = 'failed';
+    run = null;
+    lastFront = r.ev.frontJson();
+    r.ev.free();
+  }
+  if (pool) pool.cancel();
+  post({ type: 'error', message: text });
+}
+
+function progress(r, force) {
+  const now = performance.now();
+  if (!force && now - r.lastProgress < PROGRESS_MS) return;
+  r.lastProgress = now;
+  post({
+    type: 'progress',
+    generation: r.ev.generation,
+    gens: r.ev.generations,
+    evaluations: r.ev.evaluations + (pool ? pool.progress : 0),
+    evalsPerS: r.evalsPerS,
+    hypervolume: r.ev.hypervolume(),
+    front: r.ev.front(),
+    wallS: r.ev.wallS,
+    workers: pool ? pool.size : 0,
+    status: r.status,
+  });
+}
+
+function checkpoint(r, force) {
+  const now = performance.now();
+  if (!force && now - r.lastSave < r.saveMs / CHECKPOINT_SHARE) return;
+  const t = performance.now();
+  const text = r.ev.checkpoint();
+  r.saveMs = performance.now() - t;
+  r.lastSave = performance.now();
+  post({ type: 'checkpoint', text, generation: r.ev.generation, gens: r.ev.generations, settings: r.settings, ms: r.saveMs });
+}
+
+async function loop(r) {
+  while (run === r && !r.ev.isDone) {
+    const t0 = performance.now();
+    r.pausedMs = 0;
+    const genes = r.ev.ask();
+    const n = genes.length / GENES;
+    let objectives;
+    try {
+      objectives = await pool.evaluate(genes, n);
+    } catch (e) {
+      if (run === r) fail(`The evolve run stopped: ${errorMessage(e)}`);
+      return;
+    }
+    if (run !== r || objectives === null) return; // stopped, or replaced by another run
+    const dt = Math.max(0, performance.now() - t0 - r.pausedMs) / 1000;
+    r.ev.tell(objectives, dt);
+    r.evalsPerS = dt > 0 ? n / dt : 0;
+    progress(r, r.ev.isDone);
+    if (!r.ev.isDone) checkpoint(r, false);
+  }
+  if (run !== r) return;
+  r.status = 'done';
+  progress(r, true);
+  lastFront = r.ev.frontJson();
+  post({ type: 'done', json: lastFront, wallS: r.ev.wallS, generation: r.ev.generation, evaluations: r.ev.evaluations });
+  run = null;
+  r.ev.free();
+}
+
+function begin(ev, llp, workers, resumed) {
+  if (run) stop(false);
+  const settings = ev.settings();
+  const r = { ev, settings, status: 'running', lastProgress: 0, lastSave: performance.now(), saveMs: 0, evalsPerS: 0, pausedMs: 0, pausedAt: 0 };
+  run = r;
+  ensurePool(workers);
+  pool.resume();
+  pool.configure({ llp, goal: settings.goal, input: settings.input });
+  post({ type: 'started', settings, generation: ev.generation, resumed });
+  post({ type: 'status', status: 'running', evaluations: ev.evaluations });
+  progress(r, true);
+  // Save at once, so that a reload right after the start can resume.
+  checkpoint(r, true);
+  loop(r);
+}
+
+function stop(notify) {
+  const r = run;
+  if (!r) return;
+  r.status = 'stopped';
+  run = null;
+  if (pool) {
+    pool.cancel();
+    pool.resume();
+  }
+  lastFront = r.ev.frontJson();
+  if (notify) {
+    progress(r, true);
+    post({ type: 'status', status: 'stopped', evaluations: r.ev.evaluations, json: lastFront });
+  }
+  r.ev.free();
+}
+
+const handlers = {
+  start(m) {
+    const s = m.settings;
+    let ev;
+    try {
+      ev = new WebEvolve(s.speeds, s.goal, s.input, s.pop, s.gens, s.crossover, s.mutation, String(s.seed), m.llp);
+    } catch (e) {
+      post({ type: 'error', message: `Cannot start: ${errorMessage(e)}`, user: true });
+      return;
+    }
+    begin(ev, m.llp, m.workers, false);
+  },
+  'resume-saved'(m) {
+    let ev;
+    try {
+      ev = WebEvolve.fromCheckpoint(m.checkpoint, m.llp);
+    } catch (e) {
+      post({ type: 'error', message: `Cannot resume the saved run: ${errorMessage(e)}`, user: true });
+      return;
+    }
+    begin(ev, m.llp, m.workers, true);
+  },
+  async pause() {
+    const r = run;
+    if (!r || r.status !== 'running') return;
+    r.status = 'paused';
+    r.pausedAt = performance.now();
+    pool.pause();
+    // Evaluation has stopped once the chunks in flight are back.
+    await pool.idle();
+    if (run !== r || r.status !== 'paused') return;
+    checkpoint(r, true);
+    progress(r, true);
+    post({ type: 'status', status: 'paused', evaluations: r.ev.evaluations + pool.progress });
+  },
+  resume() {
+    const r = run;
+    if (!r || r.status !== 'paused') return;
+    r.status = 'running';
+    r.pausedMs += performance.now() - r.pausedAt;
+    pool.resume();
+    post({ type: 'status', status: 'running', evaluations: r.ev.evaluations + pool.progress });
+  },
+  stop() {
+    stop(true);
+  },
+  workers(m) {
+    ensurePool(m.n);
+    if (run) progress(run, true);
+  },
+  export() {
+    if (run) post({ type: 'exported', json: run.ev.frontJson() });
+    else if (lastFront) post({ type: 'exported', json: lastFront });
+    else post({ type: 'import-error', message: 'There is no front to export yet: start a run or import a file.' });
+  },
+  import(m) {
+    try {
+      const front = parseFront(m.text);
+      lastFront = front.json;
+      post({ type: 'imported', front, restored: !!m.restored });
+    } catch (e) {
+      post({ type: 'import-error', message: errorMessage(e) });
+    }
+  },
+};
+
+const loaded = init().then(
+  () => {
+    post({ type: 'ready' });
+    return true;
+  },
+  (e) => {
+    post({ type: 'error', message: `The evolve worker could not load the WebAssembly core: ${errorMessage(e)}` });
+    return false;
+  }
+);
+
+self.onmessage = async (e) => {
+  if (!(await loaded)) return;
+  const m = e.data;
+  const h = handlers[m.type];
+  if (!h) {
+    post({ type: 'error', message: `evolve worker: unknown message ${JSON.stringify(m.type)}` });
+    return;
+  }
+  try {
+    await h(m);
+  } catch (err) {
+    fail(`The evolve worker failed: ${errorMessage(err)}`);
+  }
+};

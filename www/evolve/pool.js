@@ -1,0 +1,227 @@
+// The worker pool: module workers (worker.js), one wasm instance each, that evaluate
+// slices of a generation's genomes. Used by the coordinator worker (coordinator.js).
+//
+// Determinism: a generation is cut into chunks handed to whichever worker is free, and
+// every chunk's objectives are written back at its own index, so the result is the same
+// whatever the number of workers, their speed or the order they finish in.
+//
+// Coupling with src/web/evolve.rs: genomes are GENES bytes each, row-major; objectives
+// OBJECTIVES values each (WebEvolve::ask / WebEvaluator::evaluate / WebEvolve::tell).
+
+export const GENES = 2401;
+export const OBJECTIVES = 2;
+export const MAX_WORKERS = 32;
+
+const message = (e) => (e && e.message ? e.message : String(e));
+
+export class Pool {
+  // onFatal(message) is called once per failure that stops the pool's current work (a
+  // worker that cannot load the wasm, an exception in a worker, a worker that crashed).
+  constructor(onFatal) {
+    this.url = new URL('./worker.js', import.meta.url);
+    this.slots = [];
+    this.config = null; // {llp, goal, input}: what every worker must evaluate
+    this.configVersion = 0;
+    this.job = null;
+    this.jobId = 0;
+    this.paused = false;
+    this.onFatal = onFatal;
+    this.idleWaiters = [];
+    this.nextSlotId = 1;
+  }
+
+  get size() {
+    return this.slots.filter((s) => !s.retiring).length;
+  }
+
+  // Genomes evaluated so far in the current generation.
+  get progress() {
+    return this.job ? this.job.done : 0;
+  }
+
+  get inFlight() {
+    return this.slots.filter((s) => s.busy).length;
+  }
+
+  // Grow or shrink to n workers. New workers load the wasm and post 'ready' before they
+  // get work; a worker that is busy is retired after its chunk.
+  resize(n) {
+    n = Math.max(1, Math.min(MAX_WORKERS, Math.floor(n) || 1));
+    const live = this.slots.filter((s) => !s.retiring);
+    for (let k = live.length; k < n; k++) this.spawn();
+    for (const s of live.slice(n)) {
+      s.retiring = true;
+      if (!s.busy) this.retire(s);
+    }
+  }
+
+  spawn() {
+    const slot = {
+      id: this.nextSlotId++,
+      worker: new Worker(this.url, { type: 'module' }),
+      ready: false,
+      configured: -1,
+      busy: false,
+      retiring: false,
+      chunk: null,
+    };
+    slot.worker.onmessage = (e) => this.onMessage(slot, e.data);
+    slot.worker.onerror = (e) => {
+      e.preventDefault();
+      this.fail(slot, `pool worker ${slot.id} failed: ${e.message || 'the worker script could not run'}`);
+    };
+    slot.worker.onmessageerror = () => this.fail(slot, `pool worker ${slot.id} sent a message that could not be read`);
+    this.slots.push(slot);
+  }
+
+  retire(slot) {
+    slot.worker.terminate();
+    this.slots = this.slots.filter((s) => s !== slot);
+  }
+
+  fail(slot, text) {
+    this.retire(slot);
+    const job = this.job;
+    this.job = null;
+    if (job) job.reject(new Error(text));
+    else if (this.onFatal) this.onFatal(text);
+    this.notifyIdle();
+  }
+
+  // What every worker evaluates from now on (the case of the run).
+  configure(config) {
+    this.config = config;
+    this.configVersion++;
+    for (const s of this.slots) this.sendConfig(s);
+  }
+
+  sendConfig(slot) {
+    if (!slot.ready || !this.config || slot.configured === this.configVersion || slot.busy) return;
+    slot.busy = true;
+    slot.worker.postMessage({ type: 'configure', version: this.configVersion, ...this.config });
+  }
+
+  onMessage(slot, m) {
+    switch (m.type) {
+      case 'ready':
+        slot.ready = true;
+        if (slot.retiring) this.retire(slot);
+        else this.sendConfig(slot);
+        break;
+      case 'configured':
+        slot.busy = false;
+        slot.configured = m.version;
+        if (slot.retiring) this.retire(slot);
+        else this.sendConfig(slot); // the config may have changed meanwhile
+        break;
+      case 'result': {
+        slot.busy = false;
+        const chunk = slot.chunk;
+        slot.chunk = null;
+        const job = this.job;
+        if (job && chunk && chunk.jobId === job.id) {
+          job.out.set(m.objectives, chunk.start * OBJECTIVES);
+          job.done += chunk.count;
+          if (job.done === job.n) {
+            this.job = null;
+            job.resolve(job.out);
+          }
+        }
+        if (slot.retiring) this.retire(slot);
+        break;
+      }
+      case 'error':
+        this.fail(slot, `pool worker ${slot.id}: ${m.message}`);
+        return;
+      default:
+        break;
+    }
+    this.pump();
+    if (this.inFlight === 0) this.notifyIdle();
+  }
+
+  // Objectives of n genomes (GENES bytes each in `genes`), OBJECTIVES per genome in the
+  // same order. While paused no new chunk is handed out; the promise then waits.
+  evaluate(genes, n) {
+    if (this.job) return Promise.reject(new Error('Pool: a generation is already being evaluated'));
+    return new Promise((resolve, reject) => {
+      const workers = Math.max(1, this.size);
+      // About four chunks per worker: small enough to balance games of different
+      // lengths and to pause quickly, large enough that messages cost little.
+      const chunk = Math.max(1, Math.min(256, Math.ceil(n / (4 * workers))));
+      this.job = {
+        id: ++this.jobId,
+        genes,
+        n,
+        chunk,
+        next: 0,
+        done: 0,
+        out: new Float64Array(n * OBJECTIVES),
+        resolve,
+        reject,
+      };
+      if (n === 0) {
+        this.job = null;
+        resolve(new Float64Array(0));
+        return;
+      }
+      this.pump();
+    });
+  }
+
+  pump() {
+    const job = this.job;
+    if (!job || this.paused) return;
+    for (const s of this.slots) {
+      if (job.next >= job.n) break;
+      if (!s.ready || s.busy || s.retiring || s.configured !== this.configVersion) continue;
+      const start = job.next;
+      const count = Math.min(job.chunk, job.n - start);
+      job.next += count;
+      // A copy of the slice, transferred: the worker owns it, nothing is shared.
+      const slice = job.genes.slice(start * GENES, (start + count) * GENES);
+      s.busy = true;
+      s.chunk = { jobId: job.id, start, count };
+      s.worker.postMessage({ type: 'eval', start, genes: slice }, [slice.buffer]);
+    }
+  }
+
+  pause() {
+    this.paused = true;
+  }
+
+  resume() {
+    this.paused = false;
+    this.pump();
+  }
+
+  // Resolves once no chunk is being evaluated (after pause(), evaluation has stopped).
+  idle() {
+    if (this.inFlight === 0) return Promise.resolve();
+    return new Promise((resolve) => this.idleWaiters.push(resolve));
+  }
+
+  notifyIdle() {
+    if (this.inFlight !== 0) return;
+    const w = this.idleWaiters;
+    this.idleWaiters = [];
+    for (const r of w) r();
+  }
+
+  // Drop the current generation (its promise resolves with null); chunks in flight are
+  // ignored when they come back.
+  cancel() {
+    const job = this.job;
+    this.job = null;
+    if (job) job.resolve(null);
+  }
+
+  terminate() {
+    this.cancel();
+    for (const s of this.slots) s.worker.terminate();
+    this.slots = [];
+    this.notifyIdle();
+  }
+}
+
+export { message as errorMessage };

@@ -1,0 +1,338 @@
+// Train mode (issue 6): FACL training of both LLPs in a worker (train-worker.js), drawn as
+// it goes: moving outcome rates, the capture error against the optimal capture point
+// (paper Fig. 4) every N epochs, and the actor's steering surface as a heat map over two
+// chosen inputs. The result exports as a feint-llp file (the native format) and, with
+// "Use in Play and Evolve", is announced with a 'feint:llp' CustomEvent on window:
+// detail = {speeds, json, label} (evolve.js and the playground listen for it).
+//
+// Contract with the e2e tests (xtask/src/e2e/evolve_tests.rs), on #train-panel's dataset:
+//   status         idle | running | done | stopped | failed
+//   epoch, epochs  progress; captureError  the last worst capture error ('none' when a
+//                  goal was not captured); captureTests  how many were run;
+//   heatFrames     heat-map redraws
+// and ids in index.html (section #train-panel): tr-*.
+
+import { drawLines, drawHeatmap, drawColorBar, COLORS } from './charts.js';
+
+const $ = (id) => {
+  const el = document.getElementById(id);
+  if (!el) throw new Error(`index.html has no #${id}`);
+  return el;
+};
+
+const errorText = (e) => (e && e.message ? e.message : String(e));
+
+// The LLP inputs, in the order of src/web/train.rs (INPUT_RANGES) and eq. 11.
+const INPUTS = [
+  { name: 'd_ID, distance to the opponent', short: 'd_ID', min: 0, max: 50 * Math.SQRT2, value: 15 },
+  { name: 'd_G, distance to the goal', short: 'd_G', min: 0, max: 50 * Math.SQRT2, value: 20 },
+  { name: 'α, angle to the opponent', short: 'α', min: -Math.PI, max: Math.PI, value: 0 },
+  { name: 'β, angle to the goal', short: 'β', min: -Math.PI, max: Math.PI, value: 0 },
+];
+const CELLS = 64;
+const MAX_STEER = Math.PI / 4;
+
+export function startTrainPanel() {
+  const panel = $('train-panel');
+  const data = panel.dataset;
+  const el = {
+    speeds: $('tr-speeds'),
+    epochs: $('tr-epochs'),
+    seed: $('tr-seed'),
+    wi: $('tr-wi'),
+    wd: $('tr-wd'),
+    every: $('tr-every'),
+    start: $('tr-start'),
+    stop: $('tr-stop'),
+    exportBtn: $('tr-export'),
+    use: $('tr-use'),
+    status: $('tr-status'),
+    progress: $('tr-progress'),
+    error: $('tr-error'),
+    capture: $('tr-capture'),
+    curve: $('tr-curve'),
+    errorChart: $('tr-error-chart'),
+    agent: $('tr-agent'),
+    x: $('tr-x'),
+    y: $('tr-y'),
+    heat: $('tr-heat'),
+    bar: $('tr-heat-bar'),
+    fixed: $('tr-fixed'),
+    json: $('tr-json'),
+  };
+
+  let worker = null;
+  let status = 'idle';
+  let run = null; // {settings, rates: [[e, c, i, t]], tests: [...], epoch, epochs, json}
+  let surface = null; // {values, n, agent, x, y}
+  let dirty = true;
+  let heatFrames = 0;
+  let surfaceAsked = 0;
+  let surfacePending = false;
+
+  // One slider per input for the values held fixed; the two on the axes are disabled.
+  const sliders = INPUTS.map((inp, k) => {
+    const label = document.createElement('label');
+    const text = document.createElement('span');
+    const range = document.createElement('input');
+    range.type = 'range';
+    range.id = `tr-fix-${k}`;
+    range.min = String(inp.min);
+    range.max = String(inp.max);
+    range.step = String((inp.max - inp.min) / 200);
+    range.value = String(inp.value);
+    const out = document.createElement('output');
+    out.htmlFor = range.id;
+    label.append(text, range, out);
+    el.fixed.append(label);
+    const show = () => {
+      text.textContent = `${inp.short} = `;
+      out.textContent = Number(range.value).toFixed(2);
+    };
+    show();
+    range.addEventListener('input', () => {
+      show();
+      askSurface();
+    });
+    return { range, label };
+  });
+  for (const sel of [el.x, el.y]) {
+    INPUTS.forEach((inp, k) => {
+      const o = document.createElement('option');
+      o.value = String(k);
+      o.textContent = inp.name;
+      sel.append(o);
+    });
+  }
+  el.x.value = '3';
+  el.y.value = '2';
+
+  function setStatus(s) {
+    status = s;
+    data.status = s;
+    el.start.disabled = s === 'running';
+    el.stop.disabled = s !== 'running';
+    const has = !!(run && run.json && run.epoch > 0);
+    el.exportBtn.disabled = !has || s === 'running';
+    el.use.disabled = !has || s === 'running';
+    for (const k of ['speeds', 'epochs', 'seed', 'wi', 'wd', 'every']) el[k].disabled = s === 'running';
+  }
+
+  function showError(text) {
+    el.error.replaceChildren();
+    el.error.hidden = !text;
+    if (text) {
+      const p = document.createElement('p');
+      p.textContent = text;
+      el.error.append(p);
+    }
+  }
+
+  function axesOk() {
+    const x = Number(el.x.value);
+    const y = Number(el.y.value);
+    sliders.forEach((s, k) => {
+      s.range.disabled = k === x || k === y;
+      s.label.classList.toggle('tr-axis', k === x || k === y);
+    });
+    return x !== y;
+  }
+
+  function askSurface() {
+    if (!worker || !run) return;
+    if (!axesOk()) return;
+    if (surfacePending) {
+      surfaceAsked++;
+      return;
+    }
+    surfacePending = true;
+    surfaceAsked = 0;
+    worker.postMessage({
+      type: 'surface',
+      agent: el.agent.value,
+      x: Number(el.x.value),
+      y: Number(el.y.value),
+      fixed: sliders.map((s) => Number(s.range.value)),
+      n: CELLS,
+    });
+  }
+
+  function captureText(t) {
+    const goals = t.cases
+      .map((c) => (c.outcome === 'capture' ? `G${c.goal} ${c.distanceToOptimal == null ? '?' : c.distanceToOptimal.toFixed(2)}` : `G${c.goal} not captured (${c.outcome})`))
+      .join(', ');
+    const worst = t.worst == null ? 'not every goal was captured' : `worst ${t.worst.toFixed(2)}`;
+    return `Capture error against the optimal capture point at epoch ${t.epoch}: ${worst} (${goals}).`;
+  }
+
+  function onMessage(m) {
+    switch (m.type) {
+      case 'ready':
+        break;
+      case 'progress':
+        if (!run) break;
+        run.rates.push(...m.rates);
+        run.tests.push(...m.tests);
+        run.epoch = m.epoch;
+        run.epochsPerS = m.epochsPerS;
+        run.window = m.window;
+        if (run.tests.length) {
+          const t = run.tests[run.tests.length - 1];
+          el.capture.textContent = captureText(t);
+          data.captureError = t.worst == null ? 'none' : String(t.worst);
+          data.captureTests = String(run.tests.length);
+        }
+        data.epoch = String(m.epoch);
+        data.epochs = String(m.epochs);
+        el.progress.max = m.epochs;
+        el.progress.value = m.epoch;
+        el.status.textContent = `Training ${run.settings.speeds}: epoch ${m.epoch} of ${m.epochs}, ${Math.round(m.epochsPerS).toLocaleString('en')} epochs/s.`;
+        if (performance.now() - (run.lastSurface || 0) > 700) {
+          run.lastSurface = performance.now();
+          askSurface();
+        }
+        dirty = true;
+        break;
+      case 'done':
+        if (!run) break;
+        run.json = m.json;
+        el.json.value = m.json;
+        setStatus(m.stopped ? 'stopped' : 'done');
+        el.status.textContent = `${m.stopped ? 'Stopped' : 'Done'}: ${run.epoch} epochs of ${run.settings.speeds} in ${((performance.now() - run.t0) / 1000).toFixed(1)} s. Export the rule base, or use it in Play and Evolve.`;
+        askSurface();
+        dirty = true;
+        break;
+      case 'surface':
+        surfacePending = false;
+        surface = m.values ? m : null;
+        dirty = true;
+        if (surfaceAsked > 0) askSurface();
+        break;
+      case 'error':
+        if (m.user) {
+          showError(m.message);
+          setStatus(run && run.json ? 'stopped' : 'idle');
+        } else {
+          showError(m.message);
+          if (typeof window.feintReportError === 'function') window.feintReportError(m.message);
+          setStatus('failed');
+        }
+        break;
+      default:
+        break;
+    }
+  }
+
+  function ensureWorker() {
+    if (worker) return worker;
+    worker = new Worker(new URL('./train-worker.js', import.meta.url), { type: 'module' });
+    worker.onmessage = (e) => onMessage(e.data);
+    worker.onerror = (e) => {
+      e.preventDefault();
+      const text = `The train worker failed: ${e.message || 'its script could not run'}`;
+      showError(text);
+      if (typeof window.feintReportError === 'function') window.feintReportError(text);
+      setStatus('failed');
+      worker = null;
+    };
+    return worker;
+  }
+
+  function readForm() {
+    const epochs = Number(el.epochs.value);
+    if (!Number.isInteger(epochs) || epochs < 1 || epochs > 1_000_000) throw new Error('Epochs must be a whole number from 1 to 1,000,000.');
+    const seed = el.seed.value.trim();
+    if (!/^\d{1,20}$/.test(seed)) throw new Error('Seed must be a whole number (0 or more).');
+    const weight = (input, name) => {
+      const v = Number(input.value);
+      if (input.value.trim() === '' || !(v >= 0 && v <= 1)) throw new Error(`${name} must be from 0 to 1.`);
+      return v;
+    };
+    const everyText = el.every.value.trim();
+    const every = everyText === '' ? Math.ceil(epochs / 20) : Number(everyText);
+    if (!Number.isInteger(every) || every < 1) throw new Error('The capture test interval must be a whole number of epochs (1 or more), or empty for every 5 % of the run.');
+    return { speeds: el.speeds.value, epochs, seed, wi: weight(el.wi, 'W_I'), wd: weight(el.wd, 'W_D'), every };
+  }
+
+  el.start.addEventListener('click', () => {
+    showError('');
+    let s;
+    try {
+      s = readForm();
+    } catch (e) {
+      showError(errorText(e));
+      return;
+    }
+    run = { settings: s, rates: [], tests: [], epoch: 0, epochs: s.epochs, json: null, t0: performance.now() };
+    surface = null;
+    el.capture.textContent = 'The capture test runs every ' + s.every + ' epochs.';
+    delete data.captureError;
+    data.captureTests = '0';
+    setStatus('running');
+    ensureWorker().postMessage({ type: 'start', ...s });
+    dirty = true;
+  });
+  el.stop.addEventListener('click', () => worker && worker.postMessage({ type: 'stop' }));
+  el.exportBtn.addEventListener('click', () => {
+    if (!run || !run.json) return;
+    const url = URL.createObjectURL(new Blob([run.json], { type: 'application/json' }));
+    const a = document.createElement('a');
+    a.href = url;
+    a.download = `llp-${run.settings.speeds}-seed${run.settings.seed}.json`;
+    a.hidden = true;
+    document.body.append(a);
+    a.click();
+    a.remove();
+    setTimeout(() => URL.revokeObjectURL(url), 10000);
+  });
+  el.use.addEventListener('click', () => {
+    if (!run || !run.json) return;
+    const s = run.settings;
+    const label = `${run.epoch} epochs, seed ${s.seed}, W_I ${s.wi}, W_D ${s.wd}`;
+    window.dispatchEvent(new CustomEvent('feint:llp', { detail: { speeds: s.speeds, json: run.json, label } }));
+    el.status.textContent = `The ${s.speeds} rule base (${label}) is now offered to Play and Evolve.`;
+  });
+  for (const sel of [el.agent, el.x, el.y]) sel.addEventListener('change', askSurface);
+
+  function draw() {
+    if (dirty) {
+      dirty = false;
+      const epochs = run ? run.epochs : 100;
+      const rates = run ? run.rates : [];
+      drawLines(
+        el.curve,
+        [
+          { label: 'capture', color: COLORS.defender, points: rates.map((r) => [r[0], r[1]]) },
+          { label: 'invasion', color: COLORS.invader, points: rates.map((r) => [r[0], r[2]]), dash: [6, 3] },
+          { label: 'timeout', color: COLORS.muted, points: rates.map((r) => [r[0], r[3]]), dash: [2, 3] },
+        ],
+        [0, epochs],
+        [0, 1],
+        { xLabel: 'epoch', yLabel: run && run.window ? `rate (last ${run.window})` : 'rate', emptyText: 'Outcome rates of the training games.' }
+      );
+      const tests = run ? run.tests.filter((t) => t.worst != null) : [];
+      const ymax = Math.max(1, ...tests.map((t) => t.worst)) * 1.1;
+      drawLines(el.errorChart, [{ color: COLORS.green, points: tests.map((t) => [t.epoch, t.worst]), dots: true }], [0, epochs], [0, ymax], {
+        xLabel: 'epoch',
+        yLabel: 'capture error',
+        emptyText: run && run.tests.length ? 'No capture of every goal yet.' : 'Worst distance to the optimal capture point.',
+      });
+      const x = Number(el.x.value);
+      const y = Number(el.y.value);
+      drawHeatmap(el.heat, surface && surface.x === x && surface.y === y ? surface.values : null, CELLS, CELLS, [INPUTS[x].min, INPUTS[x].max], [INPUTS[y].min, INPUTS[y].max], MAX_STEER, {
+        xLabel: INPUTS[x].name,
+        yLabel: INPUTS[y].short,
+        emptyText: x === y ? 'Choose two different inputs.' : 'Train to see the steering surface.',
+      });
+      drawColorBar(el.bar, MAX_STEER, 'steer −π/4 (right)', 'steer +π/4 (left)');
+      heatFrames++;
+      data.heatFrames = String(heatFrames);
+    }
+    requestAnimationFrame(draw);
+  }
+
+  for (const c of [el.curve, el.errorChart, el.heat, el.bar]) new ResizeObserver(() => (dirty = true)).observe(c);
+  axesOk();
+  setStatus('idle');
+  requestAnimationFrame(draw);
+}
