@@ -328,6 +328,8 @@ async fn paper_evolve(h: &Harness) -> Result<()> {
         "longest_task_ms": long.iter().max(),
     });
     println!("    paper-scale evolve in the browser: {result}");
+    h.js("document.getElementById('evolve-panel').scrollIntoView({block: 'start'});")
+        .await?;
     h.screenshot("bench-web-paper-evolve").await?;
     if let Ok(mut m) = MEASURED.lock() {
         m.evolve = Some(result);

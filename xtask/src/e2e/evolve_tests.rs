@@ -22,7 +22,7 @@ use anyhow::{bail, ensure, Context, Result};
 use fantoccini::actions::{InputSource, MouseActions, PointerAction, MOUSE_BUTTON_LEFT};
 use serde_json::{json, Value};
 
-use super::{Harness, Test, TestFuture};
+use super::{Harness, Test, TestFuture, NO_POLICIES_SUBPATH};
 use crate::sh;
 
 const LOAD: Duration = Duration::from_secs(30);
@@ -684,6 +684,32 @@ async fn evolve_layouts(h: &Harness) -> Result<()> {
     h.assert_no_console_errors().await
 }
 
+/// A run that cannot start (the site has no shipped LLPs) says why on the panel.
+async fn evolve_error_is_visible(h: &Harness) -> Result<()> {
+    h.goto(&h.url_at(NO_POLICIES_SUBPATH)).await?;
+    h.wait_for_allowing_errors(
+        "(() => { const p = document.querySelector('#evolve-panel'); return p && p.dataset.status === 'idle'; })()",
+        LOAD,
+    )
+    .await?;
+    h.js("document.getElementById('ev-start').scrollIntoView({block: 'center'});")
+        .await?;
+    h.click("#ev-start").await?;
+    h.wait_for_allowing_errors("!document.getElementById('ev-error').hidden", LOAD)
+        .await?;
+    let msg = h.text("#ev-error").await?;
+    ensure!(
+        msg.contains("Cannot start") && msg.contains("llp-equal.json") && msg.contains("404"),
+        "the error box says {msg:?}"
+    );
+    let st = h
+        .js("return document.querySelector('#evolve-panel').dataset.status;")
+        .await?;
+    ensure!(st == "idle", "after the failed start the panel is {st}");
+    h.screenshot("evolve-start-error").await?;
+    Ok(())
+}
+
 macro_rules! tests {
     ($($name:ident: $secs:expr),* $(,)?) => {
         /// The evolve and train tests, in the order they run.
@@ -704,4 +730,5 @@ tests! {
     evolve_click_watches: 120,
     train_short_run: 400,
     evolve_layouts: 200,
+    evolve_error_is_visible: 60,
 }
