@@ -150,7 +150,7 @@ function start() {
     el.resume.disabled = s !== 'paused';
     el.stop.disabled = !active;
     el.paper.disabled = active;
-    for (const k of ['speeds', 'goal', 'input', 'pop', 'gens', 'crossover', 'mutation', 'seed', 'llp']) el[k].disabled = active;
+    for (const k of ['speeds', 'goal', 'input', 'pop', 'gens', 'crossover', 'mutation', 'seed', 'llp', 'importText', 'importFile']) el[k].disabled = active;
     el.pause.hidden = s === 'paused';
     el.resume.hidden = s !== 'paused';
   }

@@ -292,6 +292,61 @@ async fn evolve_small_run(h: &Harness) -> Result<()> {
     h.assert_no_console_errors().await
 }
 
+/// A medium run keeps the main thread free (no task over 50 ms, the page animates), and
+/// changing the number of workers in the middle changes nothing in the front.
+async fn evolve_main_thread_free(h: &Harness) -> Result<()> {
+    const MEDIUM: Run = Run {
+        speeds: "equal",
+        goal: 1,
+        input: 3,
+        pop: 300,
+        gens: 30,
+        seed: 7,
+        workers: 2,
+    };
+    open(h).await?;
+    h.js(OBSERVE).await?;
+    let t = Instant::now();
+    start_run(h, MEDIUM).await?;
+    h.wait_for(
+        "Number(document.querySelector('#evolve-panel').dataset.generation) >= 8",
+        RUN,
+    )
+    .await?;
+    h.js("const e = document.getElementById('ev-workers'); e.value = '3'; e.dispatchEvent(new Event('change'));")
+        .await?;
+    wait_done(h).await?;
+    let secs = t.elapsed().as_secs_f64();
+    let v = h
+        .js("return { long: window.__evLong, raf: window.__evRaf, workers: document.querySelector('#evolve-panel').dataset.workers };")
+        .await?;
+    let long: Vec<i64> = v["long"]
+        .as_array()
+        .map(|a| a.iter().filter_map(Value::as_i64).collect())
+        .unwrap_or_default();
+    let raf = v["raf"].as_f64().unwrap_or(0.0);
+    println!(
+        "    {} x {} in {secs:.1} s; {raf} animation frames; long tasks {long:?}; workers at the end {}",
+        MEDIUM.pop, MEDIUM.gens, v["workers"]
+    );
+    ensure!(
+        long.is_empty(),
+        "main-thread tasks over 50 ms while evolving: {long:?} ms"
+    );
+    ensure!(
+        raf >= 20.0 * secs,
+        "the page animated only {raf} frames in {secs:.1} s"
+    );
+    ensure!(
+        v["workers"] == "3",
+        "the pool did not grow to 3 workers: {}",
+        v["workers"]
+    );
+    let browser = export(h).await?;
+    ensure_same_front(&browser, &native_front(MEDIUM)?, "2 then 3 workers")?;
+    h.assert_no_console_errors().await
+}
+
 /// The front does not depend on the number of workers.
 async fn evolve_workers_1_and_3(h: &Harness) -> Result<()> {
     open(h).await?;
@@ -724,6 +779,7 @@ macro_rules! tests {
 tests! {
     evolve_small_run: 400,
     evolve_workers_1_and_3: 300,
+    evolve_main_thread_free: 300,
     evolve_pause_resume: 400,
     evolve_reload_resumes: 400,
     evolve_export_import: 300,
