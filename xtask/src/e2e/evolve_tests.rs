@@ -711,7 +711,7 @@ async fn train_short_run(h: &Harness) -> Result<()> {
 
 /// Both panels fit a phone screen without horizontal scrolling, and a wide one.
 async fn evolve_layouts(h: &Harness) -> Result<()> {
-    for (w, hgt, name) in [(390, 844, "narrow"), (1400, 900, "wide")] {
+    for (w, hgt, name) in [(390, 844, "narrow"), (1280, 860, "wide")] {
         h.set_viewport(w, hgt).await?;
         open(h).await?;
         start_run(h, Run { gens: 8, ..SMALL }).await?;
