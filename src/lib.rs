@@ -18,6 +18,7 @@ pub mod moo;
 pub mod optimal;
 pub mod policy;
 pub mod rng;
+pub mod format;
 
 #[cfg(target_arch = "wasm32")]
 pub mod web;

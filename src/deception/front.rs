@@ -61,26 +61,7 @@ impl FrontFile {
     }
 
     pub fn parse(text: &str) -> Result<Self, String> {
-        let v: serde_json::Value =
-            serde_json::from_str(text).map_err(|e| format!("front file: not valid JSON ({e})"))?;
-        match v.get("format").and_then(|f| f.as_str()) {
-            Some(FORMAT) => {}
-            Some(other) => {
-                return Err(format!(
-                    "front file: format is {other:?}, expected {FORMAT:?}"
-                ))
-            }
-            None => return Err(format!("front file: missing \"format\": {FORMAT:?}")),
-        }
-        match v.get("version").and_then(|f| f.as_u64()) {
-            Some(n) if n == VERSION as u64 => {}
-            Some(n) => {
-                return Err(format!(
-                    "front file: version {n} is not supported (this build reads version {VERSION})"
-                ))
-            }
-            None => return Err("front file: missing or non-integer \"version\"".into()),
-        }
+        let v = crate::format::parse_versioned(text, "front file", FORMAT, VERSION)?;
         let f: FrontFile = serde_json::from_value(v).map_err(|e| format!("front file: {e}"))?;
         f.validate()?;
         Ok(f)

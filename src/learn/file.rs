@@ -80,28 +80,7 @@ impl RuleBaseFile {
 
     /// Parse and validate a file's text.
     pub fn parse(text: &str) -> Result<Self, String> {
-        // Look at the header first so a wrong format or version gets its own message
-        // rather than a field error.
-        let v: serde_json::Value = serde_json::from_str(text)
-            .map_err(|e| format!("rule-base file: not valid JSON ({e})"))?;
-        match v.get("format").and_then(|f| f.as_str()) {
-            Some(FORMAT) => {}
-            Some(other) => {
-                return Err(format!(
-                    "rule-base file: format is {other:?}, expected {FORMAT:?}"
-                ))
-            }
-            None => return Err(format!("rule-base file: missing \"format\": {FORMAT:?}")),
-        }
-        match v.get("version").and_then(|f| f.as_u64()) {
-            Some(n) if n == VERSION as u64 => {}
-            Some(n) => {
-                return Err(format!(
-                "rule-base file: version {n} is not supported (this build reads version {VERSION})"
-            ))
-            }
-            None => return Err("rule-base file: missing or non-integer \"version\"".into()),
-        }
+        let v = crate::format::parse_versioned(text, "rule-base file", FORMAT, VERSION)?;
         let f: RuleBaseFile =
             serde_json::from_value(v).map_err(|e| format!("rule-base file: {e}"))?;
         f.validate()?;
