@@ -11,6 +11,7 @@
 pub mod belief;
 pub mod deception;
 pub mod experiment;
+pub mod format;
 pub mod fuzzy;
 pub mod game;
 pub mod learn;
@@ -18,7 +19,6 @@ pub mod moo;
 pub mod optimal;
 pub mod policy;
 pub mod rng;
-pub mod format;
 
 #[cfg(target_arch = "wasm32")]
 pub mod web;
