@@ -5,7 +5,8 @@
 //! reinforcement learning and multi-objective genetic algorithm*, with a WebAssembly
 //! playground.
 //!
-//! Modules in reading order. Everything but [`web`] is the pure core: deterministic, seeded,
+//! Modules (reading order: rng, game, fuzzy, policy, learn, belief, optimal, deception,
+//! moo, experiment; see `ARCHITECTURE.md`). Everything but [`web`] is the pure core: deterministic, seeded,
 //! no I/O, no platform crate (see `ARCHITECTURE.md`).
 
 pub mod belief;
