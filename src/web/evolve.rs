@@ -144,8 +144,8 @@ struct FrontDto<'a> {
 /// Check a `feint-front` file with the core's parser and return
 /// `{settings, hypervolume, evaluations, wallS, members: [{f1, f2, genes}], json}`;
 /// the error is the parser's sentence.
-#[wasm_bindgen(js_name = parseFront)]
-pub fn parse_front(text: &str) -> Result<JsValue, JsError> {
+#[wasm_bindgen(js_name = checkFront)]
+pub fn check_front(text: &str) -> Result<JsValue, JsError> {
     install_panic_hook();
     let f = FrontFile::parse(text).map_err(js_error)?;
     to_js(&FrontDto {

@@ -18,7 +18,7 @@
 //   {type: 'exported', json} {type: 'imported', front, restored} {type: 'import-error', message}
 //   {type: 'error', message}
 
-import init, { WebEvolve, parseFront } from '../pkg/feint_lab.js';
+import init, { WebEvolve, checkFront } from '../pkg/feint_lab.js';
 import { Pool, GENES, errorMessage } from './pool.js';
 
 const post = (m, transfer) => self.postMessage(m, transfer || []);
@@ -30,8 +30,11 @@ let lastFront = null; // the front of the last finished, stopped or imported run
 // Progress reaches the page at most this often (and at every pause, stop and end).
 const PROGRESS_MS = 80;
 // Checkpoints cost at most this share of the run's time (at population 1000 one takes
-// some 10-20 ms), and are taken at least every generation for small runs.
+// some 10-40 ms here), and the page's main thread, which writes them to localStorage,
+// gets at most CHECKPOINT_CHARS_PER_MS of them (690 KB at population 1000: one every
+// 1.4 s; a small run saves about every generation).
 const CHECKPOINT_SHARE = 0.05;
+const CHECKPOINT_CHARS_PER_MS = 500;
 
 function ensurePool(workers) {
   if (!pool) {
@@ -72,10 +75,11 @@ function progress(r, force) {
 
 function checkpoint(r, force) {
   const now = performance.now();
-  if (!force && now - r.lastSave < r.saveMs / CHECKPOINT_SHARE) return;
+  if (!force && now - r.lastSave < Math.max(r.saveMs / CHECKPOINT_SHARE, r.saveChars / CHECKPOINT_CHARS_PER_MS)) return;
   const t = performance.now();
   const text = r.ev.checkpoint();
   r.saveMs = performance.now() - t;
+  r.saveChars = text.length;
   r.lastSave = performance.now();
   post({ type: 'checkpoint', text, generation: r.ev.generation, gens: r.ev.generations, settings: r.settings, ms: r.saveMs });
 }
@@ -112,7 +116,7 @@ async function loop(r) {
 function begin(ev, llp, workers, resumed) {
   if (run) stop(false);
   const settings = ev.settings();
-  const r = { ev, settings, status: 'running', lastProgress: 0, lastSave: performance.now(), saveMs: 0, evalsPerS: 0, pausedMs: 0, pausedAt: 0 };
+  const r = { ev, settings, status: 'running', lastProgress: 0, lastSave: performance.now(), saveMs: 0, saveChars: 0, evalsPerS: 0, pausedMs: 0, pausedAt: 0 };
   run = r;
   ensurePool(workers);
   pool.resume();
@@ -199,7 +203,7 @@ const handlers = {
   },
   import(m) {
     try {
-      const front = parseFront(m.text);
+      const front = checkFront(m.text);
       lastFront = front.json;
       post({ type: 'imported', front, restored: !!m.restored });
     } catch (e) {
