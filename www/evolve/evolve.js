@@ -18,7 +18,8 @@
 //   chartFrames     front-chart redraws; watchCount  feint:watch events dispatched
 //   wallS           the run's wall time (sum of generation times), startedMs / doneMs
 //                   (performance.now() at Start and at the end)
-// and ids in index.html (section #evolve-panel): ev-*.
+// and ids in index.html (section #evolve-panel): ev-*. window.__evSaves lists the
+// checkpoint writes, [performance.now(), ms taken, characters] (cargo xtask bench-web).
 //
 // localStorage (a run survives a reload): KEYS below. The checkpoint is the core's
 // complete optimiser state with packed genes (WebEvolve::checkpoint, about 650 KB at
@@ -278,9 +279,13 @@ function start() {
     const ls = storage();
     if (!ls || saveBroken) return;
     try {
+      const t = performance.now();
       ls.setItem(KEYS.checkpoint, m.text);
       if (m.generation === 0 || ls.getItem(KEYS.llp) !== llp) ls.setItem(KEYS.llp, llp);
       ls.setItem(KEYS.meta, JSON.stringify({ v: 1, settings: m.settings, generation: m.generation, gens: m.gens, savedAt: Date.now() }));
+      const ms = performance.now() - t;
+      const saves = (window.__evSaves = window.__evSaves || []);
+      if (saves.length < 5000) saves.push([Math.round(t), Math.round(ms), m.text.length]);
       setData('savedGeneration', m.generation);
     } catch (e) {
       saveBroken = true;

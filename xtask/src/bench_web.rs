@@ -264,7 +264,7 @@ async fn paper_evolve(h: &Harness) -> Result<()> {
          set('ev-speeds', 'equal'); set('ev-goal', '1'); set('ev-input', '1'); set('ev-seed', '1');
          document.getElementById('ev-paper').click();
          window.__evLong = [];
-         new PerformanceObserver((l) => { for (const e of l.getEntries()) window.__evLong.push(Math.round(e.duration)); })
+         new PerformanceObserver((l) => { for (const e of l.getEntries()) window.__evLong.push(Math.round(e.duration)); for (const e of l.getEntries()) (window.__evLongAt = window.__evLongAt || []).push([Math.round(e.startTime), Math.round(e.duration)]); })
            .observe({ type: 'longtask' });",
     )
     .await?;
@@ -328,6 +328,23 @@ async fn paper_evolve(h: &Harness) -> Result<()> {
         "longest_task_ms": long.iter().max(),
     });
     println!("    paper-scale evolve in the browser: {result}");
+    // Checkpoints written to localStorage by the main thread: [start ms, took ms, chars].
+    let saves = h.js("return window.__evSaves || [];").await?;
+    let saves: Vec<(i64, i64)> = saves
+        .as_array()
+        .map(|a| {
+            a.iter()
+                .map(|s| (s[1].as_i64().unwrap_or(0), s[2].as_i64().unwrap_or(0)))
+                .collect()
+        })
+        .unwrap_or_default();
+    println!(
+        "    {} checkpoints saved to localStorage (largest {} KB, slowest write {} ms); long tasks at [start ms, ms]: {}",
+        saves.len(),
+        saves.iter().map(|s| s.1).max().unwrap_or(0) / 1000,
+        saves.iter().map(|s| s.0).max().unwrap_or(0),
+        h.js("return window.__evLongAt || [];").await?
+    );
     h.js("document.getElementById('evolve-panel').scrollIntoView({block: 'start'});")
         .await?;
     h.screenshot("bench-web-paper-evolve").await?;
