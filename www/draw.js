@@ -85,6 +85,7 @@ export function createRenderer(canvas) {
     drawTrail(ctx, scene.trails.defender, scene.trails.count, scene, PALETTE.defender, X, Y, lw);
     const f = scene.frame;
     drawBelief(ctx, scene, X, Y, lw);
+    if (scene.pretend) drawPretend(ctx, scene, X, Y, s, lw); // watch and play (www/play/)
     // Capture radius around the defender, to scale.
     ctx.save();
     ctx.setLineDash([lw(4), lw(3)]);
@@ -197,6 +198,38 @@ function drawBelief(ctx, scene, X, Y, lw) {
   ctx.moveTo(X(f[FRAME.XD]), Y(f[FRAME.YD]));
   ctx.lineTo(X(goal[0]), Y(goal[1]));
   ctx.stroke();
+  ctx.restore();
+}
+
+// Watch and play modes: the goal the invader pretends to head for (a dashed line in its
+// colour and a ring) and a ring on the goal the defender believes in.
+function drawPretend(ctx, scene, X, Y, s, lw) {
+  const f = scene.frame;
+  const r = Math.max(scene.info.goalRadius * s, lw(4));
+  const pretended = scene.goals[f[FRAME.GOAL] - 1];
+  const believed = scene.goals[f[FRAME.BELIEF] - 1];
+  ctx.save();
+  if (believed) {
+    ctx.strokeStyle = PALETTE.belief;
+    ctx.lineWidth = lw(3);
+    ctx.beginPath();
+    ctx.arc(X(believed[0]), Y(believed[1]), r + lw(13), 0, 2 * Math.PI);
+    ctx.stroke();
+  }
+  if (pretended) {
+    ctx.strokeStyle = PALETTE.invader;
+    ctx.lineWidth = lw(2);
+    ctx.setLineDash([lw(8), lw(5)]);
+    ctx.beginPath();
+    ctx.moveTo(X(f[FRAME.XI]), Y(f[FRAME.YI]));
+    ctx.lineTo(X(pretended[0]), Y(pretended[1]));
+    ctx.stroke();
+    ctx.setLineDash([]);
+    ctx.lineWidth = lw(2.5);
+    ctx.beginPath();
+    ctx.arc(X(pretended[0]), Y(pretended[1]), r + lw(9), 0, 2 * Math.PI);
+    ctx.stroke();
+  }
   ctx.restore();
 }
 

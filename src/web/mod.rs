@@ -13,6 +13,8 @@
 pub mod evolve;
 #[cfg(feature = "lab")]
 pub mod train;
+// Watch and play modes (issue 5; www/play/).
+pub mod play;
 
 use std::sync::Once;
 

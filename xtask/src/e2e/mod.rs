@@ -12,6 +12,7 @@
 //! in its own process group, which a guard kills on drop, on Ctrl-C and on SIGTERM.
 
 mod evolve_tests;
+mod play_tests;
 mod tests;
 
 use std::cell::RefCell;
@@ -33,7 +34,10 @@ use crate::wasm;
 
 /// Every e2e test: the playground's (`tests.rs`), then evolve and train's (`evolve_tests.rs`).
 pub fn all_tests() -> impl Iterator<Item = &'static Test> {
-    tests::TESTS.iter().chain(evolve_tests::TESTS)
+    tests::TESTS
+        .iter()
+        .chain(evolve_tests::TESTS)
+        .chain(play_tests::TESTS)
 }
 
 /// The URL prefix the page is served under in the tests: not `/`, so any absolute path

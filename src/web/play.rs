@@ -1,0 +1,177 @@
+//! Watch and play modes of the playground (issue 5; `www/play/`): thin handles over the
+//! core's deception game.
+//!
+//! * [`watch_game`] plays one whole game with [`crate::deception::play`] (the function
+//!   `feint play --json` calls), so the trajectory the page replays is the native one bit
+//!   for bit; the page only draws and scrubs it.
+//! * [`select_members`] is the Table 3 selection over a case's three fronts.
+//! * [`PlayGame`] is a game stepped by the visitor: steering ([`DeceptionGame::step_steer`])
+//!   or being the HLP ([`DeceptionGame::step_goal`]), against the learned defender.
+
+use serde::Serialize;
+use wasm_bindgen::prelude::*;
+
+use super::{install_panic_hook, js_error, to_js};
+use crate::deception::front::{unpack_genes, FrontFile, Member};
+use crate::deception::{play, Case, DeceptionGame, InputSet, InvaderHlp};
+use crate::experiment::evolve::case_for;
+use crate::learn::file::RuleBaseFile;
+
+/// Values per trajectory row: `[t, xI, yI, headingI, xD, yD, headingD, invaderGoal,
+/// defenderBelief]`, goals 1-based, exactly the rows of `feint play --json`.
+pub const ROW_LEN: usize = 9;
+
+fn case(llp_json: &str, goal: u32) -> Result<Case, JsError> {
+    let llp = RuleBaseFile::parse(llp_json).map_err(js_error)?;
+    if !(1..=3).contains(&goal) {
+        return Err(js_error(format!("goal must be 1, 2 or 3, got {goal}")));
+    }
+    case_for(&llp, goal as u8).map_err(js_error)
+}
+
+#[derive(Serialize)]
+#[serde(rename_all = "camelCase")]
+struct WatchDto {
+    outcome: &'static str,
+    steps: u32,
+    goal_changes: u32,
+    terminal_distance: f64,
+    objectives: [f64; 2],
+    /// Flat rows of [`ROW_LEN`] values; the last row is the terminal state.
+    trajectory: Vec<f64>,
+}
+
+/// Play one whole game from the test start: `input` 0 is the non-deceptive invader,
+/// 1–3 an evolved HLP over that input set with `genes` (a member's packed string of
+/// `feint-front`). Returns `{outcome, steps, goalChanges, terminalDistance, objectives,
+/// trajectory}`.
+#[wasm_bindgen(js_name = watchGame)]
+pub fn watch_game(llp_json: &str, goal: u32, input: u32, genes: &str) -> Result<JsValue, JsError> {
+    install_panic_hook();
+    let case = case(llp_json, goal)?;
+    let hlp = if input == 0 {
+        InvaderHlp::NonDeceptive
+    } else {
+        let set = u8::try_from(input)
+            .map_err(|_| js_error(format!("input set must be 1, 2 or 3, got {input}")))
+            .and_then(|n| InputSet::from_number(n).map_err(js_error))?;
+        let genes = unpack_genes(genes).map_err(js_error)?;
+        InvaderHlp::fuzzy(set, genes).map_err(js_error)?
+    };
+    let r = play(&case, &hlp, true);
+    to_js(&WatchDto {
+        outcome: r.outcome.name(),
+        steps: r.steps,
+        goal_changes: r.goal_changes,
+        terminal_distance: r.terminal_distance,
+        objectives: r.objectives,
+        trajectory: r.trajectory.iter().flatten().copied().collect(),
+    })
+}
+
+#[derive(Serialize)]
+#[serde(rename_all = "camelCase")]
+struct FrontDto {
+    speeds: &'static str,
+    goal: u8,
+    input: u8,
+    objectives: Vec<[f64; 2]>,
+    genes: Vec<String>,
+}
+
+/// Parse and check a `feint-front` file with the core's parser: `{speeds, goal, input,
+/// objectives, genes}`, or an error saying what is wrong.
+#[wasm_bindgen(js_name = parseFront)]
+pub fn parse_front(json: &str) -> Result<JsValue, JsError> {
+    install_panic_hook();
+    let f = FrontFile::parse(json).map_err(js_error)?;
+    to_js(&FrontDto {
+        speeds: f.settings.speeds.name(),
+        goal: f.settings.goal,
+        input: f.settings.input,
+        objectives: f.members.iter().map(|m| m.objectives).collect(),
+        genes: f.members.iter().map(|m| m.genes.clone()).collect(),
+    })
+}
+
+/// The paper's Table 3 selection ([`crate::experiment::select::select_members`]) over the
+/// three fronts of one (speeds, goal) case, given as `feint-front` texts for input sets
+/// 1, 2, 3: the selected member index of each.
+#[wasm_bindgen(js_name = selectMembers)]
+pub fn select_members(front1: &str, front2: &str, front3: &str) -> Result<Vec<u32>, JsError> {
+    install_panic_hook();
+    let fronts: Vec<Vec<Member>> = [front1, front2, front3]
+        .iter()
+        .map(|t| FrontFile::parse(t).map(|f| f.members))
+        .collect::<Result<_, _>>()
+        .map_err(js_error)?;
+    let refs: Vec<&[Member]> = fronts.iter().map(Vec::as_slice).collect();
+    Ok(crate::experiment::select::select_members(&refs)
+        .into_iter()
+        .map(|k| k as u32)
+        .collect())
+}
+
+/// A game the visitor plays as the invader against the learned defender (with its belief).
+#[wasm_bindgen]
+pub struct PlayGame {
+    case: Box<Case>,
+    dg: DeceptionGame,
+}
+
+#[wasm_bindgen]
+impl PlayGame {
+    /// `llp_json` is the scenario's `feint-llp` file, `goal` the (secret) true goal 1–3.
+    #[wasm_bindgen(constructor)]
+    pub fn new(llp_json: &str, goal: u32) -> Result<PlayGame, JsError> {
+        install_panic_hook();
+        let case = Box::new(case(llp_json, goal)?);
+        let dg = DeceptionGame::new(&case);
+        Ok(PlayGame { case, dg })
+    }
+
+    /// The current row ([`ROW_LEN`] values, as in [`watch_game`]).
+    pub fn row(&self) -> Vec<f64> {
+        self.dg.row().to_vec()
+    }
+
+    /// One step heading for goal `goal` (1–3) with the invader's LLP: being the HLP.
+    /// Returns the row after it.
+    #[wasm_bindgen(js_name = stepGoal)]
+    pub fn step_goal(&mut self, goal: u32) -> Vec<f64> {
+        let choice = goal.clamp(1, 3) as usize - 1;
+        self.dg.step_goal(&self.case, choice);
+        self.row()
+    }
+
+    /// One step with the steering angle `steer` (radians, clipped by the game): driving.
+    #[wasm_bindgen(js_name = stepSteer)]
+    pub fn step_steer(&mut self, steer: f64) -> Vec<f64> {
+        let steer = if steer.is_finite() { steer } else { 0.0 };
+        self.dg.step_steer(&self.case, steer);
+        self.row()
+    }
+
+    /// `"capture"`, `"invasion"`, `"timeout"`, or `undefined` while the game runs.
+    #[wasm_bindgen(getter)]
+    pub fn outcome(&self) -> Option<String> {
+        self.dg.game.outcome.map(|o| o.name().to_string())
+    }
+
+    /// `m` so far.
+    #[wasm_bindgen(getter, js_name = goalChanges)]
+    pub fn goal_changes(&self) -> u32 {
+        self.dg.goal_changes
+    }
+
+    /// Invader–defender distance now.
+    #[wasm_bindgen(getter)]
+    pub fn distance(&self) -> f64 {
+        self.dg.game.d_id()
+    }
+
+    /// `[m, 1/d]` (or the penalty) once the game is over, else empty.
+    pub fn objectives(&self) -> Vec<f64> {
+        self.dg.objectives().map(|o| o.to_vec()).unwrap_or_default()
+    }
+}

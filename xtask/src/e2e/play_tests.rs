@@ -1,0 +1,415 @@
+//! End-to-end tests of the watch and play panel (issue 5; `www/play/play.js`,
+//! `#play-panel`). The page's side of the contract is commented at the top of play.js:
+//! `#play-panel`'s dataset (`ready`, `mode`, `speeds`, `goal`, `input`, `member`, `step`,
+//! `steps`, `games`, `outcome`, `goalChanges`, `firstFrameMs`, `frameMs`, `drawMs`) and
+//! `window.__feintTrajectory()`.
+
+use std::path::PathBuf;
+use std::process::Command;
+use std::time::Duration;
+
+use anyhow::{anyhow, bail, ensure, Context, Result};
+use fantoccini::actions::{InputSource, KeyAction, KeyActions};
+use fantoccini::key::Key;
+use serde_json::{json, Value};
+
+use super::{Harness, Test, TestFuture};
+
+const LOAD: Duration = Duration::from_secs(30);
+const PANEL: &str = "document.querySelector('#play-panel').dataset";
+
+async fn open_panel(h: &Harness) -> Result<()> {
+    h.goto(&h.url("")).await?;
+    h.wait_for(&format!("{PANEL}.ready === 'true'"), LOAD)
+        .await?;
+    h.js("document.querySelector('#play-panel').scrollIntoView({block: 'start'});")
+        .await?;
+    Ok(())
+}
+
+/// Set the panel's selectors (id suffix -> value) and wait for the new game.
+async fn choose(h: &Harness, pairs: &[(&str, &str)]) -> Result<()> {
+    let games = h.js(&format!("return Number({PANEL}.games);")).await?;
+    let games = games.as_u64().unwrap_or(0);
+    let mut script = String::new();
+    for (id, value) in pairs {
+        script.push_str(&format!(
+            "{{ const s = document.querySelector('#pl-{id}'); s.value = {v}; if (s.value !== {v}) throw new Error('no option ' + {v} + ' in #pl-{id}'); s.dispatchEvent(new Event('change')); }}\n",
+            v = json!(value)
+        ));
+    }
+    h.js(&script).await?;
+    h.wait_for(&format!("Number({PANEL}.games) > {games}"), LOAD)
+        .await
+}
+
+async fn print_timing(h: &Harness) -> Result<()> {
+    let t = h
+        .js(&format!(
+            "return [{PANEL}.firstFrameMs, {PANEL}.frameMs, {PANEL}.drawMs, document.body.dataset.firstFrameMs];"
+        ))
+        .await?;
+    println!(
+        "    watch panel: first frame at {} ms after navigation (page's main field: {} ms), mean frame interval while playing {} ms, mean draw {} ms",
+        t[0].as_str().unwrap_or("?"),
+        t[3].as_str().unwrap_or("?"),
+        t[1].as_str().unwrap_or("?"),
+        t[2].as_str().unwrap_or("?")
+    );
+    Ok(())
+}
+
+/// A deceptive case (faster invader, G2, input set 1, the Table 3 member) ends in an
+/// invasion, read from the page; scrubbing the timeline moves the replay.
+async fn watch_deceptive_invades(h: &Harness) -> Result<()> {
+    h.set_viewport(1280, 900).await?;
+    open_panel(h).await?;
+    choose(
+        h,
+        &[
+            ("mode", "watch"),
+            ("speeds", "superior-invader"),
+            ("goal", "2"),
+            ("input", "1"),
+            ("tier", "8"),
+        ],
+    )
+    .await?;
+    h.wait_for(&format!("Number({PANEL}.step) > 80"), LOAD)
+        .await?;
+    h.screenshot("play-watch-deceptive-mid").await?;
+    h.wait_for(&format!("{PANEL}.outcome === 'invasion'"), LOAD)
+        .await?;
+    let text = h.text("#pl-outcome").await?;
+    ensure!(
+        text.starts_with("Invasion"),
+        "#pl-outcome does not say invasion: {text:?}"
+    );
+    let member = h.js(&format!("return {PANEL}.member;")).await?;
+    let label = h.text("#pl-member").await?;
+    ensure!(
+        label.contains("(Table 3)"),
+        "the member list does not mark the Table 3 selection: {label:?}"
+    );
+    println!(
+        "    Table 3 member #{}: {text}",
+        member.as_str().unwrap_or("?")
+    );
+    h.screenshot("play-watch-deceptive-end").await?;
+    print_timing(h).await?;
+    // Scrub: a pointer down at the middle of the timeline shows the middle of the game.
+    let v = h
+        .js(&format!(
+            "const c = document.querySelector('#pl-timeline'); const r = c.getBoundingClientRect();
+             const x = r.left + 34 + (r.width - 46) * 0.5, y = r.top + r.height / 2;
+             c.dispatchEvent(new PointerEvent('pointerdown', {{ clientX: x, clientY: y, pointerId: 7, bubbles: true }}));
+             c.dispatchEvent(new PointerEvent('pointerup', {{ clientX: x, clientY: y, pointerId: 7, bubbles: true }}));
+             return [Number({PANEL}.steps)];"
+        ))
+        .await?;
+    let steps = v[0].as_f64().unwrap_or(0.0);
+    h.wait_for(
+        &format!(
+            "Math.abs(Number({PANEL}.step) - {}) <= 2 && !{PANEL}.outcome",
+            (steps - 1.0) / 2.0
+        ),
+        LOAD,
+    )
+    .await?;
+    h.screenshot("play-watch-scrubbed").await?;
+    h.assert_no_console_errors().await
+}
+
+/// The non-deceptive invader is captured; at 390 x 844 the panel fits without
+/// horizontal scrolling.
+async fn watch_non_deceptive_captured_narrow(h: &Harness) -> Result<()> {
+    h.set_viewport(390, 844).await?;
+    open_panel(h).await?;
+    choose(
+        h,
+        &[
+            ("mode", "watch"),
+            ("speeds", "equal"),
+            ("goal", "1"),
+            ("input", "0"),
+            ("tier", "16"),
+        ],
+    )
+    .await?;
+    h.wait_for(&format!("{PANEL}.outcome === 'capture'"), LOAD)
+        .await?;
+    let text = h.text("#pl-outcome").await?;
+    ensure!(
+        text.starts_with("Capture"),
+        "#pl-outcome does not say capture: {text:?}"
+    );
+    let v = h
+        .js("return [document.documentElement.scrollWidth, window.innerWidth, document.querySelector('#pl-field').getBoundingClientRect().width];")
+        .await?;
+    let (scroll, inner, field) = (
+        v[0].as_f64().unwrap_or(f64::MAX),
+        v[1].as_f64().unwrap_or(0.0),
+        v[2].as_f64().unwrap_or(0.0),
+    );
+    ensure!(
+        scroll <= inner,
+        "horizontal scrolling at 390 px: {scroll} > {inner}"
+    );
+    ensure!(
+        field >= 280.0 && field <= inner,
+        "the field is {field} px wide"
+    );
+    h.js("document.querySelector('#pl-field').scrollIntoView({block: 'start'});")
+        .await?;
+    h.screenshot("play-watch-captured-390x844").await?;
+    h.assert_no_console_errors().await
+}
+
+fn workspace_root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .parent()
+        .map(PathBuf::from)
+        .unwrap_or_default()
+}
+
+/// The native trajectory of `feint play --json` as f64 bit patterns (hex).
+fn native_bits(args: &[&str]) -> Result<Vec<String>> {
+    let root = workspace_root();
+    let bin = root.join("target/release/feint");
+    if !bin.is_file() {
+        let ok = Command::new(env!("CARGO"))
+            .current_dir(&root)
+            .args(["build", "--release", "--bin", "feint"])
+            .status()
+            .context("building the native feint")?
+            .success();
+        ensure!(ok, "cargo build --release --bin feint failed");
+    }
+    let out = Command::new(&bin)
+        .current_dir(&root)
+        .arg("play")
+        .args(args)
+        .arg("--json")
+        .output()
+        .with_context(|| format!("running {}", bin.display()))?;
+    ensure!(
+        out.status.success(),
+        "feint play {args:?} failed: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: Value = serde_json::from_slice(&out.stdout).context("feint play --json output")?;
+    let rows = v["trajectory"]
+        .as_array()
+        .ok_or_else(|| anyhow!("no trajectory in feint play --json"))?;
+    let mut bits = Vec::new();
+    for r in rows {
+        for x in r.as_array().into_iter().flatten() {
+            let x = x.as_f64().ok_or_else(|| anyhow!("non-number {x}"))?;
+            bits.push(format!("{:x}", x.to_bits()));
+        }
+    }
+    Ok(bits)
+}
+
+const PAGE_BITS: &str =
+    "const a = window.__feintTrajectory(); const dv = new DataView(new ArrayBuffer(8));
+  return a.map((x) => { dv.setFloat64(0, x); return dv.getBigUint64(0).toString(16); });";
+
+/// The browser's watched trajectory equals `feint play --json` bit for bit (every value of
+/// every row) for a sample of cases: Table 3 members, other members, non-deceptive.
+async fn watch_matches_native_play(h: &Harness) -> Result<()> {
+    open_panel(h).await?;
+    // (speeds, goal, input (0 = non-deceptive), member or None for the Table 3 selection)
+    let cases: [(&str, u8, u8, Option<usize>); 6] = [
+        ("superior-invader", 2, 1, None),
+        ("superior-invader", 3, 2, Some(0)),
+        ("equal", 1, 3, None),
+        ("superior-invader", 1, 3, Some(3)),
+        ("superior-defender", 2, 1, Some(0)),
+        ("equal", 3, 0, None),
+    ];
+    for (speeds, goal, input, member) in cases {
+        let (g, i) = (goal.to_string(), input.to_string());
+        choose(
+            h,
+            &[
+                ("mode", "watch"),
+                ("tier", "end"),
+                ("speeds", speeds),
+                ("goal", &g),
+                ("input", &i),
+            ],
+        )
+        .await?;
+        let mut args = vec![
+            "--speeds".to_string(),
+            speeds.to_string(),
+            "--goal".into(),
+            g.clone(),
+        ];
+        if input == 0 {
+            args.push("--non-deceptive".into());
+        } else {
+            args.extend(["--input".into(), i.clone()]);
+        }
+        if let Some(k) = member {
+            choose(h, &[("member", &k.to_string())]).await?;
+            args.extend(["--member".into(), k.to_string()]);
+        }
+        h.wait_for(&format!("!!{PANEL}.outcome"), LOAD).await?;
+        let page: Vec<String> = serde_json::from_value(h.js(PAGE_BITS).await?)?;
+        let argv: Vec<&str> = args.iter().map(String::as_str).collect();
+        let native = native_bits(&argv)?;
+        ensure!(
+            !native.is_empty() && native.len() % 9 == 0,
+            "native trajectory of {argv:?} has {} values",
+            native.len()
+        );
+        if page != native {
+            let first = page
+                .iter()
+                .zip(&native)
+                .position(|(a, b)| a != b)
+                .unwrap_or(page.len().min(native.len()));
+            bail!(
+                "{argv:?}: the page's trajectory ({} values) differs from feint play --json ({} values) first at value {first} (row {}, column {})",
+                page.len(),
+                native.len(),
+                first / 9,
+                first % 9
+            );
+        }
+        println!("    {argv:?}: {} rows equal bit for bit", native.len() / 9);
+    }
+    h.assert_no_console_errors().await
+}
+
+async fn hold(h: &Harness, key: char, ms: u64) -> Result<()> {
+    let actions = KeyActions::new("keyboard".into())
+        .then(KeyAction::Down { value: key })
+        .then(KeyAction::Pause {
+            duration: Duration::from_millis(ms),
+        })
+        .then(KeyAction::Up { value: key });
+    h.client
+        .perform_actions(actions)
+        .await
+        .context("performing key actions")?;
+    Ok(())
+}
+
+/// Play mode, steering with real key events (held arrow keys) until the game ends; the
+/// result is placed on the front chart.
+async fn play_steer_with_keys(h: &Harness) -> Result<()> {
+    h.set_viewport(1280, 900).await?;
+    open_panel(h).await?;
+    choose(
+        h,
+        &[
+            ("mode", "steer"),
+            ("speeds", "equal"),
+            ("goal", "3"),
+            ("tier", "8"),
+        ],
+    )
+    .await?;
+    h.js("document.querySelector('#pl-field').focus();").await?;
+    let mut rounds = 0;
+    while h
+        .js(&format!("return !{PANEL}.outcome;"))
+        .await?
+        .as_bool()
+        .unwrap_or(false)
+    {
+        ensure!(rounds < 60, "the steered game did not end");
+        let key = if rounds % 2 == 0 {
+            Key::Left
+        } else {
+            Key::Right
+        };
+        hold(h, char::from(key), 400).await?;
+        rounds += 1;
+        if rounds == 2 {
+            h.screenshot("play-steer-mid").await?;
+        }
+    }
+    let outcome = h.js(&format!("return {PANEL}.outcome;")).await?;
+    let text = h.text("#pl-outcome").await?;
+    ensure!(
+        text.contains("Goal changes m ="),
+        "#pl-outcome lacks m: {text:?}"
+    );
+    let fig = h
+        .js("return !document.querySelector('#pl-front-fig').hidden;")
+        .await?;
+    ensure!(fig == true, "the front chart is not shown at the end");
+    println!("    steered game: {outcome} after {rounds} key holds: {text}");
+    h.js("document.querySelector('#pl-front-fig').scrollIntoView({block: 'center'});")
+        .await?;
+    h.screenshot("play-steer-end").await?;
+    h.assert_no_console_errors().await
+}
+
+/// Be the HLP: goal keys change the pretended goal (m counts them) until the game ends.
+async fn play_hlp_with_goal_keys(h: &Harness) -> Result<()> {
+    h.set_viewport(1280, 900).await?;
+    open_panel(h).await?;
+    choose(
+        h,
+        &[
+            ("mode", "hlp"),
+            ("speeds", "superior-invader"),
+            ("goal", "2"),
+            ("tier", "4"),
+        ],
+    )
+    .await?;
+    h.js("document.querySelector('#pl-field').focus();").await?;
+    for k in ['3', '1', '2'] {
+        hold(h, k, 50).await?;
+        h.wait_for(
+            &format!(
+                "(() => {{ const d = {PANEL}; return !!d.outcome || Number(d.step) > 0; }})()"
+            ),
+            LOAD,
+        )
+        .await?;
+        tokio::time::sleep(Duration::from_millis(700)).await;
+    }
+    h.screenshot("play-hlp-mid").await?;
+    h.js("document.querySelector('#pl-tier').value = '16';")
+        .await?;
+    h.wait_for(&format!("!!{PANEL}.outcome"), Duration::from_secs(60))
+        .await?;
+    let m = h
+        .js(&format!("return Number({PANEL}.goalChanges);"))
+        .await?;
+    let m = m.as_u64().unwrap_or(0);
+    ensure!(
+        m >= 1,
+        "the goal keys changed no goal (m = {m}): {}",
+        h.text("#pl-outcome").await?
+    );
+    println!("    be-the-HLP game: {}", h.text("#pl-outcome").await?);
+    h.screenshot("play-hlp-end").await?;
+    h.assert_no_console_errors().await
+}
+
+macro_rules! tests {
+    ($($name:ident: $secs:expr),* $(,)?) => {
+        /// The watch and play panel's e2e tests, in the order they run.
+        pub const TESTS: &[Test] = &[$(Test {
+            name: stringify!($name),
+            run: |h| -> TestFuture<'_> { Box::pin($name(h)) },
+            timeout: Duration::from_secs($secs),
+        }),*];
+    };
+}
+
+tests! {
+    watch_deceptive_invades: 120,
+    watch_non_deceptive_captured_narrow: 90,
+    watch_matches_native_play: 240,
+    play_steer_with_keys: 150,
+    play_hlp_with_goal_keys: 150,
+}
