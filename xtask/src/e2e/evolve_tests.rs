@@ -592,6 +592,29 @@ async fn evolve_click_watches(h: &Harness) -> Result<()> {
         "feint:watch has no label: {d}"
     );
     h.screenshot("evolve-front-clicked").await?;
+    // The playground's watch mode (#play-panel, www/play/play.js) replays that member.
+    let has_watch = h
+        .js("return !!document.getElementById('play-panel');")
+        .await?
+        .as_bool()
+        == Some(true);
+    if has_watch {
+        h.wait_for(
+            "(() => { const d = document.getElementById('play-panel').dataset;
+                      return d.mode === 'watch' && d.speeds === 'equal' && d.goal === '1' && d.input === '2' && Number(d.steps) > 1; })()",
+            LOAD,
+        )
+        .await?;
+        let info = h.text("#pl-info").await?;
+        let m = nums(&want["objectives"]).first().copied().unwrap_or(-1.0);
+        ensure!(
+            info.contains(&format!("m = {m} goal changes")),
+            "the watch mode does not replay member {member} (m = {m}): {info:?}"
+        );
+        h.screenshot("evolve-front-watched").await?;
+    } else {
+        println!("    (no watch mode on this page: only the event was checked)");
+    }
     // The keyboard way: the member list and its Watch button.
     h.click("#ev-watch").await?;
     h.wait_for("window.__watch.length === 2", LOAD).await?;
