@@ -20,6 +20,8 @@ pub mod moo;
 pub mod optimal;
 pub mod policy;
 pub mod rng;
+// The playground's URL-hash view state (issue 5).
+pub mod viewstate;
 
 #[cfg(target_arch = "wasm32")]
 pub mod web;

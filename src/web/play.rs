@@ -175,3 +175,24 @@ impl PlayGame {
         self.dg.objectives().map(|o| o.to_vec()).unwrap_or_default()
     }
 }
+
+/// Parse the URL hash into the panel's view (`crate::viewstate::parse`, total):
+/// `{state: {mode, speeds, goal, input, member, tier, seed, hide}, notices: [sentence]}`.
+#[wasm_bindgen(js_name = parseViewState)]
+pub fn parse_view_state(hash: &str) -> Result<JsValue, JsError> {
+    install_panic_hook();
+    to_js(&crate::viewstate::parse(hash))
+}
+
+/// The hash of a view (`{mode, speeds, goal, input, member, tier, seed, hide}`), as
+/// `crate::viewstate::ViewState::to_hash` writes it; an invalid view is an error.
+#[wasm_bindgen(js_name = viewStateHash)]
+pub fn view_state_hash(state: JsValue) -> Result<String, JsError> {
+    install_panic_hook();
+    let st: crate::viewstate::ViewState =
+        serde_wasm_bindgen::from_value(state).map_err(|e| js_error(format!("view state: {e}")))?;
+    if !st.is_valid() {
+        return Err(js_error(format!("view state: not a valid view: {st:?}")));
+    }
+    Ok(st.to_hash())
+}

@@ -14,7 +14,7 @@
 // Events: listens for 'feint:watch' {speeds, goal, input, genes, label} (www/evolve/) and
 // 'feint:llp' {speeds, json, label} (the trained LLP replaces the shipped one).
 
-import init, { watchGame, parseFront, selectMembers, PlayGame, fieldInfo } from '../pkg/feint.js';
+import init, { watchGame, parseFront, selectMembers, PlayGame, fieldInfo, parseViewState, viewStateHash } from '../pkg/feint.js';
 import { createRenderer, PALETTE } from '../draw.js';
 
 const ROW = 9; // [t, xI, yI, hI, xD, yD, hD, invaderGoal, belief]
@@ -79,6 +79,10 @@ function start(info) {
     frontFig: $('pl-front-fig'),
     front: $('pl-front'),
     error: $('pl-error'),
+    notice: $('pl-notice'),
+    copyLink: $('pl-copy-link'),
+    copyEmbed: $('pl-copy-embed'),
+    shareText: $('pl-share-text'),
   };
   const renderer = createRenderer(el.field);
   const goals = info.goals;
@@ -99,6 +103,9 @@ function start(info) {
   const keys = { left: false, right: false };
   let pointerTarget = null; // [x, y] in field units while the pointer steers
   let custom = null; // {genes, label, speeds, goal, input} from feint:watch
+  let explicitMember = null; // a member chosen by the visitor or the link; null = Table 3
+  let seed = 1; // the random goal's seed (in the link)
+  let hidden = [];
   let request = 0;
   let games = 0;
   let frames = 0;
@@ -170,7 +177,8 @@ function start(info) {
     const mine = ++request;
     const mode = el.mode.value;
     const speeds = el.speeds.value;
-    let goal = el.goal.value === 'random' ? 1 + Math.floor(Math.random() * 3) : Number(el.goal.value);
+    const random = el.goal.value === 'random';
+    let goal = random ? 1 + (seed % 3) : Number(el.goal.value);
     const input = Number(el.input.value);
     try {
       const llp = await llpText(speeds);
@@ -193,14 +201,13 @@ function start(info) {
         } else if (input > 0) {
           const { front, selected } = await members(speeds, goal, input);
           if (mine !== request) return;
-          const prev = Number(el.member.value);
-          if (!keepMember || !(prev >= 0 && prev < front.genes.length)) {
-            fillMembers(front, selected);
-            el.member.value = String(selected);
-          } else {
-            fillMembers(front, selected);
-            el.member.value = String(prev);
+          void keepMember;
+          fillMembers(front, selected);
+          if (explicitMember !== null && explicitMember >= front.genes.length) {
+            notify([`Link: member ${explicitMember} is out of range (this front has ${front.genes.length}); showing the Table 3 selection.`]);
+            explicitMember = null;
           }
+          el.member.value = String(explicitMember === null ? selected : explicitMember);
           const k = Number(el.member.value);
           genes = front.genes[k];
           const [m, d] = front.objectives[k];
@@ -241,6 +248,7 @@ function start(info) {
       playing = true;
       el.play.textContent = 'Pause';
       clearError();
+      writeHash();
       dirty = true;
     } catch (e) {
       if (mine === request) {
@@ -564,6 +572,92 @@ function start(info) {
     }
   }
 
+  // --- URL state (src/viewstate.rs parses and writes it) ---------------------------------
+
+  function notify(lines) {
+    if (!lines.length) return;
+    el.notice.replaceChildren(
+      ...lines.map((t) => {
+        const p = document.createElement('p');
+        p.textContent = t;
+        return p;
+      })
+    );
+    el.notice.hidden = false;
+  }
+
+  function viewState() {
+    return {
+      mode: el.mode.value,
+      speeds: el.speeds.value,
+      goal: el.goal.value === 'random' ? 0 : Number(el.goal.value),
+      input: Number(el.input.value),
+      member: el.mode.value === 'watch' && Number(el.input.value) > 0 ? explicitMember : null,
+      tier: el.tier.value,
+      seed,
+      hide: hidden,
+    };
+  }
+
+  function writeHash() {
+    if (custom) return; // a member from Evolve has no link of its own
+    try {
+      const h = viewStateHash(viewState());
+      if (location.hash !== h) history.replaceState(null, '', h);
+      data.hash = h;
+    } catch (e) {
+      showError(`Could not write the link: ${msg(e)}`);
+    }
+  }
+
+  function applyHide(names) {
+    hidden = names;
+    for (const n of ['controls', 'legend', 'timeline', 'info']) panel.classList.toggle(`pl-hide-${n}`, names.includes(n));
+    document.body.classList.toggle('pl-hide-page', names.includes('page'));
+  }
+
+  function readHash() {
+    if (!location.hash || location.hash === '#') return;
+    const { state, notices } = parseViewState(location.hash);
+    el.mode.value = state.mode;
+    el.speeds.value = state.speeds;
+    el.goal.value = state.goal === 0 ? 'random' : String(state.goal);
+    el.input.value = String(state.input);
+    el.tier.value = state.tier;
+    seed = state.seed;
+    explicitMember = state.member === undefined ? null : state.member;
+    applyHide(state.hide);
+    notify(notices);
+    data.notices = String(notices.length);
+  }
+
+  function share(text) {
+    el.shareText.hidden = false;
+    el.shareText.value = text;
+    data.shared = text;
+    const done = () => {
+      el.shareText.select();
+    };
+    if (navigator.clipboard && navigator.clipboard.writeText) navigator.clipboard.writeText(text).then(done, done);
+    else done();
+  }
+  el.copyLink.addEventListener('click', () => {
+    writeHash();
+    share(location.href);
+  });
+  el.copyEmbed.addEventListener('click', () => {
+    writeHash();
+    const url = new URL(location.href);
+    const st = viewState();
+    st.hide = Array.from(new Set(['page', ...st.hide]));
+    st.hide = ['controls', 'legend', 'timeline', 'info', 'page'].filter((h) => st.hide.includes(h));
+    url.hash = viewStateHash(st);
+    share(
+      `<iframe src="${url.href}" title="feint: deception in a pursuit game" width="760" height="900" loading="lazy" sandbox="allow-scripts allow-same-origin" referrerpolicy="no-referrer" style="border:0;max-width:100%"></iframe>`
+    );
+  });
+  el.tier.addEventListener('change', writeHash);
+
   // --- the loop ------------------------------------------------------------------------
 
   function tick(now) {
@@ -603,6 +697,8 @@ function start(info) {
 
   const fresh = () => {
     custom = null;
+    explicitMember = null;
+    if (el.goal.value === 'random') seed = 1 + Math.floor(Math.random() * 2 ** 31);
     restart();
   };
   el.mode.addEventListener('change', () => {
@@ -615,6 +711,7 @@ function start(info) {
   el.member.addEventListener('change', () => {
     if (el.member.value !== 'custom') {
       custom = null;
+      explicitMember = Number(el.member.value);
       restart({ keepMember: true });
     }
   });
@@ -717,6 +814,11 @@ function start(info) {
 
   window.__feintTrajectory = () => Array.from(rows.subarray(0, count * ROW));
 
+  try {
+    readHash();
+  } catch (e) {
+    showError(`Could not read the link: ${msg(e)}`);
+  }
   updateHelp();
   renderer.resize();
   restart();

@@ -395,6 +395,106 @@ async fn play_hlp_with_goal_keys(h: &Harness) -> Result<()> {
     h.assert_no_console_errors().await
 }
 
+/// The selectors and dataset that make up the panel's view.
+const VIEW: &str = "const d = document.querySelector('#play-panel').dataset; const v = (id) => document.querySelector('#pl-' + id).value;
+  return { mode: v('mode'), speeds: v('speeds'), goal: v('goal'), input: v('input'), member: v('member'), tier: v('tier'), shownMember: d.member, hash: location.hash };";
+
+/// A link opens the view it names; the page's own link (after load) opens the same view
+/// again; bad values give a visible notice and the defaults.
+async fn url_state_round_trip(h: &Harness) -> Result<()> {
+    let link = "#v=1&mode=watch&speeds=superior-invader&goal=1&input=3&member=2&tier=16&seed=1";
+    h.goto(&h.url(link)).await?;
+    h.wait_for(&format!("{PANEL}.ready === 'true' && !!{PANEL}.hash"), LOAD)
+        .await?;
+    let a = h.js(VIEW).await?;
+    for (k, want) in [
+        ("mode", "watch"),
+        ("speeds", "superior-invader"),
+        ("goal", "1"),
+        ("input", "3"),
+        ("member", "2"),
+        ("tier", "16"),
+        ("shownMember", "2"),
+    ] {
+        ensure!(a[k] == want, "{k}: the view is {a}, the link said {want}");
+    }
+    let hash = a["hash"].as_str().unwrap_or_default().to_string();
+    ensure!(hash.starts_with("#v=1&"), "the page's hash is {hash:?}");
+    // Open the page's own link in a fresh load: the same view.
+    h.goto("about:blank").await?;
+    h.goto(&h.url(&hash)).await?;
+    h.wait_for(&format!("{PANEL}.ready === 'true' && !!{PANEL}.hash"), LOAD)
+        .await?;
+    let b = h.js(VIEW).await?;
+    ensure!(a == b, "the round trip changed the view: {a} then {b}");
+    h.click("#pl-copy-link").await?;
+    let shared = h.js(&format!("return {PANEL}.shared;")).await?;
+    ensure!(
+        shared.as_str().is_some_and(|s| s.ends_with(&hash)),
+        "Copy link gave {shared}, the view's hash is {hash}"
+    );
+    // Bad values: a visible notice, defaults, no error.
+    h.goto("about:blank").await?;
+    h.goto(&h.url("#v=1&speeds=warp&goal=9&member=99999&bogus=%3Cb%3E"))
+        .await?;
+    h.wait_for(&format!("{PANEL}.ready === 'true'"), LOAD)
+        .await?;
+    let notice = h
+        .js("const n = document.querySelector('#pl-notice'); return n.hidden ? '' : n.textContent;")
+        .await?;
+    let notice = notice.as_str().unwrap_or_default();
+    ensure!(
+        notice.contains("speeds") && notice.contains("goal") && notice.contains("unknown setting"),
+        "no visible notice for the bad link: {notice:?}"
+    );
+    let c = h.js(VIEW).await?;
+    ensure!(
+        c["speeds"] == "superior-invader" && c["goal"] == "2",
+        "bad values did not fall back to the defaults: {c}"
+    );
+    h.js("document.querySelector('#play-panel').scrollIntoView({block: 'start'});")
+        .await?;
+    h.screenshot("play-url-bad-link").await?;
+    h.assert_no_console_errors().await
+}
+
+/// An embed link hides the page around the panel and the controls named in `hide=`;
+/// "Copy embed code" gives a lazy, sandboxed iframe.
+async fn embed_with_hidden_controls(h: &Harness) -> Result<()> {
+    h.set_viewport(760, 900).await?;
+    open_panel(h).await?;
+    h.click("#pl-copy-embed").await?;
+    let code = h.js(&format!("return {PANEL}.shared;")).await?;
+    let code = code.as_str().unwrap_or_default().to_string();
+    ensure!(
+        code.starts_with("<iframe ")
+            && code.contains("loading=\"lazy\"")
+            && code.contains("sandbox=\"")
+            && code.contains("hide=page"),
+        "embed code: {code}"
+    );
+    h.goto("about:blank").await?;
+    h.goto(&h.url("#v=1&mode=watch&speeds=equal&goal=1&input=1&tier=8&hide=controls,page"))
+        .await?;
+    h.wait_for(&format!("{PANEL}.ready === 'true'"), LOAD)
+        .await?;
+    let v = h
+        .js("const shown = (s) => { const e = document.querySelector(s); return !!e && e.getClientRects().length > 0; };
+             return { form: shown('#pl-form'), buttons: shown('.pl-buttons'), header: shown('header'), evolve: shown('#evolve-panel'), field: shown('#pl-field'), timeline: shown('#pl-timeline'), legend: shown('#pl-legend') };")
+        .await?;
+    ensure!(
+        v["form"] == false && v["buttons"] == false && v["header"] == false && v["evolve"] == false,
+        "hidden parts are shown: {v}"
+    );
+    ensure!(
+        v["field"] == true && v["timeline"] == true && v["legend"] == true,
+        "parts that are not hidden are missing: {v}"
+    );
+    h.wait_for(&format!("!!{PANEL}.outcome"), LOAD).await?;
+    h.screenshot("play-embed-hidden-controls").await?;
+    h.assert_no_console_errors().await
+}
+
 macro_rules! tests {
     ($($name:ident: $secs:expr),* $(,)?) => {
         /// The watch and play panel's e2e tests, in the order they run.
@@ -412,4 +512,6 @@ tests! {
     watch_matches_native_play: 240,
     play_steer_with_keys: 150,
     play_hlp_with_goal_keys: 150,
+    url_state_round_trip: 150,
+    embed_with_hidden_controls: 120,
 }

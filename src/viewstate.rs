@@ -1,0 +1,259 @@
+//! The playground's view state in the URL hash (issue 5), version 1:
+//! `#v=1&mode=watch&speeds=equal&goal=2&input=1&member=K&tier=4&seed=S&hide=controls,legend`.
+//!
+//! [`parse`] is total: any string gives a valid [`ViewState`] and a list of notices, one
+//! sentence per value it could not use (which then keeps its default). [`ViewState::to_hash`]
+//! is its inverse for valid states. Pure; the page calls it through `src/web/play.rs`.
+
+use serde::{Deserialize, Serialize};
+
+use crate::game::Speeds;
+
+/// The only version this build reads and writes.
+pub const VERSION: u32 = 1;
+/// Names that `hide=` accepts.
+pub const HIDE: [&str; 5] = ["controls", "legend", "timeline", "info", "page"];
+/// Playback tiers (`tier=`), `end` meaning "to the end".
+pub const TIERS: [&str; 8] = ["0.25", "0.5", "1", "2", "4", "8", "16", "end"];
+/// Largest member index accepted (the page checks it against the front it loads).
+pub const MAX_MEMBER: u32 = 9999;
+
+/// One view of the watch and play panel.
+#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub struct ViewState {
+    /// `watch`, `steer` or `hlp`.
+    pub mode: String,
+    /// A speed scenario name.
+    pub speeds: String,
+    /// 1–3, or 0 for a random goal (play modes only).
+    pub goal: u8,
+    /// 0 (non-deceptive) or an input set 1–3.
+    pub input: u8,
+    /// A front member; `None` is the Table 3 selection.
+    pub member: Option<u32>,
+    /// One of [`TIERS`].
+    pub tier: String,
+    /// Seed of the random goal.
+    pub seed: u64,
+    /// A subset of [`HIDE`], in that order, without repeats.
+    pub hide: Vec<String>,
+}
+
+impl Default for ViewState {
+    fn default() -> Self {
+        ViewState {
+            mode: "watch".into(),
+            speeds: Speeds::SuperiorInvader.name().into(),
+            goal: 2,
+            input: 1,
+            member: None,
+            tier: "4".into(),
+            seed: 1,
+            hide: Vec::new(),
+        }
+    }
+}
+
+/// Parsed state and the notices for the visitor.
+#[derive(Clone, Debug, PartialEq, Eq, Serialize)]
+pub struct Parsed {
+    pub state: ViewState,
+    pub notices: Vec<String>,
+}
+
+/// Decode `%XX` and `+`; invalid escapes stay as they are.
+fn unescape(s: &str) -> String {
+    let b = s.as_bytes();
+    let mut out = Vec::with_capacity(b.len());
+    let mut i = 0;
+    while i < b.len() {
+        match b[i] {
+            b'+' => out.push(b' '),
+            b'%' if i + 2 < b.len() => {
+                let hex = std::str::from_utf8(&b[i + 1..i + 3]).ok();
+                match hex.and_then(|h| u8::from_str_radix(h, 16).ok()) {
+                    Some(v) => {
+                        out.push(v);
+                        i += 2;
+                    }
+                    None => out.push(b'%'),
+                }
+            }
+            c => out.push(c),
+        }
+        i += 1;
+    }
+    String::from_utf8_lossy(&out).into_owned()
+}
+
+/// Quote a value in a notice: short, and only printable characters.
+fn quote(s: &str) -> String {
+    let clean: String = s
+        .chars()
+        .map(|c| if c.is_control() { '?' } else { c })
+        .take(40)
+        .collect();
+    if s.chars().count() > 40 {
+        format!("{clean:?}…")
+    } else {
+        format!("{clean:?}")
+    }
+}
+
+/// Parse a URL hash (with or without the leading `#`). Never fails: what cannot be used
+/// is reported in `notices` and keeps its default.
+pub fn parse(hash: &str) -> Parsed {
+    let mut st = ViewState::default();
+    let mut notices = Vec::new();
+    let body = hash.strip_prefix('#').unwrap_or(hash);
+    if body.is_empty() {
+        return Parsed { state: st, notices };
+    }
+    let mut version_seen = false;
+    for part in body.split('&').filter(|p| !p.is_empty()) {
+        let (k, v) = part.split_once('=').unwrap_or((part, ""));
+        let (k, v) = (unescape(k), unescape(v));
+        let bad = |what: &str| {
+            format!(
+                "Link: {what} {} is not valid; using the default.",
+                quote(&v)
+            )
+        };
+        match k.as_str() {
+            "v" => {
+                version_seen = true;
+                if v != VERSION.to_string() {
+                    notices.push(format!(
+                        "Link: version {} is not supported (this page reads v={VERSION}); values are read as v={VERSION}.",
+                        quote(&v)
+                    ));
+                }
+            }
+            "mode" => match v.as_str() {
+                "watch" | "steer" | "hlp" => st.mode = v,
+                _ => notices.push(bad("mode (watch, steer or hlp)")),
+            },
+            "speeds" => match Speeds::parse(&v) {
+                Ok(s) => st.speeds = s.name().into(),
+                Err(_) => notices.push(bad("speeds")),
+            },
+            "goal" => match v.as_str() {
+                "1" | "2" | "3" => st.goal = v.as_bytes()[0] - b'0',
+                "random" => st.goal = 0,
+                _ => notices.push(bad("goal (1, 2, 3 or random)")),
+            },
+            "input" => match v.as_str() {
+                "0" | "1" | "2" | "3" => st.input = v.as_bytes()[0] - b'0',
+                "none" => st.input = 0,
+                _ => notices.push(bad("input (0 for non-deceptive, or 1, 2, 3)")),
+            },
+            "member" => match v.parse::<u32>() {
+                Ok(m) if m <= MAX_MEMBER && !v.starts_with('+') => st.member = Some(m),
+                _ if v == "table3" => st.member = None,
+                _ => notices.push(bad("member")),
+            },
+            "tier" => match TIERS.iter().find(|t| **t == v) {
+                Some(t) => st.tier = (*t).into(),
+                None => notices.push(bad("tier")),
+            },
+            "seed" => match v.parse::<u64>() {
+                Ok(s) if !v.starts_with('+') => st.seed = s,
+                _ => notices.push(bad("seed")),
+            },
+            "hide" => {
+                let mut want = Vec::new();
+                for name in v.split(',').filter(|n| !n.is_empty()) {
+                    if HIDE.contains(&name) {
+                        want.push(name.to_string());
+                    } else {
+                        notices.push(format!(
+                            "Link: hide={} is not a part of the page that can be hidden ({}).",
+                            quote(name),
+                            HIDE.join(", ")
+                        ));
+                    }
+                }
+                st.hide = HIDE
+                    .iter()
+                    .filter(|h| want.iter().any(|w| w == *h))
+                    .map(|h| h.to_string())
+                    .collect();
+            }
+            _ => notices.push(format!("Link: unknown setting {}; ignored.", quote(&k))),
+        }
+    }
+    if !version_seen {
+        notices.push(format!(
+            "Link: no version (v={VERSION}); values are read as v={VERSION}."
+        ));
+    }
+    if st.mode == "watch" && st.goal == 0 {
+        notices.push("Link: a random goal is for the play modes; watching G2.".into());
+        st.goal = 2;
+    }
+    if st.input == 0 && st.member.is_some() {
+        notices.push("Link: a non-deceptive invader has no front member; member ignored.".into());
+        st.member = None;
+    }
+    Parsed { state: st, notices }
+}
+
+impl ViewState {
+    /// Whether every field holds a value [`parse`] could have produced.
+    pub fn is_valid(&self) -> bool {
+        ["watch", "steer", "hlp"].contains(&self.mode.as_str())
+            && Speeds::parse(&self.speeds).is_ok()
+            && self.goal <= 3
+            && !(self.mode == "watch" && self.goal == 0)
+            && self.input <= 3
+            && self
+                .member
+                .is_none_or(|m| m <= MAX_MEMBER && self.input > 0)
+            && TIERS.contains(&self.tier.as_str())
+            && HIDE
+                .iter()
+                .copied()
+                .filter(|h| self.hide.iter().any(|w| w == h))
+                .collect::<Vec<_>>()
+                == self.hide
+    }
+
+    /// The hash for this state, `#v=1&...`; [`parse`] of it gives the state back.
+    pub fn to_hash(&self) -> String {
+        let goal = if self.goal == 0 {
+            "random".to_string()
+        } else {
+            self.goal.to_string()
+        };
+        let mut s = format!(
+            "#v={VERSION}&mode={}&speeds={}&goal={goal}&input={}",
+            self.mode, self.speeds, self.input
+        );
+        if let Some(m) = self.member {
+            s.push_str(&format!("&member={m}"));
+        }
+        s.push_str(&format!("&tier={}&seed={}", self.tier, self.seed));
+        if !self.hide.is_empty() {
+            s.push_str(&format!("&hide={}", self.hide.join(",")));
+        }
+        s
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn round_trip_and_notices() {
+        let p = parse("#v=1&mode=hlp&speeds=equal&goal=random&input=3&member=4&tier=end&seed=9&hide=timeline,controls");
+        assert!(p.notices.is_empty(), "{:?}", p.notices);
+        assert_eq!(p.state.hide, vec!["controls", "timeline"]);
+        assert_eq!(parse(&p.state.to_hash()).state, p.state);
+        let p = parse("#v=2&speeds=fast&goal=9&bogus=1&member=-3");
+        assert_eq!(p.notices.len(), 5, "{:?}", p.notices);
+        assert_eq!(p.state, ViewState::default());
+        assert!(parse("").notices.is_empty());
+        assert_eq!(unescape("a%2Cb+c%zz%"), "a,b c%zz%");
+    }
+}

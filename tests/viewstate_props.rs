@@ -1,0 +1,61 @@
+//! The URL-state parser (`feint::viewstate`): arbitrary strings never panic and always
+//! give a valid state; valid states survive `to_hash` then `parse` unchanged.
+
+use feint::viewstate::{parse, ViewState, HIDE, TIERS};
+use proptest::prelude::*;
+
+fn state() -> impl Strategy<Value = ViewState> {
+    (
+        prop::sample::select(vec!["watch", "steer", "hlp"]),
+        prop::sample::select(vec!["equal", "superior-invader", "superior-defender"]),
+        0u8..=3,
+        0u8..=3,
+        prop::option::of(0u32..=9999),
+        prop::sample::select(TIERS.to_vec()),
+        any::<u64>(),
+        prop::sample::subsequence(HIDE.to_vec(), 0..=HIDE.len()),
+    )
+        .prop_map(|(mode, speeds, goal, input, member, tier, seed, hide)| {
+            let goal = if mode == "watch" && goal == 0 {
+                1
+            } else {
+                goal
+            };
+            ViewState {
+                mode: mode.into(),
+                speeds: speeds.into(),
+                goal,
+                input,
+                member: if input == 0 { None } else { member },
+                tier: tier.into(),
+                seed,
+                hide: hide.into_iter().map(String::from).collect(),
+            }
+        })
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(2000))]
+
+    #[test]
+    fn arbitrary_strings_give_a_valid_state(s in any::<String>()) {
+        let p = parse(&s);
+        prop_assert!(p.state.is_valid(), "{:?} -> {:?}", s, p.state);
+    }
+
+    #[test]
+    fn hash_like_strings_give_a_valid_state(
+        s in "#?(v|mode|speeds|goal|input|member|tier|seed|hide|x)=[a-z0-9,%+.-]{0,12}(&(v|mode|speeds|goal|input|member|tier|seed|hide|x)=[a-z0-9,%+.-]{0,12}){0,8}"
+    ) {
+        let p = parse(&s);
+        prop_assert!(p.state.is_valid(), "{:?} -> {:?}", s, p.state);
+    }
+
+    #[test]
+    fn valid_states_round_trip(st in state()) {
+        prop_assert!(st.is_valid());
+        let p = parse(&st.to_hash());
+        prop_assert!(p.notices.is_empty(), "{:?}", p.notices);
+        prop_assert_eq!(p.state, st);
+    }
+}
