@@ -83,6 +83,7 @@ function start(info) {
     copyLink: $('pl-copy-link'),
     copyEmbed: $('pl-copy-embed'),
     shareText: $('pl-share-text'),
+    tour: $('pl-tour'),
   };
   const renderer = createRenderer(el.field);
   const goals = info.goals;
@@ -106,6 +107,9 @@ function start(info) {
   let explicitMember = null; // a member chosen by the visitor or the link; null = Table 3
   let seed = 1; // the random goal's seed (in the link)
   let hidden = [];
+  let tour = 0; // guided first visit: 1 non-deceptive, 2 deceptive, 0 off
+  let tourTimer = 0;
+  let firstFrame = true;
   let request = 0;
   let games = 0;
   let frames = 0;
@@ -249,6 +253,7 @@ function start(info) {
       el.play.textContent = 'Pause';
       clearError();
       writeHash();
+      firstFrame = true;
       dirty = true;
     } catch (e) {
       if (mine === request) {
@@ -316,7 +321,10 @@ function start(info) {
     if (tier === 'end') idx = count - 1;
     else idx = Math.min(idx + dt * STEPS_PER_SECOND * Number(tier), count - 1);
     dirty = true;
-    if (cur() === count - 1) setPlaying(false);
+    if (cur() === count - 1) {
+      setPlaying(false);
+      tourNext();
+    }
   }
   let carry = 0;
 
@@ -658,6 +666,57 @@ function start(info) {
   });
   el.tier.addEventListener('change', writeHash);
 
+  // --- the guided first visit -------------------------------------------------------------
+
+  const TOUR_KEY = 'feint-tour-done';
+  function tourDone() {
+    try {
+      return localStorage.getItem(TOUR_KEY) === '1';
+    } catch {
+      return true; // no storage (e.g. a sandboxed embed): no tour
+    }
+  }
+  function setTour(n, text) {
+    tour = n;
+    data.tour = String(n);
+    el.tour.textContent = text;
+    el.tour.hidden = !text;
+  }
+  function endTour() {
+    clearTimeout(tourTimer);
+    if (tour) {
+      try {
+        localStorage.setItem(TOUR_KEY, '1');
+      } catch {
+        /* no storage */
+      }
+    }
+    setTour(0, '');
+  }
+  function startTour() {
+    el.mode.value = 'watch';
+    el.speeds.value = 'superior-invader';
+    el.goal.value = '2';
+    el.input.value = '0';
+    el.tier.value = '4';
+    setTour(1, 'Guided watch, 1 of 2: an honest invader heads straight for its true goal G2. The defender reads its intent and catches it.');
+  }
+  function tourNext() {
+    if (tour === 1) {
+      tourTimer = setTimeout(() => {
+        el.input.value = '1';
+        explicitMember = null;
+        setTour(2, 'Guided watch, 2 of 2: the same game with an evolved deceptive invader. It pretends to go to G1 (dashed line); the defender believes it (purple ring) and is drawn away; then the invader turns to G2.');
+        restart();
+      }, 1500);
+    } else if (tour === 2) {
+      endTour();
+      setTour(0, '');
+      el.tour.textContent = 'That was learned deception. Now pick any case and member, or switch the mode to play the invader yourself.';
+      el.tour.hidden = false;
+    }
+  }
+
   // --- the loop ------------------------------------------------------------------------
 
   function tick(now) {
@@ -670,8 +729,9 @@ function start(info) {
     lastNow = now;
     try {
       advance(dt);
-      // The first frame is drawn even off-screen (the panel must not look empty).
-      if (dirty && (visible || data.ready !== 'true') && count > 0) {
+      // A new game's first frame is drawn even off-screen (the panel never shows a stale game).
+      if (dirty && (visible || firstFrame) && count > 0) {
+        firstFrame = false;
         dirty = false;
         render();
       }
@@ -696,6 +756,7 @@ function start(info) {
   // --- controls ------------------------------------------------------------------------
 
   const fresh = () => {
+    endTour();
     custom = null;
     explicitMember = null;
     if (el.goal.value === 'random') seed = 1 + Math.floor(Math.random() * 2 ** 31);
@@ -796,6 +857,7 @@ function start(info) {
       showError('feint:watch: the event does not name a valid case and member.');
       return;
     }
+    endTour();
     custom = { speeds: d.speeds, goal, input, genes: d.genes, label: typeof d.label === 'string' ? d.label : 'from Evolve' };
     el.mode.value = 'watch';
     el.speeds.value = d.speeds;
@@ -819,6 +881,7 @@ function start(info) {
   } catch (e) {
     showError(`Could not read the link: ${msg(e)}`);
   }
+  if ((!location.hash || location.hash === '#') && !tourDone()) startTour();
   updateHelp();
   renderer.resize();
   restart();

@@ -495,6 +495,43 @@ async fn embed_with_hidden_controls(h: &Harness) -> Result<()> {
     h.assert_no_console_errors().await
 }
 
+/// A first visit (no link, fresh storage) starts the guided watch: the non-deceptive
+/// invader is captured, then the deceptive one invades.
+async fn guided_first_visit(h: &Harness) -> Result<()> {
+    open_panel(h).await?;
+    h.wait_for(
+        &format!("{PANEL}.tour === '1' && {PANEL}.input === '0'"),
+        LOAD,
+    )
+    .await?;
+    h.wait_for(
+        &format!("{PANEL}.outcome === 'capture'"),
+        Duration::from_secs(60),
+    )
+    .await?;
+    h.screenshot("play-tour-1-captured").await?;
+    h.wait_for(
+        &format!("{PANEL}.tour === '2' && {PANEL}.input === '1'"),
+        LOAD,
+    )
+    .await?;
+    h.wait_for(
+        &format!("{PANEL}.outcome === 'invasion'"),
+        Duration::from_secs(60),
+    )
+    .await?;
+    h.wait_for(&format!("{PANEL}.tour === '0'"), LOAD).await?;
+    h.screenshot("play-tour-2-invaded").await?;
+    // Done once: a reload starts no tour.
+    h.goto("about:blank").await?;
+    h.goto(&h.url("")).await?;
+    h.wait_for(&format!("{PANEL}.ready === 'true'"), LOAD)
+        .await?;
+    let t = h.js(&format!("return {PANEL}.tour || '0';")).await?;
+    ensure!(t == "0", "the tour started again: {t}");
+    h.assert_no_console_errors().await
+}
+
 macro_rules! tests {
     ($($name:ident: $secs:expr),* $(,)?) => {
         /// The watch and play panel's e2e tests, in the order they run.
@@ -514,4 +551,5 @@ tests! {
     play_hlp_with_goal_keys: 150,
     url_state_round_trip: 150,
     embed_with_hidden_controls: 120,
+    guided_first_visit: 150,
 }
