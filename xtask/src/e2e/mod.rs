@@ -89,6 +89,32 @@ impl WebDriverCompatibleCommand for BrowserLog {
     }
 }
 
+/// A Chrome DevTools Protocol command through chromedriver (`goog/cdp/execute`).
+#[derive(Debug)]
+struct Cdp {
+    cmd: &'static str,
+    params: Value,
+}
+
+impl WebDriverCompatibleCommand for Cdp {
+    fn endpoint(
+        &self,
+        base: &url::Url,
+        session: Option<&str>,
+    ) -> Result<url::Url, url::ParseError> {
+        base.join(&format!(
+            "session/{}/goog/cdp/execute",
+            session.unwrap_or_default()
+        ))
+    }
+    fn method_and_body(&self, _url: &url::Url) -> (http::Method, Option<String>) {
+        (
+            http::Method::POST,
+            Some(json!({ "cmd": self.cmd, "params": self.params }).to_string()),
+        )
+    }
+}
+
 impl Harness {
     /// The page's URL under the test subpath, plus `rest` (e.g. `"#v=1&mode=watch"`).
     pub fn url(&self, rest: &str) -> String {
@@ -205,25 +231,32 @@ impl Harness {
         Ok(path)
     }
 
-    /// Resize so that the *viewport* (not the window) is `width` x `height` CSS pixels.
+    /// Make the *viewport* (not the window) `width` x `height` CSS pixels, through
+    /// Chromium's device-metrics emulation (resizing a headless window takes effect at an
+    /// unpredictable moment), and wait until the page sees the new size.
     pub async fn set_viewport(&self, width: u32, height: u32) -> Result<()> {
-        let (mut w, mut h) = (width, height);
-        for _ in 0..3 {
-            self.client
-                .set_window_size(w, h)
-                .await
-                .context("resizing the window")?;
+        let params =
+            json!({ "width": width, "height": height, "deviceScaleFactor": 0, "mobile": false });
+        self.client
+            .issue_cmd(Cdp {
+                cmd: "Emulation.setDeviceMetricsOverride",
+                params,
+            })
+            .await
+            .context("setting the viewport size")?;
+        let t = Instant::now();
+        loop {
             let v = self
                 .js("return [window.innerWidth, window.innerHeight];")
                 .await?;
-            let (iw, ih) = (v[0].as_i64().unwrap_or(0), v[1].as_i64().unwrap_or(0));
-            if iw == width as i64 && ih == height as i64 {
+            if v[0].as_u64() == Some(width as u64) && v[1].as_u64() == Some(height as u64) {
                 return Ok(());
             }
-            w = (w as i64 + width as i64 - iw).max(100) as u32;
-            h = (h as i64 + height as i64 - ih).max(100) as u32;
+            if t.elapsed() > Duration::from_secs(5) {
+                bail!("the viewport is {v} after 5 s, not [{width}, {height}]");
+            }
+            tokio::time::sleep(Duration::from_millis(50)).await;
         }
-        bail!("could not make the viewport {width}x{height}")
     }
 
     /// Every error the page recorded (`window.__feintErrors`: uncaught errors, rejected
