@@ -11,6 +11,7 @@
 //! is closed whatever the test did (a panic, an error, its timeout), and chromedriver runs
 //! in its own process group, which a guard kills on drop, on Ctrl-C and on SIGTERM.
 
+mod embed_tests;
 mod evolve_tests;
 mod play_tests;
 mod tests;
@@ -38,6 +39,7 @@ pub fn all_tests() -> impl Iterator<Item = &'static Test> {
         .iter()
         .chain(evolve_tests::TESTS)
         .chain(play_tests::TESTS)
+        .chain(embed_tests::TESTS)
 }
 
 /// The URL prefix the page is served under in the tests: not `/`, so any absolute path
