@@ -86,6 +86,7 @@ export function createRenderer(canvas) {
     const f = scene.frame;
     drawBelief(ctx, scene, X, Y, lw);
     if (scene.pretend) drawPretend(ctx, scene, X, Y, s, lw); // watch and play (www/play/)
+    if (scene.optimal) drawOptimal(ctx, scene.optimal, X, Y, lw); // www/play/ overlay checkbox
     // Capture radius around the defender, to scale.
     ctx.save();
     ctx.setLineDash([lw(4), lw(3)]);
@@ -234,6 +235,41 @@ function drawPretend(ctx, scene, X, Y, s, lw) {
 }
 
 // A car seen from above, nose along the heading (world frame, y up; the canvas y is down).
+// The optimal-strategy overlay: `o` is optimalOverlay()'s flat array (src/web/play.rs):
+// the dominance boundary (dotted) and the optimal capture point (a ringed cross).
+function drawOptimal(ctx, o, X, Y, lw) {
+  ctx.save();
+  ctx.strokeStyle = PALETTE.ink;
+  ctx.globalAlpha = 0.75;
+  ctx.lineWidth = lw(1.4);
+  ctx.setLineDash([lw(2), lw(3)]);
+  let k = 4;
+  for (let p = 0; p < o[3]; p++) {
+    const n = o[k++];
+    ctx.beginPath();
+    for (let j = 0; j < n; j++, k += 2) {
+      if (j === 0) ctx.moveTo(X(o[k]), Y(o[k + 1]));
+      else ctx.lineTo(X(o[k]), Y(o[k + 1]));
+    }
+    ctx.stroke();
+  }
+  if (Number.isFinite(o[1])) {
+    const x = X(o[1]);
+    const y = Y(o[2]);
+    const r = lw(6);
+    ctx.setLineDash([]);
+    ctx.lineWidth = lw(2);
+    ctx.beginPath();
+    ctx.moveTo(x - r, y - r);
+    ctx.lineTo(x + r, y + r);
+    ctx.moveTo(x - r, y + r);
+    ctx.lineTo(x + r, y - r);
+    ctx.arc(x, y, r * 1.3, 0, 2 * Math.PI);
+    ctx.stroke();
+  }
+  ctx.restore();
+}
+
 function drawCar(ctx, x, y, heading, len, colour, lw) {
   const w = len * 0.55;
   ctx.save();

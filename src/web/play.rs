@@ -196,3 +196,44 @@ pub fn view_state_hash(state: JsValue) -> Result<String, JsError> {
     }
     Ok(st.to_hash())
 }
+
+/// The optimal-strategy overlay (SPEC §5) from the current positions, for the page:
+/// `[invaderWins (0/1), captureX, captureY (NaN when the invader wins), pieces,
+/// n_1, x, y, x, y, … (n_1 points), n_2, …]`, the dominance boundary clipped to the field.
+#[wasm_bindgen(js_name = optimalOverlay)]
+pub fn optimal_overlay(
+    speeds: &str,
+    ix: f64,
+    iy: f64,
+    dx: f64,
+    dy: f64,
+    gx: f64,
+    gy: f64,
+) -> Result<Vec<f64>, JsError> {
+    use crate::game::{Point, Speeds, CAPTURE_RADIUS};
+    let s = Speeds::parse(speeds).map_err(js_error)?;
+    let (vi, vd) = s.values();
+    let sol = crate::optimal::solve(
+        Point::new(ix, iy),
+        Point::new(dx, dy),
+        vi,
+        vd,
+        CAPTURE_RADIUS,
+        Point::new(gx, gy),
+    )
+    .map_err(js_error)?;
+    let mut out = vec![if sol.invader_wins { 1.0 } else { 0.0 }];
+    match sol.capture_point {
+        Some(p) => out.extend([p.x, p.y]),
+        None => out.extend([f64::NAN, f64::NAN]),
+    }
+    let pieces = sol.boundary.clipped_to_field(96);
+    out.push(pieces.len() as f64);
+    for piece in pieces {
+        out.push(piece.len() as f64);
+        for p in piece {
+            out.extend([p.x, p.y]);
+        }
+    }
+    Ok(out)
+}

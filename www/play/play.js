@@ -14,7 +14,7 @@
 // Events: listens for 'feint:watch' {speeds, goal, input, genes, label} (www/evolve/) and
 // 'feint:llp' {speeds, json, label} (the trained LLP replaces the shipped one).
 
-import init, { watchGame, parseFront, selectMembers, PlayGame, fieldInfo, parseViewState, viewStateHash } from '../pkg/feint.js';
+import init, { watchGame, parseFront, selectMembers, PlayGame, fieldInfo, parseViewState, viewStateHash, optimalOverlay } from '../pkg/feint.js';
 import { createRenderer, PALETTE } from '../draw.js';
 
 const ROW = 9; // [t, xI, yI, hI, xD, yD, hD, invaderGoal, belief]
@@ -335,6 +335,25 @@ function start(info) {
 
   // --- drawing -------------------------------------------------------------------------
 
+  // The optimal-strategy overlay (checkbox #pl-optimal): boundary and capture point from
+  // the current positions, toward the true goal (src/web/play.rs optimalOverlay).
+  const optimalBox = document.getElementById('pl-optimal');
+  function optimalNow(frame) {
+    if (!optimalBox || !optimalBox.checked) return undefined;
+    const [gx, gy] = goals[trueGoal - 1];
+    try {
+      const o = optimalOverlay(el.speeds.value, frame[0], frame[1], frame[3], frame[4], gx, gy);
+      data.optimal = Number.isFinite(o[1]) ? `${o[1].toFixed(2)},${o[2].toFixed(2)}` : 'invader-wins';
+      return o;
+    } catch (e) {
+      data.optimal = 'error';
+      return undefined;
+    }
+  }
+  if (optimalBox) optimalBox.addEventListener('change', () => {
+    if (data.ready === 'true') render();
+  });
+
   function render() {
     const t0 = performance.now();
     const k = cur();
@@ -350,6 +369,7 @@ function start(info) {
       time: rows[k * ROW],
       outcome: end ? outcome : undefined,
       pretend: true,
+      optimal: optimalNow(frame),
     });
     drawTimeline(k);
     data.step = String(k);

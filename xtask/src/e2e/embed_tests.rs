@@ -52,6 +52,30 @@ async fn embed_api_mount_and_element(h: &Harness) -> Result<()> {
     h.assert_no_console_errors().await
 }
 
+/// The optimal-strategy overlay: ticking #pl-optimal draws the dominance boundary and the
+/// optimal capture point from the current positions (the core's `optimal::solve`).
+async fn optimal_overlay_draws(h: &Harness) -> Result<()> {
+    h.set_viewport(1200, 1000).await?;
+    h.goto(&h.url("#v=1&mode=watch&speeds=equal&goal=1&input=0&tier=0.25"))
+        .await?;
+    let panel = "document.querySelector('#play-panel').dataset";
+    h.wait_for(&format!("{panel}.ready === 'true'"), LOAD)
+        .await?;
+    h.js("const b = document.getElementById('pl-optimal'); b.scrollIntoView({block: 'center'}); b.click(); return b.checked;").await?;
+    h.wait_for(&format!("!!{panel}.optimal"), LOAD).await?;
+    let v = h.js(&format!("return {panel}.optimal;")).await?;
+    let s = v.as_str().unwrap_or_default();
+    let xy: Vec<f64> = s.split(',').filter_map(|t| t.parse().ok()).collect();
+    ensure!(
+        xy.len() == 2 && xy.iter().all(|c| (0.0..=50.0).contains(c)),
+        "optimal capture point on the page: {v}"
+    );
+    h.js("document.getElementById('pl-field').scrollIntoView({block: 'start'}); return 0;")
+        .await?;
+    h.screenshot("play-optimal-overlay").await?;
+    h.assert_no_console_errors().await
+}
+
 macro_rules! tests {
     ($($name:ident: $secs:expr),* $(,)?) => {
         /// The embedding API's e2e tests.
@@ -65,4 +89,5 @@ macro_rules! tests {
 
 tests! {
     embed_api_mount_and_element: 150,
+    optimal_overlay_draws: 120,
 }
