@@ -18,6 +18,12 @@ export const COLORS = {
   old: '#7d7d78',
 };
 
+// 1234567 -> "1,234,567" (rounded). Not toLocaleString: its first call loads locale data,
+// a 20-30 ms task on the main thread.
+export function grouped(x) {
+  return String(Math.round(x)).replace(/\B(?=(\d{3})+(?!\d))/g, ',');
+}
+
 const FONT = '12px system-ui, -apple-system, "Segoe UI", Roboto, sans-serif';
 
 // Size the backing store to the element's CSS size times the device pixel ratio and

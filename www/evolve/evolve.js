@@ -25,7 +25,7 @@
 // complete optimiser state with packed genes (WebEvolve::checkpoint, about 650 KB at
 // population 1000), saved as the run goes at a rate that keeps its cost small.
 
-import { drawFront, drawLines, hit, COLORS } from './charts.js';
+import { drawFront, drawLines, hit, COLORS, grouped } from './charts.js';
 import { startTrainPanel } from './train.js';
 
 const KEYS = {
@@ -167,14 +167,14 @@ function start() {
     const s = view.settings;
     const invading = view.members.filter((m) => m.f1 < 1000).length;
     const hv = view.hv.length ? view.hv[view.hv.length - 1] : 0;
-    const base = `${capital(caseLabel(s))}: generation ${view.generation} of ${s.gens}, ${view.evaluations.toLocaleString('en')} games; front of ${view.members.length} (${invading} invading), hypervolume ${hv.toFixed(4)}.`;
+    const base = `${capital(caseLabel(s))}: generation ${view.generation} of ${s.gens}, ${grouped(view.evaluations)} games; front of ${view.members.length} (${invading} invading), hypervolume ${hv.toFixed(4)}.`;
     switch (status) {
       case 'running':
         return `Evolving. ${base}`;
       case 'paused':
         return `Paused. ${base}`;
       case 'done':
-        return `Done in ${view.wallS.toFixed(1)} s (${Math.round(view.evaluations / Math.max(view.wallS, 1e-9)).toLocaleString('en')} games/s). ${base}`;
+        return `Done in ${view.wallS.toFixed(1)} s (${grouped(view.evaluations / Math.max(view.wallS, 1e-9))} games/s). ${base}`;
       case 'stopped':
         return `Stopped. ${base}`;
       case 'imported':
@@ -193,7 +193,7 @@ function start() {
       el.progress.value = view.generation;
       el.stats.textContent =
         status === 'running' || status === 'paused'
-          ? `${Math.round(view.evalsPerS).toLocaleString('en')} games/s on ${view.workers} workers · ${view.wallS.toFixed(1)} s of evaluation`
+          ? `${grouped(view.evalsPerS)} games/s on ${view.workers} workers · ${view.wallS.toFixed(1)} s of evaluation`
           : view.wallS
             ? `${view.wallS.toFixed(1)} s of evaluation`
             : '';
@@ -225,6 +225,7 @@ function start() {
   function redraw() {
     if (!dirty) return;
     dirty = false;
+    if (view) view.hvDrawn = view.hv.length;
     const fronts = view ? [...view.history, view.members] : [];
     hits = drawFront(el.front, fronts, selected, view ? 'No member invades yet: every game so far ended in a capture or a timeout.' : 'Start a run to see its front.');
     // The clickable points, [x, y, member] in CSS px of the canvas (for the e2e tests).
@@ -311,7 +312,14 @@ function start() {
   function coord() {
     if (coordinator) return coordinator;
     coordinator = new Worker(new URL('./coordinator.js', import.meta.url), { type: 'module' });
-    coordinator.onmessage = (e) => onMessage(e.data);
+    coordinator.onmessage = (e) => {
+      const t = performance.now();
+      onMessage(e.data);
+      // The slowest handling of each message type, ms (e2e diagnostics).
+      const ms = performance.now() - t;
+      const slow = (window.__evMsgSlow = window.__evMsgSlow || {});
+      if (!(slow[e.data.type] >= ms)) slow[e.data.type] = Math.round(ms * 10) / 10;
+    };
     coordinator.onerror = (e) => {
       e.preventDefault();
       fatal(`The evolve worker failed: ${e.message || 'its script could not run'}`);
@@ -356,6 +364,7 @@ function start() {
           view.history.push(view.members.map((x) => ({ f1: x.f1, f2: x.f2 })));
           if (view.history.length > HISTORY) view.history.shift();
         }
+        const changed = !sameFront(view.members, m.front) || view.members.some((x, i) => x.genes !== m.front[i].genes);
         Object.assign(view, {
           members: m.front,
           hv: Array.from(m.hypervolume),
@@ -366,8 +375,11 @@ function start() {
           workers: m.workers,
         });
         setData('workers', m.workers);
-        fillMembers();
-        invalidate();
+        if (changed) {
+          fillMembers();
+          invalidate();
+        }
+        if (m.hypervolume.length !== view.hvDrawn) invalidate();
         break;
       case 'status':
         setStatus(m.status);
@@ -569,7 +581,12 @@ function start() {
 
   // --- controls ----------------------------------------------------------------------
 
-  el.start.addEventListener('click', onStart);
+  el.start.addEventListener('click', () => {
+    const t = performance.now();
+    onStart();
+    const slow = (window.__evMsgSlow = window.__evMsgSlow || {});
+    slow.startClick = Math.round((performance.now() - t) * 10) / 10;
+  });
   el.pause.addEventListener('click', () => coordinator && coordinator.postMessage({ type: 'pause' }));
   el.resume.addEventListener('click', () => coordinator && coordinator.postMessage({ type: 'resume' }));
   el.stop.addEventListener('click', () => coordinator && coordinator.postMessage({ type: 'stop' }));

@@ -12,7 +12,7 @@
 //   heatFrames     heat-map redraws
 // and ids in index.html (section #train-panel): tr-*.
 
-import { drawLines, drawHeatmap, drawColorBar, COLORS } from './charts.js';
+import { drawLines, drawHeatmap, drawColorBar, COLORS, grouped } from './charts.js';
 
 const $ = (id) => {
   const el = document.getElementById(id);
@@ -186,7 +186,7 @@ export function startTrainPanel() {
         data.epochs = String(m.epochs);
         el.progress.max = m.epochs;
         el.progress.value = m.epoch;
-        el.status.textContent = `Training ${run.settings.speeds}: epoch ${m.epoch} of ${m.epochs}, ${Math.round(m.epochsPerS).toLocaleString('en')} epochs/s.`;
+        el.status.textContent = `Training ${run.settings.speeds}: epoch ${m.epoch} of ${m.epochs}, ${grouped(m.epochsPerS)} epochs/s.`;
         if (performance.now() - (run.lastSurface || 0) > 700) {
           run.lastSurface = performance.now();
           askSurface();
