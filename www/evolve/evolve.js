@@ -19,7 +19,8 @@
 //   wallS           the run's wall time (sum of generation times), startedMs / doneMs
 //                   (performance.now() at Start and at the end)
 // and ids in index.html (section #evolve-panel): ev-*. window.__evSaves lists the
-// checkpoint writes, [performance.now(), ms taken, characters] (cargo xtask bench-web).
+// checkpoint writes, [performance.now(), ms taken, characters] (cargo xtask bench-web);
+// window.__evMsgSlow the slowest handling of each coordinator message type, ms.
 //
 // localStorage (a run survives a reload): KEYS below. The checkpoint is the core's
 // complete optimiser state with packed genes (WebEvolve::checkpoint, about 650 KB at
