@@ -76,17 +76,6 @@ async fn optimal_overlay_draws(h: &Harness) -> Result<()> {
     h.assert_no_console_errors().await
 }
 
-macro_rules! tests {
-    ($($name:ident: $secs:expr),* $(,)?) => {
-        /// The embedding API's e2e tests.
-        pub const TESTS: &[Test] = &[$(Test {
-            name: stringify!($name),
-            run: |h| -> TestFuture<'_> { Box::pin($name(h)) },
-            timeout: Duration::from_secs($secs),
-        }),*];
-    };
-}
-
 tests! {
     embed_api_mount_and_element: 150,
     optimal_overlay_draws: 120,

@@ -849,17 +849,6 @@ async fn evolve_error_is_visible(h: &Harness) -> Result<()> {
     Ok(())
 }
 
-macro_rules! tests {
-    ($($name:ident: $secs:expr),* $(,)?) => {
-        /// The evolve and train tests, in the order they run.
-        pub const TESTS: &[Test] = &[$(Test {
-            name: stringify!($name),
-            run: |h| -> TestFuture<'_> { Box::pin($name(h)) },
-            timeout: Duration::from_secs($secs),
-        }),*];
-    };
-}
-
 tests! {
     evolve_small_run: 400,
     evolve_workers_1_and_3: 300,

@@ -11,6 +11,19 @@
 //! is closed whatever the test did (a panic, an error, its timeout), and chromedriver runs
 //! in its own process group, which a guard kills on drop, on Ctrl-C and on SIGTERM.
 
+/// Declares a test file's `TESTS` table, `name: timeout_secs` in running order (the
+/// file imports `Test`, `TestFuture` and `Duration`).
+macro_rules! tests {
+    ($($name:ident: $secs:expr),* $(,)?) => {
+        /// This file's e2e tests, in the order they run.
+        pub const TESTS: &[Test] = &[$(Test {
+            name: stringify!($name),
+            run: |h| -> TestFuture<'_> { Box::pin($name(h)) },
+            timeout: Duration::from_secs($secs),
+        }),*];
+    };
+}
+
 mod embed_tests;
 mod evolve_tests;
 mod play_tests;

@@ -532,17 +532,6 @@ async fn guided_first_visit(h: &Harness) -> Result<()> {
     h.assert_no_console_errors().await
 }
 
-macro_rules! tests {
-    ($($name:ident: $secs:expr),* $(,)?) => {
-        /// The watch and play panel's e2e tests, in the order they run.
-        pub const TESTS: &[Test] = &[$(Test {
-            name: stringify!($name),
-            run: |h| -> TestFuture<'_> { Box::pin($name(h)) },
-            timeout: Duration::from_secs($secs),
-        }),*];
-    };
-}
-
 tests! {
     watch_deceptive_invades: 120,
     watch_non_deceptive_captured_narrow: 90,

@@ -199,17 +199,6 @@ async fn missing_policies_fall_back_to_baseline(h: &Harness) -> Result<()> {
     Ok(())
 }
 
-macro_rules! tests {
-    ($($name:ident: $secs:expr),* $(,)?) => {
-        /// Every e2e test, in the order they run.
-        pub const TESTS: &[Test] = &[$(Test {
-            name: stringify!($name),
-            run: |h| -> TestFuture<'_> { Box::pin($name(h)) },
-            timeout: Duration::from_secs($secs),
-        }),*];
-    };
-}
-
 tests! {
     first_load: 150,
     restart_with_selectors: 150,
