@@ -1,5 +1,5 @@
 //! The playground's view state in the URL hash (issue 5), version 1:
-//! `#v=1&mode=watch&speeds=equal&goal=2&input=1&member=K&tier=4&seed=S&hide=controls,legend`.
+//! `#v=1&mode=watch&speeds=equal&goal=2&input=1&member=K&tier=4&seed=S&hide=controls,legend&show=optimal,rules`.
 //!
 //! [`parse`] is total: any string gives a valid [`ViewState`] and a list of notices, one
 //! sentence per value it could not use (which then keeps its default). [`ViewState::to_hash`]
@@ -13,6 +13,8 @@ use crate::game::Speeds;
 pub const VERSION: u32 = 1;
 /// Names that `hide=` accepts.
 pub const HIDE: [&str; 5] = ["controls", "legend", "timeline", "info", "page"];
+/// Overlays that `show=` turns on: the optimal strategy and the fuzzy rules firing.
+pub const SHOW: [&str; 2] = ["optimal", "rules"];
 /// Playback tiers (`tier=`), `end` meaning "to the end".
 pub const TIERS: [&str; 8] = ["0.25", "0.5", "1", "2", "4", "8", "16", "end"];
 /// Largest member index accepted (the page checks it against the front it loads).
@@ -37,6 +39,9 @@ pub struct ViewState {
     pub seed: u64,
     /// A subset of [`HIDE`], in that order, without repeats.
     pub hide: Vec<String>,
+    /// A subset of [`SHOW`], in that order, without repeats.
+    #[serde(default)]
+    pub show: Vec<String>,
 }
 
 impl Default for ViewState {
@@ -50,6 +55,7 @@ impl Default for ViewState {
             tier: "4".into(),
             seed: 1,
             hide: Vec::new(),
+            show: Vec::new(),
         }
     }
 }
@@ -161,24 +167,15 @@ pub fn parse(hash: &str) -> Parsed {
                 _ => notices.push(bad("seed")),
             },
             "hide" => {
-                let mut want = Vec::new();
-                for name in v.split(',').filter(|n| !n.is_empty()) {
-                    if HIDE.contains(&name) {
-                        want.push(name.to_string());
-                    } else {
-                        notices.push(format!(
-                            "Link: hide={} is not a part of the page that can be hidden ({}).",
-                            quote(name),
-                            HIDE.join(", ")
-                        ));
-                    }
-                }
-                st.hide = HIDE
-                    .iter()
-                    .filter(|h| want.iter().any(|w| w == *h))
-                    .map(|h| h.to_string())
-                    .collect();
+                st.hide = subset(
+                    &v,
+                    &HIDE,
+                    "hide",
+                    "a part of the page that can be hidden",
+                    &mut notices,
+                )
             }
+            "show" => st.show = subset(&v, &SHOW, "show", "an overlay", &mut notices),
             _ => notices.push(format!("Link: unknown setting {}; ignored.", quote(&k))),
         }
     }
@@ -198,6 +195,44 @@ pub fn parse(hash: &str) -> Parsed {
     Parsed { state: st, notices }
 }
 
+/// The names of the comma list `v` that `allowed` holds, in `allowed`'s order without
+/// repeats; a notice for each other name.
+fn subset(
+    v: &str,
+    allowed: &[&str],
+    key: &str,
+    what: &str,
+    notices: &mut Vec<String>,
+) -> Vec<String> {
+    let mut want = Vec::new();
+    for name in v.split(',').filter(|n| !n.is_empty()) {
+        if allowed.contains(&name) {
+            want.push(name);
+        } else {
+            notices.push(format!(
+                "Link: {key}={} is not {what} ({}).",
+                quote(name),
+                allowed.join(", ")
+            ));
+        }
+    }
+    allowed
+        .iter()
+        .filter(|a| want.contains(a))
+        .map(|a| a.to_string())
+        .collect()
+}
+
+/// Whether `v` is a subset of `allowed` in its order without repeats.
+fn is_ordered_subset(v: &[String], allowed: &[&str]) -> bool {
+    allowed
+        .iter()
+        .copied()
+        .filter(|h| v.iter().any(|w| w == h))
+        .collect::<Vec<_>>()
+        == v
+}
+
 impl ViewState {
     /// Whether every field holds a value [`parse`] could have produced.
     pub fn is_valid(&self) -> bool {
@@ -210,12 +245,8 @@ impl ViewState {
                 .member
                 .is_none_or(|m| m <= MAX_MEMBER && self.input > 0)
             && TIERS.contains(&self.tier.as_str())
-            && HIDE
-                .iter()
-                .copied()
-                .filter(|h| self.hide.iter().any(|w| w == h))
-                .collect::<Vec<_>>()
-                == self.hide
+            && is_ordered_subset(&self.hide, &HIDE)
+            && is_ordered_subset(&self.show, &SHOW)
     }
 
     /// The hash for this state, `#v=1&...`; [`parse`] of it gives the state back.
@@ -236,6 +267,9 @@ impl ViewState {
         if !self.hide.is_empty() {
             s.push_str(&format!("&hide={}", self.hide.join(",")));
         }
+        if !self.show.is_empty() {
+            s.push_str(&format!("&show={}", self.show.join(",")));
+        }
         s
     }
 }
@@ -255,5 +289,18 @@ mod tests {
         assert_eq!(p.state, ViewState::default());
         assert!(parse("").notices.is_empty());
         assert_eq!(unescape("a%2Cb+c%zz%"), "a,b c%zz%");
+    }
+
+    #[test]
+    fn overlays_in_the_link() {
+        let p = parse("#v=1&show=rules,optimal,rules,x-ray");
+        assert_eq!(p.state.show, vec!["optimal", "rules"]);
+        assert_eq!(p.notices.len(), 1, "{:?}", p.notices);
+        assert!(p.notices[0].contains("x-ray"), "{:?}", p.notices);
+        assert!(p.state.to_hash().ends_with("&show=optimal,rules"));
+        assert_eq!(parse(&p.state.to_hash()).state, p.state);
+        let mut st = p.state;
+        st.show = vec!["rules".into(), "optimal".into()];
+        assert!(!st.is_valid());
     }
 }

@@ -1,7 +1,7 @@
 //! The URL-state parser (`feint::viewstate`): arbitrary strings never panic and always
 //! give a valid state; valid states survive `to_hash` then `parse` unchanged.
 
-use feint::viewstate::{parse, ViewState, HIDE, TIERS};
+use feint::viewstate::{parse, ViewState, HIDE, SHOW, TIERS};
 use proptest::prelude::*;
 
 fn state() -> impl Strategy<Value = ViewState> {
@@ -14,24 +14,28 @@ fn state() -> impl Strategy<Value = ViewState> {
         prop::sample::select(TIERS.to_vec()),
         any::<u64>(),
         prop::sample::subsequence(HIDE.to_vec(), 0..=HIDE.len()),
+        prop::sample::subsequence(SHOW.to_vec(), 0..=SHOW.len()),
     )
-        .prop_map(|(mode, speeds, goal, input, member, tier, seed, hide)| {
-            let goal = if mode == "watch" && goal == 0 {
-                1
-            } else {
-                goal
-            };
-            ViewState {
-                mode: mode.into(),
-                speeds: speeds.into(),
-                goal,
-                input,
-                member: if input == 0 { None } else { member },
-                tier: tier.into(),
-                seed,
-                hide: hide.into_iter().map(String::from).collect(),
-            }
-        })
+        .prop_map(
+            |(mode, speeds, goal, input, member, tier, seed, hide, show)| {
+                let goal = if mode == "watch" && goal == 0 {
+                    1
+                } else {
+                    goal
+                };
+                ViewState {
+                    mode: mode.into(),
+                    speeds: speeds.into(),
+                    goal,
+                    input,
+                    member: if input == 0 { None } else { member },
+                    tier: tier.into(),
+                    seed,
+                    hide: hide.into_iter().map(String::from).collect(),
+                    show: show.into_iter().map(String::from).collect(),
+                }
+            },
+        )
 }
 
 proptest! {
@@ -45,7 +49,7 @@ proptest! {
 
     #[test]
     fn hash_like_strings_give_a_valid_state(
-        s in "#?(v|mode|speeds|goal|input|member|tier|seed|hide|x)=[a-z0-9,%+.-]{0,12}(&(v|mode|speeds|goal|input|member|tier|seed|hide|x)=[a-z0-9,%+.-]{0,12}){0,8}"
+        s in "#?(v|mode|speeds|goal|input|member|tier|seed|hide|show|x)=[a-z0-9,%+.-]{0,12}(&(v|mode|speeds|goal|input|member|tier|seed|hide|show|x)=[a-z0-9,%+.-]{0,12}){0,8}"
     ) {
         let p = parse(&s);
         prop_assert!(p.state.is_valid(), "{:?} -> {:?}", s, p.state);

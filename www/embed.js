@@ -1,7 +1,7 @@
 // feint's embedding API for project sites: `mount(element, options)` and the
 // `<feint-playground>` custom element. Both put the playground in a lazy-loaded,
 // sandboxed iframe whose URL hash is the view state the page parses (src/viewstate.rs,
-// `#v=1&mode=…&speeds=…&goal=…&input=…&member=…&tier=…&seed=…&hide=…`); the page
+// `#v=1&mode=…&speeds=…&goal=…&input=…&member=…&tier=…&seed=…&hide=…&show=…`); the page
 // validates every value and shows a notice for bad ones, so nothing here trusts its input.
 //
 //   import { mount } from 'https://example.org/feint/www/embed.js';
@@ -24,6 +24,8 @@ export function embedUrl(options = {}) {
   // By default only the playground panel is shown (the rest of the page is hidden).
   const hide = options.hide ?? ['page'];
   if (hide.length) params.set('hide', Array.from(hide, String).join(','));
+  // Overlays: show = ['optimal', 'rules'] (or the attribute show="optimal,rules").
+  if (options.show && options.show.length) params.set('show', Array.from(options.show, String).join(','));
   base.hash = params.toString();
   return base.href;
 }
@@ -51,7 +53,7 @@ export function mount(element, options = {}) {
 /** `<feint-playground mode="watch" speeds="equal" goal="1" input="1" hide="page,controls">` */
 export class FeintPlayground extends HTMLElement {
   static get observedAttributes() {
-    return [...KEYS, 'hide', 'width', 'height', 'base'];
+    return [...KEYS, 'hide', 'show', 'width', 'height', 'base'];
   }
   connectedCallback() {
     this.render();
@@ -67,6 +69,8 @@ export class FeintPlayground extends HTMLElement {
     }
     const hide = this.getAttribute('hide');
     if (hide !== null) options.hide = hide.split(',').map((s) => s.trim()).filter(Boolean);
+    const show = this.getAttribute('show');
+    if (show !== null) options.show = show.split(',').map((s) => s.trim()).filter(Boolean);
     mount(this, options);
   }
 }

@@ -214,8 +214,8 @@ function start(info) {
     const dt = last ? Math.min((now - last) / 1000, 0.25) : 0;
     last = now;
     try {
-      advance(dt);
-      if (dirty && game) {
+      if (onScreen) advance(dt);
+      if (dirty && game && onScreen) {
         dirty = false;
         render();
       }
@@ -225,6 +225,15 @@ function start(info) {
     }
     requestAnimationFrame(tick);
   }
+
+  // A canvas that is off-screen (scrolled away, or hidden by an embed's hide=page) pauses:
+  // no game steps, no drawing, until it is back.
+  let onScreen = true;
+  new IntersectionObserver((entries) => {
+    onScreen = entries[entries.length - 1].isIntersecting;
+    body.dataset.onScreen = String(onScreen);
+    if (onScreen) dirty = true;
+  }).observe(canvas);
 
   const observer = new ResizeObserver((entries) => {
     if (renderer.resize(entries[0])) dirty = true;

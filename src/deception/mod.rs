@@ -7,6 +7,7 @@
 //! LLP defends. One deterministic game from the test start is one evaluation of the
 //! deception problem.
 
+pub mod explain;
 pub mod front;
 pub mod problem;
 
@@ -112,7 +113,7 @@ pub enum InvaderHlp {
     /// An evolved fuzzy HLP: genes in `{1, 2, 3}`, one per rule.
     Fuzzy {
         input: InputSet,
-        grid: Grid,
+        grid: Box<Grid>,
         genes: Vec<u8>,
     },
 }
@@ -135,7 +136,7 @@ impl InvaderHlp {
         }
         Ok(InvaderHlp::Fuzzy {
             input,
-            grid: input.grid(),
+            grid: Box::new(input.grid()),
             genes,
         })
     }

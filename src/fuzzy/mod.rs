@@ -135,6 +135,57 @@ pub struct Grid {
     /// `(k - 1) / (max - min)` per input, so locating an input needs no division.
     #[serde(skip)]
     scales: Vec<f64>,
+    /// Everything [`Grid::dot4`] reads, in fixed-size arrays (built by [`Grid::new`]).
+    #[serde(skip)]
+    kernel: Kernel4,
+}
+
+/// The 4-input hot path's view of a grid: no vectors to chase or bounds to check, and
+/// `k - 1` and `k - 2` precomputed. Holds the same numbers [`Partition::locate`] uses, so
+/// the results are the same bits.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+struct Kernel4 {
+    ready: bool,
+    min: [f64; 4],
+    scale: [f64; 4],
+    span: [f64; 4],
+    last: [u32; 4],
+    stride: [u32; 4],
+}
+
+impl Kernel4 {
+    fn of(inputs: &[Partition], strides: &[u32]) -> Kernel4 {
+        let mut k = Kernel4::default();
+        if inputs.len() != 4 || strides.len() != 4 {
+            return k;
+        }
+        for j in 0..4 {
+            let p = &inputs[j];
+            k.min[j] = p.min;
+            k.scale[j] = (p.k - 1) as f64 / (p.max - p.min);
+            k.span[j] = (p.k - 1) as f64;
+            k.last[j] = p.k - 2;
+            k.stride[j] = strides[j];
+        }
+        k.ready = true;
+        k
+    }
+
+    /// [`Partition::locate_scaled`] of input `j`, operation for operation.
+    #[inline(always)]
+    fn locate(&self, j: usize, x: f64) -> (u32, f64) {
+        let t = if x >= self.min[j] {
+            (x - self.min[j]) * self.scale[j]
+        } else {
+            0.0
+        };
+        let pos = if t < self.span[j] { t } else { self.span[j] };
+        let mut i = pos as u32;
+        if i > self.last[j] {
+            i = self.last[j];
+        }
+        (i, pos - i as f64)
+    }
 }
 
 impl Grid {
@@ -162,10 +213,12 @@ impl Grid {
             .iter()
             .map(|p| (p.k - 1) as f64 / (p.max - p.min))
             .collect();
+        let kernel = Kernel4::of(&inputs, &strides);
         Ok(Grid {
             inputs,
             strides,
             scales,
+            kernel,
         })
     }
 
@@ -259,14 +312,22 @@ impl Grid {
     #[inline]
     pub fn dot4<T: Copy + Into<f64>>(&self, w: &[T], x: &[f64; 4]) -> f64 {
         debug_assert_eq!(self.inputs.len(), 4);
+        let built;
+        let k = if self.kernel.ready {
+            &self.kernel
+        } else {
+            // A grid deserialised without `validated()`: the same numbers, built here.
+            built = Kernel4::of(&self.inputs, &self.strides);
+            &built
+        };
         let mut base = 0u32;
         let mut m = [[0.0f64; 2]; 4];
         let mut off = [[0u32; 2]; 4];
         for j in 0..4 {
-            let (i, frac) = self.inputs[j].locate_scaled(x[j], self.scales[j]);
-            base += i * self.strides[j];
+            let (i, frac) = k.locate(j, x[j]);
+            base += i * k.stride[j];
             m[j] = [1.0 - frac, frac];
-            off[j] = [0, self.strides[j]];
+            off[j] = [0, k.stride[j]];
         }
         let mut num = 0.0;
         let mut den = 0.0;

@@ -29,6 +29,19 @@ fn case(llp_json: &str, goal: u32) -> Result<Case, JsError> {
     case_for(&llp, goal as u8).map_err(js_error)
 }
 
+/// The invader of the page's `input` convention: 0 non-deceptive, 1–3 an HLP over that
+/// input set with `genes` packed as in `feint-front`.
+fn invader_hlp(input: u32, genes: &str) -> Result<InvaderHlp, JsError> {
+    if input == 0 {
+        return Ok(InvaderHlp::NonDeceptive);
+    }
+    let set = u8::try_from(input)
+        .map_err(|_| js_error(format!("input set must be 1, 2 or 3, got {input}")))
+        .and_then(|n| InputSet::from_number(n).map_err(js_error))?;
+    let genes = unpack_genes(genes).map_err(js_error)?;
+    InvaderHlp::fuzzy(set, genes).map_err(js_error)
+}
+
 #[derive(Serialize)]
 #[serde(rename_all = "camelCase")]
 struct WatchDto {
@@ -49,15 +62,7 @@ struct WatchDto {
 pub fn watch_game(llp_json: &str, goal: u32, input: u32, genes: &str) -> Result<JsValue, JsError> {
     install_panic_hook();
     let case = case(llp_json, goal)?;
-    let hlp = if input == 0 {
-        InvaderHlp::NonDeceptive
-    } else {
-        let set = u8::try_from(input)
-            .map_err(|_| js_error(format!("input set must be 1, 2 or 3, got {input}")))
-            .and_then(|n| InputSet::from_number(n).map_err(js_error))?;
-        let genes = unpack_genes(genes).map_err(js_error)?;
-        InvaderHlp::fuzzy(set, genes).map_err(js_error)?
-    };
+    let hlp = invader_hlp(input, genes)?;
     let r = play(&case, &hlp, true);
     to_js(&WatchDto {
         outcome: r.outcome.name(),
@@ -236,4 +241,61 @@ pub fn optimal_overlay(
         }
     }
     Ok(out)
+}
+
+/// The "rules firing" overlay: one case and invader (non-deceptive, or an HLP's genes)
+/// parsed once, explained at any row of its game with
+/// [`crate::deception::explain::explain`].
+#[wasm_bindgen]
+pub struct RuleView {
+    case: Box<Case>,
+    hlp: InvaderHlp,
+}
+
+#[wasm_bindgen]
+impl RuleView {
+    /// `input` 0 is the non-deceptive invader (genes ignored), 1–3 an HLP over that input
+    /// set with `genes` packed as in `feint-front`.
+    #[wasm_bindgen(constructor)]
+    pub fn new(llp_json: &str, goal: u32, input: u32, genes: &str) -> Result<RuleView, JsError> {
+        install_panic_hook();
+        let case = Box::new(case(llp_json, goal)?);
+        let hlp = invader_hlp(input, genes)?;
+        Ok(RuleView { case, hlp })
+    }
+
+    /// Every consequent of controller `which` (0 the invader's LLP, 1 the defender's,
+    /// 2 the HLP's genes; empty when there is no HLP), for the heat map.
+    pub fn table(&self, which: u32) -> Vec<f64> {
+        match (which, &self.hlp) {
+            (0, _) => self.case.invader_llp.weights.clone(),
+            (1, _) => self.case.defender_llp.weights.clone(),
+            (2, InvaderHlp::Fuzzy { genes, .. }) => genes.iter().map(|&g| g as f64).collect(),
+            _ => Vec::new(),
+        }
+    }
+
+    /// The controllers at `row` (a trajectory row of [`ROW_LEN`] values), flat: for the
+    /// invader's LLP, the defender's LLP and (when there is one) the HLP in turn,
+    /// `[x1, x2, x3, x4, output, n, rule_1, phi_1, w_1, …, rule_n, phi_n, w_n]`. The
+    /// outputs are the unclipped steering angles and the HLP's value in `[1, 3]`.
+    pub fn at(&self, row: &[f64]) -> Result<Vec<f64>, JsError> {
+        let row: crate::deception::TrajectoryRow = row
+            .try_into()
+            .map_err(|_| js_error(format!("a row has {ROW_LEN} values, got {}", row.len())))?;
+        let e = crate::deception::explain::explain(&self.case, &self.hlp, &row);
+        let mut out = Vec::with_capacity(3 * (6 + 48));
+        for c in [Some(&e.invader_llp), Some(&e.defender_llp), e.hlp.as_ref()]
+            .into_iter()
+            .flatten()
+        {
+            out.extend(c.inputs);
+            out.push(c.output);
+            out.push(c.firing.len as f64);
+            for j in 0..c.firing.len {
+                out.extend([c.firing.rules[j] as f64, c.firing.phi[j], c.consequents[j]]);
+            }
+        }
+        Ok(out)
+    }
 }

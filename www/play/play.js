@@ -10,12 +10,14 @@
 //   step / steps (current row, rows in the watched game); games (games started)
 //   outcome 'capture' | 'invasion' | 'timeout' once the frame on screen is the end
 //   firstFrameMs (since navigation), frameMs (mean rAF interval while playing), drawMs
+//   rules: firing-rule counts per controller ('16,16,16') while #pl-rules is checked
 //   window.__feintTrajectory() -> the watched game's rows, flat numbers (9 per row)
 // Events: listens for 'feint:watch' {speeds, goal, input, genes, label} (www/evolve/) and
 // 'feint:llp' {speeds, json, label} (the trained LLP replaces the shipped one).
 
-import init, { watchGame, parseFront, selectMembers, PlayGame, fieldInfo, parseViewState, viewStateHash, optimalOverlay } from '../pkg/feint.js';
+import init, { watchGame, parseFront, selectMembers, PlayGame, RuleView, fieldInfo, parseViewState, viewStateHash, optimalOverlay } from '../pkg/feint.js';
 import { createRenderer, PALETTE } from '../draw.js';
+import { createRulesDrawer, parseFiring } from './rules.js';
 
 const ROW = 9; // [t, xI, yI, hI, xD, yD, hD, invaderGoal, belief]
 const STEPS_PER_SECOND = 10; // 1 / dt
@@ -224,6 +226,7 @@ function start(info) {
         }
         const r = watchGame(llp, goal, custom ? custom.input : input, genes);
         if (mine !== request) return;
+        setRuleSpec({ llp, goal, input: custom ? custom.input : input, genes, steer: false });
         setRows(r.trajectory);
         outcome = r.outcome;
         summary = r;
@@ -231,6 +234,7 @@ function start(info) {
         el.info.textContent = `${label}. ${r.steps} steps, m = ${r.goalChanges} goal changes, terminal distance ${r.terminalDistance.toFixed(3)}.`;
       } else {
         live = new PlayGame(llp, goal);
+        setRuleSpec({ llp, goal, input: 0, genes: '', steer: mode === 'steer' });
         pretend = goal;
         count = 0;
         idx = 0;
@@ -351,6 +355,53 @@ function start(info) {
     }
   }
   if (optimalBox) optimalBox.addEventListener('change', () => {
+    writeHash();
+    if (data.ready === 'true') render();
+  });
+
+  // The rules-firing overlay (checkbox #pl-rules): every controller's rule grid with the
+  // rules firing at the instant on screen (src/web/play.rs RuleView, www/play/rules.js).
+  const rulesBox = document.getElementById('pl-rules');
+  const rulesFig = document.getElementById('pl-rules-fig');
+  const rulesDrawer = rulesFig ? createRulesDrawer($('pl-rules-map')) : null;
+  let ruleSpec = null;
+  let ruleView = null;
+  let ruleTables = null;
+  function setRuleSpec(spec) {
+    ruleSpec = spec;
+    if (ruleView) ruleView.free();
+    ruleView = null;
+    ruleTables = null;
+  }
+  function drawRules(k) {
+    const on = !!(rulesBox && rulesBox.checked && rulesDrawer && ruleSpec);
+    if (rulesFig) rulesFig.hidden = !on;
+    if (!on) {
+      delete data.rules;
+      return;
+    }
+    try {
+      if (!ruleView) {
+        const s = ruleSpec;
+        ruleView = new RuleView(s.llp, s.goal, s.input, s.genes);
+        ruleTables = [0, 1, 2].map((w) => ruleView.table(w));
+      }
+      const ctrls = parseFiring(ruleView.at(rows.subarray(k * ROW, k * ROW + ROW)));
+      const s = ruleSpec;
+      const panels = [
+        { title: 'Invader LLP', kind: 'llp', k: 5, table: ruleTables[0], firing: ctrls[0], note: s.steer ? 'not driving: you steer' : 'steers toward the pretended goal' },
+        { title: 'Defender LLP', kind: 'llp', k: 5, table: ruleTables[1], firing: ctrls[1], note: 'steers to defend the believed goal' },
+      ];
+      if (ctrls[2]) panels.push({ title: `HLP (input set ${s.input})`, kind: 'hlp', input: s.input, k: 7, table: ruleTables[2], firing: ctrls[2], note: 'picks the goal to pretend' });
+      rulesDrawer.draw(panels);
+      data.rules = ctrls.map((c) => c.rules.length).join(',');
+    } catch (e) {
+      data.rules = 'error';
+      showError(`Could not explain the rules: ${msg(e)}`);
+    }
+  }
+  if (rulesBox) rulesBox.addEventListener('change', () => {
+    writeHash();
     if (data.ready === 'true') render();
   });
 
@@ -372,6 +423,7 @@ function start(info) {
       optimal: optimalNow(frame),
     });
     drawTimeline(k);
+    drawRules(k);
     data.step = String(k);
     data.steps = String(count);
     el.timeline.setAttribute('aria-valuemax', String(Math.max(count - 1, 0)));
@@ -624,6 +676,10 @@ function start(info) {
       tier: el.tier.value,
       seed,
       hide: hidden,
+      show: ['optimal', 'rules'].filter((n) => {
+        const b = document.getElementById(`pl-${n}`);
+        return b && b.checked;
+      }),
     };
   }
 
@@ -655,6 +711,10 @@ function start(info) {
     seed = state.seed;
     explicitMember = state.member === undefined ? null : state.member;
     applyHide(state.hide);
+    for (const n of ['optimal', 'rules']) {
+      const b = document.getElementById(`pl-${n}`);
+      if (b) b.checked = state.show.includes(n);
+    }
     notify(notices);
     data.notices = String(notices.length);
   }

@@ -19,13 +19,17 @@ pub fn target_dir(root: &Path) -> PathBuf {
 /// `www/pkg/` (gitignored), twice: the page's module `feint` (without the `lab` feature,
 /// so the main thread loads little) and `feint_lab` (with it) for the evolve and train
 /// workers (`www/evolve/`). Returns the path of the page's `.wasm`.
+///
+/// The page's module is built with the `wasm-page` profile (opt-level "s": about 8 %
+/// smaller gzipped than opt-level 3), the workers' with `release` (their games are the
+/// hot path of an evolve run).
 pub fn build(root: &Path) -> Result<PathBuf> {
-    let out = build_module(root, "feint", &["--no-default-features"])?;
-    build_module(root, "feint_lab", &[])?;
+    let out = build_module(root, "feint", "wasm-page", &["--no-default-features"])?;
+    build_module(root, "feint_lab", "release", &[])?;
     Ok(out)
 }
 
-fn build_module(root: &Path, name: &str, features: &[&str]) -> Result<PathBuf> {
+fn build_module(root: &Path, name: &str, profile: &str, features: &[&str]) -> Result<PathBuf> {
     sh::run(
         sh::cargo()
             .current_dir(root)
@@ -34,7 +38,8 @@ fn build_module(root: &Path, name: &str, features: &[&str]) -> Result<PathBuf> {
                 "-p",
                 "feint",
                 "--lib",
-                "--release",
+                "--profile",
+                profile,
                 "--target",
                 tools::WASM_TARGET,
             ])
@@ -42,7 +47,8 @@ fn build_module(root: &Path, name: &str, features: &[&str]) -> Result<PathBuf> {
     )?;
     let wasm = target_dir(root)
         .join(tools::WASM_TARGET)
-        .join("release/feint.wasm");
+        .join(profile)
+        .join("feint.wasm");
     if !wasm.is_file() {
         bail!("the build succeeded but {} is missing", wasm.display());
     }

@@ -9,7 +9,7 @@ use std::process::Command;
 use std::time::Duration;
 
 use anyhow::{anyhow, bail, ensure, Context, Result};
-use fantoccini::actions::{InputSource, KeyAction, KeyActions};
+use fantoccini::actions::{InputSource, KeyAction, KeyActions, PointerAction, TouchActions};
 use fantoccini::key::Key;
 use serde_json::{json, Value};
 
@@ -397,12 +397,13 @@ async fn play_hlp_with_goal_keys(h: &Harness) -> Result<()> {
 
 /// The selectors and dataset that make up the panel's view.
 const VIEW: &str = "const d = document.querySelector('#play-panel').dataset; const v = (id) => document.querySelector('#pl-' + id).value;
-  return { mode: v('mode'), speeds: v('speeds'), goal: v('goal'), input: v('input'), member: v('member'), tier: v('tier'), shownMember: d.member, hash: location.hash };";
+  return { mode: v('mode'), speeds: v('speeds'), goal: v('goal'), input: v('input'), member: v('member'), tier: v('tier'), shownMember: d.member, rules: document.querySelector('#pl-rules').checked, shownRules: d.rules || '', hash: location.hash };";
 
 /// A link opens the view it names; the page's own link (after load) opens the same view
 /// again; bad values give a visible notice and the defaults.
 async fn url_state_round_trip(h: &Harness) -> Result<()> {
-    let link = "#v=1&mode=watch&speeds=superior-invader&goal=1&input=3&member=2&tier=16&seed=1";
+    let link =
+        "#v=1&mode=watch&speeds=superior-invader&goal=1&input=3&member=2&tier=16&seed=1&show=rules";
     h.goto(&h.url(link)).await?;
     h.wait_for(&format!("{PANEL}.ready === 'true' && !!{PANEL}.hash"), LOAD)
         .await?;
@@ -418,6 +419,10 @@ async fn url_state_round_trip(h: &Harness) -> Result<()> {
     ] {
         ensure!(a[k] == want, "{k}: the view is {a}, the link said {want}");
     }
+    ensure!(
+        a["rules"] == true && a["shownRules"] == "16,16,16",
+        "show=rules did not turn the rules overlay on: {a}"
+    );
     let hash = a["hash"].as_str().unwrap_or_default().to_string();
     ensure!(hash.starts_with("#v=1&"), "the page's hash is {hash:?}");
     // Open the page's own link in a fresh load: the same view.
@@ -491,6 +496,14 @@ async fn embed_with_hidden_controls(h: &Harness) -> Result<()> {
         "parts that are not hidden are missing: {v}"
     );
     h.wait_for(&format!("!!{PANEL}.outcome"), LOAD).await?;
+    // The page's own field is hidden with the page: it is paused, not playing unseen.
+    let paused = h
+        .js("return [document.body.dataset.onScreen, document.body.dataset.frames || '0'];")
+        .await?;
+    ensure!(
+        paused[0] == "false" && paused[1] == "0",
+        "the hidden main field is still playing: onScreen, frames = {paused}"
+    );
     h.screenshot("play-embed-hidden-controls").await?;
     h.assert_no_console_errors().await
 }
@@ -532,6 +545,148 @@ async fn guided_first_visit(h: &Harness) -> Result<()> {
     h.assert_no_console_errors().await
 }
 
+/// The rules-firing overlay: with `#pl-rules` checked, each controller's 16 firing rules
+/// are drawn (invader LLP, defender LLP, and the HLP when there is one), they change as
+/// the replay moves, and the panel still fits a phone.
+async fn rules_overlay_explains_controllers(h: &Harness) -> Result<()> {
+    h.set_viewport(1280, 900).await?;
+    open_panel(h).await?;
+    choose(
+        h,
+        &[
+            ("mode", "watch"),
+            ("speeds", "superior-invader"),
+            ("goal", "1"),
+            ("input", "1"),
+            ("tier", "4"),
+        ],
+    )
+    .await?;
+    h.click("#pl-rules").await?;
+    h.wait_for(&format!("{PANEL}.rules === '16,16,16'"), LOAD)
+        .await?;
+    // The map is drawn: many distinct colours (consequent heat maps + firing cells).
+    let sig = "const c = document.querySelector('#pl-rules-map'); const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
+         const seen = new Set(); let h = 0; for (let i = 0; i < d.length; i += 16) { seen.add((d[i] << 16) | (d[i+1] << 8) | d[i+2]); h = (h * 31 + d[i] + d[i+1] * 7 + d[i+2] * 13) >>> 0; }
+         return [seen.size, h, c.getBoundingClientRect().height];";
+    let a = h.js(sig).await?;
+    let colours = a[0].as_u64().unwrap_or(0);
+    ensure!(
+        colours > 50,
+        "the rules map has only {colours} distinct colours"
+    );
+    h.wait_for(&format!("Number({PANEL}.step) > 60"), LOAD)
+        .await?;
+    h.click("#pl-play").await?; // pause so the screenshot shows one instant
+    h.js("document.querySelector('#pl-rules-fig').scrollIntoView({block: 'center'});")
+        .await?;
+    h.screenshot("play-rules-overlay").await?;
+    let b = h.js(sig).await?;
+    ensure!(
+        a[1] != b[1],
+        "the rules map did not change while the game moved"
+    );
+    // Non-deceptive: no HLP panel.
+    choose(h, &[("input", "0")]).await?;
+    h.wait_for(&format!("{PANEL}.rules === '16,16'"), LOAD)
+        .await?;
+    // A phone: the map stacks its panels and the page does not scroll sideways.
+    h.set_viewport(390, 844).await?;
+    choose(h, &[("input", "2")]).await?;
+    h.wait_for(&format!("{PANEL}.rules === '16,16,16'"), LOAD)
+        .await?;
+    let w = h
+        .js("return [document.documentElement.scrollWidth, window.innerWidth];")
+        .await?;
+    ensure!(
+        w[0].as_f64() <= w[1].as_f64(),
+        "horizontal scrolling at 390 px with the rules map: {w}"
+    );
+    h.js("document.querySelector('#pl-rules-fig').scrollIntoView({block: 'start'});")
+        .await?;
+    h.screenshot("play-rules-overlay-narrow").await?;
+    // Unchecked: the map goes away.
+    h.click("#pl-rules").await?;
+    h.wait_for(
+        &format!("{PANEL}.rules === undefined && document.querySelector('#pl-rules-fig').hidden"),
+        LOAD,
+    )
+    .await?;
+    h.assert_no_console_errors().await
+}
+
+/// Steering by touch, as on a phone: a real WebDriver touch pointer (not a synthetic
+/// event) held on the field turns the invader toward the finger, and lifting it lets go.
+async fn play_steer_with_touch(h: &Harness) -> Result<()> {
+    h.set_viewport(390, 844).await?;
+    open_panel(h).await?;
+    choose(
+        h,
+        &[
+            ("mode", "steer"),
+            ("speeds", "equal"),
+            ("goal", "1"),
+            ("tier", "1"),
+        ],
+    )
+    .await?;
+    h.js("document.querySelector('#pl-field').scrollIntoView({block: 'center'});")
+        .await?;
+    // The invader starts at (5, 5) heading 45°; touch the field at (45, 5), due east.
+    let target = (45.0, 5.0);
+    let at = h
+        .js(&format!(
+            "const r = document.querySelector('#pl-field').getBoundingClientRect(); const m = 22, s = (r.width - 2 * m) / 50;
+             return [r.left + m + {} * s, r.top + r.height - m - {} * s];",
+            target.0, target.1
+        ))
+        .await?;
+    let (x, y) = (
+        at[0].as_f64().unwrap_or(0.0).round(),
+        at[1].as_f64().unwrap_or(0.0).round(),
+    );
+    let error = |rows: &Value| -> Result<(f64, f64)> {
+        let r: Vec<f64> = rows
+            .as_array()
+            .context("__feintTrajectory() is not an array")?
+            .iter()
+            .filter_map(Value::as_f64)
+            .collect();
+        ensure!(r.len() >= 9, "no rows yet");
+        let k = r.len() - 9;
+        let want = (target.1 - r[k + 2]).atan2(target.0 - r[k + 1]);
+        let e = want - r[k + 3];
+        Ok((r[k], e.sin().atan2(e.cos()).abs()))
+    };
+    let (_, before) = error(&h.js("return window.__feintTrajectory();").await?)?;
+    let touch = TouchActions::new("finger".into())
+        .then(PointerAction::MoveTo {
+            duration: None,
+            x,
+            y,
+        })
+        .then(PointerAction::Down { button: 0 })
+        .then(PointerAction::Pause {
+            duration: Duration::from_millis(2500),
+        })
+        .then(PointerAction::Up { button: 0 });
+    h.client
+        .perform_actions(touch)
+        .await
+        .context("performing touch actions")?;
+    let (t, after) = error(&h.js("return window.__feintTrajectory();").await?)?;
+    println!(
+        "    touch at field ({}, {}): heading error {before:.3} rad before, {after:.3} rad after holding until t = {t:.1} s",
+        target.0, target.1
+    );
+    ensure!(
+        before > 0.6 && after < before / 2.0,
+        "the touch did not turn the invader toward the finger: heading error {before:.3} -> {after:.3} rad"
+    );
+    h.screenshot("play-steer-touch").await?;
+    h.assert_no_console_errors().await
+}
+
 tests! {
     watch_deceptive_invades: 120,
     watch_non_deceptive_captured_narrow: 90,
@@ -541,4 +696,6 @@ tests! {
     url_state_round_trip: 150,
     embed_with_hidden_controls: 120,
     guided_first_visit: 150,
+    rules_overlay_explains_controllers: 150,
+    play_steer_with_touch: 120,
 }
