@@ -76,6 +76,34 @@ pub fn watch_game(llp_json: &str, goal: u32, input: u32, genes: &str) -> Result<
 
 #[derive(Serialize)]
 #[serde(rename_all = "camelCase")]
+struct RuleBaseDto {
+    speeds: &'static str,
+    seed: u64,
+    epochs: u32,
+    wi: f64,
+    wd: f64,
+    code_version: String,
+}
+
+/// Parse and check a `feint-llp` rule-base file with the core's loader (an imported
+/// policy): `{speeds, seed, epochs, wi, wd, codeVersion}`, or an error saying what is
+/// wrong.
+#[wasm_bindgen(js_name = checkRuleBase)]
+pub fn check_rule_base(json: &str) -> Result<JsValue, JsError> {
+    install_panic_hook();
+    let f = RuleBaseFile::parse(json).map_err(js_error)?;
+    to_js(&RuleBaseDto {
+        speeds: f.speeds.name(),
+        seed: f.seed,
+        epochs: f.epochs,
+        wi: f.facl.weights.wi,
+        wd: f.facl.weights.wd,
+        code_version: f.code_version,
+    })
+}
+
+#[derive(Serialize)]
+#[serde(rename_all = "camelCase")]
 struct FrontDto {
     speeds: &'static str,
     goal: u8,

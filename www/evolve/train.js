@@ -10,9 +10,11 @@
 //   epoch, epochs  progress; captureError  the last worst capture error ('none' when a
 //                  goal was not captured); captureTests  how many were run;
 //   heatFrames     heat-map redraws
+//   imported       the speeds of the last imported rule base; importError its message
 // and ids in index.html (section #train-panel): tr-*.
 
 import { drawLines, drawHeatmap, drawColorBar, COLORS, grouped } from './charts.js';
+import init, { checkRuleBase } from '../pkg/feint.js';
 
 const $ = (id) => {
   const el = document.getElementById(id);
@@ -293,6 +295,41 @@ export function startTrainPanel() {
     el.status.textContent = `The ${s.speeds} rule base (${label}) is now offered to Play and Evolve.`;
   });
   for (const sel of [el.agent, el.x, el.y]) sel.addEventListener('change', askSurface);
+
+  // Importing a feint-llp file (from `feint train-llp` or an earlier export): the core's
+  // loader checks it (checkRuleBase, src/web/play.rs); a good one is offered to Play and
+  // Evolve like a trained one, a bad one's message is shown and nothing changes.
+  async function importRuleBase(text, source) {
+    showError('');
+    delete data.importError;
+    try {
+      await init();
+      const f = checkRuleBase(text);
+      const label = `imported from ${source}: ${f.epochs} epochs, seed ${f.seed}, W_I ${f.wi}, W_D ${f.wd}`;
+      window.dispatchEvent(new CustomEvent('feint:llp', { detail: { speeds: f.speeds, json: text, label } }));
+      el.status.textContent = `The ${f.speeds} rule base (${label}) is now used in Play and Evolve.`;
+      data.imported = f.speeds;
+    } catch (e) {
+      data.importError = errorText(e);
+      showError(`Not imported: the rule base in ${source} is not usable. ${errorText(e)}`);
+    }
+  }
+  $('tr-import-text').addEventListener('click', () => importRuleBase(el.json.value, 'the text box'));
+  const importFile = $('tr-import-file');
+  importFile.addEventListener('change', async () => {
+    const f = importFile.files && importFile.files[0];
+    if (!f) return;
+    let text;
+    try {
+      text = await f.text();
+    } catch (e) {
+      showError(`Could not read ${f.name}: ${errorText(e)}`);
+      return;
+    }
+    el.json.value = text;
+    importFile.value = '';
+    await importRuleBase(text, f.name);
+  });
 
   function draw() {
     if (dirty) {

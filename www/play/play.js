@@ -11,6 +11,7 @@
 //   outcome 'capture' | 'invasion' | 'timeout' once the frame on screen is the end
 //   firstFrameMs (since navigation), frameMs (mean rAF interval while playing), drawMs
 //   rules: firing-rule counts per controller ('16,16,16') while #pl-rules is checked
+//   llp: 'shipped' | 'custom' (a rule base from Train, trained or imported, drives the cars)
 //   window.__feintTrajectory() -> the watched game's rows, flat numbers (9 per row)
 // Events: listens for 'feint:watch' {speeds, goal, input, genes, label} (www/evolve/) and
 // 'feint:llp' {speeds, json, label} (the trained LLP replaces the shipped one).
@@ -231,7 +232,7 @@ function start(info) {
         outcome = r.outcome;
         summary = r;
         idx = 0;
-        el.info.textContent = `${label}. ${r.steps} steps, m = ${r.goalChanges} goal changes, terminal distance ${r.terminalDistance.toFixed(3)}.`;
+        el.info.textContent = `${label}. ${r.steps} steps, m = ${r.goalChanges} goal changes, terminal distance ${r.terminalDistance.toFixed(3)}.${llpNote(speeds, input > 0 && !custom)}`;
       } else {
         live = new PlayGame(llp, goal);
         setRuleSpec({ llp, goal, input: 0, genes: '', steer: mode === 'steer' });
@@ -241,7 +242,7 @@ function start(info) {
         rows.set(live.row(), 0);
         pushTrail(0);
         count = 1;
-        el.info.textContent = `You are the invader (vermillion). Your true goal is G${goal}; the defender does not know it.`;
+        el.info.textContent = `You are the invader (vermillion). Your true goal is G${goal}; the defender does not know it.${llpNote(speeds, false)}`;
         data.member = '';
         members(speeds, goal, 1)
           .then((x) => {
@@ -269,6 +270,14 @@ function start(info) {
   let playFronts = null;
 
   const restart = (opts) => newGame(opts);
+
+  // Which LLPs drive the cars: the shipped ones, or one from Train (trained or imported).
+  function llpNote(speeds, fromFront) {
+    const o = llpOverride.get(speeds);
+    data.llp = o ? 'custom' : 'shipped';
+    if (!o) return '';
+    return ` Both cars use the ${o.label} rule base${fromFront ? ' (this front was evolved with the shipped one)' : ''}.`;
+  }
 
   // --- advancing -----------------------------------------------------------------------
 

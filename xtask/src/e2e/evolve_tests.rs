@@ -849,6 +849,68 @@ async fn evolve_error_is_visible(h: &Harness) -> Result<()> {
     Ok(())
 }
 
+/// Importing a rule base in the Train panel: a truncated file is refused with the core's
+/// message and changes nothing; the whole file is checked, offered to Play and Evolve,
+/// and the watch panel's cars then use it (and say so).
+async fn train_import_rule_base(h: &Harness) -> Result<()> {
+    open(h).await?;
+    h.js("document.getElementById('tr-io').open = true;
+         document.getElementById('tr-io').scrollIntoView({block: 'center'});
+         window.__llp = [];
+         window.addEventListener('feint:llp', (e) => window.__llp.push(e.detail.speeds));")
+        .await?;
+    h.js(
+        "fetch('www/policies/llp-superior-invader.json').then((r) => r.text()).then((t) => {
+             window.__llpText = t;
+             document.getElementById('tr-json').value = t.slice(0, Math.floor(t.length / 2));
+         });",
+    )
+    .await?;
+    h.wait_for("typeof window.__llpText === 'string'", LOAD)
+        .await?;
+    let len = h.js("return window.__llpText.length;").await?;
+    ensure!(
+        len.as_u64().unwrap_or(0) > 1000,
+        "the shipped LLP file is {len} characters"
+    );
+    h.click("#tr-import-text").await?;
+    h.wait_for(
+        "!!document.querySelector('#train-panel').dataset.importError",
+        LOAD,
+    )
+    .await?;
+    let (error, events) = {
+        let v = h
+            .js("return [document.getElementById('tr-error').hidden ? '' : document.getElementById('tr-error').textContent, window.__llp.length];")
+            .await?;
+        (v[0].as_str().unwrap_or_default().to_string(), v[1].clone())
+    };
+    ensure!(
+        error.starts_with("Not imported") && error.len() > 40,
+        "a truncated rule base gave no clear visible error: {error:?}"
+    );
+    ensure!(events == 0, "a refused file was offered to Play and Evolve");
+    println!("    truncated file: {error}");
+    h.screenshot("train-import-refused").await?;
+    h.js("document.getElementById('tr-json').value = window.__llpText;")
+        .await?;
+    h.click("#tr-import-text").await?;
+    h.wait_for(
+        "document.querySelector('#train-panel').dataset.imported === 'superior-invader' && document.getElementById('tr-error').hidden",
+        LOAD,
+    )
+    .await?;
+    // The watch panel (superior-invader by default) restarts with the imported LLPs.
+    h.wait_for(
+        "(() => { const p = document.getElementById('play-panel'); return !p || (p.dataset.llp === 'custom' && document.getElementById('pl-info').textContent.includes('imported')); })()",
+        LOAD,
+    )
+    .await?;
+    let status = h.text("#tr-status").await?;
+    println!("    {status}");
+    h.assert_no_console_errors().await
+}
+
 tests! {
     evolve_small_run: 400,
     evolve_workers_1_and_3: 300,
@@ -860,4 +922,5 @@ tests! {
     train_short_run: 400,
     evolve_layouts: 200,
     evolve_error_is_visible: 60,
+    train_import_rule_base: 90,
 }
