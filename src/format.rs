@@ -10,8 +10,13 @@ pub fn parse_versioned(
     format: &str,
     version: u32,
 ) -> Result<serde_json::Value, String> {
-    let v: serde_json::Value =
-        serde_json::from_str(text).map_err(|e| format!("{what}: not valid JSON ({e})"))?;
+    let v: serde_json::Value = serde_json::from_str(text).map_err(|e| {
+        if e.is_eof() {
+            format!("{what}: the text ends too early, the file looks truncated ({e})")
+        } else {
+            format!("{what}: not valid JSON ({e})")
+        }
+    })?;
     match v.get("format").and_then(|f| f.as_str()) {
         Some(f) if f == format => {}
         Some(other) => return Err(format!("{what}: format is {other:?}, expected {format:?}")),

@@ -54,7 +54,7 @@ fn rejects_truncated_files() {
     let t = valid();
     for cut in [0, 1, 10, t.len() / 2, t.len() - 1] {
         let e = err(&t[..cut]);
-        assert!(e.contains("not valid JSON"), "{e}");
+        assert!(e.contains("truncated"), "cut at {cut}: {e}");
     }
 }
 

@@ -299,19 +299,34 @@ export function startTrainPanel() {
   // Importing a feint-llp file (from `feint train-llp` or an earlier export): the core's
   // loader checks it (checkRuleBase, src/web/play.rs); a good one is offered to Play and
   // Evolve like a trained one, a bad one's message is shown and nothing changes.
+  const importError = $('tr-import-error');
+  const importStatus = $('tr-import-status');
+  function importSays(error, status) {
+    importError.replaceChildren();
+    importError.hidden = !error;
+    if (error) {
+      const p = document.createElement('p');
+      p.textContent = error;
+      importError.append(p);
+    }
+    importStatus.hidden = !status;
+    importStatus.textContent = status || '';
+  }
   async function importRuleBase(text, source) {
-    showError('');
+    importSays('', '');
     delete data.importError;
     try {
       await init();
       const f = checkRuleBase(text);
       const label = `imported from ${source}: ${f.epochs} epochs, seed ${f.seed}, W_I ${f.wi}, W_D ${f.wd}`;
       window.dispatchEvent(new CustomEvent('feint:llp', { detail: { speeds: f.speeds, json: text, label } }));
-      el.status.textContent = `The ${f.speeds} rule base (${label}) is now used in Play and Evolve.`;
+      const said = `The ${f.speeds} rule base (${label}) is now used in Play and Evolve.`;
+      el.status.textContent = said;
+      importSays('', said);
       data.imported = f.speeds;
     } catch (e) {
       data.importError = errorText(e);
-      showError(`Not imported: the rule base in ${source} is not usable. ${errorText(e)}`);
+      importSays(`Not imported: the rule base in ${source} is not usable. ${errorText(e)}`, '');
     }
   }
   $('tr-import-text').addEventListener('click', () => importRuleBase(el.json.value, 'the text box'));
@@ -323,7 +338,7 @@ export function startTrainPanel() {
     try {
       text = await f.text();
     } catch (e) {
-      showError(`Could not read ${f.name}: ${errorText(e)}`);
+      importSays(`Could not read ${f.name}: ${errorText(e)}`, '');
       return;
     }
     el.json.value = text;

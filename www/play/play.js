@@ -10,6 +10,7 @@
 //   step / steps (current row, rows in the watched game); games (games started)
 //   outcome 'capture' | 'invasion' | 'timeout' once the frame on screen is the end
 //   firstFrameMs (since navigation), frameMs (mean rAF interval while playing), drawMs
+//   computeMs: the main-thread time of computing the watched game (watchGame)
 //   rules: firing-rule counts per controller ('16,16,16') while #pl-rules is checked
 //   llp: 'shipped' | 'custom' (a rule base from Train, trained or imported, drives the cars)
 //   window.__feintTrajectory() -> the watched game's rows, flat numbers (9 per row)
@@ -225,7 +226,9 @@ function start(info) {
           label = `${speeds}, G${goal}: non-deceptive invader`;
           delete data.member;
         }
+        const tc = performance.now();
         const r = watchGame(llp, goal, custom ? custom.input : input, genes);
+        data.computeMs = (performance.now() - tc).toFixed(2);
         if (mine !== request) return;
         setRuleSpec({ llp, goal, input: custom ? custom.input : input, genes, steer: false });
         setRows(r.trajectory);

@@ -881,7 +881,7 @@ async fn train_import_rule_base(h: &Harness) -> Result<()> {
     .await?;
     let (error, events) = {
         let v = h
-            .js("return [document.getElementById('tr-error').hidden ? '' : document.getElementById('tr-error').textContent, window.__llp.length];")
+            .js("const e = document.getElementById('tr-import-error'); return [e.hidden ? '' : e.textContent, window.__llp.length];")
             .await?;
         (v[0].as_str().unwrap_or_default().to_string(), v[1].clone())
     };
@@ -891,12 +891,14 @@ async fn train_import_rule_base(h: &Harness) -> Result<()> {
     );
     ensure!(events == 0, "a refused file was offered to Play and Evolve");
     println!("    truncated file: {error}");
+    h.js("document.getElementById('tr-import-error').scrollIntoView({block: 'center'});")
+        .await?;
     h.screenshot("train-import-refused").await?;
     h.js("document.getElementById('tr-json').value = window.__llpText;")
         .await?;
     h.click("#tr-import-text").await?;
     h.wait_for(
-        "document.querySelector('#train-panel').dataset.imported === 'superior-invader' && document.getElementById('tr-error').hidden",
+        "document.querySelector('#train-panel').dataset.imported === 'superior-invader' && document.getElementById('tr-import-error').hidden && !document.getElementById('tr-import-status').hidden",
         LOAD,
     )
     .await?;

@@ -46,15 +46,16 @@ async fn choose(h: &Harness, pairs: &[(&str, &str)]) -> Result<()> {
 async fn print_timing(h: &Harness) -> Result<()> {
     let t = h
         .js(&format!(
-            "return [{PANEL}.firstFrameMs, {PANEL}.frameMs, {PANEL}.drawMs, document.body.dataset.firstFrameMs];"
+            "return [{PANEL}.firstFrameMs, {PANEL}.frameMs, {PANEL}.drawMs, document.body.dataset.firstFrameMs, {PANEL}.computeMs];"
         ))
         .await?;
     println!(
-        "    watch panel: first frame at {} ms after navigation (page's main field: {} ms), mean frame interval while playing {} ms, mean draw {} ms",
+        "    watch panel: first frame at {} ms after navigation (page's main field: {} ms), mean frame interval while playing {} ms, mean draw {} ms, the whole game computed in {} ms",
         t[0].as_str().unwrap_or("?"),
         t[3].as_str().unwrap_or("?"),
         t[1].as_str().unwrap_or("?"),
-        t[2].as_str().unwrap_or("?")
+        t[2].as_str().unwrap_or("?"),
+        t[4].as_str().unwrap_or("?")
     );
     Ok(())
 }
