@@ -189,6 +189,9 @@ function start(info) {
     let goal = random ? 1 + (seed % 3) : Number(el.goal.value);
     const input = Number(el.input.value);
     try {
+      // The LLP file and (watching a shipped front) the case's three fronts load together.
+      const frontsP = mode === 'watch' && !custom && input > 0 ? members(speeds, goal, input) : null;
+      if (frontsP) frontsP.catch(() => {}); // awaited below; a failure is reported there
       const llp = await llpText(speeds);
       if (mine !== request) return;
       if (live) {
@@ -207,7 +210,7 @@ function start(info) {
           label = custom.label;
           el.member.replaceChildren(new Option(custom.label || 'from Evolve', 'custom'));
         } else if (input > 0) {
-          const { front, selected } = await members(speeds, goal, input);
+          const { front, selected } = await frontsP;
           if (mine !== request) return;
           void keepMember;
           fillMembers(front, selected);

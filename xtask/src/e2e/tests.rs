@@ -63,6 +63,17 @@ async fn first_load(h: &Harness) -> Result<()> {
         t[0].as_str().unwrap_or("?"),
         t[1].as_str().unwrap_or("?")
     );
+    // Where the first frame's time goes: when each resource was fetched (ms since navigation).
+    let timeline = h
+        .js("const n = performance.getEntriesByType('navigation')[0];
+             const r = performance.getEntriesByType('resource').filter((e) => /feint(_bg[.]wasm|[.]js)$|main[.]js$|llp-equal[.]json$/.test(e.name))
+               .map((e) => `${e.name.split('/').pop()} ${e.startTime.toFixed(0)}-${e.responseEnd.toFixed(0)}`);
+             return [`html ${n.responseEnd.toFixed(0)}, DOMContentLoaded ${n.domContentLoadedEventEnd.toFixed(0)}`].concat(r).join('; ');")
+        .await?;
+    println!(
+        "    first-load timeline: {}",
+        timeline.as_str().unwrap_or("?")
+    );
     h.assert_no_console_errors().await
 }
 
