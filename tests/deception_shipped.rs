@@ -195,6 +195,42 @@ fn repro_quick_writes_the_report() {
     );
 }
 
+/// `docs/repro/` is what `feint repro --use-shipped-fronts` writes from the shipped files,
+/// byte for byte: the committed report cannot go stale. Regenerate it with
+/// `feint repro --use-shipped-fronts --out docs/repro`.
+#[test]
+fn committed_report_is_current() {
+    let out = format!("{}/repro-shipped", env!("CARGO_TARGET_TMPDIR"));
+    let _ = std::fs::remove_dir_all(&out);
+    let o = feint(&["repro", "--use-shipped-fronts", "--out", &out]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let committed = std::path::Path::new(root()).join("docs/repro");
+    let mut files = vec!["REPORT.md".to_string(), "results.json".to_string()];
+    for e in std::fs::read_dir(committed.join("figures")).expect("docs/repro/figures") {
+        let name = e
+            .expect("entry")
+            .file_name()
+            .into_string()
+            .expect("utf-8 name");
+        files.push(format!("figures/{name}"));
+    }
+    assert_eq!(
+        std::fs::read_dir(format!("{out}/figures"))
+            .expect("figures")
+            .count(),
+        files.len() - 2,
+        "docs/repro/figures has other figures than feint repro writes"
+    );
+    for f in &files {
+        let a = std::fs::read(committed.join(f)).expect("committed file");
+        let b = std::fs::read(format!("{out}/{f}")).unwrap_or_default();
+        assert!(
+            a == b,
+            "docs/repro/{f} is not what `feint repro --use-shipped-fronts` writes now; regenerate it with `feint repro --use-shipped-fronts --out docs/repro`"
+        );
+    }
+}
+
 #[test]
 fn evolve_is_identical_on_one_and_many_threads() {
     use feint::deception::front::EvolveSettings;

@@ -142,6 +142,7 @@ pub fn run(a: Args) -> Result<(), String> {
         }
         fronts.push(per_goal);
     }
+    let evolve_wall_s: f64 = fronts.iter().flatten().flatten().map(|f| f.wall_s).sum();
     let mut hv = [[[0.0; 3]; 3]; 3];
     let mut sel = [[[None; 3]; 3]; 3];
     let mut selected_idx = [[[0usize; 3]; 3]; 3];
@@ -192,11 +193,23 @@ pub fn run(a: Args) -> Result<(), String> {
     // REPORT.md and results.json.
     let mut md = String::new();
     md.push_str("# feint: reproduction report\n\n");
+    // With the shipped fronts the report is a pure function of the files (docs/repro/ is
+    // checked against it by a test), so it states the wall time of their evolve runs.
+    let wall_s = if a.use_shipped_fronts {
+        evolve_wall_s
+    } else {
+        t0.elapsed().as_secs_f64()
+    };
     md.push_str(&format!(
-        "Budget: population {pop}, {gens} generations (initial population = generation 1), seed {}; fronts {}.\nWall time {:.1} s. LLPs from `{}`.\n\n",
+        "Budget: population {pop}, {gens} generations (initial population = generation 1), seed {}; fronts {}.\n{} {:.1} s. LLPs from `{}`.\n\n",
         a.seed,
         if a.use_shipped_fronts { "loaded from the shipped files" } else { "evolved by this run" },
-        t0.elapsed().as_secs_f64(),
+        if a.use_shipped_fronts {
+            "Wall time of the 27 evolve runs (the shipped files' `wall_s`, summed):"
+        } else {
+            "Wall time of this run:"
+        },
+        wall_s,
         a.policies.display()
     ));
     md.push_str("## Fig. 4: capture test of the LLPs\n\n![Fig. 4](figures/fig4-capture-test.svg)\n\n| scenario | goal | outcome | capture point | optimal | error |\n|---|---|---|---|---|---|\n");
@@ -293,7 +306,7 @@ pub fn run(a: Args) -> Result<(), String> {
             "speeds": s.name(), "goal": g, "input": input, "member": k, "outcome": r.outcome.name(),
             "goal_changes": r.goal_changes, "terminal_distance": r.terminal_distance, "objectives": r.objectives,
             "time_s": r.steps as f64 / 10.0}))).collect::<Vec<_>>(),
-        "wall_s": t0.elapsed().as_secs_f64(),
+        "wall_s": wall_s,
     });
     write_atomic(
         &a.out.join("results.json"),
