@@ -214,8 +214,11 @@ function start(info) {
     const dt = last ? Math.min((now - last) / 1000, 0.25) : 0;
     last = now;
     try {
-      if (onScreen) advance(dt);
-      if (dirty && game && onScreen) {
+      // The observer reports a frame late; a canvas without a box (display: none, e.g. an
+      // embed's hide=page applied just now) is off-screen from the first frame.
+      const shown = onScreen && canvas.getClientRects().length > 0;
+      if (shown) advance(dt);
+      if (dirty && game && shown) {
         dirty = false;
         render();
       }

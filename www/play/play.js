@@ -984,6 +984,20 @@ function start(info) {
 }
 
 async function main() {
+  // Without a link the first view is the form's defaults (index.html): fetch its files
+  // while the wasm loads. A link's view is known only once the core has parsed it.
+  if (!location.hash || location.hash === '#') {
+    try {
+      const speeds = $('pl-speeds').value;
+      const goal = Number($('pl-goal').value);
+      const input = Number($('pl-input').value);
+      llpText(speeds).catch(() => {});
+      if ($('pl-mode').value === 'watch' && goal >= 1 && input >= 1)
+        for (const i of [1, 2, 3]) frontText(speeds, goal, i).catch(() => {});
+    } catch {
+      /* start() reports a missing element */
+    }
+  }
   try {
     await init();
     start(fieldInfo());
