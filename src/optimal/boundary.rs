@@ -445,12 +445,9 @@ impl Boundary {
         self.clipped(n, &Rect::FIELD)
     }
 
-    /// Paper eq. 18: the half-angle `phi_i` of the cone, seen from the invader with
-    /// `phi` measured from the direction invader -> defender, that contains the Cartesian
-    /// oval. Defined for an oval around the defender (`lambda < 1`) with `d > rho`:
-    /// `phi_i = acos((sqrt((1 - lambda^2)(d^2 - rho^2)) - lambda rho) / d)`. `None` otherwise
-    /// (with `d <= rho` the oval surrounds the invader and every direction meets it once).
-    pub fn paper_half_angle(&self) -> Option<f64> {
+    /// `(lambda, rho, d)` of a Cartesian oval around the defender with `d > rho`: the only
+    /// boundary paper eq. 17–18 describe.
+    fn paper_oval(&self) -> Option<(f64, f64, f64)> {
         let Boundary::CartesianOval {
             invader,
             defender,
@@ -464,6 +461,16 @@ impl Boundary {
         if self.oval() != Oval::AroundDefender || d <= rho {
             return None;
         }
+        Some((lambda, rho, d))
+    }
+
+    /// Paper eq. 18: the half-angle `phi_i` of the cone, seen from the invader with
+    /// `phi` measured from the direction invader -> defender, that contains the Cartesian
+    /// oval. Defined for an oval around the defender (`lambda < 1`) with `d > rho`:
+    /// `phi_i = acos((sqrt((1 - lambda^2)(d^2 - rho^2)) - lambda rho) / d)`. `None` otherwise
+    /// (with `d <= rho` the oval surrounds the invader and every direction meets it once).
+    pub fn paper_half_angle(&self) -> Option<f64> {
+        let (lambda, rho, d) = self.paper_oval()?;
         let k = ((1.0 - lambda) * (1.0 + lambda) * (d - rho) * (d + rho))
             .max(0.0)
             .sqrt();
@@ -479,19 +486,7 @@ impl Boundary {
     /// meet at `+-phi_i`, where the rays from the invader touch the oval. `None` outside
     /// that range and for anything but an oval around the defender with `d > rho`.
     pub fn paper_radii(&self, phi: f64) -> Option<(f64, f64)> {
-        let Boundary::CartesianOval {
-            invader,
-            defender,
-            lambda,
-            rho,
-        } = *self
-        else {
-            return None;
-        };
-        let d = dist(&invader, &defender);
-        if self.oval() != Oval::AroundDefender || d <= rho {
-            return None;
-        }
+        let (lambda, rho, d) = self.paper_oval()?;
         let a = (1.0 - lambda) * (1.0 + lambda);
         let b = lambda * rho + d * libm::cos(phi);
         let e = (d - rho) * (d + rho);
