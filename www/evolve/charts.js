@@ -110,11 +110,18 @@ function axes(ctx, w, h, xr, yr, opts) {
   return { X, Y, box };
 }
 
-function message(ctx, w, h, text) {
+// A message in the middle of the plot box (not of the canvas, where it would cross the
+// tick labels), on a backing so grid lines do not run through it.
+function message(ctx, box, text) {
+  const cx = box.x + box.w / 2;
+  const cy = box.y + box.h / 2;
+  const width = Math.min(ctx.measureText(text).width, box.w - 12);
+  ctx.fillStyle = 'rgba(255, 255, 255, 0.9)';
+  ctx.fillRect(cx - width / 2 - 4, cy - 9, width + 8, 18);
   ctx.fillStyle = COLORS.muted;
   ctx.textAlign = 'center';
   ctx.textBaseline = 'middle';
-  ctx.fillText(text, w / 2, h / 2);
+  ctx.fillText(text, cx, cy, box.w - 12);
 }
 
 // The Pareto front: `fronts` oldest first, the last one current, each [{f1, f2}];
@@ -125,8 +132,8 @@ export function drawFront(canvas, fronts, selected, emptyText) {
   const invading = (m) => m.f1 < 1000;
   const all = fronts.flat().filter(invading);
   if (all.length === 0) {
-    axes(ctx, w, h, [0, 10], [0, 0.2], { xLabel: 'f1: goal changes m', yLabel: 'f2: 1 / terminal distance' });
-    message(ctx, w, h, emptyText || 'No member invades yet.');
+    const { box } = axes(ctx, w, h, [0, 10], [0, 0.2], { xLabel: 'f1: goal changes m', yLabel: 'f2: 1 / terminal distance' });
+    message(ctx, box, emptyText || 'No member invades yet.');
     return [];
   }
   const xmax = Math.max(4, ...all.map((m) => m.f1)) * 1.08;
@@ -205,7 +212,7 @@ export function drawLines(canvas, series, xr, yr, opts) {
   const any = series.some((s) => s.points.length > 0);
   const { X, Y, box } = axes(ctx, w, h, xr, yr, opts);
   if (!any) {
-    message(ctx, w, h, opts.emptyText || 'No data yet.');
+    message(ctx, box, opts.emptyText || 'No data yet.');
     return;
   }
   ctx.save();
@@ -276,7 +283,7 @@ export function drawHeatmap(canvas, values, nx, ny, xr, yr, vmax, opts) {
   const { ctx, w, h } = prepare(canvas);
   const { X, Y, box } = axes(ctx, w, h, xr, yr, opts);
   if (!values) {
-    message(ctx, w, h, opts.emptyText || 'No rule base yet.');
+    message(ctx, box, opts.emptyText || 'No rule base yet.');
     return;
   }
   const img = new ImageData(nx, ny);
