@@ -96,6 +96,66 @@ fn feint(args: &[&str]) -> std::process::Output {
 }
 
 #[test]
+fn explain_lists_the_firing_rules_of_every_controller() {
+    let o = feint(&[
+        "explain",
+        "--speeds",
+        "superior-invader",
+        "--goal",
+        "1",
+        "--input",
+        "1",
+        "--t",
+        "6.8",
+        "--json",
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).expect("json");
+    assert_eq!(v["step"], 68);
+    let c = v["controllers"].as_array().expect("controllers");
+    let names: Vec<&str> = c
+        .iter()
+        .map(|c| c["name"].as_str().expect("name"))
+        .collect();
+    assert_eq!(names, ["invader_llp", "defender_llp", "hlp"]);
+    for c in c {
+        let rules = c["rules"].as_array().expect("rules");
+        assert_eq!(rules.len(), 16);
+        let phi: f64 = rules.iter().map(|r| r["phi"].as_f64().expect("phi")).sum();
+        assert!((phi - 1.0).abs() < 1e-12, "{phi}");
+        assert_eq!(c["inputs"].as_array().expect("inputs").len(), 4);
+    }
+    // The HLP's output maps to the goal the row says the invader heads for.
+    assert_eq!(v["hlp_goal"].as_f64(), v["row"][7].as_f64());
+    // The non-deceptive invader has no HLP; a time after the end is a clear error.
+    let o = feint(&[
+        "explain",
+        "--speeds",
+        "equal",
+        "--goal",
+        "2",
+        "--non-deceptive",
+        "--json",
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).expect("json");
+    assert_eq!(v["controllers"].as_array().expect("controllers").len(), 2);
+    let o = feint(&[
+        "explain",
+        "--speeds",
+        "equal",
+        "--goal",
+        "2",
+        "--non-deceptive",
+        "--t",
+        "9999",
+    ]);
+    assert!(!o.status.success());
+    let e = String::from_utf8_lossy(&o.stderr);
+    assert!(e.contains("--t must be a time from 0 to"), "{e}");
+}
+
+#[test]
 fn play_and_front_json_have_the_documented_keys() {
     let o = feint(&[
         "play",

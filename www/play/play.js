@@ -14,6 +14,7 @@
 //   rules: firing-rule counts per controller ('16,16,16') while #pl-rules is checked
 //   llp: 'shipped' | 'custom' (a rule base from Train, trained or imported, drives the cars)
 //   window.__feintTrajectory() -> the watched game's rows, flat numbers (9 per row)
+//   window.__feintRules() -> the rules overlay's data at the instant drawn (RuleView.at)
 // Events: listens for 'feint:watch' {speeds, goal, input, genes, label} (www/evolve/) and
 // 'feint:llp' {speeds, json, label} (the trained LLP replaces the shipped one).
 
@@ -381,6 +382,7 @@ function start(info) {
   const rulesDrawer = rulesFig ? createRulesDrawer($('pl-rules-map')) : null;
   let ruleSpec = null;
   let ruleView = null;
+  let lastRules = null; // RuleView.at's flat array of the instant drawn (window.__feintRules)
   let ruleTables = null;
   function setRuleSpec(spec) {
     ruleSpec = spec;
@@ -401,7 +403,8 @@ function start(info) {
         ruleView = new RuleView(s.llp, s.goal, s.input, s.genes);
         ruleTables = [0, 1, 2].map((w) => ruleView.table(w));
       }
-      const ctrls = parseFiring(ruleView.at(rows.subarray(k * ROW, k * ROW + ROW)));
+      lastRules = ruleView.at(rows.subarray(k * ROW, k * ROW + ROW));
+      const ctrls = parseFiring(lastRules);
       const s = ruleSpec;
       const panels = [
         { title: 'Invader LLP', kind: 'llp', k: 5, table: ruleTables[0], firing: ctrls[0], note: s.steer ? 'not driving: you steer' : 'steers toward the pretended goal' },
@@ -970,6 +973,7 @@ function start(info) {
   });
 
   window.__feintTrajectory = () => Array.from(rows.subarray(0, count * ROW));
+  window.__feintRules = () => (lastRules ? Array.from(lastRules) : null);
 
   try {
     readHash();

@@ -42,6 +42,8 @@ enum Command {
     Play(play::PlayArgs),
     /// Show the shipped Pareto front of one case.
     Front(play::FrontArgs),
+    /// The fuzzy rules firing in each controller at one instant of a shipped game.
+    Explain(play::ExplainArgs),
     /// Every table and figure of the paper for all 27 cases: REPORT.md, SVG figures, results.json.
     Repro(repro::Args),
     /// NSGA-II on a standard test problem (ZDT1-3, DTLZ2): hypervolume of the final front.
@@ -58,6 +60,7 @@ fn main() {
         Command::Evolve(a) => evolve::run(a),
         Command::Play(a) => play::play_cmd(a),
         Command::Front(a) => play::front_cmd(a),
+        Command::Explain(a) => play::explain_cmd(a),
         Command::Repro(a) => repro::run(a),
         Command::MooBench(a) => moo_bench::run(a),
     };

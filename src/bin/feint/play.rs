@@ -2,16 +2,18 @@
 
 use std::path::PathBuf;
 
+use feint::deception::explain::{explain, ControllerFiring};
 use feint::deception::front::FrontFile;
-use feint::deception::{play, InputSet, InvaderHlp};
+use feint::deception::{play, Case, InputSet, InvaderHlp};
 use feint::experiment::evolve::case_for;
 use feint::experiment::select::select_members;
 use feint::game::Speeds;
 
 use crate::policies::{load_front, load_llp, DEFAULT_POLICIES};
 
+/// One game of the shipped policies: the case and the invader.
 #[derive(clap::Args)]
-pub struct PlayArgs {
+pub struct GameArgs {
     #[arg(long, value_parser = Speeds::parse)]
     speeds: Speeds,
     /// The invader's true goal: 1, 2 or 3.
@@ -28,6 +30,31 @@ pub struct PlayArgs {
     non_deceptive: bool,
     #[arg(long, default_value = DEFAULT_POLICIES)]
     policies: PathBuf,
+}
+
+impl GameArgs {
+    fn case_and_hlp(&self) -> Result<(Case, InvaderHlp), String> {
+        let llp = load_llp(&self.policies, self.speeds)?;
+        let case = case_for(&llp, self.goal)?;
+        let hlp = match self.input {
+            None => InvaderHlp::NonDeceptive,
+            Some(input) => {
+                let front = load_front(&self.policies, self.speeds, self.goal, input)?;
+                let k = match self.member {
+                    Some(k) => k,
+                    None => selected_member(&self.policies, self.speeds, self.goal, input)?,
+                };
+                InvaderHlp::fuzzy(InputSet::from_number(input)?, front.genes(k)?)?
+            }
+        };
+        Ok((case, hlp))
+    }
+}
+
+#[derive(clap::Args)]
+pub struct PlayArgs {
+    #[command(flatten)]
+    game: GameArgs,
     #[arg(long)]
     json: bool,
 }
@@ -48,19 +75,7 @@ pub fn selected_member(
 }
 
 pub fn play_cmd(a: PlayArgs) -> Result<(), String> {
-    let llp = load_llp(&a.policies, a.speeds)?;
-    let case = case_for(&llp, a.goal)?;
-    let hlp = match a.input {
-        None => InvaderHlp::NonDeceptive,
-        Some(input) => {
-            let front = load_front(&a.policies, a.speeds, a.goal, input)?;
-            let k = match a.member {
-                Some(k) => k,
-                None => selected_member(&a.policies, a.speeds, a.goal, input)?,
-            };
-            InvaderHlp::fuzzy(InputSet::from_number(input)?, front.genes(k)?)?
-        }
-    };
+    let (case, hlp) = a.game.case_and_hlp()?;
     let r = play(&case, &hlp, true);
     if a.json {
         let v = serde_json::json!({
@@ -125,6 +140,106 @@ pub fn front_cmd(a: FrontArgs) -> Result<(), String> {
                 m.objectives[0],
                 m.objectives[1]
             );
+        }
+    }
+    Ok(())
+}
+
+#[derive(clap::Args)]
+pub struct ExplainArgs {
+    #[command(flatten)]
+    game: GameArgs,
+    /// The instant, in game seconds (one step is 0.1 s): the row of `feint play --json`
+    /// at that time.
+    #[arg(long, default_value_t = 0.0)]
+    t: f64,
+    #[arg(long)]
+    json: bool,
+}
+
+/// The fuzzy rules firing in every controller at one instant of a shipped game (the
+/// playground's rules overlay, natively): `deception::explain` at a trajectory row.
+pub fn explain_cmd(a: ExplainArgs) -> Result<(), String> {
+    let (case, hlp) = a.game.case_and_hlp()?;
+    let r = play(&case, &hlp, true);
+    let last = r.trajectory.len() - 1;
+    let end = last as f64 * feint::game::DT;
+    if !(a.t.is_finite() && a.t >= 0.0 && a.t <= end + 1e-9) {
+        return Err(format!(
+            "--t must be a time from 0 to {end:.1} s (this game ends after {last} steps), got {}",
+            a.t
+        ));
+    }
+    let step = ((a.t / feint::game::DT).round() as usize).min(last);
+    let row = r.trajectory[step];
+    let e = explain(&case, &hlp, &row);
+    let llp_grid = feint::policy::llp_grid();
+    let mut controllers = vec![
+        ("invader_llp", &e.invader_llp, &llp_grid),
+        ("defender_llp", &e.defender_llp, &llp_grid),
+    ];
+    if let (Some(h), InvaderHlp::Fuzzy { grid, .. }) = (&e.hlp, &hlp) {
+        controllers.push(("hlp", h, grid));
+    }
+    let rules = |c: &ControllerFiring, grid: &feint::fuzzy::Grid| {
+        (0..c.firing.len)
+            .map(|j| {
+                (
+                    c.firing.rules[j],
+                    grid.rule_cell(c.firing.rules[j]),
+                    c.firing.phi[j],
+                    c.consequents[j],
+                )
+            })
+            .collect::<Vec<_>>()
+    };
+    if a.json {
+        let v = serde_json::json!({
+            "t": step as f64 * feint::game::DT,
+            "step": step,
+            "row": row,
+            "hlp_goal": e.hlp_goal + 1,
+            "controllers": controllers.iter().map(|(name, c, grid)| serde_json::json!({
+                "name": name,
+                "inputs": c.inputs,
+                "output": c.output,
+                "rules": rules(c, grid).iter().map(|(rule, cell, phi, w)| serde_json::json!({
+                    "rule": rule, "cell": cell, "phi": phi, "consequent": w,
+                })).collect::<Vec<_>>(),
+            })).collect::<Vec<_>>(),
+        });
+        println!("{v}");
+        return Ok(());
+    }
+    println!(
+        "t = {:.1} s (step {step}): invader at ({:.2}, {:.2}) heads for G{}, defender at ({:.2}, {:.2}) believes G{}",
+        step as f64 * feint::game::DT,
+        row[1],
+        row[2],
+        row[7],
+        row[4],
+        row[5],
+        row[8]
+    );
+    for (name, c, grid) in &controllers {
+        let what = if *name == "hlp" {
+            format!("output {:.3} -> G{}", c.output, e.hlp_goal + 1)
+        } else {
+            format!("steering {:.4} rad (before clipping)", c.output)
+        };
+        println!(
+            "\n{name}: inputs [{}], {what}",
+            c.inputs.map(|x| format!("{x:.3}")).join(", ")
+        );
+        println!(
+            "  {:>6}  {:<14} {:>7}  consequent",
+            "rule", "triangles", "phi"
+        );
+        let mut rs = rules(c, grid);
+        rs.sort_by(|a, b| b.2.total_cmp(&a.2));
+        for (rule, cell, phi, w) in rs {
+            let cell: Vec<String> = cell.iter().map(|i| format!("T{}", i + 1)).collect();
+            println!("  {rule:>6}  {:<14} {phi:>7.4}  {w:.4}", cell.join(" "));
         }
     }
     Ok(())

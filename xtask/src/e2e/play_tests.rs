@@ -174,7 +174,8 @@ fn workspace_root() -> PathBuf {
 }
 
 /// The native trajectory of `feint play --json` as f64 bit patterns (hex).
-fn native_bits(args: &[&str]) -> Result<Vec<String>> {
+/// `feint <args> --json` natively (building the binary if needed), parsed.
+fn native_json(args: &[&str]) -> Result<Value> {
     let root = workspace_root();
     let bin = root.join("target/release/feint");
     if !bin.is_file() {
@@ -188,17 +189,22 @@ fn native_bits(args: &[&str]) -> Result<Vec<String>> {
     }
     let out = Command::new(&bin)
         .current_dir(&root)
-        .arg("play")
         .args(args)
         .arg("--json")
         .output()
         .with_context(|| format!("running {}", bin.display()))?;
     ensure!(
         out.status.success(),
-        "feint play {args:?} failed: {}",
+        "feint {args:?} failed: {}",
         String::from_utf8_lossy(&out.stderr)
     );
-    let v: Value = serde_json::from_slice(&out.stdout).context("feint play --json output")?;
+    serde_json::from_slice(&out.stdout).with_context(|| format!("feint {args:?} --json output"))
+}
+
+fn native_bits(args: &[&str]) -> Result<Vec<String>> {
+    let mut full = vec!["play"];
+    full.extend_from_slice(args);
+    let v = native_json(&full)?;
     let rows = v["trajectory"]
         .as_array()
         .ok_or_else(|| anyhow!("no trajectory in feint play --json"))?;
@@ -582,6 +588,52 @@ async fn rules_overlay_explains_controllers(h: &Harness) -> Result<()> {
     h.js("document.querySelector('#pl-rules-fig').scrollIntoView({block: 'center'});")
         .await?;
     h.screenshot("play-rules-overlay").await?;
+    // What the overlay drew is the core's explanation of that instant, bit for bit the one
+    // `feint explain --json` prints natively.
+    let page = h
+        .js(&format!(
+            "return [Number({PANEL}.step), window.__feintRules()];"
+        ))
+        .await?;
+    let step = page[0].as_u64().context("no step")?;
+    let t = format!("{:.1}", step as f64 / 10.0);
+    let native = native_json(&[
+        "explain",
+        "--speeds",
+        "superior-invader",
+        "--goal",
+        "1",
+        "--input",
+        "1",
+        "--t",
+        &t,
+    ])?;
+    let mut want = Vec::new();
+    for c in native["controllers"].as_array().context("controllers")? {
+        want.extend(c["inputs"].as_array().context("inputs")?.iter().cloned());
+        want.push(c["output"].clone());
+        let rules = c["rules"].as_array().context("rules")?;
+        want.push(json!(rules.len()));
+        for r in rules {
+            want.extend([r["rule"].clone(), r["phi"].clone(), r["consequent"].clone()]);
+        }
+    }
+    let bits = |v: &[Value]| -> Vec<String> {
+        v.iter()
+            .map(|x| format!("{:x}", x.as_f64().unwrap_or(f64::NAN).to_bits()))
+            .collect()
+    };
+    let got = page[1]
+        .as_array()
+        .context("window.__feintRules() is not an array")?;
+    ensure!(
+        bits(got) == bits(&want),
+        "the rules overlay at step {step} differs from feint explain --t {t}: page {got:?}, native {want:?}"
+    );
+    println!(
+        "    rules at step {step}: {} values equal to feint explain --json bit for bit",
+        got.len()
+    );
     let b = h.js(sig).await?;
     ensure!(
         a[1] != b[1],
