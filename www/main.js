@@ -269,6 +269,13 @@ async function main() {
     );
     return;
   }
+  // The watch/play panel applies the link's view (an embed's hide=page hides this field);
+  // wait for it, so that a hidden field never starts. The same module instance as the
+  // page's <script>; if it cannot load, this field starts anyway.
+  await import('./play/play.js').then(
+    (m) => m.viewApplied,
+    () => undefined
+  );
   try {
     start(fieldInfo());
   } catch (e) {

@@ -57,6 +57,13 @@ const frontText = (speeds, goal, input) =>
     new URL(`../policies/fronts/front-${speeds}-g${goal}-i${input}.json`, import.meta.url)
   );
 
+// Settles once the link's view (hide=, …) is applied to the page, or the panel failed to
+// start: main.js waits for it before drawing its own field, which a link may hide.
+let markViewApplied;
+export const viewApplied = new Promise((resolve) => {
+  markViewApplied = resolve;
+});
+
 const OUTCOME_WORDS = {
   capture: 'Captured',
   invasion: 'Invasion',
@@ -980,6 +987,7 @@ function start(info) {
   } catch (e) {
     showError(`Could not read the link: ${msg(e)}`);
   }
+  markViewApplied();
   if ((!location.hash || location.hash === '#') && !tourDone()) startTour();
   updateHelp();
   renderer.resize();
@@ -1006,6 +1014,7 @@ async function main() {
     await init();
     start(fieldInfo());
   } catch (e) {
+    markViewApplied();
     const box = document.getElementById('pl-error');
     if (box) {
       const p = document.createElement('p');
