@@ -95,9 +95,57 @@ fn feint(args: &[&str]) -> std::process::Output {
         .expect("run feint")
 }
 
+/// `feint <args>`, which must succeed, its stdout parsed as JSON.
+fn feint_json(args: &[&str]) -> serde_json::Value {
+    let o = feint(args);
+    assert!(
+        o.status.success(),
+        "feint {args:?}: {}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    serde_json::from_slice(&o.stdout).expect("json")
+}
+
+/// The rules overlay's caption (index.html) says at most 142 of an HLP's 2401 rules fire
+/// in any shipped game (so nothing selects the others' genes): measured here over every
+/// member of every shipped front.
+#[test]
+fn few_hlp_rules_fire_in_a_shipped_game() {
+    use feint::deception::explain::explain;
+    let mut most = 0;
+    for s in Speeds::ALL {
+        let f = llp(s);
+        for g in 1..=3u8 {
+            let case = case_for(&f, g).expect("case");
+            for i in 1..=3u8 {
+                let fr = front(s, g, i);
+                for k in 0..fr.members.len() {
+                    let hlp = InvaderHlp::fuzzy(
+                        InputSet::from_number(i).expect("input"),
+                        fr.genes(k).expect("genes"),
+                    )
+                    .expect("hlp");
+                    let r = play(&case, &hlp, true);
+                    let mut fired = std::collections::BTreeSet::new();
+                    for row in &r.trajectory {
+                        let h = explain(&case, &hlp, row).hlp.expect("an HLP");
+                        fired.extend(h.firing.pairs().filter(|p| p.1 > 0.0).map(|p| p.0));
+                    }
+                    most = most.max(fired.len());
+                }
+            }
+        }
+    }
+    println!("at most {most} of 2401 HLP rules fire in one shipped game");
+    assert_eq!(
+        most, 142,
+        "update the caption of #pl-rules-fig in index.html"
+    );
+}
+
 #[test]
 fn explain_lists_the_firing_rules_of_every_controller() {
-    let o = feint(&[
+    let v = feint_json(&[
         "explain",
         "--speeds",
         "superior-invader",
@@ -109,8 +157,6 @@ fn explain_lists_the_firing_rules_of_every_controller() {
         "6.8",
         "--json",
     ]);
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    let v: serde_json::Value = serde_json::from_slice(&o.stdout).expect("json");
     assert_eq!(v["step"], 68);
     let c = v["controllers"].as_array().expect("controllers");
     let names: Vec<&str> = c
@@ -128,7 +174,7 @@ fn explain_lists_the_firing_rules_of_every_controller() {
     // The HLP's output maps to the goal the row says the invader heads for.
     assert_eq!(v["hlp_goal"].as_f64(), v["row"][7].as_f64());
     // The non-deceptive invader has no HLP; a time after the end is a clear error.
-    let o = feint(&[
+    let v = feint_json(&[
         "explain",
         "--speeds",
         "equal",
@@ -137,8 +183,6 @@ fn explain_lists_the_firing_rules_of_every_controller() {
         "--non-deceptive",
         "--json",
     ]);
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    let v: serde_json::Value = serde_json::from_slice(&o.stdout).expect("json");
     assert_eq!(v["controllers"].as_array().expect("controllers").len(), 2);
     let o = feint(&[
         "explain",
@@ -157,7 +201,7 @@ fn explain_lists_the_firing_rules_of_every_controller() {
 
 #[test]
 fn play_and_front_json_have_the_documented_keys() {
-    let o = feint(&[
+    let v = feint_json(&[
         "play",
         "--speeds",
         "superior-invader",
@@ -167,8 +211,6 @@ fn play_and_front_json_have_the_documented_keys() {
         "1",
         "--json",
     ]);
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    let v: serde_json::Value = serde_json::from_slice(&o.stdout).expect("json");
     for k in [
         "outcome",
         "time_s",
@@ -180,7 +222,7 @@ fn play_and_front_json_have_the_documented_keys() {
         assert!(v.get(k).is_some(), "missing {k}");
     }
     assert_eq!(v["trajectory"][0].as_array().expect("row").len(), 9);
-    let o = feint(&[
+    let v = feint_json(&[
         "play",
         "--speeds",
         "equal",
@@ -189,12 +231,10 @@ fn play_and_front_json_have_the_documented_keys() {
         "--non-deceptive",
         "--json",
     ]);
-    let v: serde_json::Value = serde_json::from_slice(&o.stdout).expect("json");
     assert_eq!(v["outcome"], "capture");
-    let o = feint(&[
+    let v = feint_json(&[
         "front", "--speeds", "equal", "--goal", "1", "--input", "2", "--json",
     ]);
-    let v: serde_json::Value = serde_json::from_slice(&o.stdout).expect("json");
     for k in ["hypervolume", "objectives", "selected"] {
         assert!(v.get(k).is_some(), "missing {k}");
     }
@@ -204,9 +244,7 @@ fn play_and_front_json_have_the_documented_keys() {
 
 #[test]
 fn capture_test_json_has_nine_rows() {
-    let o = feint(&["capture-test", "--json"]);
-    assert!(o.status.success());
-    let v: serde_json::Value = serde_json::from_slice(&o.stdout).expect("json");
+    let v = feint_json(&["capture-test", "--json"]);
     let rows = v.as_array().expect("array");
     assert_eq!(rows.len(), 9);
     for r in rows {

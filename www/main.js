@@ -214,9 +214,9 @@ function start(info) {
     const dt = last ? Math.min((now - last) / 1000, 0.25) : 0;
     last = now;
     try {
-      // The observer reports a frame late; a canvas without a box (display: none, e.g. an
-      // embed's hide=page applied just now) is off-screen from the first frame.
-      const shown = onScreen && canvas.getClientRects().length > 0;
+      // Until the observer's first report (a frame late), whether the canvas has a box:
+      // none when the link's hide=page hid it (main() waits until the view is applied).
+      const shown = onScreen ?? canvas.getClientRects().length > 0;
       if (shown) advance(dt);
       if (dirty && game && shown) {
         dirty = false;
@@ -231,7 +231,7 @@ function start(info) {
 
   // A canvas that is off-screen (scrolled away, or hidden by an embed's hide=page) pauses:
   // no game steps, no drawing, until it is back.
-  let onScreen = true;
+  let onScreen = null; // unknown until the observer reports
   new IntersectionObserver((entries) => {
     onScreen = entries[entries.length - 1].isIntersecting;
     body.dataset.onScreen = String(onScreen);

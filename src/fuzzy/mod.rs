@@ -16,6 +16,22 @@ pub const MAX_INPUTS: usize = 4;
 /// The largest number of firing rules (`2^MAX_INPUTS`).
 pub const MAX_FIRING: usize = 1 << MAX_INPUTS;
 
+/// The left active triangle `i` of a partition starting at `min` with `span = k - 1`
+/// intervals of width `1 / scale`, and the membership `frac` of triangle `i + 1`
+/// (`last = k - 2`): the one place this arithmetic lives, so every evaluation path gives
+/// the same bits.
+#[inline(always)]
+fn locate(x: f64, min: f64, scale: f64, span: f64, last: u32) -> (u32, f64) {
+    // NaN clamps to min: a non-finite input never produces a non-finite output.
+    let t = if x >= min { (x - min) * scale } else { 0.0 };
+    let pos = if t < span { t } else { span };
+    let mut i = pos as u32; // floor, pos >= 0
+    if i > last {
+        i = last;
+    }
+    (i, pos - i as f64)
+}
+
 /// One input's range and number of triangles; centres are uniformly spaced from `min` to
 /// `max`, neighbours cross at 0.5, inputs outside the range are clamped.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -52,19 +68,7 @@ impl Partition {
     /// [`Partition::locate`] with the precomputed `scale = (k - 1) / (max - min)`.
     #[inline(always)]
     fn locate_scaled(&self, x: f64, scale: f64) -> (u32, f64) {
-        let span = (self.k - 1) as f64;
-        // NaN clamps to min: a non-finite input never produces a non-finite output.
-        let t = if x >= self.min {
-            (x - self.min) * scale
-        } else {
-            0.0
-        };
-        let pos = if t < span { t } else { span };
-        let mut i = pos as u32; // floor, pos >= 0
-        if i > self.k - 2 {
-            i = self.k - 2;
-        }
-        (i, pos - i as f64)
+        locate(x, self.min, scale, (self.k - 1) as f64, self.k - 2)
     }
 
     /// The membership of `x` in every triangle (dense; for tests and drawing).
@@ -141,8 +145,8 @@ pub struct Grid {
 }
 
 /// The 4-input hot path's view of a grid: no vectors to chase or bounds to check, and
-/// `k - 1` and `k - 2` precomputed. Holds the same numbers [`Partition::locate`] uses, so
-/// the results are the same bits.
+/// `k - 1` and `k - 2` precomputed; it locates inputs with the same [`locate`] as
+/// [`Partition`], so the results are the same bits.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 struct Kernel4 {
     ready: bool,
@@ -171,20 +175,10 @@ impl Kernel4 {
         k
     }
 
-    /// [`Partition::locate_scaled`] of input `j`, operation for operation.
+    /// [`Partition::locate`] of input `j`.
     #[inline(always)]
     fn locate(&self, j: usize, x: f64) -> (u32, f64) {
-        let t = if x >= self.min[j] {
-            (x - self.min[j]) * self.scale[j]
-        } else {
-            0.0
-        };
-        let pos = if t < self.span[j] { t } else { self.span[j] };
-        let mut i = pos as u32;
-        if i > self.last[j] {
-            i = self.last[j];
-        }
-        (i, pos - i as f64)
+        locate(x, self.min[j], self.scale[j], self.span[j], self.last[j])
     }
 }
 

@@ -120,15 +120,17 @@ export function startTrainPanel() {
     for (const k of ['speeds', 'epochs', 'seed', 'wi', 'wd', 'every']) el[k].disabled = s === 'running';
   }
 
-  function showError(text) {
-    el.error.replaceChildren();
-    el.error.hidden = !text;
+  // An error box (#tr-error, #tr-import-error): one paragraph of text, hidden when empty.
+  function sayIn(box, text) {
+    box.replaceChildren();
+    box.hidden = !text;
     if (text) {
       const p = document.createElement('p');
       p.textContent = text;
-      el.error.append(p);
+      box.append(p);
     }
   }
+  const showError = (text) => sayIn(el.error, text);
 
   function axesOk() {
     const x = Number(el.x.value);
@@ -302,13 +304,7 @@ export function startTrainPanel() {
   const importError = $('tr-import-error');
   const importStatus = $('tr-import-status');
   function importSays(error, status) {
-    importError.replaceChildren();
-    importError.hidden = !error;
-    if (error) {
-      const p = document.createElement('p');
-      p.textContent = error;
-      importError.append(p);
-    }
+    sayIn(importError, error);
     importStatus.hidden = !status;
     importStatus.textContent = status || '';
   }

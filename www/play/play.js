@@ -266,7 +266,7 @@ function start(info) {
       }
       trueGoal = goal;
       games++;
-      Object.assign(data, { mode, speeds, goal: String(goal), input: String(custom ? custom.input : input), games: String(games) });
+      Object.assign(data, { mode, speeds, goal: String(goal), input: String(custom ? custom.input : input), games: String(games), llp: llpOverride.has(speeds) ? 'custom' : 'shipped' });
       delete data.outcome;
       playing = true;
       el.play.textContent = 'Pause';
@@ -288,7 +288,6 @@ function start(info) {
   // Which LLPs drive the cars: the shipped ones, or one from Train (trained or imported).
   function llpNote(speeds, fromFront) {
     const o = llpOverride.get(speeds);
-    data.llp = o ? 'custom' : 'shipped';
     if (!o) return '';
     return ` Both cars use the ${o.label} rule base${fromFront ? ' (this front was evolved with the shipped one)' : ''}.`;
   }

@@ -173,10 +173,9 @@ pub fn explain_cmd(a: ExplainArgs) -> Result<(), String> {
     let step = ((a.t / feint::game::DT).round() as usize).min(last);
     let row = r.trajectory[step];
     let e = explain(&case, &hlp, &row);
-    let llp_grid = feint::policy::llp_grid();
     let mut controllers = vec![
-        ("invader_llp", &e.invader_llp, &llp_grid),
-        ("defender_llp", &e.defender_llp, &llp_grid),
+        ("invader_llp", &e.invader_llp, &case.invader_llp.grid),
+        ("defender_llp", &e.defender_llp, &case.defender_llp.grid),
     ];
     if let (Some(h), InvaderHlp::Fuzzy { grid, .. }) = (&e.hlp, &hlp) {
         controllers.push(("hlp", h, grid));
