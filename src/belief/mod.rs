@@ -6,7 +6,7 @@
 use crate::game::{dist, Point};
 
 /// The largest number of goals a belief model tracks without allocating.
-pub const MAX_GOALS: usize = 8;
+pub use crate::game::MAX_GOALS;
 
 /// A belief model: which goal (0-based) the defender thinks the invader is heading for.
 pub trait Belief {
@@ -48,6 +48,22 @@ fn argmin(v: &[f64]) -> usize {
     best
 }
 
+impl DistanceDecrease {
+    /// [`Belief::update`] from the invader's distance to each goal (at most
+    /// [`MAX_GOALS`]), when the game has measured them already.
+    #[inline]
+    pub fn update_distances(&mut self, d: &[f64]) -> usize {
+        let n = d.len().min(MAX_GOALS);
+        let mut change = [0.0; MAX_GOALS];
+        for j in 0..n {
+            change[j] = d[j] - self.prev[j];
+            self.prev[j] = d[j];
+        }
+        self.current = argmin(&change[..n]);
+        self.current
+    }
+}
+
 impl Belief for DistanceDecrease {
     fn reset(&mut self, invader: &Point, goals: &[Point]) -> usize {
         let n = goals.len().min(MAX_GOALS);
@@ -61,14 +77,11 @@ impl Belief for DistanceDecrease {
     #[inline]
     fn update(&mut self, invader: &Point, goals: &[Point]) -> usize {
         let n = goals.len().min(MAX_GOALS);
-        let mut change = [0.0; MAX_GOALS];
+        let mut d = [0.0; MAX_GOALS];
         for j in 0..n {
-            let d = dist(invader, &goals[j]);
-            change[j] = d - self.prev[j];
-            self.prev[j] = d;
+            d[j] = dist(invader, &goals[j]);
         }
-        self.current = argmin(&change[..n]);
-        self.current
+        self.update_distances(&d[..n])
     }
 
     fn current(&self) -> usize {

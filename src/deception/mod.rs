@@ -16,7 +16,7 @@ use std::f64::consts::PI;
 
 use crate::belief::{Belief, DistanceDecrease};
 use crate::fuzzy::Grid;
-use crate::game::{bearing, dist, Game, Outcome, Speeds, Start, FIELD, MAX_DIST};
+use crate::game::{bearing, dist, Distances, Game, Outcome, Point, Speeds, Start, FIELD, MAX_DIST};
 use crate::policy::{FuzzyController, Steer};
 
 /// Triangles per HLP input (SPEC §2: K = 7).
@@ -215,6 +215,10 @@ pub struct DeceptionGame {
     pub invader_goal: Option<usize>,
     /// `m`: changes of the invader's goal so far.
     pub goal_changes: u32,
+    /// The current state's distances, measured by the last move (and the positions they
+    /// were measured at, so a state changed from outside is measured again).
+    dists: Distances,
+    dists_at: (Point, Point),
 }
 
 impl DeceptionGame {
@@ -229,6 +233,8 @@ impl DeceptionGame {
         let mut belief = DistanceDecrease::default();
         let belief_goal = belief.reset(&game.invader.pos, &game.goals);
         DeceptionGame {
+            dists: game.distances(),
+            dists_at: (game.invader.pos, game.defender.pos),
             game,
             belief,
             belief_goal,
@@ -237,18 +243,38 @@ impl DeceptionGame {
         }
     }
 
+    /// The current state's [`Distances`].
+    #[inline]
+    fn distances(&mut self) -> Distances {
+        if self.dists_at != (self.game.invader.pos, self.game.defender.pos) {
+            self.dists = self.game.distances();
+            self.dists_at = (self.game.invader.pos, self.game.defender.pos);
+        }
+        self.dists
+    }
+
+    /// Move both cars; then, unless the game ended, the defender's belief follows the
+    /// invader's new distances to the goals (eq. 13).
+    #[inline]
+    fn advance(&mut self, invader_steer: f64, defender_steer: f64) -> Option<Outcome> {
+        let (out, d) = self.game.advance_measured(invader_steer, defender_steer);
+        self.dists = d;
+        self.dists_at = (self.game.invader.pos, self.game.defender.pos);
+        if out.is_none() {
+            self.belief_goal = if d.n == self.game.goals.len() {
+                self.belief.update_distances(&d.invader_goals[..d.n])
+            } else {
+                self.belief.update(&self.game.invader.pos, &self.game.goals)
+            };
+        }
+        out
+    }
+
     fn note_goal(&mut self, choice: usize) {
         if self.invader_goal.is_some_and(|p| p != choice) {
             self.goal_changes += 1;
         }
         self.invader_goal = Some(choice);
-    }
-
-    fn after_step(&mut self, out: Option<Outcome>) -> Option<Outcome> {
-        if out.is_none() {
-            self.belief_goal = self.belief.update(&self.game.invader.pos, &self.game.goals);
-        }
-        out
     }
 
     /// One step in which the invader heads for `choice` (0-based) with its LLP: what an
@@ -260,12 +286,18 @@ impl DeceptionGame {
         }
         let choice = choice.min(self.game.goals.len() - 1);
         self.note_goal(choice);
-        let obs = self.game.observe(choice, self.belief_goal);
-        let out = self.game.advance(
+        // The distances measured by the last move serve this observation.
+        let d = self.distances();
+        let obs = self.game.observe_from(
+            choice,
+            self.belief_goal,
+            d.d_id,
+            d.invader_goal(&self.game, choice),
+        );
+        self.advance(
             case.invader_llp.steer(&obs.invader),
             case.defender_llp.steer(&obs.defender),
-        );
-        self.after_step(out)
+        )
     }
 
     /// One step in which the invader is steered directly (a visitor at the wheel). Its
@@ -284,10 +316,7 @@ impl DeceptionGame {
             .0;
         self.note_goal(apparent);
         let obs = self.game.observe(apparent, self.belief_goal);
-        let out = self
-            .game
-            .advance(steer, case.defender_llp.steer(&obs.defender));
-        self.after_step(out)
+        self.advance(steer, case.defender_llp.steer(&obs.defender))
     }
 
     /// The trajectory row of the current state.
@@ -357,6 +386,53 @@ fn row(g: &Game, invader_goal: usize, belief: usize) -> TrajectoryRow {
 mod tests {
     use super::*;
     use crate::policy::GreedyInvader;
+
+    /// `step_goal` shares one measurement of the distances between the terminal rules, the
+    /// belief and the next observation; this is the step without sharing, measured anew
+    /// each time. They must agree bit for bit, also after the state is changed from
+    /// outside (the shared distances are then measured again).
+    #[test]
+    fn shared_distances_change_no_bit() {
+        let w = crate::experiment::bench::BenchWorkload::new();
+        let case = &w.case;
+        let mut dg = DeceptionGame::new(case);
+        let mut game = Game::new(case.speeds, &Start::test(case.true_goal));
+        let mut belief = DistanceDecrease::default();
+        let mut believed = belief.reset(&game.invader.pos, &game.goals);
+        for t in 0..400u32 {
+            if t == 150 {
+                for g in [&mut dg.game, &mut game] {
+                    g.invader.pos = Point::new(20.0, 12.5);
+                    g.defender.heading = 1.0;
+                }
+            }
+            let choice = ((t / 37) % 3) as usize;
+            let out = dg.step_goal(case, choice);
+            let obs = game.observe(choice, believed);
+            let reference = game.advance(
+                case.invader_llp.steer(&obs.invader),
+                case.defender_llp.steer(&obs.defender),
+            );
+            if reference.is_none() {
+                believed = belief.update(&game.invader.pos, &game.goals);
+            }
+            assert_eq!(out, reference, "step {t}");
+            assert_eq!(dg.belief_goal, believed, "step {t}");
+            for (a, b) in [
+                (dg.game.invader.pos.x, game.invader.pos.x),
+                (dg.game.invader.pos.y, game.invader.pos.y),
+                (dg.game.invader.heading, game.invader.heading),
+                (dg.game.defender.pos.x, game.defender.pos.x),
+                (dg.game.defender.pos.y, game.defender.pos.y),
+                (dg.game.defender.heading, game.defender.heading),
+            ] {
+                assert_eq!(a.to_bits(), b.to_bits(), "step {t}");
+            }
+            if out.is_some() {
+                break;
+            }
+        }
+    }
 
     #[test]
     fn thirds() {

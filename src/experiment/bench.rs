@@ -2,10 +2,12 @@
 //! two measure the same thing: the full deception game (invader HLP + LLP, defender
 //! belief + LLP) from the test start.
 
-use crate::deception::{choose_fuzzy, play_with, Case, InputSet, HLP_RULES};
+use crate::deception::{
+    choose_fuzzy, goal_from_output, play_with, Case, DeceptionGame, InputSet, HLP_RULES,
+};
 use crate::fuzzy::Grid;
 use crate::game::Speeds;
-use crate::policy::{FuzzyController, LLP_RULES};
+use crate::policy::{FuzzyController, Steer, LLP_RULES};
 use crate::rng::{below, rng_from_seed, uniform};
 
 /// Both LLPs as 625-rule controllers with fixed pseudo-random consequents (or the shipped
@@ -94,5 +96,177 @@ pub fn bench_workload(w: &BenchWorkload, steps: u64) -> BenchResult {
         steps: done,
         games,
         checksum,
+    }
+}
+
+/// The costly parts of one game step, each timed alone by `feint bench` over inputs
+/// recorded from the workload's own games: how the step's time divides, and whether the
+/// parts alone already exceed a per-step budget.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Part {
+    /// The 2401-rule HLP (`Grid::dot4` over `u8` genes), once per step.
+    HlpDot4,
+    /// A 625-rule LLP (`Grid::dot4` over `f64` consequents, then the steering clip),
+    /// twice per step (invader and defender).
+    LlpDot4,
+    /// `libm::atan2`, three times per step (the line of sight and two bearings to goals).
+    Atan2,
+    /// `libm::sincos`, twice per step (one car each).
+    Sincos,
+}
+
+impl Part {
+    pub const ALL: [Part; 4] = [Part::HlpDot4, Part::LlpDot4, Part::Atan2, Part::Sincos];
+
+    /// How many times one game step calls this part.
+    pub fn calls_per_step(self) -> u32 {
+        match self {
+            Part::HlpDot4 => 1,
+            Part::LlpDot4 => 2,
+            Part::Atan2 => 3,
+            Part::Sincos => 2,
+        }
+    }
+
+    /// The key used in `feint bench --json`.
+    pub fn key(self) -> &'static str {
+        match self {
+            Part::HlpDot4 => "hlp_dot4",
+            Part::LlpDot4 => "llp_dot4",
+            Part::Atan2 => "atan2",
+            Part::Sincos => "sincos",
+        }
+    }
+}
+
+/// Every input the parts saw during some games of the workload, in step order.
+pub struct StepInputs {
+    /// (chromosome, HLP input) per step.
+    hlp: Vec<(u32, [f64; 4])>,
+    /// Invader and defender LLP inputs, two per step.
+    llp: Vec<[f64; 4]>,
+    /// `(dy, dx)` of the three bearings, three per step.
+    atan2: Vec<(f64, f64)>,
+    /// The two cars' headings, two per step.
+    sincos: Vec<f64>,
+}
+
+impl StepInputs {
+    /// Play games of `w` (its chromosomes in turn, as [`bench_workload`] does) until at
+    /// least `steps` steps were recorded.
+    pub fn record(w: &BenchWorkload, steps: usize) -> StepInputs {
+        let mut r = StepInputs {
+            hlp: Vec::with_capacity(steps),
+            llp: Vec::with_capacity(2 * steps),
+            atan2: Vec::with_capacity(3 * steps),
+            sincos: Vec::with_capacity(2 * steps),
+        };
+        let mut game = 0usize;
+        while r.hlp.len() < steps {
+            let c = game % w.chromosomes.len();
+            let genes = &w.chromosomes[c];
+            let mut dg = DeceptionGame::new(&w.case);
+            loop {
+                let g = &dg.game;
+                let x = w.input.features(g);
+                let choice = goal_from_output(w.grid.dot4(genes, &x));
+                let obs = g.observe(choice, dg.belief_goal);
+                r.hlp.push((c as u32, x));
+                r.llp.extend([obs.invader, obs.defender]);
+                let (i, d) = (g.invader.pos, g.defender.pos);
+                let (gi, gd) = (g.goals[choice], g.goals[dg.belief_goal]);
+                r.atan2.extend([
+                    (d.y - i.y, d.x - i.x),
+                    (gi.y - i.y, gi.x - i.x),
+                    (gd.y - d.y, gd.x - d.x),
+                ]);
+                r.sincos.extend([g.invader.heading, g.defender.heading]);
+                if dg.step_goal(&w.case, choice).is_some() {
+                    break;
+                }
+            }
+            game += 1;
+        }
+        r
+    }
+
+    /// Steps recorded.
+    pub fn steps(&self) -> usize {
+        self.hlp.len()
+    }
+
+    /// Run `part` once over every recorded input: returns the number of calls and a
+    /// checksum of the results (so the work cannot be optimised away). The calls are
+    /// independent of each other, so this is the part's throughput, not its latency.
+    pub fn run(&self, w: &BenchWorkload, part: Part) -> (u64, f64) {
+        let mut acc = 0.0;
+        let calls = match part {
+            Part::HlpDot4 => {
+                for (c, x) in &self.hlp {
+                    acc += w.grid.dot4(&w.chromosomes[*c as usize], x);
+                }
+                self.hlp.len()
+            }
+            Part::LlpDot4 => {
+                for (k, x) in self.llp.iter().enumerate() {
+                    let llp = if k % 2 == 0 {
+                        &w.case.invader_llp
+                    } else {
+                        &w.case.defender_llp
+                    };
+                    acc += llp.steer(x);
+                }
+                self.llp.len()
+            }
+            Part::Atan2 => {
+                for &(y, x) in &self.atan2 {
+                    acc += libm::atan2(y, x);
+                }
+                self.atan2.len()
+            }
+            Part::Sincos => {
+                for &h in &self.sincos {
+                    let (s, c) = libm::sincos(h);
+                    acc += s + c;
+                }
+                self.sincos.len()
+            }
+        };
+        (calls as u64, acc)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn recorded_parts_are_the_calls_of_the_steps() {
+        let w = BenchWorkload::new();
+        let inputs = StepInputs::record(&w, 500);
+        let steps = inputs.steps();
+        assert!(steps >= 500);
+        for part in Part::ALL {
+            let (calls, checksum) = inputs.run(&w, part);
+            assert_eq!(
+                calls,
+                steps as u64 * part.calls_per_step() as u64,
+                "{part:?}"
+            );
+            assert!(checksum.is_finite(), "{part:?}");
+        }
+        // The first step's recorded inputs are the test start's.
+        let dg = DeceptionGame::new(&w.case);
+        let g = &dg.game;
+        assert_eq!(inputs.hlp[0], (0, w.input.features(g)));
+        let choice = goal_from_output(w.grid.dot4(&w.chromosomes[0], &inputs.hlp[0].1));
+        let obs = g.observe(choice, dg.belief_goal);
+        assert_eq!(inputs.llp[..2], [obs.invader, obs.defender]);
+        assert_eq!(inputs.sincos[..2], [g.invader.heading, g.defender.heading]);
+        let gi = g.goals[choice];
+        assert_eq!(
+            inputs.atan2[1],
+            (gi.y - g.invader.pos.y, gi.x - g.invader.pos.x)
+        );
     }
 }

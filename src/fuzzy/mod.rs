@@ -189,6 +189,36 @@ impl Kernel4 {
     }
 }
 
+/// A rule consequent [`Grid::dot4`] can read: `f64` (the LLPs) or a `u8` gene (the HLP).
+pub trait Consequent: Copy {
+    fn value(self) -> f64;
+}
+
+impl Consequent for f64 {
+    #[inline(always)]
+    fn value(self) -> f64 {
+        self
+    }
+}
+
+/// Every `u8` as `f64`: a table read (one load) instead of an integer-to-float conversion.
+static U8_AS_F64: [f64; 256] = {
+    let mut t = [0.0; 256];
+    let mut i = 0;
+    while i < 256 {
+        t[i] = i as f64;
+        i += 1;
+    }
+    t
+};
+
+impl Consequent for u8 {
+    #[inline(always)]
+    fn value(self) -> f64 {
+        U8_AS_F64[self as usize]
+    }
+}
+
 /// The weighted mean of eq. 2–3 over the 16 firing rules of a 4-input grid, in one fixed
 /// order: rules by (a, b, c, d) lexicographically (0 = triangle `i`, 1 = triangle `i+1`),
 /// numerator and denominator accumulated in that order, then one division. Every
@@ -220,7 +250,7 @@ fn dot4_sum(m: &[[f64; 2]; 4], weight: impl Fn(usize, usize, usize, usize) -> f6
 /// `K^3 + K^2 + K + 1` consequents instead of 16 checked reads at run-time offsets
 /// (12 % fewer instructions per game step, measured with callgrind).
 #[inline(always)]
-fn dot4_k<T: Copy + Into<f64>, const K: u32>(k: &Kernel4, w: &[T], x: &[f64; 4]) -> f64 {
+fn dot4_k<T: Consequent, const K: u32>(k: &Kernel4, w: &[T], x: &[f64; 4]) -> f64 {
     let kk = K as usize;
     let stride = [kk * kk * kk, kk * kk, kk, 1];
     let mut base = 0usize;
@@ -232,13 +262,13 @@ fn dot4_k<T: Copy + Into<f64>, const K: u32>(k: &Kernel4, w: &[T], x: &[f64; 4])
     }
     let win = &w[base..base + stride[0] + stride[1] + stride[2] + stride[3] + 1];
     dot4_sum(&m, |a, b, c, d| {
-        win[a * stride[0] + b * stride[1] + c * stride[2] + d * stride[3]].into()
+        win[a * stride[0] + b * stride[1] + c * stride[2] + d * stride[3]].value()
     })
 }
 
 /// [`Grid::dot4`] for any four partitions.
 #[inline(always)]
-fn dot4_any<T: Copy + Into<f64>>(k: &Kernel4, w: &[T], x: &[f64; 4]) -> f64 {
+fn dot4_any<T: Consequent>(k: &Kernel4, w: &[T], x: &[f64; 4]) -> f64 {
     let mut base = 0u32;
     let mut m = [[0.0f64; 2]; 4];
     for j in 0..4 {
@@ -249,7 +279,7 @@ fn dot4_any<T: Copy + Into<f64>>(k: &Kernel4, w: &[T], x: &[f64; 4]) -> f64 {
     let s = k.stride;
     dot4_sum(&m, |a, b, c, d| {
         let (a, b, c, d) = (a as u32, b as u32, c as u32, d as u32);
-        w[(base + a * s[0] + b * s[1] + c * s[2] + d * s[3]) as usize].into()
+        w[(base + a * s[0] + b * s[1] + c * s[2] + d * s[3]) as usize].value()
     })
 }
 
@@ -375,7 +405,7 @@ impl Grid {
     /// are formed in a fixed order, so the result is the same on every target; it equals
     /// `fire(x).dot(w)` up to rounding.
     #[inline]
-    pub fn dot4<T: Copy + Into<f64>>(&self, w: &[T], x: &[f64; 4]) -> f64 {
+    pub fn dot4<T: Consequent>(&self, w: &[T], x: &[f64; 4]) -> f64 {
         debug_assert_eq!(self.inputs.len(), 4);
         let built;
         let k = if self.kernel.ready {

@@ -313,6 +313,35 @@ pub struct Step {
     pub truncated: bool,
 }
 
+/// The most goals whose distances [`Distances`] keeps (and the defender's belief weighs).
+pub const MAX_GOALS: usize = 8;
+
+/// Distances of one state that several parts of a step need: the terminal rules, the
+/// defender's belief (eq. 13: the invader's distance to every goal) and the next step's
+/// observation. Measured once per step by [`Game::advance_measured`]; each is the same
+/// `dist` call the parts would make, so sharing them changes no bit.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Distances {
+    /// Invader–defender distance.
+    pub d_id: f64,
+    /// The invader's distance to goal `j`, for `j < n`.
+    pub invader_goals: [f64; MAX_GOALS],
+    /// `min(goals, MAX_GOALS)`.
+    pub n: usize,
+}
+
+impl Distances {
+    /// The invader's distance to goal `j` (measured now if beyond [`MAX_GOALS`]).
+    #[inline]
+    pub fn invader_goal(&self, g: &Game, j: usize) -> f64 {
+        if j < self.n {
+            self.invader_goals[j]
+        } else {
+            dist(&g.invader.pos, &g.goals[j.min(g.goals.len() - 1)])
+        }
+    }
+}
+
 /// A running game.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Game {
@@ -390,18 +419,36 @@ impl Game {
     /// The LLP inputs of both agents for the given goals (eq. 11).
     #[inline]
     pub fn observe(&self, invader_goal: usize, defender_goal: usize) -> Observation {
+        let gi = &self.goals[invader_goal.min(self.goals.len() - 1)];
+        self.observe_from(
+            invader_goal,
+            defender_goal,
+            self.d_id(),
+            dist(&self.invader.pos, gi),
+        )
+    }
+
+    /// [`Game::observe`] given the invader–defender distance and the invader's distance
+    /// to its goal, when the caller already has them ([`Distances`]): the same bits.
+    #[inline]
+    pub fn observe_from(
+        &self,
+        invader_goal: usize,
+        defender_goal: usize,
+        d_id: f64,
+        d_ig: f64,
+    ) -> Observation {
         let i = &self.invader;
         let d = &self.defender;
         let gi = &self.goals[invader_goal.min(self.goals.len() - 1)];
         let gd = &self.goals[defender_goal.min(self.goals.len() - 1)];
-        let d_id = dist(&i.pos, &d.pos);
         // The line of sight defender -> invader is the reverse of invader -> defender;
         // one atan2 serves both.
         let los_id = bearing(&i.pos, &d.pos);
         Observation {
             invader: [
                 d_id,
-                dist(&i.pos, gi),
+                d_ig,
                 wrap_angle(los_id - i.heading),
                 wrap_angle(bearing(&i.pos, gi) - i.heading),
             ],
@@ -414,6 +461,67 @@ impl Game {
         }
     }
 
+    /// The distances of the current state that the terminal rules, the defender's belief
+    /// and the next observation all need (see [`Distances`]).
+    #[inline]
+    pub fn distances(&self) -> Distances {
+        let mut m = Distances {
+            d_id: self.d_id(),
+            invader_goals: [0.0; MAX_GOALS],
+            n: self.goals.len().min(MAX_GOALS),
+        };
+        for j in 0..m.n {
+            m.invader_goals[j] = dist(&self.invader.pos, &self.goals[j]);
+        }
+        m
+    }
+
+    /// [`Game::advance`] that also returns the new state's [`Distances`], measured once:
+    /// the terminal rules read them, and so can the caller. Same outcome, same bits.
+    #[inline]
+    pub fn advance_measured(
+        &mut self,
+        invader_steer: f64,
+        defender_steer: f64,
+    ) -> (Option<Outcome>, Distances) {
+        if self.outcome.is_some() {
+            return (self.outcome, self.distances());
+        }
+        self.move_both(invader_steer, defender_steer);
+        let m = self.distances();
+        let d_true = if self.true_goal < m.n {
+            m.invader_goals[self.true_goal]
+        } else {
+            dist(&self.invader.pos, &self.goals[self.true_goal])
+        };
+        self.outcome = self.terminal(m.d_id, d_true);
+        (self.outcome, m)
+    }
+
+    /// Eq. 1 for both cars, one step.
+    #[inline(always)]
+    fn move_both(&mut self, invader_steer: f64, defender_steer: f64) {
+        move_car(&mut self.invader, self.v_inv, invader_steer);
+        move_car(&mut self.defender, self.v_def, defender_steer);
+        self.steps += 1;
+    }
+
+    /// The terminal rules after a move, from the invader–defender distance and the
+    /// invader's distance to its true goal: capture first, then invasion, then the time
+    /// limit.
+    #[inline]
+    fn terminal(&self, d_id: f64, d_true_goal: f64) -> Option<Outcome> {
+        if d_id <= CAPTURE_RADIUS {
+            Some(Outcome::Capture)
+        } else if d_true_goal <= GOAL_RADIUS {
+            Some(Outcome::Invasion)
+        } else if self.steps >= MAX_STEPS {
+            Some(Outcome::Timeout)
+        } else {
+            None
+        }
+    }
+
     /// Move both cars one step and apply the terminal rules; the minimal kernel behind
     /// [`Game::step`]. Stepping a finished game does nothing and returns its outcome.
     #[inline]
@@ -421,18 +529,11 @@ impl Game {
         if self.outcome.is_some() {
             return self.outcome;
         }
-        move_car(&mut self.invader, self.v_inv, invader_steer);
-        move_car(&mut self.defender, self.v_def, defender_steer);
-        self.steps += 1;
-        self.outcome = if self.d_id() <= CAPTURE_RADIUS {
-            Some(Outcome::Capture)
-        } else if dist(&self.invader.pos, &self.goals[self.true_goal]) <= GOAL_RADIUS {
-            Some(Outcome::Invasion)
-        } else if self.steps >= MAX_STEPS {
-            Some(Outcome::Timeout)
-        } else {
-            None
-        };
+        self.move_both(invader_steer, defender_steer);
+        self.outcome = self.terminal(
+            self.d_id(),
+            dist(&self.invader.pos, &self.goals[self.true_goal]),
+        );
         self.outcome
     }
 

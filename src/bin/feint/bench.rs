@@ -6,7 +6,7 @@
 use std::path::PathBuf;
 use std::time::Instant;
 
-use feint::experiment::bench::{bench_workload, BenchWorkload};
+use feint::experiment::bench::{bench_workload, BenchWorkload, Part, StepInputs};
 use feint::experiment::evolve::case_for;
 use feint::game::Speeds;
 
@@ -51,6 +51,36 @@ fn median_rate(w: &BenchWorkload, steps: u64, repeats: usize) -> (f64, f64, f64,
     )
 }
 
+/// Each costly part of a step timed alone over inputs recorded from the workload's games:
+/// nanoseconds per game step (ns per call × calls per step), median of `repeats` timings.
+fn part_costs(w: &BenchWorkload, repeats: usize) -> Vec<(Part, f64)> {
+    let inputs = StepInputs::record(w, 20_000);
+    Part::ALL
+        .iter()
+        .map(|&part| {
+            inputs.run(w, part); // warm-up
+            let mut per_call = Vec::with_capacity(repeats);
+            for _ in 0..repeats.max(1) {
+                let t = Instant::now();
+                let (mut calls, mut sum) = (0u64, 0.0);
+                // At least 20 ms per timing, so the clock's resolution does not matter.
+                while calls == 0 || t.elapsed().as_secs_f64() < 0.02 {
+                    let (n, c) = inputs.run(w, part);
+                    calls += n;
+                    sum += c;
+                }
+                per_call.push(t.elapsed().as_secs_f64() * 1e9 / calls as f64);
+                std::hint::black_box(sum);
+            }
+            per_call.sort_by(f64::total_cmp);
+            (
+                part,
+                per_call[per_call.len() / 2] * part.calls_per_step() as f64,
+            )
+        })
+        .collect()
+}
+
 pub fn run(a: Args) -> Result<(), String> {
     // With the shipped LLPs when present (realistic games); otherwise pseudo-random ones.
     let w = match load_llp(&a.policies, Speeds::Equal) {
@@ -58,6 +88,9 @@ pub fn run(a: Args) -> Result<(), String> {
         Err(_) => BenchWorkload::new(),
     };
     let (median, lo, hi, steps_per_game) = median_rate(&w, a.steps, a.repeats);
+    let parts = part_costs(&w, a.repeats);
+    let ns_per_step = 1e9 / median;
+    let parts_sum: f64 = parts.iter().map(|p| p.1).sum();
     let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
     // Mean game length of the shipped runs' evaluations is not stored; random chromosomes
     // (what the first generations are made of) give the estimate's game length.
@@ -90,6 +123,12 @@ pub fn run(a: Args) -> Result<(), String> {
                 "paper_budget_evaluations": PAPER_EVALUATIONS,
                 "paper_budget_estimated_s": estimated,
                 "paper_budget_measured_s": measured,
+                "ns_per_step": ns_per_step,
+                "parts_ns_per_step": parts
+                    .iter()
+                    .map(|(p, ns)| (p.key().to_string(), serde_json::json!(ns)))
+                    .collect::<serde_json::Map<_, _>>(),
+                "parts_sum_ns_per_step": parts_sum,
             })
         );
     } else {
@@ -99,6 +138,14 @@ pub fn run(a: Args) -> Result<(), String> {
             a.repeats
         );
         println!("mean steps per game    {steps_per_game:.0}");
+        let list = parts
+            .iter()
+            .map(|(p, ns)| format!("{} ×{} {ns:.1}", p.key(), p.calls_per_step()))
+            .collect::<Vec<_>>()
+            .join(" · ");
+        println!(
+            "ns per step            {ns_per_step:.1} (10 M steps/s is 100.0); parts timed alone: {list} = {parts_sum:.1}"
+        );
         println!(
             "paper budget estimate  {estimated:.0} s on {threads} threads (27 × 1000 × 400 games)"
         );
