@@ -489,12 +489,7 @@ impl Game {
         }
         self.move_both(invader_steer, defender_steer);
         let m = self.distances();
-        let d_true = if self.true_goal < m.n {
-            m.invader_goals[self.true_goal]
-        } else {
-            dist(&self.invader.pos, &self.goals[self.true_goal])
-        };
-        self.outcome = self.terminal(m.d_id, d_true);
+        self.outcome = self.terminal(m.d_id, m.invader_goal(self, self.true_goal));
         (self.outcome, m)
     }
 
