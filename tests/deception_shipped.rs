@@ -243,6 +243,30 @@ fn play_and_front_json_have_the_documented_keys() {
 }
 
 #[test]
+fn bench_json_has_the_rate_the_budget_and_the_parts() {
+    let v = feint_json(&["bench", "--json", "--repeats", "1", "--steps", "20000"]);
+    assert!(v["game_steps_per_s"].as_f64().expect("rate") > 0.0);
+    assert_eq!(v["steps_per_repeat"].as_u64(), Some(20000));
+    // The shipped fronts are at the paper's budget, so the measured budget is their sum.
+    assert!(v["paper_budget_measured_s"].as_f64().expect("measured") > 0.0);
+    let ns = v["ns_per_step"].as_f64().expect("ns per step");
+    let rate = v["game_steps_per_s"].as_f64().expect("rate");
+    assert!((ns * rate / 1e9 - 1.0).abs() < 1e-9);
+    let parts = v["parts_ns_per_step"].as_object().expect("parts");
+    let keys: Vec<&str> = parts.keys().map(|k| k.as_str()).collect();
+    for k in ["atan2", "hlp_dot4", "llp_dot4", "sincos"] {
+        assert!(keys.contains(&k), "missing part {k}");
+        assert!(parts[k].as_f64().expect("ns") > 0.0, "{k}");
+    }
+    let sum: f64 = parts.values().map(|x| x.as_f64().expect("ns")).sum();
+    let said = v["parts_sum_ns_per_step"].as_f64().expect("sum");
+    assert!((sum - said).abs() <= 1e-9 * said, "{sum} vs {said}");
+    let o = feint(&["bench", "--repeats", "many"]);
+    assert!(!o.status.success());
+    assert!(String::from_utf8_lossy(&o.stderr).contains("--repeats"));
+}
+
+#[test]
 fn capture_test_json_has_nine_rows() {
     let v = feint_json(&["capture-test", "--json"]);
     let rows = v.as_array().expect("array");
