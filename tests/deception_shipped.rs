@@ -5,7 +5,7 @@
 use std::process::Command;
 
 use feint::deception::front::FrontFile;
-use feint::deception::{play, InputSet, InvaderHlp};
+use feint::deception::{play, Case, InputSet, InvaderHlp};
 use feint::experiment::evolve::case_for;
 use feint::game::{Outcome, Speeds};
 use feint::learn::file::RuleBaseFile;
@@ -31,6 +31,28 @@ fn front(s: Speeds, g: u8, i: u8) -> FrontFile {
     FrontFile::parse(&std::fs::read_to_string(&p).expect("read")).expect("parse")
 }
 
+/// Every shipped front (all 27 cases) with its case.
+fn each_front(mut f: impl FnMut(Speeds, u8, u8, &Case, &FrontFile)) {
+    for s in Speeds::ALL {
+        let rb = llp(s);
+        for g in 1..=3u8 {
+            let case = case_for(&rb, g).expect("case");
+            for i in 1..=3u8 {
+                f(s, g, i, &case, &front(s, g, i));
+            }
+        }
+    }
+}
+
+/// Member `k` of a front over input set `i` as an HLP.
+fn member_hlp(fr: &FrontFile, i: u8, k: usize) -> InvaderHlp {
+    InvaderHlp::fuzzy(
+        InputSet::from_number(i).expect("input"),
+        fr.genes(k).expect("genes"),
+    )
+    .expect("hlp")
+}
+
 #[test]
 fn non_deceptive_invader_is_always_captured() {
     for s in Speeds::ALL {
@@ -49,40 +71,28 @@ fn non_deceptive_invader_is_always_captured() {
 #[test]
 fn shipped_members_replay_to_their_objectives() {
     let mut invading_cases = 0;
-    for s in Speeds::ALL {
-        let f = llp(s);
-        for g in 1..=3u8 {
-            for i in 1..=3u8 {
-                let fr = front(s, g, i);
-                assert_eq!(
-                    (fr.settings.speeds, fr.settings.goal, fr.settings.input),
-                    (s, g, i)
-                );
-                assert_eq!(fr.hypervolume.len() as u32, fr.settings.gens);
-                // Hypervolume never drops under elitist survival.
-                assert!(
-                    fr.hypervolume.windows(2).all(|w| w[1] >= w[0]),
-                    "{s} G{g} i{i}"
-                );
-                let case = case_for(&f, g).expect("case");
-                for k in 0..fr.members.len() {
-                    let hlp = InvaderHlp::fuzzy(
-                        InputSet::from_number(i).expect("input"),
-                        fr.genes(k).expect("genes"),
-                    )
-                    .expect("hlp");
-                    let r = play(&case, &hlp, false);
-                    assert_eq!(
-                        r.objectives, fr.members[k].objectives,
-                        "{s} G{g} input {i} member {k}"
-                    );
-                }
-                if fr.invades() {
-                    invading_cases += 1;
-                }
-            }
+    each_front(|s, g, i, case, fr| {
+        assert_eq!(
+            (fr.settings.speeds, fr.settings.goal, fr.settings.input),
+            (s, g, i)
+        );
+        assert_eq!(fr.hypervolume.len() as u32, fr.settings.gens);
+        // Hypervolume never drops under elitist survival.
+        assert!(
+            fr.hypervolume.windows(2).all(|w| w[1] >= w[0]),
+            "{s} G{g} i{i}"
+        );
+        for k in 0..fr.members.len() {
+            let r = play(case, &member_hlp(fr, i, k), false);
+            assert_eq!(
+                r.objectives, fr.members[k].objectives,
+                "{s} G{g} input {i} member {k}"
+            );
         }
-    }
+        if fr.invades() {
+            invading_cases += 1;
+        }
+    });
     // What the shipped run reached (see REPORT.md): 15 of 27 cases invade.
     assert!(invading_cases >= 15, "{invading_cases}");
 }
@@ -113,29 +123,18 @@ fn feint_json(args: &[&str]) -> serde_json::Value {
 fn few_hlp_rules_fire_in_a_shipped_game() {
     use feint::deception::explain::explain;
     let mut most = 0;
-    for s in Speeds::ALL {
-        let f = llp(s);
-        for g in 1..=3u8 {
-            let case = case_for(&f, g).expect("case");
-            for i in 1..=3u8 {
-                let fr = front(s, g, i);
-                for k in 0..fr.members.len() {
-                    let hlp = InvaderHlp::fuzzy(
-                        InputSet::from_number(i).expect("input"),
-                        fr.genes(k).expect("genes"),
-                    )
-                    .expect("hlp");
-                    let r = play(&case, &hlp, true);
-                    let mut fired = std::collections::BTreeSet::new();
-                    for row in &r.trajectory {
-                        let h = explain(&case, &hlp, row).hlp.expect("an HLP");
-                        fired.extend(h.firing.pairs().filter(|p| p.1 > 0.0).map(|p| p.0));
-                    }
-                    most = most.max(fired.len());
-                }
+    each_front(|_, _, i, case, fr| {
+        for k in 0..fr.members.len() {
+            let hlp = member_hlp(fr, i, k);
+            let r = play(case, &hlp, true);
+            let mut fired = std::collections::BTreeSet::new();
+            for row in &r.trajectory {
+                let h = explain(case, &hlp, row).hlp.expect("an HLP");
+                fired.extend(h.firing.pairs().filter(|p| p.1 > 0.0).map(|p| p.0));
             }
+            most = most.max(fired.len());
         }
-    }
+    });
     println!("at most {most} of 2401 HLP rules fire in one shipped game");
     assert_eq!(
         most, 142,

@@ -261,11 +261,8 @@ impl DeceptionGame {
         self.dists = d;
         self.dists_at = (self.game.invader.pos, self.game.defender.pos);
         if out.is_none() {
-            self.belief_goal = if d.n == self.game.goals.len() {
-                self.belief.update_distances(&d.invader_goals[..d.n])
-            } else {
-                self.belief.update(&self.game.invader.pos, &self.game.goals)
-            };
+            // The belief weighs the first MAX_GOALS goals, the ones `d` holds.
+            self.belief_goal = self.belief.update_distances(&d.invader_goals[..d.n]);
         }
         out
     }

@@ -247,8 +247,7 @@ fn dot4_sum(m: &[[f64; 2]; 4], weight: impl Fn(usize, usize, usize, usize) -> f6
 
 /// [`Grid::dot4`] with `K` triangles on every input (the LLP's 5, the HLP's 7): the
 /// strides are constants, so the 16 reads come from one bounds-checked window of
-/// `K^3 + K^2 + K + 1` consequents instead of 16 checked reads at run-time offsets
-/// (12 % fewer instructions per game step, measured with callgrind).
+/// `K^3 + K^2 + K + 1` consequents instead of 16 checked reads at run-time offsets.
 #[inline(always)]
 fn dot4_k<T: Consequent, const K: u32>(k: &Kernel4, w: &[T], x: &[f64; 4]) -> f64 {
     let kk = K as usize;
