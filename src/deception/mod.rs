@@ -9,6 +9,7 @@
 
 pub mod explain;
 pub mod front;
+pub mod lanes;
 pub mod problem;
 
 use serde::{Deserialize, Serialize};

@@ -52,4 +52,21 @@ impl Problem for DeceptionProblem {
         f[0] = o[0];
         f[1] = o[1];
     }
+
+    /// Natively, [`super::lanes`]: several games per vector instruction, the same
+    /// objectives bit for bit. In the browser one game at a time, as before: the lanes
+    /// engine's wasm build has not been measured against it there.
+    #[cfg(not(target_arch = "wasm32"))]
+    fn evaluate_rows(
+        &self,
+        genomes: &[u8],
+        n_var: usize,
+        next: &mut dyn FnMut() -> Option<usize>,
+        done: &mut dyn FnMut(usize, &[f64]),
+    ) {
+        let mut each = |k: usize, s: super::lanes::GameSummary| done(k, &s.objectives);
+        super::lanes::play_rows_from(
+            &self.case, self.input, &self.grid, genomes, n_var, next, &mut each,
+        );
+    }
 }

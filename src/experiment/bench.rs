@@ -2,6 +2,7 @@
 //! two measure the same thing: the full deception game (invader HLP + LLP, defender
 //! belief + LLP) from the test start.
 
+use crate::deception::lanes;
 use crate::deception::{
     choose_fuzzy, goal_from_output, play_with, Case, DeceptionGame, InputSet, HLP_RULES,
 };
@@ -97,6 +98,29 @@ pub fn bench_workload(w: &BenchWorkload, steps: u64) -> BenchResult {
         games,
         checksum,
     }
+}
+
+/// [`bench_workload`] on the optimiser's engine, [`crate::deception::lanes`]: the same
+/// games (every chromosome in turn), [`lanes::LANES`] at a time, in whole rounds of the pool
+/// until at least `steps` game steps were taken.
+pub fn bench_workload_lanes(w: &BenchWorkload, steps: u64) -> BenchResult {
+    let flat: Vec<u8> = w.chromosomes.concat();
+    let mut r = BenchResult {
+        steps: 0,
+        games: 0,
+        checksum: 0.0,
+    };
+    while r.steps < steps {
+        let mut round = vec![0.0; w.chromosomes.len()];
+        lanes::play_rows(&w.case, w.input, &w.grid, &flat, HLP_RULES, &mut |k, s| {
+            r.steps += s.steps as u64;
+            r.games += 1;
+            round[k] = s.objectives[0] + s.terminal_distance;
+        });
+        // Summed in game order, as `bench_workload` sums.
+        r.checksum += round.iter().sum::<f64>();
+    }
+    r
 }
 
 /// The costly parts of one game step, each timed alone by `feint bench` over inputs

@@ -219,67 +219,121 @@ impl Consequent for u8 {
     }
 }
 
-/// The weighted mean of eq. 2–3 over the 16 firing rules of a 4-input grid, in one fixed
-/// order: rules by (a, b, c, d) lexicographically (0 = triangle `i`, 1 = triangle `i+1`),
-/// numerator and denominator accumulated in that order, then one division. Every
-/// specialisation of [`Grid::dot4`] runs exactly these operations, so they agree bit for
-/// bit; only how the 16 consequents are read differs.
+/// The weighted mean of eq. 2–3 over the 16 firing rules of a 4-input grid, for `L`
+/// evaluations at once (`L = 1` is the scalar path), in one fixed order: rules by
+/// (a, b, c, d) lexicographically (0 = triangle `i`, 1 = triangle `i+1`), numerator and
+/// denominator accumulated in that order, then one division. `m[j][a][l]` is lane `l`'s
+/// membership of input `j` in triangle `i + a`, `w[r][l]` its consequent of firing rule
+/// `r = 8a + 4b + 2c + d`. Every path of [`Grid::dot4`] and [`Grid::dot4_lanes`] runs
+/// exactly these operations, so they agree bit for bit; only how the 16 consequents are
+/// read differs.
 #[inline(always)]
-fn dot4_sum(m: &[[f64; 2]; 4], weight: impl Fn(usize, usize, usize, usize) -> f64) -> f64 {
-    let mut num = 0.0;
-    let mut den = 0.0;
+fn dot4_sum<const L: usize>(m: &[[[f64; L]; 2]; 4], w: &[[f64; L]; 16]) -> [f64; L] {
+    let mut num = [0.0; L];
+    let mut den = [0.0; L];
     for a in 0..2 {
-        let pa = m[0][a];
         for b in 0..2 {
-            let pb = pa * m[1][b];
             for c in 0..2 {
-                let pc = pb * m[2][c];
                 for d in 0..2 {
-                    let p = pc * m[3][d];
-                    num += p * weight(a, b, c, d);
-                    den += p;
+                    let r = 8 * a + 4 * b + 2 * c + d;
+                    for l in 0..L {
+                        let p = m[0][a][l] * m[1][b][l] * m[2][c][l] * m[3][d][l];
+                        num[l] += p * w[r][l];
+                        den[l] += p;
+                    }
                 }
             }
         }
     }
-    num / den
+    let mut u = [0.0; L];
+    for l in 0..L {
+        u[l] = num[l] / den[l];
+    }
+    u
 }
 
-/// [`Grid::dot4`] with `K` triangles on every input (the LLP's 5, the HLP's 7): the
-/// strides are constants, so the 16 reads come from one bounds-checked window of
-/// `K^3 + K^2 + K + 1` consequents instead of 16 checked reads at run-time offsets.
+/// The offset of firing rule `r = 8a + 4b + 2c + d` from the first one, for strides `s`.
 #[inline(always)]
-fn dot4_k<T: Consequent, const K: u32>(k: &Kernel4, w: &[T], x: &[f64; 4]) -> f64 {
+fn rule_offset(r: usize, s: [usize; 4]) -> usize {
+    (r >> 3) * s[0] + ((r >> 2) & 1) * s[1] + ((r >> 1) & 1) * s[2] + (r & 1) * s[3]
+}
+
+/// Locate lane `l`'s four inputs: the first firing rule and the memberships, into `m`.
+#[inline(always)]
+fn locate4<const L: usize>(
+    k: &Kernel4,
+    stride: [usize; 4],
+    x: &[[f64; L]; 4],
+    m: &mut [[[f64; L]; 2]; 4],
+) -> [usize; L] {
+    let mut base = [0usize; L];
+    for j in 0..4 {
+        for l in 0..L {
+            let (i, frac) = k.locate(j, x[j][l]);
+            base[l] += i as usize * stride[j];
+            m[j][0][l] = 1.0 - frac;
+            m[j][1][l] = frac;
+        }
+    }
+    base
+}
+
+/// [`Grid::dot4`] with `K` triangles on every input (the LLP's 5, the HLP's 7) for `L`
+/// lanes: lane `l` reads the consequents at `w[offset[l]..]`. The strides are constants;
+/// every read index is clamped into `w` (a no-op for valid offsets, which the caller
+/// checks), which lets the compiler drop the bounds checks and gather the 16 reads of
+/// all lanes with vector loads.
+#[inline(always)]
+fn dot4_k<T: Consequent, const K: u32, const L: usize>(
+    k: &Kernel4,
+    w: &[T],
+    offset: &[usize; L],
+    x: &[[f64; L]; 4],
+) -> [f64; L] {
     let kk = K as usize;
     let stride = [kk * kk * kk, kk * kk, kk, 1];
-    let mut base = 0usize;
-    let mut m = [[0.0f64; 2]; 4];
-    for j in 0..4 {
-        let (i, frac) = k.locate(j, x[j]);
-        base += i as usize * stride[j];
-        m[j] = [1.0 - frac, frac];
+    let mut m = [[[0.0f64; L]; 2]; 4];
+    let base = locate4(k, stride, x, &mut m);
+    let last = w.len().saturating_sub(1);
+    let mut c = [[0.0f64; L]; 16];
+    if w.is_empty() {
+        return [f64::NAN; L];
     }
+    for (r, cr) in c.iter_mut().enumerate() {
+        for l in 0..L {
+            cr[l] = w[(offset[l] + base[l] + rule_offset(r, stride)).min(last)].value();
+        }
+    }
+    dot4_sum(&m, &c)
+}
+
+/// [`Grid::dot4`] with `K` triangles on every input, one evaluation: the 16 reads come
+/// from one bounds-checked window of `K^3 + K^2 + K + 1` consequents.
+#[inline(always)]
+fn dot4_k1<T: Consequent, const K: u32>(k: &Kernel4, w: &[T], x: &[f64; 4]) -> f64 {
+    let kk = K as usize;
+    let stride = [kk * kk * kk, kk * kk, kk, 1];
+    let mut m = [[[0.0f64; 1]; 2]; 4];
+    let base = locate4(k, stride, &x.map(|v| [v]), &mut m)[0];
     let win = &w[base..base + stride[0] + stride[1] + stride[2] + stride[3] + 1];
-    dot4_sum(&m, |a, b, c, d| {
-        win[a * stride[0] + b * stride[1] + c * stride[2] + d * stride[3]].value()
-    })
+    let mut c = [[0.0f64; 1]; 16];
+    for (r, cr) in c.iter_mut().enumerate() {
+        cr[0] = win[rule_offset(r, stride)].value();
+    }
+    dot4_sum(&m, &c)[0]
 }
 
 /// [`Grid::dot4`] for any four partitions.
 #[inline(always)]
 fn dot4_any<T: Consequent>(k: &Kernel4, w: &[T], x: &[f64; 4]) -> f64 {
-    let mut base = 0u32;
-    let mut m = [[0.0f64; 2]; 4];
-    for j in 0..4 {
-        let (i, frac) = k.locate(j, x[j]);
-        base += i * k.stride[j];
-        m[j] = [1.0 - frac, frac];
+    let s = k.stride.map(|s| s as usize);
+    let mut m = [[[0.0f64; 1]; 2]; 4];
+    let base = locate4(k, s, &x.map(|v| [v]), &mut m)[0];
+    let mut c = [[0.0f64; 1]; 16];
+    for (r, cr) in c.iter_mut().enumerate() {
+        cr[0] = w[base + rule_offset(r, s)].value();
     }
-    let s = k.stride;
-    dot4_sum(&m, |a, b, c, d| {
-        let (a, b, c, d) = (a as u32, b as u32, c as u32, d as u32);
-        w[(base + a * s[0] + b * s[1] + c * s[2] + d * s[3]) as usize].value()
-    })
+    dot4_sum(&m, &c)[0]
 }
 
 impl Grid {
@@ -406,6 +460,7 @@ impl Grid {
     #[inline]
     pub fn dot4<T: Consequent>(&self, w: &[T], x: &[f64; 4]) -> f64 {
         debug_assert_eq!(self.inputs.len(), 4);
+        debug_assert!(w.len() >= self.rule_count(), "dot4: too few consequents");
         let built;
         let k = if self.kernel.ready {
             &self.kernel
@@ -415,9 +470,43 @@ impl Grid {
             &built
         };
         match k.uniform_k {
-            5 => dot4_k::<T, 5>(k, w, x),
-            7 => dot4_k::<T, 7>(k, w, x),
+            5 => dot4_k1::<T, 5>(k, w, x),
+            7 => dot4_k1::<T, 7>(k, w, x),
             _ => dot4_any(k, w, x),
+        }
+    }
+
+    /// [`Grid::dot4`] for `L` evaluations at once: lane `l` reads its consequents at
+    /// `w[offset[l]..offset[l] + rule_count()]` and its inputs at `x[j][l]` (input `j`).
+    /// Each lane's result is `dot4(&w[offset[l]..], ..)` bit for bit; the loops over lanes
+    /// are written so the compiler can vectorise them. An offset that leaves fewer than
+    /// `rule_count()` consequents gives NaN in that lane.
+    #[inline(always)]
+    pub fn dot4_lanes<T: Consequent, const L: usize>(
+        &self,
+        w: &[T],
+        offset: &[usize; L],
+        x: &[[f64; L]; 4],
+    ) -> [f64; L] {
+        let n = self.rule_count();
+        if offset
+            .iter()
+            .any(|&o| o.checked_add(n).is_none_or(|e| e > w.len()))
+        {
+            return std::array::from_fn(|l| match w.get(offset[l]..offset[l].saturating_add(n)) {
+                Some(wl) => self.dot4(wl, &[x[0][l], x[1][l], x[2][l], x[3][l]]),
+                None => f64::NAN,
+            });
+        }
+        match (self.kernel.ready, self.kernel.uniform_k) {
+            (true, 5) => dot4_k::<T, 5, L>(&self.kernel, w, offset, x),
+            (true, 7) => dot4_k::<T, 7, L>(&self.kernel, w, offset, x),
+            _ => std::array::from_fn(|l| {
+                self.dot4(
+                    &w[offset[l]..offset[l] + n],
+                    &[x[0][l], x[1][l], x[2][l], x[3][l]],
+                )
+            }),
         }
     }
 

@@ -143,7 +143,28 @@ pub fn wrap_angle(a: f64) -> f64 {
     if !a.is_finite() {
         return 0.0;
     }
-    let mut a = a - TAU * libm::floor((a + PI) / TAU);
+    wrap_turns(a)
+}
+
+/// [`wrap_angle`] with no early return: every path computed, the answer selected, so a
+/// loop over several angles can be vectorised. The same bits for every input.
+#[inline(always)]
+pub fn wrap_angle_select(a: f64) -> f64 {
+    let turned = wrap_turns(a);
+    if a > -PI && a <= PI {
+        a
+    } else if !a.is_finite() {
+        0.0
+    } else {
+        turned
+    }
+}
+
+/// The whole turns taken off a finite angle outside `(-pi, pi]`. `floor` is exact on
+/// every target (std's and libm's agree on every input).
+#[inline(always)]
+fn wrap_turns(a: f64) -> f64 {
+    let mut a = a - TAU * ((a + PI) / TAU).floor();
     // Now a is in [-pi, pi) up to rounding; move the closed end to +pi.
     if a <= -PI {
         a += TAU;
@@ -506,15 +527,7 @@ impl Game {
     /// limit.
     #[inline]
     fn terminal(&self, d_id: f64, d_true_goal: f64) -> Option<Outcome> {
-        if d_id <= CAPTURE_RADIUS {
-            Some(Outcome::Capture)
-        } else if d_true_goal <= GOAL_RADIUS {
-            Some(Outcome::Invasion)
-        } else if self.steps >= MAX_STEPS {
-            Some(Outcome::Timeout)
-        } else {
-            None
-        }
+        terminal_rule(d_id, d_true_goal, self.steps)
     }
 
     /// Move both cars one step and apply the terminal rules; the minimal kernel behind
@@ -593,14 +606,39 @@ pub fn clip_steer(theta: f64) -> f64 {
     }
 }
 
+/// The terminal rules after `steps` steps, from the invader–defender distance and the
+/// invader's distance to its true goal: capture first, then invasion, then the time limit.
+#[inline(always)]
+pub fn terminal_rule(d_id: f64, d_true_goal: f64, steps: u32) -> Option<Outcome> {
+    if d_id <= CAPTURE_RADIUS {
+        Some(Outcome::Capture)
+    } else if d_true_goal <= GOAL_RADIUS {
+        Some(Outcome::Invasion)
+    } else if steps >= MAX_STEPS {
+        Some(Outcome::Timeout)
+    } else {
+        None
+    }
+}
+
 /// Explicit Euler step of eq. 1, then the walls: position clamped, heading kept.
 #[inline]
 fn move_car(p: &mut Pose, v: f64, steer: f64) {
-    let theta = clip_steer(steer);
     let (s, c) = libm::sincos(p.heading);
-    p.pos.x = (p.pos.x + v * c * DT).clamp(0.0, FIELD);
-    p.pos.y = (p.pos.y + v * s * DT).clamp(0.0, FIELD);
-    p.heading = wrap_angle(p.heading + v * theta / WHEELBASE * DT);
+    (p.pos.x, p.pos.y, p.heading) = car_step(p.pos.x, p.pos.y, p.heading, v, steer, s, c);
+}
+
+/// Eq. 1 for a car at `(x, y)` with heading `h` whose sine and cosine are `s` and `c`:
+/// the new position and heading. The one place the motion's arithmetic lives (the
+/// lane-parallel game of `deception::lanes` calls it too).
+#[inline(always)]
+pub fn car_step(x: f64, y: f64, h: f64, v: f64, steer: f64, s: f64, c: f64) -> (f64, f64, f64) {
+    let theta = clip_steer(steer);
+    (
+        (x + v * c * DT).clamp(0.0, FIELD),
+        (y + v * s * DT).clamp(0.0, FIELD),
+        wrap_angle_select(h + v * theta / WHEELBASE * DT),
+    )
 }
 
 #[cfg(test)]
@@ -614,6 +652,37 @@ mod tests {
         assert!((wrap_angle(3.0 * PI) - PI).abs() < 1e-12);
         assert!((wrap_angle(7.0) - (7.0 - TAU)).abs() < 1e-12);
         assert_eq!(wrap_angle(f64::NAN), 0.0);
+    }
+
+    #[test]
+    fn wrap_select_is_wrap_bit_for_bit() {
+        let mut r = crate::rng::rng_from_seed(5);
+        let mut xs: Vec<f64> = (0..200_000)
+            .map(|k| {
+                let span = [4.0, 8.0, 100.0, 1e6][k % 4];
+                crate::rng::uniform(&mut r, -span, span)
+            })
+            .collect();
+        xs.extend([
+            PI,
+            -PI,
+            TAU,
+            -TAU,
+            3.0 * PI,
+            f64::NAN,
+            f64::INFINITY,
+            -0.0,
+            1e300,
+        ]);
+        for x in xs {
+            assert_eq!(
+                wrap_angle_select(x).to_bits(),
+                wrap_angle(x).to_bits(),
+                "{x:e}"
+            );
+            let q = (x + PI) / TAU;
+            assert_eq!(q.floor().to_bits(), libm::floor(q).to_bits(), "{q:e}");
+        }
     }
 
     #[test]

@@ -373,6 +373,41 @@ pub trait Problem: Sync {
     fn n_obj(&self) -> usize;
     /// Writes the `n_obj` objective values of `x` into `f` (`f.len() == n_obj`).
     fn evaluate(&self, x: &[Self::Gene], f: &mut [f64]);
+    /// Evaluates the rows of `genomes` (stride `n_var`) that `next()` hands out, until it
+    /// returns `None`, passing each row's index and its `n_obj` objectives to `done`:
+    /// [`Problem::evaluate`] row by row unless the problem has a faster way to do many at
+    /// once. Each row's values must be what `evaluate` gives it, whatever the other rows
+    /// and the order are, so batching and sharing `next` between threads change no result.
+    fn evaluate_rows(
+        &self,
+        genomes: &[Self::Gene],
+        n_var: usize,
+        next: &mut dyn FnMut() -> Option<usize>,
+        done: &mut dyn FnMut(usize, &[f64]),
+    ) {
+        let mut f = vec![0.0; self.n_obj()];
+        while let Some(k) = next() {
+            let Some(x) = genomes.get(k * n_var..(k + 1) * n_var) else {
+                break;
+            };
+            self.evaluate(x, &mut f);
+            done(k, &f);
+        }
+    }
+}
+
+/// Every row of `genomes` in order, for [`Problem::evaluate_rows`], with each row's
+/// objectives written into row `k` of `objectives`.
+fn rows_into<P: Problem>(p: &P, genomes: &[P::Gene], n_var: usize, objectives: &mut [f64]) {
+    let (rows, n_obj) = (genomes.len().checked_div(n_var).unwrap_or(0), p.n_obj());
+    let mut k = 0;
+    let mut next = || {
+        k += 1;
+        (k <= rows).then_some(k - 1)
+    };
+    p.evaluate_rows(genomes, n_var, &mut next, &mut |k, f| {
+        objectives[k * n_obj..(k + 1) * n_obj].copy_from_slice(f)
+    });
 }
 
 /// Something that evaluates a batch of genomes: row `i` of `genomes` (stride `n_var`) is
@@ -390,13 +425,7 @@ pub trait Evaluator {
 impl<P: Problem> Evaluator for P {
     type Gene = P::Gene;
     fn evaluate_batch(&self, genomes: &[P::Gene], n_var: usize, objectives: &mut [f64]) {
-        let n_obj = self.n_obj();
-        for (x, f) in genomes
-            .chunks_exact(n_var)
-            .zip(objectives.chunks_exact_mut(n_obj))
-        {
-            self.evaluate(x, f);
-        }
+        rows_into(self, genomes, n_var, objectives);
     }
 }
 
@@ -409,12 +438,31 @@ pub struct Parallel<'a, P>(pub &'a P);
 impl<P: Problem> Evaluator for Parallel<'_, P> {
     type Gene = P::Gene;
     fn evaluate_batch(&self, genomes: &[P::Gene], n_var: usize, objectives: &mut [f64]) {
-        use rayon::prelude::*;
+        use std::sync::atomic::{AtomicUsize, Ordering};
         let n_obj = self.0.n_obj();
-        genomes
-            .par_chunks_exact(n_var)
-            .zip(objectives.par_chunks_exact_mut(n_obj))
-            .for_each(|(x, f)| self.0.evaluate(x, f));
+        let rows = genomes.len().checked_div(n_var).unwrap_or(0);
+        if rows == 0 || n_obj == 0 {
+            return;
+        }
+        // Every thread of the pool takes rows from one counter until none are left, so
+        // the threads finish together; each keeps (row, objectives) and they are written
+        // by row afterwards.
+        let counter = AtomicUsize::new(0);
+        let parts = rayon::broadcast(|_| {
+            let mut mine: Vec<(usize, Vec<f64>)> = Vec::new();
+            let mut next = || {
+                let k = counter.fetch_add(1, Ordering::Relaxed);
+                (k < rows).then_some(k)
+            };
+            self.0
+                .evaluate_rows(genomes, n_var, &mut next, &mut |k, f| {
+                    mine.push((k, f.to_vec()))
+                });
+            mine
+        });
+        for (k, f) in parts.into_iter().flatten() {
+            objectives[k * n_obj..(k + 1) * n_obj].copy_from_slice(&f);
+        }
     }
 }
 

@@ -6,7 +6,10 @@
 use std::path::PathBuf;
 use std::time::Instant;
 
-use feint::experiment::bench::{bench_workload, BenchWorkload, Part, StepInputs};
+use feint::deception::lanes::{vector_isa, LANES};
+use feint::experiment::bench::{
+    bench_workload, bench_workload_lanes, BenchResult, BenchWorkload, Part, StepInputs,
+};
 use feint::experiment::evolve::case_for;
 use feint::game::Speeds;
 
@@ -31,13 +34,20 @@ pub struct Args {
 /// The paper's budget: 27 cases × 1000 × 400 evaluations (the initial population is the first generation).
 const PAPER_EVALUATIONS: f64 = 27.0 * 1000.0 * 400.0;
 
-fn median_rate(w: &BenchWorkload, steps: u64, repeats: usize) -> (f64, f64, f64, f64) {
-    bench_workload(w, steps / 4); // warm-up: caches, branch predictors, CPU frequency
+/// The median, lowest and highest rate of `repeats` timed runs of `play` after a warm-up,
+/// and the mean game length.
+fn median_rate(
+    w: &BenchWorkload,
+    play: fn(&BenchWorkload, u64) -> BenchResult,
+    steps: u64,
+    repeats: usize,
+) -> (f64, f64, f64, f64) {
+    play(w, steps / 4); // warm-up: caches, branch predictors, CPU frequency
     let mut rates = Vec::with_capacity(repeats);
     let mut steps_per_game = 0.0;
     for _ in 0..repeats.max(1) {
         let t = Instant::now();
-        let done = bench_workload(w, steps);
+        let done = play(w, steps);
         rates.push(done.steps as f64 / t.elapsed().as_secs_f64());
         steps_per_game = done.steps as f64 / done.games as f64;
         std::hint::black_box(done.checksum);
@@ -87,9 +97,28 @@ pub fn run(a: Args) -> Result<(), String> {
         Ok(f) => BenchWorkload::with_llps(case_for(&f, 1)?),
         Err(_) => BenchWorkload::new(),
     };
-    let (median, lo, hi, steps_per_game) = median_rate(&w, a.steps, a.repeats);
+    // The optimiser's engine (lanes) and one game at a time (the page, `feint play`),
+    // repeats alternating so a noisy moment hits both alike.
+    let mut lanes_runs = Vec::new();
+    let mut scalar_runs = Vec::new();
+    for _ in 0..a.repeats.max(1) {
+        lanes_runs.push(median_rate(&w, bench_workload_lanes, a.steps, 1));
+        scalar_runs.push(median_rate(&w, bench_workload, a.steps, 1));
+    }
+    let summarise = |runs: &mut Vec<(f64, f64, f64, f64)>| {
+        runs.sort_by(|x, y| x.0.total_cmp(&y.0));
+        (
+            runs[runs.len() / 2].0,
+            runs[0].0,
+            runs[runs.len() - 1].0,
+            runs[0].3,
+        )
+    };
+    let (median, lo, hi, steps_per_game) = summarise(&mut lanes_runs);
+    let (scalar, scalar_lo, scalar_hi, _) = summarise(&mut scalar_runs);
     let parts = part_costs(&w, a.repeats);
     let ns_per_step = 1e9 / median;
+    let scalar_ns_per_step = 1e9 / scalar;
     let parts_sum: f64 = parts.iter().map(|p| p.1).sum();
     let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
     // Mean game length of the shipped runs' evaluations is not stored; random chromosomes
@@ -114,6 +143,14 @@ pub fn run(a: Args) -> Result<(), String> {
             serde_json::json!({
                 "workload": w.describe(),
                 "game_steps_per_s": median,
+                "engine": format!("{LANES} games in lanes ({})", vector_isa()),
+                "lanes": LANES,
+                "vector_isa": vector_isa(),
+                "scalar_game_steps_per_s": scalar,
+                "scalar_min_steps_per_s": scalar_lo,
+                "scalar_max_steps_per_s": scalar_hi,
+                "scalar_ns_per_step": scalar_ns_per_step,
+                "lanes_speedup": median / scalar,
                 "repeats": a.repeats,
                 "steps_per_repeat": a.steps,
                 "min_steps_per_s": lo,
@@ -134,8 +171,14 @@ pub fn run(a: Args) -> Result<(), String> {
     } else {
         println!("workload               {}", w.describe());
         println!(
-            "game steps/s (1 core)  {median:.0} (median of {}; range {lo:.0} .. {hi:.0})",
-            a.repeats
+            "game steps/s (1 core)  {median:.0} (median of {}; range {lo:.0} .. {hi:.0}); the optimiser's engine: {LANES} games in lanes ({})",
+            a.repeats,
+            vector_isa()
+        );
+        println!(
+            "one game at a time     {scalar:.0} (median of {}; range {scalar_lo:.0} .. {scalar_hi:.0}); the page's and feint play's engine; lanes {:.2} x",
+            a.repeats,
+            median / scalar
         );
         println!("mean steps per game    {steps_per_game:.0}");
         let list = parts
@@ -144,7 +187,7 @@ pub fn run(a: Args) -> Result<(), String> {
             .collect::<Vec<_>>()
             .join(" · ");
         println!(
-            "ns per step            {ns_per_step:.1} (10 M steps/s is 100.0); parts timed alone: {list} = {parts_sum:.1}"
+            "ns per step            {ns_per_step:.1} (10 M steps/s is 100.0); one game at a time {scalar_ns_per_step:.1}, its parts timed alone: {list} = {parts_sum:.1}"
         );
         println!(
             "paper budget estimate  {estimated:.0} s on {threads} threads (27 × 1000 × 400 games)"

@@ -1,0 +1,501 @@
+//! The deception game for [`LANES`] games at once: the optimiser's evaluation engine.
+//!
+//! One game step (HLP, belief, observation, two LLPs, two moves, the terminal rules) is a
+//! few hundred floating-point operations that depend on each other, so one game leaves
+//! most of a core's vector units idle. Here `LANES` games from the test start advance in
+//! step, their state held lane by lane (structure of arrays), so each operation of the
+//! step runs on all lanes in one loop the compiler vectorises (AVX-512 or AVX2 when the
+//! CPU has them, chosen at run time; plain code elsewhere, including wasm32). A lane
+//! whose game ends is refilled with the next chromosome, so the lanes stay busy.
+//!
+//! This is a second implementation of [`DeceptionGame::step_goal`] with the HLP's choice
+//! in front, and it must stay the same game: it calls the same arithmetic
+//! (`Grid::dot4_lanes` shares `dot4`'s sum, [`car_step`], [`terminal_rule`], the belief's
+//! `update_distances`, [`crate::lanemath`] is libm bit for bit), and the tests check every
+//! game's outcome, step count, goal changes and objectives against [`super::play`] bit
+//! for bit, for random and shipped chromosomes in every case. The scalar game stays the
+//! reference (the page, `feint play`, recorded trajectories); this one only ever returns
+//! what `play` would.
+
+use std::f64::consts::PI;
+
+use super::{goal_from_output, objectives, Case, DeceptionGame, InputSet};
+use crate::belief::DistanceDecrease;
+use crate::fuzzy::Grid;
+use crate::game::{car_step, clip_steer, terminal_rule, wrap_angle_select, Outcome, Point};
+use crate::lanemath;
+
+/// Games stepped together.
+pub const LANES: usize = 8;
+
+/// The test start's goals, the most the lanes keep (three in every case of the paper).
+const NG: usize = 3;
+
+/// What one game ended with.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct GameSummary {
+    pub outcome: Outcome,
+    pub steps: u32,
+    pub goal_changes: u32,
+    pub terminal_distance: f64,
+    pub objectives: [f64; 2],
+}
+
+/// The game start every lane is (re)filled with.
+struct Template {
+    inv: (f64, f64, f64),
+    def: (f64, f64, f64),
+    belief: DistanceDecrease,
+    belief_goal: usize,
+    d_id: f64,
+    d_goal: [f64; NG],
+}
+
+/// `L` games, lane by lane.
+struct Lanes<const L: usize> {
+    ix: [f64; L],
+    iy: [f64; L],
+    ih: [f64; L],
+    dx: [f64; L],
+    dy: [f64; L],
+    dh: [f64; L],
+    /// The distances measured by the last move: invader–defender, invader–goal `j`.
+    d_id: [f64; L],
+    d_goal: [[f64; L]; NG],
+    belief: [DistanceDecrease; L],
+    belief_goal: [usize; L],
+    /// The previous step's goal; `usize::MAX` before the first step.
+    last_goal: [usize; L],
+    changes: [u32; L],
+    steps: [u32; L],
+    /// The chromosome each lane plays; `usize::MAX` when the lane has none left.
+    job: [usize; L],
+}
+
+impl<const L: usize> Lanes<L> {
+    fn fill(&mut self, l: usize, t: &Template, job: usize) {
+        (self.ix[l], self.iy[l], self.ih[l]) = t.inv;
+        (self.dx[l], self.dy[l], self.dh[l]) = t.def;
+        self.d_id[l] = t.d_id;
+        for j in 0..NG {
+            self.d_goal[j][l] = t.d_goal[j];
+        }
+        self.belief[l] = t.belief;
+        self.belief_goal[l] = t.belief_goal;
+        self.last_goal[l] = usize::MAX;
+        self.changes[l] = 0;
+        self.steps[l] = 0;
+        self.job[l] = job;
+    }
+}
+
+/// Play the game of every chromosome (row `k` of `genomes`, `n_var` genes each) from the
+/// test start of `case` with HLP input set `input` over `grid` (`input.grid()`), and pass
+/// each summary to `done(k, summary)`. The same summaries as [`super::play`], bit for bit.
+pub fn play_rows(
+    case: &Case,
+    input: InputSet,
+    grid: &Grid,
+    genomes: &[u8],
+    n_var: usize,
+    done: &mut dyn FnMut(usize, GameSummary),
+) {
+    let rows = genomes.len().checked_div(n_var).unwrap_or(0);
+    let mut k = 0;
+    let mut next = || {
+        k += 1;
+        (k <= rows).then_some(k - 1)
+    };
+    play_rows_from(case, input, grid, genomes, n_var, &mut next, done)
+}
+
+/// [`play_rows`] for the rows `next()` hands out, until it returns `None`: a lane that
+/// finishes a game asks for the next row, so threads sharing one `next` share the work to
+/// the end.
+///
+/// The crate's one `unsafe`: calling the vector-instruction builds of the engine, after
+/// checking that the CPU has those instructions (the only thing that call requires).
+#[allow(unsafe_code)]
+pub fn play_rows_from(
+    case: &Case,
+    input: InputSet,
+    grid: &Grid,
+    genomes: &[u8],
+    n_var: usize,
+    next: &mut dyn FnMut() -> Option<usize>,
+    done: &mut dyn FnMut(usize, GameSummary),
+) {
+    if n_var == 0 || genomes.len() < n_var {
+        return;
+    }
+    let dg = DeceptionGame::new(case);
+    if dg.game.goals.len() != NG {
+        // Not the paper's three goals: the scalar game.
+        while let Some(k) = next() {
+            let Some(genes) = genomes.get(k * n_var..(k + 1) * n_var) else {
+                break;
+            };
+            let r = super::play_with(case, |g| super::choose_fuzzy(input, grid, genes, g), false);
+            done(k, summary_of(&r));
+        }
+        return;
+    }
+    #[cfg(target_arch = "x86_64")]
+    {
+        if std::is_x86_feature_detected!("avx512f")
+            && std::is_x86_feature_detected!("avx512dq")
+            && std::is_x86_feature_detected!("avx512vl")
+        {
+            // SAFETY: the CPU has the features this function is compiled for.
+            return unsafe { run_avx512(case, input, grid, genomes, n_var, &dg, next, done) };
+        }
+        if std::is_x86_feature_detected!("avx2") {
+            // SAFETY: as above.
+            return unsafe { run_avx2(case, input, grid, genomes, n_var, &dg, next, done) };
+        }
+    }
+    run::<LANES>(case, input, grid, genomes, n_var, &dg, next, done)
+}
+
+/// Which instruction set [`play_rows`] uses on this machine.
+pub fn vector_isa() -> &'static str {
+    #[cfg(target_arch = "x86_64")]
+    {
+        if std::is_x86_feature_detected!("avx512f")
+            && std::is_x86_feature_detected!("avx512dq")
+            && std::is_x86_feature_detected!("avx512vl")
+        {
+            return "avx512";
+        }
+        if std::is_x86_feature_detected!("avx2") {
+            return "avx2";
+        }
+    }
+    "baseline"
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx512f,avx512dq,avx512vl,avx2,avx,sse4.1")]
+fn run_avx512(
+    case: &Case,
+    input: InputSet,
+    grid: &Grid,
+    genomes: &[u8],
+    n_var: usize,
+    dg: &DeceptionGame,
+    next: &mut dyn FnMut() -> Option<usize>,
+    done: &mut dyn FnMut(usize, GameSummary),
+) {
+    run::<LANES>(case, input, grid, genomes, n_var, dg, next, done)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,avx,sse4.1")]
+fn run_avx2(
+    case: &Case,
+    input: InputSet,
+    grid: &Grid,
+    genomes: &[u8],
+    n_var: usize,
+    dg: &DeceptionGame,
+    next: &mut dyn FnMut() -> Option<usize>,
+    done: &mut dyn FnMut(usize, GameSummary),
+) {
+    run::<LANES>(case, input, grid, genomes, n_var, dg, next, done)
+}
+
+fn summary_of(r: &super::DeceptionResult) -> GameSummary {
+    GameSummary {
+        outcome: r.outcome,
+        steps: r.steps,
+        goal_changes: r.goal_changes,
+        terminal_distance: r.terminal_distance,
+        objectives: r.objectives,
+    }
+}
+
+#[inline(always)]
+fn run<const L: usize>(
+    case: &Case,
+    input: InputSet,
+    grid: &Grid,
+    genomes: &[u8],
+    n_var: usize,
+    dg: &DeceptionGame,
+    next: &mut dyn FnMut() -> Option<usize>,
+    done: &mut dyn FnMut(usize, GameSummary),
+) {
+    let g = &dg.game;
+    let goals: [Point; NG] = [g.goals[0], g.goals[1], g.goals[2]];
+    let tg = g.true_goal;
+    let (v_inv, v_def) = case.speeds.values();
+    let t = Template {
+        inv: (g.invader.pos.x, g.invader.pos.y, g.invader.heading),
+        def: (g.defender.pos.x, g.defender.pos.y, g.defender.heading),
+        belief: dg.belief,
+        belief_goal: dg.belief_goal,
+        d_id: dg.dists.d_id,
+        d_goal: [
+            dg.dists.invader_goals[0],
+            dg.dists.invader_goals[1],
+            dg.dists.invader_goals[2],
+        ],
+    };
+    let mut s = Lanes::<L> {
+        ix: [0.0; L],
+        iy: [0.0; L],
+        ih: [0.0; L],
+        dx: [0.0; L],
+        dy: [0.0; L],
+        dh: [0.0; L],
+        d_id: [0.0; L],
+        d_goal: [[0.0; L]; NG],
+        belief: [DistanceDecrease::default(); L],
+        belief_goal: [0; L],
+        last_goal: [usize::MAX; L],
+        changes: [0; L],
+        steps: [0; L],
+        job: [usize::MAX; L],
+    };
+    let mut live = 0;
+    for l in 0..L {
+        // Lanes with no chromosome play the first one again, unrecorded.
+        let job = next().filter(|&k| (k + 1) * n_var <= genomes.len());
+        live += job.is_some() as usize;
+        s.fill(l, &t, job.unwrap_or(usize::MAX));
+    }
+    // Each lane's HLP consequents as f64 (the values `Consequent for u8` reads), lane `l`
+    // at `l * n_var`, converted when the lane takes a chromosome.
+    let mut hlp_w = vec![0.0f64; L * n_var];
+    let load = |hlp_w: &mut [f64], l: usize, job: usize| {
+        if job == usize::MAX {
+            return; // an idle lane keeps its consequents
+        }
+        for (w, &g) in hlp_w[l * n_var..(l + 1) * n_var]
+            .iter_mut()
+            .zip(&genomes[job * n_var..(job + 1) * n_var])
+        {
+            *w = g as f64;
+        }
+    };
+    for l in 0..L {
+        load(&mut hlp_w, l, s.job[l]);
+    }
+    let hlp_off: [usize; L] = std::array::from_fn(|l| l * n_var);
+    let llp_off = [0usize; L];
+    let (inv_w, def_w) = (
+        &case.invader_llp.weights[..],
+        &case.defender_llp.weights[..],
+    );
+    let (inv_grid, def_grid) = (&case.invader_llp.grid, &case.defender_llp.grid);
+    while live > 0 {
+        // The line of sight invader -> defender: the HLP's input set 2 and both LLPs.
+        let mut ody = [0.0; L];
+        let mut odx = [0.0; L];
+        for l in 0..L {
+            ody[l] = s.dy[l] - s.iy[l];
+            odx[l] = s.dx[l] - s.ix[l];
+        }
+        let los = lanemath::atan2(&ody, &odx);
+        // The HLP (InputSet::features, choose_fuzzy).
+        let mut x = [[0.0; L]; 4];
+        for l in 0..L {
+            x[0][l] = goals[tg].x - s.ix[l];
+            x[1][l] = goals[tg].y - s.iy[l];
+            let (a, b) = match input {
+                InputSet::One => (odx[l], ody[l]),
+                InputSet::Two => (los[l], s.d_id[l]),
+                InputSet::Three => (s.d_id[l], s.dh[l]),
+            };
+            x[2][l] = a;
+            x[3][l] = b;
+        }
+        let u = grid.dot4_lanes(&hlp_w, &hlp_off, &x);
+        // note_goal, then the observation of both agents (Game::observe_from).
+        let mut giy = [0.0; L];
+        let mut gix = [0.0; L];
+        let mut gdy = [0.0; L];
+        let mut gdx = [0.0; L];
+        let mut d_ig = [0.0; L];
+        for l in 0..L {
+            let c = goal_from_output(u[l]);
+            if s.last_goal[l] != usize::MAX && s.last_goal[l] != c {
+                s.changes[l] += 1;
+            }
+            s.last_goal[l] = c;
+            // goals[c] and goals[belief], d_goal[c] as selects (no per-lane indexing).
+            let b = s.belief_goal[l];
+            let pick = |k: usize, v: [f64; NG]| {
+                if k == 0 {
+                    v[0]
+                } else if k == 1 {
+                    v[1]
+                } else {
+                    v[2]
+                }
+            };
+            let (gxs, gys) = (goals.map(|g| g.x), goals.map(|g| g.y));
+            giy[l] = pick(c, gys) - s.iy[l];
+            gix[l] = pick(c, gxs) - s.ix[l];
+            gdy[l] = pick(b, gys) - s.dy[l];
+            gdx[l] = pick(b, gxs) - s.dx[l];
+            d_ig[l] = pick(c, [s.d_goal[0][l], s.d_goal[1][l], s.d_goal[2][l]]);
+        }
+        let bi = lanemath::atan2(&giy, &gix);
+        let bd = lanemath::atan2(&gdy, &gdx);
+        let mut oi = [[0.0; L]; 4];
+        let mut od = [[0.0; L]; 4];
+        for l in 0..L {
+            oi[0][l] = s.d_id[l];
+            oi[1][l] = d_ig[l];
+            oi[2][l] = wrap_angle_select(los[l] - s.ih[l]);
+            oi[3][l] = wrap_angle_select(bi[l] - s.ih[l]);
+            od[0][l] = s.d_id[l];
+            // dist(defender, believed goal): (d - g)^2 is (g - d)^2 bit for bit.
+            od[1][l] = (gdx[l] * gdx[l] + gdy[l] * gdy[l]).sqrt();
+            od[2][l] = wrap_angle_select(los[l] + PI - s.dh[l]);
+            od[3][l] = wrap_angle_select(bd[l] - s.dh[l]);
+        }
+        let si = inv_grid.dot4_lanes(inv_w, &llp_off, &oi);
+        let sd = def_grid.dot4_lanes(def_w, &llp_off, &od);
+        // Both moves (eq. 1), then the distances of the new state (Game::distances).
+        let (s_i, c_i) = lanemath::sincos(&s.ih);
+        let (s_d, c_d) = lanemath::sincos(&s.dh);
+        for l in 0..L {
+            (s.ix[l], s.iy[l], s.ih[l]) = car_step(
+                s.ix[l],
+                s.iy[l],
+                s.ih[l],
+                v_inv,
+                clip_steer(si[l]),
+                s_i[l],
+                c_i[l],
+            );
+            (s.dx[l], s.dy[l], s.dh[l]) = car_step(
+                s.dx[l],
+                s.dy[l],
+                s.dh[l],
+                v_def,
+                clip_steer(sd[l]),
+                s_d[l],
+                c_d[l],
+            );
+            s.steps[l] += 1;
+            let (ex, ey) = (s.ix[l] - s.dx[l], s.iy[l] - s.dy[l]);
+            s.d_id[l] = (ex * ex + ey * ey).sqrt();
+            for j in 0..NG {
+                let (ex, ey) = (s.ix[l] - goals[j].x, s.iy[l] - goals[j].y);
+                s.d_goal[j][l] = (ex * ex + ey * ey).sqrt();
+            }
+        }
+        // The terminal rules; a lane that goes on updates its belief (eq. 13), a lane
+        // that ended reports and takes the next chromosome.
+        for l in 0..L {
+            match terminal_rule(s.d_id[l], s.d_goal[tg][l], s.steps[l]) {
+                None => {
+                    let d = [s.d_goal[0][l], s.d_goal[1][l], s.d_goal[2][l]];
+                    s.belief_goal[l] = s.belief[l].update_distances(&d);
+                }
+                Some(o) => {
+                    if s.job[l] != usize::MAX {
+                        let d = s.d_id[l];
+                        done(
+                            s.job[l],
+                            GameSummary {
+                                outcome: o,
+                                steps: s.steps[l],
+                                goal_changes: s.changes[l],
+                                terminal_distance: d,
+                                objectives: objectives(o, s.changes[l], d),
+                            },
+                        );
+                        live -= 1;
+                    }
+                    let job = next().filter(|&k| (k + 1) * n_var <= genomes.len());
+                    live += job.is_some() as usize;
+                    let job = job.unwrap_or(usize::MAX);
+                    s.fill(l, &t, job);
+                    load(&mut hlp_w, l, job);
+                }
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::deception::{play, InvaderHlp, HLP_RULES};
+    use crate::experiment::bench::BenchWorkload;
+    use crate::game::Speeds;
+    use crate::rng::{below, rng_from_seed};
+
+    fn check(case: &Case, input: InputSet, genomes: &[Vec<u8>]) -> u64 {
+        let flat: Vec<u8> = genomes.concat();
+        let mut got = vec![None; genomes.len()];
+        play_rows(case, input, &input.grid(), &flat, HLP_RULES, &mut |k, s| {
+            assert!(got[k].is_none(), "game {k} reported twice");
+            got[k] = Some(s);
+        });
+        let mut steps = 0;
+        for (k, genes) in genomes.iter().enumerate() {
+            let Ok(hlp) = InvaderHlp::fuzzy(input, genes.clone()) else {
+                panic!("bad genes")
+            };
+            let r = play(case, &hlp, false);
+            let s = got[k].unwrap_or_else(|| panic!("game {k} not reported"));
+            assert_eq!(s, summary_of(&r), "game {k}");
+            assert_eq!(
+                s.objectives.map(f64::to_bits),
+                r.objectives.map(f64::to_bits)
+            );
+            steps += r.steps as u64;
+        }
+        steps
+    }
+
+    fn random_genomes(seed: u64, n: usize) -> Vec<Vec<u8>> {
+        let mut r = rng_from_seed(seed);
+        (0..n)
+            .map(|_| (0..HLP_RULES).map(|_| 1 + below(&mut r, 3) as u8).collect())
+            .collect()
+    }
+
+    /// Random chromosomes (every game a different length, so lanes are refilled at
+    /// different steps), every input set, every speed scenario, fewer games than lanes
+    /// and not a multiple of them.
+    #[test]
+    fn lanes_play_the_scalar_game_bit_for_bit() {
+        let w = BenchWorkload::new();
+        let mut steps = 0;
+        for (si, speeds) in Speeds::ALL.into_iter().enumerate() {
+            for true_goal in 0..3 {
+                let case = Case {
+                    speeds,
+                    true_goal,
+                    ..w.case.clone()
+                };
+                for input in InputSet::ALL {
+                    let n = [3, 8, 21][(si + true_goal) % 3];
+                    let seed = (si * 9 + true_goal * 3 + input.number() as usize) as u64;
+                    steps += check(&case, input, &random_genomes(seed, n));
+                }
+            }
+        }
+        assert!(steps > 10_000, "{steps}");
+    }
+
+    #[test]
+    fn no_rows_no_games() {
+        let w = BenchWorkload::new();
+        let input = InputSet::One;
+        play_rows(
+            &w.case,
+            input,
+            &input.grid(),
+            &[],
+            HLP_RULES,
+            &mut |_, _| panic!("no game to report"),
+        );
+    }
+}
