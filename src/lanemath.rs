@@ -225,7 +225,13 @@ mod tests {
         a.to_bits() == b.to_bits() || (a.is_nan() && b.is_nan())
     }
 
-    fn check_atan2(ys: &[f64], xs: &[f64]) {
+    /// Compares every argument with libm and returns how many took the common path.
+    fn check_atan2(ys: &[f64], xs: &[f64]) -> usize {
+        let common = ys
+            .iter()
+            .zip(xs)
+            .filter(|(&y, &x)| atan2_common(y, x).1)
+            .count();
         for (yc, xc) in ys.chunks_exact(8).zip(xs.chunks_exact(8)) {
             let y: [f64; 8] = yc.try_into().unwrap();
             let x: [f64; 8] = xc.try_into().unwrap();
@@ -242,9 +248,11 @@ mod tests {
                 );
             }
         }
+        common
     }
 
-    fn check_sincos(xs: &[f64]) {
+    fn check_sincos(xs: &[f64]) -> usize {
+        let common = xs.iter().filter(|&&x| sincos_common(x).2).count();
         for xc in xs.chunks_exact(8) {
             let x: [f64; 8] = xc.try_into().unwrap();
             let (s, c) = sincos(&x);
@@ -259,6 +267,7 @@ mod tests {
                 );
             }
         }
+        common
     }
 
     /// Field-sized offsets (the game's arguments), wide magnitudes, and every special
@@ -291,7 +300,18 @@ mod tests {
             ys.push(y);
             xs.push(x);
         }
-        check_atan2(&ys, &xs);
+        // All but libm's rare cases take the vector path: a quarter of these arguments have
+        // magnitudes up to 2^80 apart, of which some are beyond libm's 2^64 ratio.
+        let common = check_atan2(&ys, &xs);
+        assert!(common as f64 > 0.9 * n as f64, "{common} of {n}");
+        let field = (0..n)
+            .filter(|k| k % 4 < 2)
+            .filter(|&k| atan2_common(ys[k], xs[k]).1);
+        assert_eq!(
+            field.count(),
+            n / 2,
+            "every field-sized argument takes the vector path"
+        );
         let special = [
             0.0,
             -0.0,
@@ -356,6 +376,12 @@ mod tests {
         while xs.len() % 8 != 0 {
             xs.push(0.5);
         }
-        check_sincos(&xs);
+        // Headings take the vector path except in libm's narrow bands and beyond 5 pi / 4.
+        let common = check_sincos(&xs);
+        assert!(
+            common as f64 > 0.7 * xs.len() as f64,
+            "{common} of {}",
+            xs.len()
+        );
     }
 }

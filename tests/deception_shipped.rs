@@ -53,6 +53,38 @@ fn member_hlp(fr: &FrontFile, i: u8, k: usize) -> InvaderHlp {
     .expect("hlp")
 }
 
+/// The optimiser's engine (games in vector lanes) plays every member of every shipped
+/// front as the scalar game does, bit for bit: outcome, steps, goal changes, objectives.
+#[test]
+fn lanes_replay_every_shipped_member_as_the_scalar_game() {
+    use feint::deception::lanes::play_rows;
+    let mut games = 0;
+    each_front(|s, g, i, case, fr| {
+        let input = InputSet::from_number(i).expect("input");
+        let n = fr.members.len();
+        let flat: Vec<u8> = (0..n).flat_map(|k| fr.genes(k).expect("genes")).collect();
+        let mut got = vec![None; n];
+        play_rows(case, input, &input.grid(), &flat, 2401, &mut |k, r| {
+            got[k] = Some(r)
+        });
+        for (k, r) in got.into_iter().enumerate() {
+            let r = r.expect("every member reported");
+            let want = play(case, &member_hlp(fr, i, k), false);
+            let what = format!("{s} G{g} input {i} member {k}");
+            assert_eq!(r.outcome, want.outcome, "{what}");
+            assert_eq!(r.steps, want.steps, "{what}");
+            assert_eq!(r.goal_changes, want.goal_changes, "{what}");
+            assert_eq!(
+                r.objectives.map(f64::to_bits),
+                want.objectives.map(f64::to_bits),
+                "{what}"
+            );
+            games += 1;
+        }
+    });
+    assert!(games >= 27, "{games}");
+}
+
 #[test]
 fn non_deceptive_invader_is_always_captured() {
     for s in Speeds::ALL {
@@ -251,6 +283,16 @@ fn bench_json_has_the_rate_the_budget_and_the_parts() {
     let ns = v["ns_per_step"].as_f64().expect("ns per step");
     let rate = v["game_steps_per_s"].as_f64().expect("rate");
     assert!((ns * rate / 1e9 - 1.0).abs() < 1e-9);
+    // Both engines: the optimiser's lanes (the rate above) and one game at a time.
+    assert_eq!(v["lanes"].as_u64(), Some(8));
+    let isa = v["vector_isa"].as_str().expect("isa");
+    assert!(["avx512", "avx2", "baseline"].contains(&isa), "{isa}");
+    let scalar = v["scalar_game_steps_per_s"].as_f64().expect("scalar rate");
+    assert!(scalar > 0.0);
+    let sns = v["scalar_ns_per_step"].as_f64().expect("scalar ns");
+    assert!((sns * scalar / 1e9 - 1.0).abs() < 1e-9);
+    let speedup = v["lanes_speedup"].as_f64().expect("speedup");
+    assert!((speedup - rate / scalar).abs() < 1e-9 * speedup);
     let parts = v["parts_ns_per_step"].as_object().expect("parts");
     let keys: Vec<&str> = parts.keys().map(|k| k.as_str()).collect();
     for k in ["atan2", "hlp_dot4", "llp_dot4", "sincos"] {

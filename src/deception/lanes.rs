@@ -485,6 +485,39 @@ mod tests {
         assert!(steps > 10_000, "{steps}");
     }
 
+    /// The engine built for this machine's vector instructions (what `play_rows` runs)
+    /// and the plain build give the same games.
+    #[test]
+    fn every_build_plays_the_same_games() {
+        let w = BenchWorkload::new();
+        let input = InputSet::Two;
+        let grid = input.grid();
+        let flat = random_genomes(99, 13).concat();
+        let mut dispatched = vec![None; 13];
+        play_rows(&w.case, input, &grid, &flat, HLP_RULES, &mut |k, s| {
+            dispatched[k] = Some(s)
+        });
+        let mut plain = vec![None; 13];
+        let dg = DeceptionGame::new(&w.case);
+        let mut k = 0;
+        let mut next = || {
+            k += 1;
+            (k <= 13).then_some(k - 1)
+        };
+        run::<LANES>(
+            &w.case,
+            input,
+            &grid,
+            &flat,
+            HLP_RULES,
+            &dg,
+            &mut next,
+            &mut |k, s| plain[k] = Some(s),
+        );
+        assert!(dispatched.iter().all(Option::is_some));
+        assert_eq!(dispatched, plain, "vector build {}", vector_isa());
+    }
+
     #[test]
     fn no_rows_no_games() {
         let w = BenchWorkload::new();

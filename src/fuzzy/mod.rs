@@ -32,6 +32,22 @@ fn locate(x: f64, min: f64, scale: f64, span: f64, last: u32) -> (u32, f64) {
     (i, pos - i as f64)
 }
 
+/// [`locate`] for the lanes ([`Grid::dot4_lanes`]): the triangle index as an `f64` (a
+/// whole number) taken with `floor`, which vectorises where `pos as u32` does not (and is
+/// a slow call on baseline x86-64, so the scalar path keeps the conversion). `0 <= pos <=
+/// span` is finite, so `floor(pos)` is the truncation `pos as u32`: the same bits, as
+/// `locate_f_is_locate` checks.
+#[inline(always)]
+fn locate_f(x: f64, min: f64, scale: f64, span: f64, last: f64) -> (f64, f64) {
+    // NaN clamps to min: a non-finite input never produces a non-finite output.
+    let t = (x - min) * scale;
+    let t = if x >= min { t } else { 0.0 };
+    let pos = if t < span { t } else { span };
+    let i = pos.floor();
+    let i = if i > last { last } else { i };
+    (i, pos - i)
+}
+
 /// One input's range and number of triangles; centres are uniformly spaced from `min` to
 /// `max`, neighbours cross at 0.5, inputs outside the range are clamped.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -258,6 +274,20 @@ fn rule_offset(r: usize, s: [usize; 4]) -> usize {
     (r >> 3) * s[0] + ((r >> 2) & 1) * s[1] + ((r >> 1) & 1) * s[2] + (r & 1) * s[3]
 }
 
+/// Locate one evaluation's four inputs (the scalar path): the first firing rule and the
+/// memberships, into `m`.
+#[inline(always)]
+fn locate4_1(k: &Kernel4, stride: [usize; 4], x: &[f64; 4], m: &mut [[[f64; 1]; 2]; 4]) -> usize {
+    let mut base = 0usize;
+    for j in 0..4 {
+        let (i, frac) = k.locate(j, x[j]);
+        base += i as usize * stride[j];
+        m[j][0][0] = 1.0 - frac;
+        m[j][1][0] = frac;
+    }
+    base
+}
+
 /// Locate lane `l`'s four inputs: the first firing rule and the memberships, into `m`.
 #[inline(always)]
 fn locate4<const L: usize>(
@@ -266,16 +296,30 @@ fn locate4<const L: usize>(
     x: &[[f64; L]; 4],
     m: &mut [[[f64; L]; 2]; 4],
 ) -> [usize; L] {
-    let mut base = [0usize; L];
+    // The first rule's index summed as an f64 (whole numbers far below 2^53: exact),
+    // converted once per lane.
+    let mut base = [0.0f64; L];
     for j in 0..4 {
-        for l in 0..L {
-            let (i, frac) = k.locate(j, x[j][l]);
-            base[l] += i as usize * stride[j];
-            m[j][0][l] = 1.0 - frac;
-            m[j][1][l] = frac;
+        let (min, scale, span) = (k.min[j], k.scale[j], k.span[j]);
+        let (last, st) = (k.last[j] as f64, stride[j] as f64);
+        let mut lo = [0.0f64; L];
+        let mut hi = [0.0f64; L];
+        for (l, &xv) in x[j].iter().enumerate() {
+            let (i, frac) = locate_f(xv, min, scale, span, last);
+            base[l] += i * st;
+            lo[l] = 1.0 - frac;
+            hi[l] = frac;
         }
+        m[j] = [lo, hi];
     }
-    base
+    // A whole number 0 <= b < 2^52 is the low mantissa bits of b + 2^52: an integer
+    // conversion that vectorises (`as` saturates, which compiles to scalar code).
+    const TWO52: f64 = 4_503_599_627_370_496.0;
+    let mut out = [0usize; L];
+    for l in 0..L {
+        out[l] = ((base[l] + TWO52).to_bits() - TWO52.to_bits()) as usize;
+    }
+    out
 }
 
 /// [`Grid::dot4`] with `K` triangles on every input (the LLP's 5, the HLP's 7) for `L`
@@ -294,11 +338,11 @@ fn dot4_k<T: Consequent, const K: u32, const L: usize>(
     let stride = [kk * kk * kk, kk * kk, kk, 1];
     let mut m = [[[0.0f64; L]; 2]; 4];
     let base = locate4(k, stride, x, &mut m);
-    let last = w.len().saturating_sub(1);
-    let mut c = [[0.0f64; L]; 16];
     if w.is_empty() {
         return [f64::NAN; L];
     }
+    let last = w.len() - 1;
+    let mut c = [[0.0f64; L]; 16];
     for (r, cr) in c.iter_mut().enumerate() {
         for l in 0..L {
             cr[l] = w[(offset[l] + base[l] + rule_offset(r, stride)).min(last)].value();
@@ -314,7 +358,7 @@ fn dot4_k1<T: Consequent, const K: u32>(k: &Kernel4, w: &[T], x: &[f64; 4]) -> f
     let kk = K as usize;
     let stride = [kk * kk * kk, kk * kk, kk, 1];
     let mut m = [[[0.0f64; 1]; 2]; 4];
-    let base = locate4(k, stride, &x.map(|v| [v]), &mut m)[0];
+    let base = locate4_1(k, stride, x, &mut m);
     let win = &w[base..base + stride[0] + stride[1] + stride[2] + stride[3] + 1];
     let mut c = [[0.0f64; 1]; 16];
     for (r, cr) in c.iter_mut().enumerate() {
@@ -328,7 +372,7 @@ fn dot4_k1<T: Consequent, const K: u32>(k: &Kernel4, w: &[T], x: &[f64; 4]) -> f
 fn dot4_any<T: Consequent>(k: &Kernel4, w: &[T], x: &[f64; 4]) -> f64 {
     let s = k.stride.map(|s| s as usize);
     let mut m = [[[0.0f64; 1]; 2]; 4];
-    let base = locate4(k, s, &x.map(|v| [v]), &mut m)[0];
+    let base = locate4_1(k, s, x, &mut m);
     let mut c = [[0.0f64; 1]; 16];
     for (r, cr) in c.iter_mut().enumerate() {
         cr[0] = w[base + rule_offset(r, s)].value();
@@ -580,6 +624,35 @@ mod tests {
         assert_eq!(f.len, 2);
         assert!((u - 12.5).abs() < 1e-12);
         assert_eq!((f.rules[0], f.rules[1]), (1, 2));
+    }
+
+    #[test]
+    fn locate_f_is_locate() {
+        let mut r = crate::rng::rng_from_seed(3);
+        for k in [2u32, 5, 7] {
+            let (min, max) = (-50.0, 50.0);
+            let scale = (k - 1) as f64 / (max - min);
+            let (span, last) = ((k - 1) as f64, k - 2);
+            let mut xs: Vec<f64> = (0..50_000)
+                .map(|_| crate::rng::uniform(&mut r, -80.0, 80.0))
+                .collect();
+            xs.extend([
+                min,
+                max,
+                -0.0,
+                0.0,
+                f64::NAN,
+                f64::INFINITY,
+                f64::NEG_INFINITY,
+            ]);
+            xs.extend((0..k).map(|i| min + i as f64 / scale));
+            for x in xs {
+                let (i, f) = locate(x, min, scale, span, last);
+                let (fi, ff) = locate_f(x, min, scale, span, last as f64);
+                assert_eq!((i as f64).to_bits(), fi.to_bits(), "{x}");
+                assert_eq!(f.to_bits(), ff.to_bits(), "{x}");
+            }
+        }
     }
 
     #[test]
