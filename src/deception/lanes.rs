@@ -129,8 +129,10 @@ pub fn play_rows_from(
         return;
     }
     let dg = DeceptionGame::new(case);
-    if dg.game.goals.len() != NG {
-        // Not the paper's three goals: the scalar game.
+    let isa = vector_isa();
+    if dg.game.goals.len() != NG || isa == "baseline" {
+        // Not the paper's three goals, or no vector instructions to gain from (the plain
+        // build measured 0.6 x the scalar game): the scalar game.
         while let Some(k) = next() {
             let Some(genes) = genomes.get(k * n_var..(k + 1) * n_var) else {
                 break;
@@ -138,26 +140,20 @@ pub fn play_rows_from(
             let r = super::play_with(case, |g| super::choose_fuzzy(input, grid, genes, g), false);
             done(k, summary_of(&r));
         }
-        return;
-    }
-    #[cfg(target_arch = "x86_64")]
-    {
-        if std::is_x86_feature_detected!("avx512f")
-            && std::is_x86_feature_detected!("avx512dq")
-            && std::is_x86_feature_detected!("avx512vl")
-        {
-            // SAFETY: the CPU has the features this function is compiled for.
-            return unsafe { run_avx512(case, input, grid, genomes, n_var, &dg, next, done) };
-        }
-        if std::is_x86_feature_detected!("avx2") {
-            // SAFETY: as above.
-            return unsafe { run_avx2(case, input, grid, genomes, n_var, &dg, next, done) };
+    } else {
+        // Only x86-64 has vector builds (`vector_isa` is "baseline" elsewhere).
+        #[cfg(target_arch = "x86_64")]
+        match isa {
+            // SAFETY: `vector_isa` found the instructions each build is compiled for.
+            "avx512" => unsafe { run_avx512(case, input, grid, genomes, n_var, &dg, next, done) },
+            _ => unsafe { run_avx2(case, input, grid, genomes, n_var, &dg, next, done) },
         }
     }
-    run::<LANES>(case, input, grid, genomes, n_var, &dg, next, done)
 }
 
-/// Which instruction set [`play_rows`] uses on this machine.
+/// Which instruction set [`play_rows`] uses on this machine: "avx512" (with DQ and VL),
+/// "avx2", or "baseline" (every other CPU and target), where it plays one game at a time
+/// instead.
 pub fn vector_isa() -> &'static str {
     #[cfg(target_arch = "x86_64")]
     {
@@ -214,6 +210,9 @@ fn summary_of(r: &super::DeceptionResult) -> GameSummary {
     }
 }
 
+/// The engine, generic over the lane count; compiled inside each instruction-set build
+/// (and plain, for the tests: `every_build_plays_the_same_games`).
+#[cfg_attr(not(target_arch = "x86_64"), allow(dead_code))]
 #[inline(always)]
 fn run<const L: usize>(
     case: &Case,
@@ -516,6 +515,32 @@ mod tests {
         );
         assert!(dispatched.iter().all(Option::is_some));
         assert_eq!(dispatched, plain, "vector build {}", vector_isa());
+        // The AVX2 build too, where the CPU has AVX2 (on an AVX-512 machine `play_rows`
+        // never runs it).
+        #[cfg(target_arch = "x86_64")]
+        if std::is_x86_feature_detected!("avx2") {
+            let mut avx2 = vec![None; 13];
+            let mut k = 0;
+            let mut next = || {
+                k += 1;
+                (k <= 13).then_some(k - 1)
+            };
+            #[allow(unsafe_code)]
+            // SAFETY: the CPU has AVX2, checked above.
+            unsafe {
+                run_avx2(
+                    &w.case,
+                    input,
+                    &grid,
+                    &flat,
+                    HLP_RULES,
+                    &dg,
+                    &mut next,
+                    &mut |k, s| avx2[k] = Some(s),
+                )
+            };
+            assert_eq!(avx2, plain, "avx2 build");
+        }
     }
 
     #[test]

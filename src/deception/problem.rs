@@ -53,10 +53,9 @@ impl Problem for DeceptionProblem {
         f[1] = o[1];
     }
 
-    /// Natively, [`super::lanes`]: several games per vector instruction, the same
-    /// objectives bit for bit. In the browser one game at a time, as before: the lanes
-    /// engine's wasm build has not been measured against it there.
-    #[cfg(not(target_arch = "wasm32"))]
+    /// [`super::lanes`]: several games per vector instruction where the CPU has AVX-512
+    /// or AVX2, the same objectives bit for bit; one game at a time elsewhere, including
+    /// wasm32 (the lanes' plain build measured 0.6 x the scalar game natively).
     fn evaluate_rows(
         &self,
         genomes: &[u8],

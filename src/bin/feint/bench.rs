@@ -119,6 +119,10 @@ pub fn run(a: Args) -> Result<(), String> {
     let parts = part_costs(&w, a.repeats);
     let ns_per_step = 1e9 / median;
     let scalar_ns_per_step = 1e9 / scalar;
+    let engine = match vector_isa() {
+        "baseline" => "one game at a time (no vector instructions to use)".to_string(),
+        isa => format!("{LANES} games in lanes ({isa})"),
+    };
     let parts_sum: f64 = parts.iter().map(|p| p.1).sum();
     let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
     // Mean game length of the shipped runs' evaluations is not stored; random chromosomes
@@ -143,7 +147,7 @@ pub fn run(a: Args) -> Result<(), String> {
             serde_json::json!({
                 "workload": w.describe(),
                 "game_steps_per_s": median,
-                "engine": format!("{LANES} games in lanes ({})", vector_isa()),
+                "engine": engine,
                 "lanes": LANES,
                 "vector_isa": vector_isa(),
                 "scalar_game_steps_per_s": scalar,
@@ -171,9 +175,8 @@ pub fn run(a: Args) -> Result<(), String> {
     } else {
         println!("workload               {}", w.describe());
         println!(
-            "game steps/s (1 core)  {median:.0} (median of {}; range {lo:.0} .. {hi:.0}); the optimiser's engine: {LANES} games in lanes ({})",
-            a.repeats,
-            vector_isa()
+            "game steps/s (1 core)  {median:.0} (median of {}; range {lo:.0} .. {hi:.0}); the optimiser's engine: {engine}",
+            a.repeats
         );
         println!(
             "one game at a time     {scalar:.0} (median of {}; range {scalar_lo:.0} .. {scalar_hi:.0}); the page's and feint play's engine; lanes {:.2} x",
