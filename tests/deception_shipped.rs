@@ -293,6 +293,15 @@ fn bench_json_has_the_rate_the_budget_and_the_parts() {
     assert!((sns * scalar / 1e9 - 1.0).abs() < 1e-9);
     let speedup = v["lanes_speedup"].as_f64().expect("speedup");
     assert!((speedup - rate / scalar).abs() < 1e-9 * speedup);
+    // Every build this CPU runs is timed; the plain one always runs.
+    let builds = v["lanes_builds_steps_per_s"].as_object().expect("builds");
+    assert!(builds["plain"].as_f64().expect("plain rate") > 0.0);
+    if isa != "baseline" {
+        assert!(
+            builds[isa].as_f64().expect("the optimiser's build") > 0.0,
+            "{isa}"
+        );
+    }
     let parts = v["parts_ns_per_step"].as_object().expect("parts");
     let keys: Vec<&str> = parts.keys().map(|k| k.as_str()).collect();
     for k in ["atan2", "hlp_dot4", "llp_dot4", "sincos"] {

@@ -111,12 +111,89 @@ pub fn play_rows(
 
 /// [`play_rows`] for the rows `next()` hands out, until it returns `None`: a lane that
 /// finishes a game asks for the next row, so threads sharing one `next` share the work to
-/// the end.
-///
-/// The crate's one `unsafe`: calling the vector-instruction builds of the engine, after
-/// checking that the CPU has those instructions (the only thing that call requires).
-#[allow(unsafe_code)]
+/// the end. It runs the best build this CPU has ([`Build::best`]), or one game at a time
+/// where there is none (the plain build measured 0.63–0.70 x the scalar game).
 pub fn play_rows_from(
+    case: &Case,
+    input: InputSet,
+    grid: &Grid,
+    genomes: &[u8],
+    n_var: usize,
+    next: &mut dyn FnMut() -> Option<usize>,
+    done: &mut dyn FnMut(usize, GameSummary),
+) {
+    let build = Build::best();
+    play_rows_with(build, case, input, grid, genomes, n_var, next, done);
+}
+
+/// The builds of the lanes engine: one per instruction set it is compiled for.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Build {
+    /// AVX-512 (F, DQ, VL): 8 lanes in one register.
+    Avx512,
+    /// AVX2: 8 lanes in two registers.
+    Avx2,
+    /// No target features (SSE2 on x86-64; every other target).
+    Plain,
+}
+
+impl Build {
+    pub fn name(self) -> &'static str {
+        match self {
+            Build::Avx512 => "avx512",
+            Build::Avx2 => "avx2",
+            Build::Plain => "plain",
+        }
+    }
+
+    /// Whether this CPU can run the build.
+    pub fn available(self) -> bool {
+        match self {
+            #[cfg(target_arch = "x86_64")]
+            Build::Avx512 => {
+                std::is_x86_feature_detected!("avx512f")
+                    && std::is_x86_feature_detected!("avx512dq")
+                    && std::is_x86_feature_detected!("avx512vl")
+            }
+            #[cfg(target_arch = "x86_64")]
+            Build::Avx2 => std::is_x86_feature_detected!("avx2"),
+            #[cfg(not(target_arch = "x86_64"))]
+            Build::Avx512 | Build::Avx2 => false,
+            Build::Plain => true,
+        }
+    }
+
+    /// The builds this CPU can run, fastest first.
+    pub fn all_available() -> Vec<Build> {
+        [Build::Avx512, Build::Avx2, Build::Plain]
+            .into_iter()
+            .filter(|b| b.available())
+            .collect()
+    }
+
+    /// The vector build the optimiser uses here, if any.
+    pub fn best() -> Option<Build> {
+        [Build::Avx512, Build::Avx2]
+            .into_iter()
+            .find(|b| b.available())
+    }
+}
+
+/// Which build [`play_rows`] uses on this machine: "avx512", "avx2", or "baseline" (no
+/// vector build: one game at a time).
+pub fn vector_isa() -> &'static str {
+    Build::best().map_or("baseline", Build::name)
+}
+
+/// [`play_rows_from`] with a given build, or one game at a time (`None`). A build this CPU
+/// cannot run ([`Build::available`]) plays one game at a time too; every choice gives the
+/// same summaries.
+///
+/// The crate's one `unsafe`: calling the vector-instruction builds, after checking that
+/// the CPU has those instructions (the only thing that call requires).
+#[allow(unsafe_code, clippy::too_many_arguments)]
+pub fn play_rows_with(
+    build: Option<Build>,
     case: &Case,
     input: InputSet,
     grid: &Grid,
@@ -129,45 +206,31 @@ pub fn play_rows_from(
         return;
     }
     let dg = DeceptionGame::new(case);
-    let isa = vector_isa();
-    if dg.game.goals.len() != NG || isa == "baseline" {
-        // Not the paper's three goals, or no vector instructions to gain from (the plain
-        // build measured 0.6 x the scalar game): the scalar game.
-        while let Some(k) = next() {
-            let Some(genes) = genomes.get(k * n_var..(k + 1) * n_var) else {
-                break;
-            };
-            let r = super::play_with(case, |g| super::choose_fuzzy(input, grid, genes, g), false);
-            done(k, summary_of(&r));
-        }
-    } else {
-        // Only x86-64 has vector builds (`vector_isa` is "baseline" elsewhere).
+    let build = build.filter(|b| b.available() && dg.game.goals.len() == NG);
+    match build {
         #[cfg(target_arch = "x86_64")]
-        match isa {
-            // SAFETY: `vector_isa` found the instructions each build is compiled for.
-            "avx512" => unsafe { run_avx512(case, input, grid, genomes, n_var, &dg, next, done) },
-            _ => unsafe { run_avx2(case, input, grid, genomes, n_var, &dg, next, done) },
+        // SAFETY: `available` found the instructions the build is compiled for.
+        Some(Build::Avx512) => unsafe {
+            run_avx512(case, input, grid, genomes, n_var, &dg, next, done)
+        },
+        #[cfg(target_arch = "x86_64")]
+        // SAFETY: as above.
+        Some(Build::Avx2) => unsafe {
+            run_avx2(case, input, grid, genomes, n_var, &dg, next, done)
+        },
+        Some(_) => run::<LANES>(case, input, grid, genomes, n_var, &dg, next, done),
+        None => {
+            // One game at a time (also any number of goals but the paper's three).
+            while let Some(k) = next() {
+                let Some(genes) = genomes.get(k * n_var..(k + 1) * n_var) else {
+                    break;
+                };
+                let r =
+                    super::play_with(case, |g| super::choose_fuzzy(input, grid, genes, g), false);
+                done(k, summary_of(&r));
+            }
         }
     }
-}
-
-/// Which instruction set [`play_rows`] uses on this machine: "avx512" (with DQ and VL),
-/// "avx2", or "baseline" (every other CPU and target), where it plays one game at a time
-/// instead.
-pub fn vector_isa() -> &'static str {
-    #[cfg(target_arch = "x86_64")]
-    {
-        if std::is_x86_feature_detected!("avx512f")
-            && std::is_x86_feature_detected!("avx512dq")
-            && std::is_x86_feature_detected!("avx512vl")
-        {
-            return "avx512";
-        }
-        if std::is_x86_feature_detected!("avx2") {
-            return "avx2";
-        }
-    }
-    "baseline"
 }
 
 #[cfg(target_arch = "x86_64")]
@@ -210,9 +273,8 @@ fn summary_of(r: &super::DeceptionResult) -> GameSummary {
     }
 }
 
-/// The engine, generic over the lane count; compiled inside each instruction-set build
-/// (and plain, for the tests: `every_build_plays_the_same_games`).
-#[cfg_attr(not(target_arch = "x86_64"), allow(dead_code))]
+/// The engine, generic over the lane count; compiled inside each instruction-set build,
+/// and plain.
 #[inline(always)]
 fn run<const L: usize>(
     case: &Case,
@@ -484,62 +546,38 @@ mod tests {
         assert!(steps > 10_000, "{steps}");
     }
 
-    /// The engine built for this machine's vector instructions (what `play_rows` runs)
-    /// and the plain build give the same games.
+    /// Every build this CPU can run, and one game at a time, give the same games.
     #[test]
     fn every_build_plays_the_same_games() {
         let w = BenchWorkload::new();
         let input = InputSet::Two;
         let grid = input.grid();
         let flat = random_genomes(99, 13).concat();
-        let mut dispatched = vec![None; 13];
-        play_rows(&w.case, input, &grid, &flat, HLP_RULES, &mut |k, s| {
-            dispatched[k] = Some(s)
-        });
-        let mut plain = vec![None; 13];
-        let dg = DeceptionGame::new(&w.case);
-        let mut k = 0;
-        let mut next = || {
-            k += 1;
-            (k <= 13).then_some(k - 1)
-        };
-        run::<LANES>(
-            &w.case,
-            input,
-            &grid,
-            &flat,
-            HLP_RULES,
-            &dg,
-            &mut next,
-            &mut |k, s| plain[k] = Some(s),
-        );
-        assert!(dispatched.iter().all(Option::is_some));
-        assert_eq!(dispatched, plain, "vector build {}", vector_isa());
-        // The AVX2 build too, where the CPU has AVX2 (on an AVX-512 machine `play_rows`
-        // never runs it).
-        #[cfg(target_arch = "x86_64")]
-        if std::is_x86_feature_detected!("avx2") {
-            let mut avx2 = vec![None; 13];
+        let play = |build: Option<Build>| {
+            let mut v = vec![None; 13];
             let mut k = 0;
             let mut next = || {
                 k += 1;
                 (k <= 13).then_some(k - 1)
             };
-            #[allow(unsafe_code)]
-            // SAFETY: the CPU has AVX2, checked above.
-            unsafe {
-                run_avx2(
-                    &w.case,
-                    input,
-                    &grid,
-                    &flat,
-                    HLP_RULES,
-                    &dg,
-                    &mut next,
-                    &mut |k, s| avx2[k] = Some(s),
-                )
-            };
-            assert_eq!(avx2, plain, "avx2 build");
+            play_rows_with(
+                build,
+                &w.case,
+                input,
+                &grid,
+                &flat,
+                HLP_RULES,
+                &mut next,
+                &mut |k, s| v[k] = Some(s),
+            );
+            v
+        };
+        let scalar = play(None);
+        assert!(scalar.iter().all(Option::is_some));
+        let builds = Build::all_available();
+        assert!(builds.contains(&Build::Plain));
+        for b in builds {
+            assert_eq!(play(Some(b)), scalar, "{}", b.name());
         }
     }
 

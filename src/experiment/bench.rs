@@ -104,19 +104,38 @@ pub fn bench_workload(w: &BenchWorkload, steps: u64) -> BenchResult {
 /// games (every chromosome in turn), [`lanes::LANES`] at a time, in whole rounds of the pool
 /// until at least `steps` game steps were taken.
 pub fn bench_workload_lanes(w: &BenchWorkload, steps: u64) -> BenchResult {
+    bench_workload_build(w, steps, lanes::Build::best())
+}
+
+/// [`bench_workload_lanes`] on a given build of the lanes engine (`None`: one game at a
+/// time through the same rounds).
+pub fn bench_workload_build(
+    w: &BenchWorkload,
+    steps: u64,
+    build: Option<lanes::Build>,
+) -> BenchResult {
     let flat: Vec<u8> = w.chromosomes.concat();
+    let rows = w.chromosomes.len();
     let mut r = BenchResult {
         steps: 0,
         games: 0,
         checksum: 0.0,
     };
     while r.steps < steps {
-        let mut round = vec![0.0; w.chromosomes.len()];
-        lanes::play_rows(&w.case, w.input, &w.grid, &flat, HLP_RULES, &mut |k, s| {
+        let mut round = vec![0.0; rows];
+        let mut k = 0;
+        let mut next = || {
+            k += 1;
+            (k <= rows).then_some(k - 1)
+        };
+        let mut done = |k: usize, s: lanes::GameSummary| {
             r.steps += s.steps as u64;
             r.games += 1;
             round[k] = s.objectives[0] + s.terminal_distance;
-        });
+        };
+        lanes::play_rows_with(
+            build, &w.case, w.input, &w.grid, &flat, HLP_RULES, &mut next, &mut done,
+        );
         // Summed in game order, as `bench_workload` sums.
         r.checksum += round.iter().sum::<f64>();
     }

@@ -6,9 +6,10 @@
 use std::path::PathBuf;
 use std::time::Instant;
 
-use feint::deception::lanes::{vector_isa, LANES};
+use feint::deception::lanes::{vector_isa, Build, LANES};
 use feint::experiment::bench::{
-    bench_workload, bench_workload_lanes, BenchResult, BenchWorkload, Part, StepInputs,
+    bench_workload, bench_workload_build, bench_workload_lanes, BenchResult, BenchWorkload, Part,
+    StepInputs,
 };
 use feint::experiment::evolve::case_for;
 use feint::game::Speeds;
@@ -38,7 +39,7 @@ const PAPER_EVALUATIONS: f64 = 27.0 * 1000.0 * 400.0;
 /// and the mean game length.
 fn median_rate(
     w: &BenchWorkload,
-    play: fn(&BenchWorkload, u64) -> BenchResult,
+    play: &dyn Fn(&BenchWorkload, u64) -> BenchResult,
     steps: u64,
     repeats: usize,
 ) -> (f64, f64, f64, f64) {
@@ -102,8 +103,8 @@ pub fn run(a: Args) -> Result<(), String> {
     let mut lanes_runs = Vec::new();
     let mut scalar_runs = Vec::new();
     for _ in 0..a.repeats.max(1) {
-        lanes_runs.push(median_rate(&w, bench_workload_lanes, a.steps, 1));
-        scalar_runs.push(median_rate(&w, bench_workload, a.steps, 1));
+        lanes_runs.push(median_rate(&w, &bench_workload_lanes, a.steps, 1));
+        scalar_runs.push(median_rate(&w, &bench_workload, a.steps, 1));
     }
     let summarise = |runs: &mut Vec<(f64, f64, f64, f64)>| {
         runs.sort_by(|x, y| x.0.total_cmp(&y.0));
@@ -116,6 +117,14 @@ pub fn run(a: Args) -> Result<(), String> {
     };
     let (median, lo, hi, steps_per_game) = summarise(&mut lanes_runs);
     let (scalar, scalar_lo, scalar_hi, _) = summarise(&mut scalar_runs);
+    // Every build of the lanes engine this CPU can run, each its median of the repeats.
+    let builds: Vec<(Build, f64)> = Build::all_available()
+        .into_iter()
+        .map(|b| {
+            let play = move |w: &BenchWorkload, n: u64| bench_workload_build(w, n, Some(b));
+            (b, median_rate(&w, &play, a.steps, a.repeats).0)
+        })
+        .collect();
     let parts = part_costs(&w, a.repeats);
     let ns_per_step = 1e9 / median;
     let scalar_ns_per_step = 1e9 / scalar;
@@ -155,6 +164,10 @@ pub fn run(a: Args) -> Result<(), String> {
                 "scalar_max_steps_per_s": scalar_hi,
                 "scalar_ns_per_step": scalar_ns_per_step,
                 "lanes_speedup": median / scalar,
+                "lanes_builds_steps_per_s": builds
+                    .iter()
+                    .map(|(b, r)| (b.name().to_string(), serde_json::json!(r)))
+                    .collect::<serde_json::Map<_, _>>(),
                 "repeats": a.repeats,
                 "steps_per_repeat": a.steps,
                 "min_steps_per_s": lo,
@@ -182,6 +195,15 @@ pub fn run(a: Args) -> Result<(), String> {
             "one game at a time     {scalar:.0} (median of {}; range {scalar_lo:.0} .. {scalar_hi:.0}); the page's and feint play's engine; lanes {:.2} x",
             a.repeats,
             median / scalar
+        );
+        let list = builds
+            .iter()
+            .map(|(b, r)| format!("{} {:.2} M ({:.2} x)", b.name(), r / 1e6, r / scalar))
+            .collect::<Vec<_>>()
+            .join(" · ");
+        println!(
+            "lanes builds           {list} (each alone, median of {})",
+            a.repeats
         );
         println!("mean steps per game    {steps_per_game:.0}");
         let list = parts
