@@ -5,8 +5,10 @@
 //! most of a core's vector units idle. Here `LANES` games from the test start advance in
 //! step, their state held lane by lane (structure of arrays), so each operation of the
 //! step runs on all lanes in one loop the compiler vectorises (AVX-512 or AVX2 when the
-//! CPU has them, chosen at run time; plain code elsewhere, including wasm32). A lane
-//! whose game ends is refilled with the next chromosome, so the lanes stay busy.
+//! CPU has them, chosen at run time). Elsewhere, wasm32 included, the optimiser plays one
+//! game at a time: the plain build of the lanes is slower than that (`feint bench` times
+//! every build). A lane whose game ends is refilled with the next chromosome, so the
+//! lanes stay busy.
 //!
 //! This is a second implementation of [`DeceptionGame::step_goal`] with the HLP's choice
 //! in front, and it must stay the same game: it calls the same arithmetic
