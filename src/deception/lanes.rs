@@ -433,6 +433,7 @@ fn run<const L: usize>(
                 clip_steer(si[l]),
                 s_i[l],
                 c_i[l],
+                wrap_angle_select,
             );
             (s.dx[l], s.dy[l], s.dh[l]) = car_step(
                 s.dx[l],
@@ -442,6 +443,7 @@ fn run<const L: usize>(
                 clip_steer(sd[l]),
                 s_d[l],
                 c_d[l],
+                wrap_angle_select,
             );
             s.steps[l] += 1;
             let (ex, ey) = (s.ix[l] - s.dx[l], s.iy[l] - s.dy[l]);

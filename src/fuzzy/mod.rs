@@ -239,22 +239,33 @@ impl Consequent for u8 {
 /// evaluations at once (`L = 1` is the scalar path), in one fixed order: rules by
 /// (a, b, c, d) lexicographically (0 = triangle `i`, 1 = triangle `i+1`), numerator and
 /// denominator accumulated in that order, then one division. `m[j][a][l]` is lane `l`'s
-/// membership of input `j` in triangle `i + a`, `w[r][l]` its consequent of firing rule
+/// membership of input `j` in triangle `i + a`, `w(r, l)` its consequent of firing rule
 /// `r = 8a + 4b + 2c + d`. Every path of [`Grid::dot4`] and [`Grid::dot4_lanes`] runs
 /// exactly these operations, so they agree bit for bit; only how the 16 consequents are
 /// read differs.
 #[inline(always)]
-fn dot4_sum<const L: usize>(m: &[[[f64; L]; 2]; 4], w: &[[f64; L]; 16]) -> [f64; L] {
+fn dot4_sum_lanes<const L: usize>(
+    m: &[[[f64; L]; 2]; 4],
+    w: impl Fn(usize, usize) -> f64,
+) -> [f64; L] {
     let mut num = [0.0; L];
     let mut den = [0.0; L];
     for a in 0..2 {
         for b in 0..2 {
+            let mut pb = [0.0; L];
+            for l in 0..L {
+                pb[l] = m[0][a][l] * m[1][b][l];
+            }
             for c in 0..2 {
+                let mut pc = [0.0; L];
+                for l in 0..L {
+                    pc[l] = pb[l] * m[2][c][l];
+                }
                 for d in 0..2 {
                     let r = 8 * a + 4 * b + 2 * c + d;
                     for l in 0..L {
-                        let p = m[0][a][l] * m[1][b][l] * m[2][c][l] * m[3][d][l];
-                        num[l] += p * w[r][l];
+                        let p = pc[l] * m[3][d][l];
+                        num[l] += p * w(r, l);
                         den[l] += p;
                     }
                 }
@@ -272,20 +283,6 @@ fn dot4_sum<const L: usize>(m: &[[[f64; L]; 2]; 4], w: &[[f64; L]; 16]) -> [f64;
 #[inline(always)]
 fn rule_offset(r: usize, s: [usize; 4]) -> usize {
     (r >> 3) * s[0] + ((r >> 2) & 1) * s[1] + ((r >> 1) & 1) * s[2] + (r & 1) * s[3]
-}
-
-/// Locate one evaluation's four inputs (the scalar path): the first firing rule and the
-/// memberships, into `m`.
-#[inline(always)]
-fn locate4_1(k: &Kernel4, stride: [usize; 4], x: &[f64; 4], m: &mut [[[f64; 1]; 2]; 4]) -> usize {
-    let mut base = 0usize;
-    for j in 0..4 {
-        let (i, frac) = k.locate(j, x[j]);
-        base += i as usize * stride[j];
-        m[j][0][0] = 1.0 - frac;
-        m[j][1][0] = frac;
-    }
-    base
 }
 
 /// Locate lane `l`'s four inputs: the first firing rule and the memberships, into `m`.
@@ -348,7 +345,33 @@ fn dot4_k<T: Consequent, const K: u32, const L: usize>(
             cr[l] = w[(offset[l] + base[l] + rule_offset(r, stride)).min(last)].value();
         }
     }
-    dot4_sum(&m, &c)
+    dot4_sum_lanes(&m, |r, l| c[r][l])
+}
+
+/// The weighted mean of eq. 2–3 for one evaluation (the scalar path of [`Grid::dot4`]):
+/// the same operations in the same order as [`dot4_sum_lanes`] (which the lanes use), with
+/// the prefix products hoisted and the consequents read as they are needed, which keeps
+/// the scalar path as fast as it was (the generic form measured about 15 % slower in the
+/// browser). `dot4_lanes_is_dot4` holds the two to the same bits.
+#[inline(always)]
+fn dot4_sum(m: &[[f64; 2]; 4], weight: impl Fn(usize, usize, usize, usize) -> f64) -> f64 {
+    let mut num = 0.0;
+    let mut den = 0.0;
+    for a in 0..2 {
+        let pa = m[0][a];
+        for b in 0..2 {
+            let pb = pa * m[1][b];
+            for c in 0..2 {
+                let pc = pb * m[2][c];
+                for d in 0..2 {
+                    let p = pc * m[3][d];
+                    num += p * weight(a, b, c, d);
+                    den += p;
+                }
+            }
+        }
+    }
+    num / den
 }
 
 /// [`Grid::dot4`] with `K` triangles on every input, one evaluation: the 16 reads come
@@ -357,27 +380,34 @@ fn dot4_k<T: Consequent, const K: u32, const L: usize>(
 fn dot4_k1<T: Consequent, const K: u32>(k: &Kernel4, w: &[T], x: &[f64; 4]) -> f64 {
     let kk = K as usize;
     let stride = [kk * kk * kk, kk * kk, kk, 1];
-    let mut m = [[[0.0f64; 1]; 2]; 4];
-    let base = locate4_1(k, stride, x, &mut m);
-    let win = &w[base..base + stride[0] + stride[1] + stride[2] + stride[3] + 1];
-    let mut c = [[0.0f64; 1]; 16];
-    for (r, cr) in c.iter_mut().enumerate() {
-        cr[0] = win[rule_offset(r, stride)].value();
+    let mut base = 0usize;
+    let mut m = [[0.0f64; 2]; 4];
+    for j in 0..4 {
+        let (i, frac) = k.locate(j, x[j]);
+        base += i as usize * stride[j];
+        m[j] = [1.0 - frac, frac];
     }
-    dot4_sum(&m, &c)[0]
+    let win = &w[base..base + stride[0] + stride[1] + stride[2] + stride[3] + 1];
+    dot4_sum(&m, |a, b, c, d| {
+        win[a * stride[0] + b * stride[1] + c * stride[2] + d * stride[3]].value()
+    })
 }
 
 /// [`Grid::dot4`] for any four partitions.
 #[inline(always)]
 fn dot4_any<T: Consequent>(k: &Kernel4, w: &[T], x: &[f64; 4]) -> f64 {
-    let s = k.stride.map(|s| s as usize);
-    let mut m = [[[0.0f64; 1]; 2]; 4];
-    let base = locate4_1(k, s, x, &mut m);
-    let mut c = [[0.0f64; 1]; 16];
-    for (r, cr) in c.iter_mut().enumerate() {
-        cr[0] = w[base + rule_offset(r, s)].value();
+    let mut base = 0u32;
+    let mut m = [[0.0f64; 2]; 4];
+    for j in 0..4 {
+        let (i, frac) = k.locate(j, x[j]);
+        base += i * k.stride[j];
+        m[j] = [1.0 - frac, frac];
     }
-    dot4_sum(&m, &c)[0]
+    let s = k.stride;
+    dot4_sum(&m, |a, b, c, d| {
+        let (a, b, c, d) = (a as u32, b as u32, c as u32, d as u32);
+        w[(base + a * s[0] + b * s[1] + c * s[2] + d * s[3]) as usize].value()
+    })
 }
 
 impl Grid {
@@ -624,6 +654,35 @@ mod tests {
         assert_eq!(f.len, 2);
         assert!((u - 12.5).abs() < 1e-12);
         assert_eq!((f.rules[0], f.rules[1]), (1, 2));
+    }
+
+    /// The lanes' sum and gathers give `dot4`'s bits, lane by lane, for both grid sizes
+    /// and both consequent types, with inputs inside and outside the ranges.
+    #[test]
+    fn dot4_lanes_is_dot4() {
+        let mut r = crate::rng::rng_from_seed(8);
+        for k in [5u32, 7] {
+            let g = Grid::uniform(&[(-50.0, 50.0), (-50.0, 50.0), (-3.2, 3.2), (0.0, 71.0)], k)
+                .expect("grid");
+            let n = g.rule_count();
+            let wf: Vec<f64> = (0..3 * n)
+                .map(|_| crate::rng::uniform(&mut r, -1.0, 1.0))
+                .collect();
+            let wu: Vec<u8> = (0..3 * n).map(|i| 1 + (i % 3) as u8).collect();
+            for _ in 0..500 {
+                let x: [[f64; 8]; 4] = std::array::from_fn(|_| {
+                    std::array::from_fn(|_| crate::rng::uniform(&mut r, -80.0, 80.0))
+                });
+                let off: [usize; 8] = std::array::from_fn(|l| (l % 3) * n);
+                let (lf, lu) = (g.dot4_lanes(&wf, &off, &x), g.dot4_lanes(&wu, &off, &x));
+                for l in 0..8 {
+                    let xl = [x[0][l], x[1][l], x[2][l], x[3][l]];
+                    let o = off[l];
+                    assert_eq!(lf[l].to_bits(), g.dot4(&wf[o..o + n], &xl).to_bits());
+                    assert_eq!(lu[l].to_bits(), g.dot4(&wu[o..o + n], &xl).to_bits());
+                }
+            }
+        }
     }
 
     #[test]

@@ -625,19 +625,31 @@ pub fn terminal_rule(d_id: f64, d_true_goal: f64, steps: u32) -> Option<Outcome>
 #[inline]
 fn move_car(p: &mut Pose, v: f64, steer: f64) {
     let (s, c) = libm::sincos(p.heading);
-    (p.pos.x, p.pos.y, p.heading) = car_step(p.pos.x, p.pos.y, p.heading, v, steer, s, c);
+    (p.pos.x, p.pos.y, p.heading) =
+        car_step(p.pos.x, p.pos.y, p.heading, v, steer, s, c, wrap_angle);
 }
 
 /// Eq. 1 for a car at `(x, y)` with heading `h` whose sine and cosine are `s` and `c`:
-/// the new position and heading. The one place the motion's arithmetic lives (the
-/// lane-parallel game of `deception::lanes` calls it too).
+/// the new position and heading, the heading wrapped by `wrap` ([`wrap_angle`], or
+/// [`wrap_angle_select`] in a loop over lanes: the same bits). The one place the motion's
+/// arithmetic lives (the lane-parallel game of `deception::lanes` calls it too).
 #[inline(always)]
-pub fn car_step(x: f64, y: f64, h: f64, v: f64, steer: f64, s: f64, c: f64) -> (f64, f64, f64) {
+#[allow(clippy::too_many_arguments)]
+pub fn car_step(
+    x: f64,
+    y: f64,
+    h: f64,
+    v: f64,
+    steer: f64,
+    s: f64,
+    c: f64,
+    wrap: impl Fn(f64) -> f64,
+) -> (f64, f64, f64) {
     let theta = clip_steer(steer);
     (
         (x + v * c * DT).clamp(0.0, FIELD),
         (y + v * s * DT).clamp(0.0, FIELD),
-        wrap_angle_select(h + v * theta / WHEELBASE * DT),
+        wrap(h + v * theta / WHEELBASE * DT),
     )
 }
 

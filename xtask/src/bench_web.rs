@@ -120,9 +120,12 @@ pub fn run(root: &Path, args: Vec<String>) -> Result<()> {
     let text = String::from_utf8_lossy(&out.stdout);
     let native: Value = serde_json::from_str(text.lines().last().unwrap_or_default())
         .with_context(|| format!("feint bench --json printed {text:?}"))?;
-    let native_rate = native["game_steps_per_s"]
+    // The browser plays one game at a time, so it is compared with the native game one at
+    // a time; the native optimiser's lanes rate is printed beside it.
+    let native_rate = native["scalar_game_steps_per_s"]
         .as_f64()
-        .context("feint bench: no game_steps_per_s")?;
+        .context("feint bench: no scalar_game_steps_per_s")?;
+    let native_lanes = native["game_steps_per_s"].as_f64().unwrap_or(f64::NAN);
 
     if let Ok(mut s) = SIZE.lock() {
         *s = (o.steps, o.repeats);
@@ -151,7 +154,7 @@ pub fn run(root: &Path, args: Vec<String>) -> Result<()> {
         native["workload"].as_str().unwrap_or("?")
     );
     println!(
-        "native  game steps/s     {native_rate:.0} (median of {})",
+        "native  game steps/s     {native_rate:.0} (median of {}, one game at a time; the optimiser's lanes: {native_lanes:.0})",
         o.repeats
     );
     println!(
@@ -187,7 +190,7 @@ pub fn run(root: &Path, args: Vec<String>) -> Result<()> {
     }
     if o.json {
         println!(
-            "{{\"native_steps_per_s\": {native_rate}, \"browser_steps_per_s\": {browser_rate}, \"ratio\": {ratio}, \"paper_evolve_browser_s\": {}, \"paper_evolve_generations_s\": {}, \"paper_evolve_workers\": {}, \"paper_front_matches_native\": {}, \"wasm_page_gz_bytes\": {}, \"wasm_lab_gz_bytes\": {}}}",
+            "{{\"native_steps_per_s\": {native_rate}, \"native_lanes_steps_per_s\": {native_lanes}, \"browser_steps_per_s\": {browser_rate}, \"ratio\": {ratio}, \"paper_evolve_browser_s\": {}, \"paper_evolve_generations_s\": {}, \"paper_evolve_workers\": {}, \"paper_front_matches_native\": {}, \"wasm_page_gz_bytes\": {}, \"wasm_lab_gz_bytes\": {}}}",
             evolve["total_s"],
             evolve["generations_s"],
             evolve["workers"],
