@@ -12,7 +12,7 @@
 //!
 //! This is a second implementation of [`DeceptionGame::step_goal`] with the HLP's choice
 //! in front, and it must stay the same game: it calls the same arithmetic
-//! (`Grid::dot4_lanes` shares `dot4`'s sum, [`car_step`], [`terminal_rule`], the belief's
+//! (`Grid::dot4_lanes` runs `dot4`'s sum in the same order, [`car_step`], [`terminal_rule`], the belief's
 //! `update_distances`, [`crate::lanemath`] is libm bit for bit), and the tests check every
 //! game's outcome, step count, goal changes and objectives against [`super::play`] bit
 //! for bit, for random and shipped chromosomes in every case. The scalar game stays the
