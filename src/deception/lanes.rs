@@ -26,6 +26,7 @@ use crate::belief::DistanceDecrease;
 use crate::fuzzy::Grid;
 use crate::game::{car_step, clip_steer, terminal_rule, wrap_angle_select, Outcome, Point};
 use crate::lanemath;
+use crate::moo::in_order;
 
 /// Games stepped together.
 pub const LANES: usize = 8;
@@ -103,18 +104,14 @@ pub fn play_rows(
     done: &mut dyn FnMut(usize, GameSummary),
 ) {
     let rows = genomes.len().checked_div(n_var).unwrap_or(0);
-    let mut k = 0;
-    let mut next = || {
-        k += 1;
-        (k <= rows).then_some(k - 1)
-    };
-    play_rows_from(case, input, grid, genomes, n_var, &mut next, done)
+    play_rows_from(case, input, grid, genomes, n_var, &mut in_order(rows), done)
 }
 
 /// [`play_rows`] for the rows `next()` hands out, until it returns `None`: a lane that
 /// finishes a game asks for the next row, so threads sharing one `next` share the work to
 /// the end. It runs the best build this CPU has ([`Build::best`]), or one game at a time
-/// where there is none (the plain build measured 0.63–0.70 x the scalar game).
+/// where there is none (the plain build is slower than one game at a time: about 0.7 x in
+/// `feint bench`'s "lanes builds" line on this project's machine).
 pub fn play_rows_from(
     case: &Case,
     input: InputSet,
@@ -235,35 +232,28 @@ pub fn play_rows_with(
     }
 }
 
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx512f,avx512dq,avx512vl,avx2,avx,sse4.1")]
-fn run_avx512(
-    case: &Case,
-    input: InputSet,
-    grid: &Grid,
-    genomes: &[u8],
-    n_var: usize,
-    dg: &DeceptionGame,
-    next: &mut dyn FnMut() -> Option<usize>,
-    done: &mut dyn FnMut(usize, GameSummary),
-) {
-    run::<LANES>(case, input, grid, genomes, n_var, dg, next, done)
+/// One `#[target_feature]` build of [`run`] per instruction set: the same generic engine,
+/// compiled for those instructions.
+macro_rules! vector_build {
+    ($name:ident, $features:literal) => {
+        #[cfg(target_arch = "x86_64")]
+        #[target_feature(enable = $features)]
+        fn $name(
+            case: &Case,
+            input: InputSet,
+            grid: &Grid,
+            genomes: &[u8],
+            n_var: usize,
+            dg: &DeceptionGame,
+            next: &mut dyn FnMut() -> Option<usize>,
+            done: &mut dyn FnMut(usize, GameSummary),
+        ) {
+            run::<LANES>(case, input, grid, genomes, n_var, dg, next, done)
+        }
+    };
 }
-
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2,avx,sse4.1")]
-fn run_avx2(
-    case: &Case,
-    input: InputSet,
-    grid: &Grid,
-    genomes: &[u8],
-    n_var: usize,
-    dg: &DeceptionGame,
-    next: &mut dyn FnMut() -> Option<usize>,
-    done: &mut dyn FnMut(usize, GameSummary),
-) {
-    run::<LANES>(case, input, grid, genomes, n_var, dg, next, done)
-}
+vector_build!(run_avx512, "avx512f,avx512dq,avx512vl,avx2,avx,sse4.1");
+vector_build!(run_avx2, "avx2,avx,sse4.1");
 
 fn summary_of(r: &super::DeceptionResult) -> GameSummary {
     GameSummary {
@@ -559,11 +549,7 @@ mod tests {
         let flat = random_genomes(99, 13).concat();
         let play = |build: Option<Build>| {
             let mut v = vec![None; 13];
-            let mut k = 0;
-            let mut next = || {
-                k += 1;
-                (k <= 13).then_some(k - 1)
-            };
+            let mut next = in_order(13);
             play_rows_with(
                 build,
                 &w.case,

@@ -55,7 +55,7 @@ impl Problem for DeceptionProblem {
 
     /// [`super::lanes`]: several games per vector instruction where the CPU has AVX-512
     /// or AVX2, the same objectives bit for bit; one game at a time elsewhere, including
-    /// wasm32 (the lanes' plain build measured 0.6 x the scalar game natively).
+    /// wasm32 (the lanes' plain build is about 0.7 x the scalar game natively, `feint bench`).
     fn evaluate_rows(
         &self,
         genomes: &[u8],

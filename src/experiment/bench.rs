@@ -123,11 +123,7 @@ pub fn bench_workload_build(
     };
     while r.steps < steps {
         let mut round = vec![0.0; rows];
-        let mut k = 0;
-        let mut next = || {
-            k += 1;
-            (k <= rows).then_some(k - 1)
-        };
+        let mut next = crate::moo::in_order(rows);
         let mut done = |k: usize, s: lanes::GameSummary| {
             r.steps += s.steps as u64;
             r.games += 1;

@@ -64,6 +64,6 @@ pub use operators::{
 pub use population::{Individual, Population};
 #[cfg(not(target_arch = "wasm32"))]
 pub use problem::Parallel;
-pub use problem::{dominates, Evaluator, Gene, PackedGenes, Problem, Space};
+pub use problem::{dominates, in_order, Evaluator, Gene, PackedGenes, Problem, Space};
 pub use problems::{Dtlz2, Zdt, ZdtKind};
 pub use sort::{non_dominated_brute_force, non_dominated_sort, Fronts, Sorter};

@@ -396,15 +396,21 @@ pub trait Problem: Sync {
     }
 }
 
+/// A row source for [`Problem::evaluate_rows`] that hands out `0, 1, .., rows - 1` in
+/// order, then `None`.
+pub fn in_order(rows: usize) -> impl FnMut() -> Option<usize> {
+    let mut k = 0;
+    move || {
+        k += 1;
+        (k <= rows).then_some(k - 1)
+    }
+}
+
 /// Every row of `genomes` in order, for [`Problem::evaluate_rows`], with each row's
 /// objectives written into row `k` of `objectives`.
 fn rows_into<P: Problem>(p: &P, genomes: &[P::Gene], n_var: usize, objectives: &mut [f64]) {
     let (rows, n_obj) = (genomes.len().checked_div(n_var).unwrap_or(0), p.n_obj());
-    let mut k = 0;
-    let mut next = || {
-        k += 1;
-        (k <= rows).then_some(k - 1)
-    };
+    let mut next = in_order(rows);
     p.evaluate_rows(genomes, n_var, &mut next, &mut |k, f| {
         objectives[k * n_obj..(k + 1) * n_obj].copy_from_slice(f)
     });
@@ -449,19 +455,22 @@ impl<P: Problem> Evaluator for Parallel<'_, P> {
         // by row afterwards.
         let counter = AtomicUsize::new(0);
         let parts = rayon::broadcast(|_| {
-            let mut mine: Vec<(usize, Vec<f64>)> = Vec::new();
+            let (mut rows_done, mut values) = (Vec::new(), Vec::new());
             let mut next = || {
                 let k = counter.fetch_add(1, Ordering::Relaxed);
                 (k < rows).then_some(k)
             };
             self.0
                 .evaluate_rows(genomes, n_var, &mut next, &mut |k, f| {
-                    mine.push((k, f.to_vec()))
+                    rows_done.push(k);
+                    values.extend_from_slice(f);
                 });
-            mine
+            (rows_done, values)
         });
-        for (k, f) in parts.into_iter().flatten() {
-            objectives[k * n_obj..(k + 1) * n_obj].copy_from_slice(&f);
+        for (rows_done, values) in parts {
+            for (&k, f) in rows_done.iter().zip(values.chunks_exact(n_obj)) {
+                objectives[k * n_obj..(k + 1) * n_obj].copy_from_slice(f);
+            }
         }
     }
 }

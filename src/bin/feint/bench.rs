@@ -35,6 +35,25 @@ pub struct Args {
 /// The paper's budget: 27 cases × 1000 × 400 evaluations (the initial population is the first generation).
 const PAPER_EVALUATIONS: f64 = 27.0 * 1000.0 * 400.0;
 
+/// One timed run of `play`: its rate and mean game length.
+fn timed(
+    w: &BenchWorkload,
+    play: &dyn Fn(&BenchWorkload, u64) -> BenchResult,
+    steps: u64,
+) -> (f64, f64) {
+    let t = Instant::now();
+    let done = play(w, steps);
+    let rate = done.steps as f64 / t.elapsed().as_secs_f64();
+    std::hint::black_box(done.checksum);
+    (rate, done.steps as f64 / done.games as f64)
+}
+
+/// The median, lowest and highest of `rates`.
+fn spread(mut rates: Vec<f64>) -> (f64, f64, f64) {
+    rates.sort_by(f64::total_cmp);
+    (rates[rates.len() / 2], rates[0], rates[rates.len() - 1])
+}
+
 /// The median, lowest and highest rate of `repeats` timed runs of `play` after a warm-up,
 /// and the mean game length.
 fn median_rate(
@@ -44,22 +63,9 @@ fn median_rate(
     repeats: usize,
 ) -> (f64, f64, f64, f64) {
     play(w, steps / 4); // warm-up: caches, branch predictors, CPU frequency
-    let mut rates = Vec::with_capacity(repeats);
-    let mut steps_per_game = 0.0;
-    for _ in 0..repeats.max(1) {
-        let t = Instant::now();
-        let done = play(w, steps);
-        rates.push(done.steps as f64 / t.elapsed().as_secs_f64());
-        steps_per_game = done.steps as f64 / done.games as f64;
-        std::hint::black_box(done.checksum);
-    }
-    rates.sort_by(f64::total_cmp);
-    (
-        rates[rates.len() / 2],
-        rates[0],
-        rates[rates.len() - 1],
-        steps_per_game,
-    )
+    let runs: Vec<(f64, f64)> = (0..repeats.max(1)).map(|_| timed(w, play, steps)).collect();
+    let (median, lo, hi) = spread(runs.iter().map(|r| r.0).collect());
+    (median, lo, hi, runs[0].1)
 }
 
 /// Each costly part of a step timed alone over inputs recorded from the workload's games:
@@ -100,23 +106,16 @@ pub fn run(a: Args) -> Result<(), String> {
     };
     // The optimiser's engine (lanes) and one game at a time (the page, `feint play`),
     // repeats alternating so a noisy moment hits both alike.
-    let mut lanes_runs = Vec::new();
-    let mut scalar_runs = Vec::new();
+    bench_workload_lanes(&w, a.steps / 4); // warm-up, once per engine
+    bench_workload(&w, a.steps / 4);
+    let (mut lanes_runs, mut scalar_runs) = (Vec::new(), Vec::new());
     for _ in 0..a.repeats.max(1) {
-        lanes_runs.push(median_rate(&w, &bench_workload_lanes, a.steps, 1));
-        scalar_runs.push(median_rate(&w, &bench_workload, a.steps, 1));
+        lanes_runs.push(timed(&w, &bench_workload_lanes, a.steps));
+        scalar_runs.push(timed(&w, &bench_workload, a.steps));
     }
-    let summarise = |runs: &mut Vec<(f64, f64, f64, f64)>| {
-        runs.sort_by(|x, y| x.0.total_cmp(&y.0));
-        (
-            runs[runs.len() / 2].0,
-            runs[0].0,
-            runs[runs.len() - 1].0,
-            runs[0].3,
-        )
-    };
-    let (median, lo, hi, steps_per_game) = summarise(&mut lanes_runs);
-    let (scalar, scalar_lo, scalar_hi, _) = summarise(&mut scalar_runs);
+    let steps_per_game = lanes_runs[0].1;
+    let (median, lo, hi) = spread(lanes_runs.iter().map(|r| r.0).collect());
+    let (scalar, scalar_lo, scalar_hi) = spread(scalar_runs.iter().map(|r| r.0).collect());
     // Every build of the lanes engine this CPU can run, each its median of the repeats.
     let builds: Vec<(Build, f64)> = Build::all_available()
         .into_iter()
