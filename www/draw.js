@@ -1,22 +1,12 @@
 // Rendering of the game field on a canvas. Pure drawing: no game logic, no DOM outside the
 // canvas it is given. `main.js` owns the game and calls `renderer.draw(scene)`.
 //
-// Colours: the Okabe–Ito palette (distinguishable with the common colour-vision
-// deficiencies). The legend in index.html (`#legend`, classes in style.css) and the
-// colour-count check of the e2e test `first_load` (xtask/src/e2e/tests.rs) use the same
-// values; change them together.
+// Colours: www/lib/palette.js, shared with the charts and the legends.
 
-export const PALETTE = Object.freeze({
-  invader: '#D55E00', // vermillion
-  defender: '#0072B2', // blue
-  trueGoal: '#009E73', // bluish green
-  fakeGoal: '#E69F00', // orange
-  belief: '#CC79A7', // reddish purple
-  ink: '#222222',
-  grid: '#e2e2dc',
-  field: '#fbfbf7',
-  muted: '#6b6b66',
-});
+import { PALETTE } from './lib/palette.js';
+
+// Room around the field for the axis labels, CSS px; toField() inverts the mapping.
+const MARGIN_CSS = 22;
 
 // Layout of one frame as produced by the wasm `WebGame` (src/web/mod.rs, FRAME_LEN):
 // [xI, yI, headingI, xD, yD, headingD, invaderGoal, defenderBelief], goals 1-based.
@@ -71,7 +61,7 @@ export function createRenderer(canvas) {
     if (px === 0) return;
     const { info } = scene;
     const unit = px / Math.max(cssSize, 1); // device pixels per CSS pixel
-    const margin = Math.round(22 * unit);
+    const margin = Math.round(MARGIN_CSS * unit);
     const s = (px - 2 * margin) / info.size; // device pixels per field unit
     const X = (x) => margin + x * s;
     const Y = (y) => px - margin - y * s;
@@ -102,7 +92,15 @@ export function createRenderer(canvas) {
     if (scene.outcome) drawOutcome(ctx, scene, X, Y, s, lw, unit, px);
   }
 
-  return { resize, draw, get canvas() { return canvas; } };
+  // The field point [x, y] under a pointer at (clientX, clientY), for steering by pointer
+  // and tapping goals: the inverse of draw()'s mapping.
+  function toField(clientX, clientY, size) {
+    const r = canvas.getBoundingClientRect();
+    const s = (r.width - 2 * MARGIN_CSS) / size;
+    return [(clientX - r.left - MARGIN_CSS) / s, (r.height - MARGIN_CSS - (clientY - r.top)) / s];
+  }
+
+  return { resize, draw, toField, get canvas() { return canvas; } };
 }
 
 function drawField(ctx, info, X, Y, s, lw, unit) {

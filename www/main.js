@@ -12,45 +12,20 @@
 //   document.body.dataset.firstFrameMs / .drawMs   time to first frame, mean draw time
 //   #outcome, #clock, #policy-note, #error   (index.html)
 
-import init, { WebGame, fieldInfo } from './pkg/feint.js';
+import { WebGame } from './pkg/feint.js';
 import { createRenderer, FRAME } from './draw.js';
+import { $, errorText, reportError } from './lib/dom.js';
+import { shippedLlp } from './lib/assets.js';
+import { loadCore, fillScenarioSelects } from './lib/core.js';
 
 // Game seconds per second of wall-clock time at each playback tier.
 const STEPS_PER_SECOND = 10; // 1 / dt: real time
 
-const $ = (id) => {
-  const el = document.getElementById(id);
-  if (!el) throw new Error(`index.html has no #${id}`);
-  return el;
-};
-
 // Show a failure on the page (errors.js); if nothing can run, say so in the status line.
 function report(message, { stopped = true } = {}) {
-  if (typeof window.feintReportError === 'function') window.feintReportError(message);
-  else console.error(message);
+  reportError(message);
   const outcome = document.getElementById('outcome');
   if (outcome && stopped) outcome.textContent = 'Not running: see the message above.';
-}
-
-// The trained lower-level policies shipped with the page, one `feint-llp` rule-base file
-// per speed scenario (www/policies/, written by `feint train-llp`; the format belongs to
-// src/learn/file.rs and is checked by WebGame.loadRuleBase). Relative to this module, so
-// the page works under any subpath.
-const policyUrl = (speeds) => new URL(`./policies/llp-${speeds}.json`, import.meta.url);
-const policyTexts = new Map(); // speeds -> Promise<string>
-
-function policyText(speeds) {
-  if (!policyTexts.has(speeds)) {
-    const url = policyUrl(speeds);
-    const p = fetch(url).then((r) => {
-      if (!r.ok) throw new Error(`HTTP ${r.status}`);
-      return r.text();
-    });
-    // A failed fetch is retried on the next game rather than cached.
-    p.catch(() => policyTexts.delete(speeds));
-    policyTexts.set(speeds, p);
-  }
-  return policyTexts.get(speeds);
 }
 
 class Trail {
@@ -124,9 +99,10 @@ function start(info) {
     let text = null;
     let failure = null;
     try {
-      text = await policyText(speeds);
+      // The shipped rule base of the scenario (www/policies/, checked by loadRuleBase).
+      text = await shippedLlp(speeds);
     } catch (e) {
-      failure = e && e.message ? e.message : String(e);
+      failure = errorText(e);
     }
     if (mine !== request) return;
     const next = new WebGame(speeds, goal);
@@ -134,12 +110,12 @@ function start(info) {
       try {
         next.loadRuleBase(text);
       } catch (e) {
-        failure = e && e.message ? e.message : String(e);
+        failure = errorText(e);
       }
     }
     if (failure !== null) {
       report(
-        `Could not load the trained policies for ${speeds} speeds (${policyUrl(speeds).pathname}): ${failure}. ` +
+        `Could not load the trained policies for ${speeds} speeds: ${failure}. ` +
           'The greedy baselines drive instead.',
         { stopped: false }
       );
@@ -162,7 +138,7 @@ function start(info) {
   }
 
   function restart() {
-    newGame().catch((e) => report(`Could not start a game: ${e && e.message ? e.message : e}`));
+    newGame().catch((e) => report(`Could not start a game: ${errorText(e)}`));
   }
 
   function advance(dtSeconds) {
@@ -223,7 +199,7 @@ function start(info) {
         render();
       }
     } catch (e) {
-      report(`The playground stopped: ${e && e.message ? e.message : e}`);
+      report(`The playground stopped: ${errorText(e)}`);
       return;
     }
     requestAnimationFrame(tick);
@@ -260,11 +236,12 @@ function start(info) {
 }
 
 async function main() {
+  let info;
   try {
-    await init();
+    info = await loadCore();
   } catch (e) {
     report(
-      `Could not load the WebAssembly core (www/pkg/feint_bg.wasm): ${e && e.message ? e.message : e}. ` +
+      `Could not load the WebAssembly core (www/pkg/feint_bg.wasm): ${errorText(e)}. ` +
         'If you serve the page yourself, build it first with `cargo xtask serve` or `cargo xtask dist`.'
     );
     return;
@@ -277,9 +254,10 @@ async function main() {
     () => undefined
   );
   try {
-    start(fieldInfo());
+    fillScenarioSelects(info);
+    start(info);
   } catch (e) {
-    report(`The playground failed to start: ${e && e.message ? e.message : e}`);
+    report(`The playground failed to start: ${errorText(e)}`);
   }
 }
 

@@ -8,12 +8,12 @@
 //! JS side: `www/main.js` (wiring) and `www/draw.js` (rendering) consume these exports;
 //! the frame layout [`FRAME_LEN`] is shared with them and commented on both sides.
 
-// Evolve and train in the browser (issue 6; www/evolve/), in the workers' module only.
+// Evolve and train in the browser (www/evolve/), in the workers' module only.
 #[cfg(feature = "lab")]
 pub mod evolve;
 #[cfg(feature = "lab")]
 pub mod train;
-// Watch and play modes (issue 5; www/play/).
+// The watch and play panel (www/play/).
 pub mod play;
 
 use std::sync::Once;
@@ -314,6 +314,8 @@ impl WebGame {
 #[serde(rename_all = "camelCase")]
 struct SpeedsDto {
     name: &'static str,
+    /// The scenario in a few words, for the page's selects.
+    label: &'static str,
     invader: f64,
     defender: f64,
 }
@@ -329,13 +331,19 @@ struct FieldDto {
     max_steer: f64,
     wheelbase: f64,
     frame_len: usize,
+    /// The columns of a trajectory row ([`play::ROW_COLUMNS`]), in order.
+    row: [&'static str; play::ROW_LEN],
+    /// Genes per HLP chromosome (its rule count): the rows the evolve workers slice.
+    genes: usize,
     /// The test goals, `[[x, y], ...]`.
     goals: Vec<[f64; 2]>,
     speed_scenarios: Vec<SpeedsDto>,
     version: &'static str,
 }
 
-/// The game's constants for drawing: field size, radii, time step, test goals, scenarios.
+/// The game's constants and layouts for the page: field size, radii, time step, steering
+/// limit, test goals, speed scenarios (with their labels), the trajectory row's columns
+/// and the HLP's gene count. The page fills its selects and sizes its buffers from them.
 #[wasm_bindgen(js_name = fieldInfo)]
 pub fn field_info() -> Result<JsValue, JsError> {
     install_panic_hook();
@@ -348,6 +356,8 @@ pub fn field_info() -> Result<JsValue, JsError> {
         max_steer: MAX_STEER,
         wheelbase: WHEELBASE,
         frame_len: FRAME_LEN,
+        row: play::ROW_COLUMNS,
+        genes: crate::deception::HLP_RULES,
         goals: crate::game::TEST_GOALS
             .iter()
             .map(|&(x, y)| [x, y])
@@ -358,6 +368,11 @@ pub fn field_info() -> Result<JsValue, JsError> {
                 let (invader, defender) = s.values();
                 SpeedsDto {
                     name: s.name(),
+                    label: match s {
+                        Speeds::Equal => "Equal",
+                        Speeds::SuperiorInvader => "Faster invader",
+                        Speeds::SuperiorDefender => "Faster defender",
+                    },
                     invader,
                     defender,
                 }
@@ -367,8 +382,8 @@ pub fn field_info() -> Result<JsValue, JsError> {
     })
 }
 
-/// The determinism check's hash (SPEC §8) computed in wasm, as a decimal `u64` string
-/// (a JS number cannot hold it): it must equal the native
+/// The determinism check's seeded trajectory hash (`tests/golden`) computed in wasm, as a
+/// decimal `u64` string (a JS number cannot hold it): it must equal the native
 /// [`crate::experiment::trace::seeded_trajectory_hash`] for the same arguments.
 #[wasm_bindgen(js_name = trajectoryHash)]
 pub fn trajectory_hash(seed: u64, games: u32) -> String {

@@ -1,4 +1,4 @@
-//! Watch and play modes of the playground (issue 5; `www/play/`): thin handles over the
+//! Watch and play modes of the playground (`www/play/`): thin handles over the
 //! core's deception game.
 //!
 //! * [`watch_game`] plays one whole game with [`crate::deception::play`] (the function
@@ -20,6 +20,10 @@ use crate::learn::file::RuleBaseFile;
 /// Values per trajectory row: `[t, xI, yI, headingI, xD, yD, headingD, invaderGoal,
 /// defenderBelief]`, goals 1-based, exactly the rows of `feint play --json`.
 pub const ROW_LEN: usize = 9;
+
+/// The names of a row's columns, as the page reads them (`www/lib/core.js` builds its
+/// `ROW` layout from them, so no JS file counts columns).
+pub const ROW_COLUMNS: [&str; ROW_LEN] = ["t", "xI", "yI", "hI", "xD", "yD", "hD", "goal", "belief"];
 
 fn case(llp_json: &str, goal: u32) -> Result<Case, JsError> {
     let llp = RuleBaseFile::parse(llp_json).map_err(js_error)?;
@@ -230,7 +234,7 @@ pub fn view_state_hash(state: JsValue) -> Result<String, JsError> {
     Ok(st.to_hash())
 }
 
-/// The optimal-strategy overlay (SPEC §5) from the current positions, for the page:
+/// The optimal-strategy overlay (`crate::optimal::solve`) from the current positions, for the page:
 /// `[invaderWins (0/1), captureX, captureY (NaN when the invader wins), pieces,
 /// n_1, x, y, x, y, … (n_1 points), n_2, …]`, the dominance boundary clipped to the field.
 #[wasm_bindgen(js_name = optimalOverlay)]

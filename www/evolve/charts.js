@@ -3,20 +3,9 @@
 // heat map of an actor surface. Sharp on high-DPI screens; every function draws the
 // whole chart from its data, so a redraw after a resize is one call.
 //
-// Palette: Okabe–Ito, as in www/draw.js and www/style.css.
+// Colours: www/lib/palette.js, shared with the field and the legends.
 
-export const COLORS = {
-  invader: '#d55e00',
-  defender: '#0072b2',
-  green: '#009e73',
-  orange: '#e69f00',
-  pink: '#cc79a7',
-  sky: '#56b4e9',
-  ink: '#222222',
-  muted: '#5f5f5a',
-  grid: '#e4e3dc',
-  old: '#7d7d78',
-};
+import { PALETTE } from '../lib/palette.js';
 
 // 1234567 -> "1,234,567" (rounded). Not toLocaleString: its first call loads locale data,
 // a 20-30 ms task on the main thread.
@@ -72,8 +61,8 @@ function axes(ctx, w, h, xr, yr, opts) {
   const X = (v) => box.x + ((v - xr[0]) / (xr[1] - xr[0])) * box.w;
   const Y = (v) => box.y + box.h - ((v - yr[0]) / (yr[1] - yr[0])) * box.h;
   ctx.lineWidth = 1;
-  ctx.strokeStyle = COLORS.grid;
-  ctx.fillStyle = COLORS.muted;
+  ctx.strokeStyle = PALETTE.grid;
+  ctx.fillStyle = PALETTE.muted;
   ctx.textBaseline = 'top';
   ctx.textAlign = 'center';
   const xt = opts.xTicks || ticks(xr[0], xr[1], Math.max(2, Math.floor(box.w / 70)));
@@ -95,9 +84,9 @@ function axes(ctx, w, h, xr, yr, opts) {
     ctx.stroke();
     ctx.fillText(opts.yFormat ? opts.yFormat(v) : fmt(v), box.x - 4, y);
   }
-  ctx.strokeStyle = COLORS.muted;
+  ctx.strokeStyle = PALETTE.muted;
   ctx.strokeRect(box.x + 0.5, box.y + 0.5, box.w, box.h);
-  ctx.fillStyle = COLORS.ink;
+  ctx.fillStyle = PALETTE.ink;
   ctx.textAlign = 'center';
   ctx.textBaseline = 'bottom';
   ctx.fillText(opts.xLabel || '', box.x + box.w / 2, h - 1);
@@ -118,7 +107,7 @@ function message(ctx, box, text) {
   const width = Math.min(ctx.measureText(text).width, box.w - 12);
   ctx.fillStyle = 'rgba(255, 255, 255, 0.9)';
   ctx.fillRect(cx - width / 2 - 4, cy - 9, width + 8, 18);
-  ctx.fillStyle = COLORS.muted;
+  ctx.fillStyle = PALETTE.muted;
   ctx.textAlign = 'center';
   ctx.textBaseline = 'middle';
   ctx.fillText(text, cx, cy, box.w - 12);
@@ -153,8 +142,8 @@ export function drawFront(canvas, fronts, selected, emptyText) {
     if (pts.length === 0) return;
     // Older fronts fade: the most recent earlier front at 45 % opacity, then less.
     ctx.globalAlpha = current ? 1 : 0.1 + 0.35 * ((k + 1) / n);
-    ctx.strokeStyle = current ? COLORS.invader : COLORS.old;
-    ctx.fillStyle = current ? COLORS.invader : COLORS.old;
+    ctx.strokeStyle = current ? PALETTE.invader : PALETTE.old;
+    ctx.fillStyle = current ? PALETTE.invader : PALETTE.old;
     ctx.lineWidth = current ? 1.5 : 1;
     // The attainment staircase of a minimisation front.
     ctx.beginPath();
@@ -182,7 +171,7 @@ export function drawFront(canvas, fronts, selected, emptyText) {
     const p = { x: X(m.f1), y: Y(m.f2), index };
     hits.push(p);
     if (index === selected) {
-      ctx.strokeStyle = COLORS.ink;
+      ctx.strokeStyle = PALETTE.ink;
       ctx.lineWidth = 2;
       ctx.beginPath();
       ctx.arc(p.x, p.y, 7, 0, 2 * Math.PI);
@@ -243,7 +232,7 @@ export function drawLines(canvas, series, xr, yr, opts) {
   ctx.textBaseline = 'middle';
   labelled.forEach((s, i) => {
     const y = box.y + 10 + i * 15;
-    ctx.fillStyle = COLORS.ink;
+    ctx.fillStyle = PALETTE.ink;
     ctx.fillText(s.label, box.x + box.w - 26, y);
     ctx.strokeStyle = s.color;
     ctx.lineWidth = 2;
@@ -303,7 +292,7 @@ export function drawHeatmap(canvas, values, nx, ny, xr, yr, vmax, opts) {
   tmp.getContext('2d').putImageData(img, 0, 0);
   ctx.imageSmoothingEnabled = false;
   ctx.drawImage(tmp, X(xr[0]), Y(yr[1]), box.w, box.h);
-  ctx.strokeStyle = COLORS.muted;
+  ctx.strokeStyle = PALETTE.muted;
   ctx.strokeRect(box.x + 0.5, box.y + 0.5, box.w, box.h);
 }
 
@@ -316,7 +305,7 @@ export function drawColorBar(canvas, vmax, leftLabel, rightLabel) {
     ctx.fillStyle = `rgb(${c[0]}, ${c[1]}, ${c[2]})`;
     ctx.fillRect(x, 0, 1, bh);
   }
-  ctx.fillStyle = COLORS.ink;
+  ctx.fillStyle = PALETTE.ink;
   ctx.textBaseline = 'top';
   ctx.textAlign = 'left';
   ctx.fillText(leftLabel, 0, bh + 2);

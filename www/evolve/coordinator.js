@@ -18,12 +18,14 @@
 //   {type: 'exported', json} {type: 'imported', front, restored} {type: 'import-error', message}
 //   {type: 'error', message}
 
-import init, { WebEvolve, checkFront } from '../pkg/feint_lab.js';
-import { Pool, GENES, errorMessage } from './pool.js';
+import init, { WebEvolve, checkFront, fieldInfo } from '../pkg/feint_lab.js';
+import { Pool } from './pool.js';
+import { errorText as errorMessage } from '../lib/dom.js';
 
 const post = (m, transfer) => self.postMessage(m, transfer || []);
 
 let pool = null;
+let GENES = 0; // genes per genome, from the core once it is loaded
 let run = null; // the current run: {ev, status, pausedAt, pausedMs, ...}
 let lastFront = null; // the front of the last finished, stopped or imported run (JSON)
 
@@ -38,7 +40,7 @@ const CHECKPOINT_CHARS_PER_MS = 500;
 
 function ensurePool(workers) {
   if (!pool) {
-    pool = new Pool((text) => fail(text));
+    pool = new Pool(GENES, (text) => fail(text));
   }
   pool.resize(workers);
 }
@@ -214,6 +216,7 @@ const handlers = {
 
 const loaded = init().then(
   () => {
+    GENES = fieldInfo().genes;
     post({ type: 'ready' });
     return true;
   },

@@ -1,4 +1,4 @@
-// Evolve mode (issue 6): NSGA-II on one deception case, live in the page. The run lives in
+// Evolve mode: NSGA-II on one deception case, live in the page. The run lives in
 // a coordinator worker (coordinator.js) that drives a pool of evaluation workers
 // (pool.js, worker.js); this module, on the main thread, only reads the controls, draws
 // the charts, keeps the run in localStorage and talks to the other modes through events.
@@ -26,8 +26,12 @@
 // complete optimiser state with packed genes (WebEvolve::checkpoint, about 650 KB at
 // population 1000), saved as the run goes at a rate that keeps its cost small.
 
-import { drawFront, drawLines, hit, COLORS, grouped } from './charts.js';
+import { drawFront, drawLines, hit, grouped } from './charts.js';
+import { PALETTE } from '../lib/palette.js';
 import { startTrainPanel } from './train.js';
+import { $, errorText, showError as say, reportError } from '../lib/dom.js';
+import { shippedLlp } from '../lib/assets.js';
+import { loadCore, fillScenarioSelects } from '../lib/core.js';
 
 const KEYS = {
   checkpoint: 'feint.evolve.v1.checkpoint',
@@ -40,32 +44,6 @@ const KEYS = {
 const HISTORY = 8;
 
 const PAPER = { pop: 1000, gens: 400, crossover: 0.8, mutation: 0.2 };
-
-const $ = (id) => {
-  const el = document.getElementById(id);
-  if (!el) throw new Error(`index.html has no #${id}`);
-  return el;
-};
-
-const errorText = (e) => (e && e.message ? e.message : String(e));
-
-// Text files shipped with the page, by path relative to www/.
-const shipped = new Map();
-async function fetchText(path) {
-  if (!shipped.has(path)) {
-    const p = fetch(new URL(`../${path}`, import.meta.url)).then(async (r) => {
-      if (!r.ok) throw new Error(`could not load www/${path} (HTTP ${r.status})`);
-      return r.text();
-    });
-    shipped.set(path, p);
-    p.catch(() => shipped.delete(path));
-  }
-  return shipped.get(path);
-}
-
-export function shippedLlp(speeds) {
-  return fetchText(`policies/llp-${speeds}.json`);
-}
 
 function storage() {
   try {
@@ -131,17 +109,7 @@ function start() {
     data[k] = String(v);
   }
 
-  function showError(text) {
-    el.error.replaceChildren();
-    if (!text) {
-      el.error.hidden = true;
-      return;
-    }
-    const p = document.createElement('p');
-    p.textContent = text; // never innerHTML: messages quote file contents
-    el.error.append(p);
-    el.error.hidden = false;
-  }
+  const showError = (text) => say(el.error, text);
 
   function setStatus(s) {
     status = s;
@@ -233,7 +201,7 @@ function start() {
     el.front.dataset.points = JSON.stringify(hits.map((p) => [Math.round(p.x), Math.round(p.y), p.index]));
     const hv = view ? view.hv : [];
     const gens = view ? view.settings.gens : 10;
-    drawLines(el.hv, [{ color: COLORS.defender, points: hv.map((v, i) => [i + 1, v]) }], [1, Math.max(2, gens)], [0, Math.max(0.1, Math.min(1, Math.max(0, ...hv) * 1.15))], {
+    drawLines(el.hv, [{ color: PALETTE.defender, points: hv.map((v, i) => [i + 1, v]) }], [1, Math.max(2, gens)], [0, Math.max(0.1, Math.min(1, Math.max(0, ...hv) * 1.15))], {
       xLabel: 'generation',
       yLabel: 'hypervolume',
       emptyText: 'Normalised hypervolume per generation.',
@@ -333,7 +301,7 @@ function start() {
   // page's error record (www/errors.js).
   function fatal(text) {
     showError(text);
-    if (typeof window.feintReportError === 'function') window.feintReportError(text);
+    reportError(text);
     setStatus('failed');
   }
 
@@ -686,17 +654,21 @@ window.feintBenchWeb = async function feintBenchWeb(opts = {}) {
   }
 };
 
-try {
-  start();
-} catch (e) {
-  const text = `The evolve panel failed to start: ${errorText(e)}`;
-  if (typeof window.feintReportError === 'function') window.feintReportError(text);
-  else console.error(text);
-}
-try {
-  startTrainPanel();
-} catch (e) {
-  const text = `The train panel failed to start: ${errorText(e)}`;
-  if (typeof window.feintReportError === 'function') window.feintReportError(text);
-  else console.error(text);
-}
+// The panels wait for the core: their selects are filled from it (www/lib/core.js).
+loadCore().then(
+  (info) => {
+    fillScenarioSelects(info);
+    try {
+      start();
+    } catch (e) {
+      reportError(`The evolve panel failed to start: ${errorText(e)}`);
+    }
+    try {
+      startTrainPanel(info);
+    } catch (e) {
+      reportError(`The train panel failed to start: ${errorText(e)}`);
+    }
+  },
+  // main.js says that the core could not load.
+  () => undefined
+);

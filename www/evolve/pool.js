@@ -5,19 +5,19 @@
 // every chunk's objectives are written back at its own index, so the result is the same
 // whatever the number of workers, their speed or the order they finish in.
 //
-// Coupling with src/web/evolve.rs: genomes are GENES bytes each, row-major; objectives
-// OBJECTIVES values each (WebEvolve::ask / WebEvaluator::evaluate / WebEvolve::tell).
+// Coupling with src/web/evolve.rs: genomes are `genes` bytes each (the core's gene count,
+// fieldInfo().genes), row-major; objectives OBJECTIVES values each (WebEvolve::ask /
+// WebEvaluator::evaluate / WebEvolve::tell).
 
-export const GENES = 2401;
 export const OBJECTIVES = 2;
 export const MAX_WORKERS = 32;
 
-const message = (e) => (e && e.message ? e.message : String(e));
-
 export class Pool {
-  // onFatal(message) is called once per failure that stops the pool's current work (a
-  // worker that cannot load the wasm, an exception in a worker, a worker that crashed).
-  constructor(onFatal) {
+  // `genes` is the length of one genome. onFatal(message) is called once per failure that
+  // stops the pool's current work (a worker that cannot load the wasm, an exception in a
+  // worker, a worker that crashed).
+  constructor(genes, onFatal) {
+    this.genes = genes;
     this.url = new URL('./worker.js', import.meta.url);
     this.slots = [];
     this.config = null; // {llp, goal, input}: what every worker must evaluate
@@ -140,7 +140,7 @@ export class Pool {
     if (this.inFlight === 0) this.notifyIdle();
   }
 
-  // Objectives of n genomes (GENES bytes each in `genes`), OBJECTIVES per genome in the
+  // Objectives of n genomes (this.genes bytes each in `genes`), OBJECTIVES per genome in the
   // same order. While paused no new chunk is handed out; the promise then waits.
   evaluate(genes, n) {
     if (this.job) return Promise.reject(new Error('Pool: a generation is already being evaluated'));
@@ -179,7 +179,7 @@ export class Pool {
       const count = Math.min(job.chunk, job.n - start);
       job.next += count;
       // A copy of the slice, transferred: the worker owns it, nothing is shared.
-      const slice = job.genes.slice(start * GENES, (start + count) * GENES);
+      const slice = job.genes.slice(start * this.genes, (start + count) * this.genes);
       s.busy = true;
       s.chunk = { jobId: job.id, start, count };
       s.worker.postMessage({ type: 'eval', start, genes: slice }, [slice.buffer]);
@@ -224,4 +224,3 @@ export class Pool {
   }
 }
 
-export { message as errorMessage };

@@ -13,8 +13,7 @@
 //               {type: 'error', message, user}
 
 import init, { WebTrainer } from '../pkg/feint_lab.js';
-
-const message = (e) => (e && e.message ? e.message : String(e));
+import { errorText as message } from '../lib/dom.js';
 const post = (m, t) => self.postMessage(m, t || []);
 
 // Outcome codes of WebTrainer::run (src/web/train.rs: outcome_code): 0 capture,

@@ -1,4 +1,4 @@
-// Train mode (issue 6): FACL training of both LLPs in a worker (train-worker.js), drawn as
+// Train mode: FACL training of both LLPs in a worker (train-worker.js), drawn as
 // it goes: moving outcome rates, the capture error against the optimal capture point
 // (paper Fig. 4) every N epochs, and the actor's steering surface as a heat map over two
 // chosen inputs. The result exports as a feint-llp file (the native format) and, with
@@ -13,28 +13,34 @@
 //   imported       the speeds of the last imported rule base; importError its message
 // and ids in index.html (section #train-panel): tr-*.
 
-import { drawLines, drawHeatmap, drawColorBar, COLORS, grouped } from './charts.js';
-import init, { checkRuleBase } from '../pkg/feint.js';
+import { drawLines, drawHeatmap, drawColorBar, grouped } from './charts.js';
+import { PALETTE } from '../lib/palette.js';
+import { checkRuleBase } from '../pkg/feint.js';
+import { $, errorText, showError as say, reportError } from '../lib/dom.js';
 
-const $ = (id) => {
-  const el = document.getElementById(id);
-  if (!el) throw new Error(`index.html has no #${id}`);
-  return el;
-};
-
-const errorText = (e) => (e && e.message ? e.message : String(e));
-
-// The LLP inputs, in the order of src/web/train.rs (INPUT_RANGES) and eq. 11.
-const INPUTS = [
-  { name: 'd_ID, distance to the opponent', short: 'd_ID', min: 0, max: 50 * Math.SQRT2, value: 15 },
-  { name: 'd_G, distance to the goal', short: 'd_G', min: 0, max: 50 * Math.SQRT2, value: 20 },
-  { name: 'α, angle to the opponent', short: 'α', min: -Math.PI, max: Math.PI, value: 0 },
-  { name: 'β, angle to the goal', short: 'β', min: -Math.PI, max: Math.PI, value: 0 },
-];
+// The LLP inputs, in the order of src/web/train.rs (INPUT_RANGES) and eq. 11: distances
+// up to the field's diagonal, angles in [-π, π]; `value` is where a slider starts.
+function llpInputs(info) {
+  const diagonal = info.size * Math.SQRT2;
+  return [
+    { name: 'd_ID, distance to the opponent', short: 'd_ID', min: 0, max: diagonal, value: 15 },
+    { name: 'd_G, distance to the goal', short: 'd_G', min: 0, max: diagonal, value: 20 },
+    { name: 'α, angle to the opponent', short: 'α', min: -Math.PI, max: Math.PI, value: 0 },
+    { name: 'β, angle to the goal', short: 'β', min: -Math.PI, max: Math.PI, value: 0 },
+  ];
+}
 const CELLS = 64;
-const MAX_STEER = Math.PI / 4;
 
-export function startTrainPanel() {
+// π/4 as the axis says it: a simple fraction of π, else radians.
+function angleText(a) {
+  const k = Math.PI / a;
+  return Number.isInteger(Math.round(k * 1e9) / 1e9) ? `π/${Math.round(k)}` : `${a.toFixed(3)} rad`;
+}
+
+// `info` is the core's fieldInfo() (www/lib/core.js): the steering limit scales the heat map.
+export function startTrainPanel(info) {
+  const MAX_STEER = info.maxSteer;
+  const INPUTS = llpInputs(info);
   const panel = $('train-panel');
   const data = panel.dataset;
   const el = {
@@ -120,17 +126,7 @@ export function startTrainPanel() {
     for (const k of ['speeds', 'epochs', 'seed', 'wi', 'wd', 'every']) el[k].disabled = s === 'running';
   }
 
-  // An error box (#tr-error, #tr-import-error): one paragraph of text, hidden when empty.
-  function sayIn(box, text) {
-    box.replaceChildren();
-    box.hidden = !text;
-    if (text) {
-      const p = document.createElement('p');
-      p.textContent = text;
-      box.append(p);
-    }
-  }
-  const showError = (text) => sayIn(el.error, text);
+  const showError = (text) => say(el.error, text);
 
   function axesOk() {
     const x = Number(el.x.value);
@@ -218,7 +214,7 @@ export function startTrainPanel() {
           setStatus(run && run.json ? 'stopped' : 'idle');
         } else {
           showError(m.message);
-          if (typeof window.feintReportError === 'function') window.feintReportError(m.message);
+          reportError(m.message);
           setStatus('failed');
         }
         break;
@@ -235,7 +231,7 @@ export function startTrainPanel() {
       e.preventDefault();
       const text = `The train worker failed: ${e.message || 'its script could not run'}`;
       showError(text);
-      if (typeof window.feintReportError === 'function') window.feintReportError(text);
+      reportError(text);
       setStatus('failed');
       worker = null;
     };
@@ -304,7 +300,7 @@ export function startTrainPanel() {
   const importError = $('tr-import-error');
   const importStatus = $('tr-import-status');
   function importSays(error, status) {
-    sayIn(importError, error);
+    say(importError, error);
     importStatus.hidden = !status;
     importStatus.textContent = status || '';
   }
@@ -312,7 +308,6 @@ export function startTrainPanel() {
     importSays('', '');
     delete data.importError;
     try {
-      await init();
       const f = checkRuleBase(text);
       const label = `imported from ${source}: ${f.epochs} epochs, seed ${f.seed}, W_I ${f.wi}, W_D ${f.wd}`;
       window.dispatchEvent(new CustomEvent('feint:llp', { detail: { speeds: f.speeds, json: text, label } }));
@@ -350,9 +345,9 @@ export function startTrainPanel() {
       drawLines(
         el.curve,
         [
-          { label: 'capture', color: COLORS.defender, points: rates.map((r) => [r[0], r[1]]) },
-          { label: 'invasion', color: COLORS.invader, points: rates.map((r) => [r[0], r[2]]), dash: [6, 3] },
-          { label: 'timeout', color: COLORS.muted, points: rates.map((r) => [r[0], r[3]]), dash: [2, 3] },
+          { label: 'capture', color: PALETTE.defender, points: rates.map((r) => [r[0], r[1]]) },
+          { label: 'invasion', color: PALETTE.invader, points: rates.map((r) => [r[0], r[2]]), dash: [6, 3] },
+          { label: 'timeout', color: PALETTE.muted, points: rates.map((r) => [r[0], r[3]]), dash: [2, 3] },
         ],
         [0, epochs],
         [0, 1],
@@ -360,7 +355,7 @@ export function startTrainPanel() {
       );
       const tests = run ? run.tests.filter((t) => t.worst != null) : [];
       const ymax = Math.max(1, ...tests.map((t) => t.worst)) * 1.1;
-      drawLines(el.errorChart, [{ color: COLORS.green, points: tests.map((t) => [t.epoch, t.worst]), dots: true }], [0, epochs], [0, ymax], {
+      drawLines(el.errorChart, [{ color: PALETTE.trueGoal, points: tests.map((t) => [t.epoch, t.worst]), dots: true }], [0, epochs], [0, ymax], {
         xLabel: 'epoch',
         yLabel: 'capture error',
         emptyText: run && run.tests.length ? 'No capture of every goal yet.' : 'Worst distance to the optimal capture point.',
@@ -372,7 +367,7 @@ export function startTrainPanel() {
         yLabel: INPUTS[y].short,
         emptyText: x === y ? 'Choose two different inputs.' : 'Train to see the steering surface.',
       });
-      drawColorBar(el.bar, MAX_STEER, 'steer −π/4 (right)', 'steer +π/4 (left)');
+      drawColorBar(el.bar, MAX_STEER, `steer −${angleText(MAX_STEER)} (right)`, `steer +${angleText(MAX_STEER)} (left)`);
       heatFrames++;
       data.heatFrames = String(heatFrames);
     }

@@ -10,8 +10,7 @@
 //               {type: 'bench', ...}; {type: 'error', message}.
 
 import init, { WebEvaluator, WebBench } from '../pkg/feint_lab.js';
-
-const message = (e) => (e && e.message ? e.message : String(e));
+import { errorText as message } from '../lib/dom.js';
 
 let evaluator = null;
 

@@ -1,4 +1,4 @@
-// Watch and play modes (issue 5): the section #play-panel of index.html.
+// Watch and play modes: the section #play-panel of index.html.
 //
 // Watch: one whole game is computed by the wasm core (`watchGame`, the function
 // `feint play --json` calls) and replayed here; the page only draws and scrubs it.
@@ -18,44 +18,19 @@
 // Events: listens for 'feint:watch' {speeds, goal, input, genes, label} (www/evolve/) and
 // 'feint:llp' {speeds, json, label} (the trained LLP replaces the shipped one).
 
-import init, { watchGame, parseFront, selectMembers, PlayGame, RuleView, fieldInfo, parseViewState, viewStateHash, optimalOverlay } from '../pkg/feint.js';
-import { createRenderer, PALETTE } from '../draw.js';
+import { watchGame, parseFront, selectMembers, PlayGame, RuleView, parseViewState, viewStateHash, optimalOverlay } from '../pkg/feint.js';
+import { createRenderer } from '../draw.js';
+import { PALETTE } from '../lib/palette.js';
+import { $, errorText as msg, showError as say } from '../lib/dom.js';
+import { shippedLlp, shippedFront } from '../lib/assets.js';
+import { loadCore, fillScenarioSelects, initialValue } from '../lib/core.js';
 import { createRulesDrawer, parseFiring } from './rules.js';
 
-const ROW = 9; // [t, xI, yI, hI, xD, yD, hD, invaderGoal, belief]
 const STEPS_PER_SECOND = 10; // 1 / dt
-const $ = (id) => {
-  const el = document.getElementById(id);
-  if (!el) throw new Error(`index.html has no #${id}`);
-  return el;
-};
-const msg = (e) => (e && e.message ? e.message : String(e));
 
-const llpTexts = new Map(); // speeds -> Promise<string>
 const llpOverride = new Map(); // speeds -> {json, label} from feint:llp
-const frontTexts = new Map(); // "speeds-g-i" -> Promise<string>
-
-function fetchText(map, key, url) {
-  if (!map.has(key)) {
-    const p = fetch(url).then((r) => {
-      if (!r.ok) throw new Error(`${url.pathname}: HTTP ${r.status}`);
-      return r.text();
-    });
-    p.catch(() => map.delete(key));
-    map.set(key, p);
-  }
-  return map.get(key);
-}
-const llpText = (speeds) =>
-  llpOverride.has(speeds)
-    ? Promise.resolve(llpOverride.get(speeds).json)
-    : fetchText(llpTexts, speeds, new URL(`../policies/llp-${speeds}.json`, import.meta.url));
-const frontText = (speeds, goal, input) =>
-  fetchText(
-    frontTexts,
-    `${speeds}-${goal}-${input}`,
-    new URL(`../policies/fronts/front-${speeds}-g${goal}-i${input}.json`, import.meta.url)
-  );
+const llpText = (speeds) => (llpOverride.has(speeds) ? Promise.resolve(llpOverride.get(speeds).json) : shippedLlp(speeds));
+const frontText = shippedFront;
 
 // Settles once the link's view (hide=, …) is applied to the page, or the panel failed to
 // start: main.js waits for it before drawing its own field, which a link may hide.
@@ -71,6 +46,7 @@ const OUTCOME_WORDS = {
 };
 
 function start(info) {
+  const ROW = info.ROW.LEN;
   const panel = $('play-panel');
   const data = panel.dataset;
   const el = {
@@ -131,17 +107,8 @@ function start(info) {
   let lastNow = 0;
   const trail = { invader: new Float64Array(2 * maxRows), defender: new Float64Array(2 * maxRows), count: 0 };
 
-  function showError(text) {
-    const p = document.createElement('p');
-    p.textContent = text;
-    el.error.replaceChildren(p);
-    el.error.hidden = false;
-    console.warn(text);
-  }
-  function clearError() {
-    el.error.hidden = true;
-    el.error.replaceChildren();
-  }
+  const showError = (text) => say(el.error, text);
+  const clearError = () => say(el.error, '');
 
   function setRows(flat) {
     count = flat.length / ROW;
@@ -679,15 +646,7 @@ function start(info) {
   // --- URL state (src/viewstate.rs parses and writes it) ---------------------------------
 
   function notify(lines) {
-    if (!lines.length) return;
-    el.notice.replaceChildren(
-      ...lines.map((t) => {
-        const p = document.createElement('p');
-        p.textContent = t;
-        return p;
-      })
-    );
-    el.notice.hidden = false;
+    if (lines.length) say(el.notice, lines);
   }
 
   function viewState() {
@@ -918,12 +877,7 @@ function start(info) {
     if (k === 'ArrowRight' || k === 'd' || k === 'D') keys.right = false;
   });
   // Pointer on the field: steer toward it, or (be the HLP) tap a goal.
-  function fieldPoint(e) {
-    const r = el.field.getBoundingClientRect();
-    const margin = 22;
-    const s = (r.width - 2 * margin) / info.size;
-    return [(e.clientX - r.left - margin) / s, (r.height - margin - (e.clientY - r.top)) / s];
-  }
+  const fieldPoint = (e) => renderer.toField(e.clientX, e.clientY, info.size);
   el.field.addEventListener('pointerdown', (e) => {
     if (!live) return;
     const p = fieldPoint(e);
@@ -999,8 +953,8 @@ async function main() {
   // while the wasm loads. A link's view is known only once the core has parsed it.
   if (!location.hash || location.hash === '#') {
     try {
-      const speeds = $('pl-speeds').value;
-      const goal = Number($('pl-goal').value);
+      const speeds = initialValue($('pl-speeds'));
+      const goal = Number(initialValue($('pl-goal')));
       const input = Number($('pl-input').value);
       llpText(speeds).catch(() => {});
       if ($('pl-mode').value === 'watch' && goal >= 1 && input >= 1)
@@ -1010,17 +964,13 @@ async function main() {
     }
   }
   try {
-    await init();
-    start(fieldInfo());
+    const info = await loadCore();
+    fillScenarioSelects(info);
+    start(info);
   } catch (e) {
     markViewApplied();
     const box = document.getElementById('pl-error');
-    if (box) {
-      const p = document.createElement('p');
-      p.textContent = `The watch and play panel could not start: ${msg(e)}`;
-      box.replaceChildren(p);
-      box.hidden = false;
-    }
+    if (box) say(box, `The watch and play panel could not start: ${msg(e)}`);
   }
 }
 

@@ -1,10 +1,10 @@
-// The "rules firing" overlay of the watch/play panel (issue 5): for each fuzzy controller
+// The "rules firing" overlay of the watch/play panel: for each fuzzy controller
 // at the instant on screen, its whole rule grid as a heat map of consequents with the
 // (at most 16) firing rules marked by strength, its inputs, output and strongest rule.
 // Pure drawing over the data of the wasm `RuleView` (src/web/play.rs, src/deception/
 // explain.rs): no game logic here.
 
-import { PALETTE } from '../draw.js';
+import { PALETTE, RGB, GOAL_COLOURS } from '../lib/palette.js';
 
 const INPUTS = {
   llp: ['d_ID', 'd_G', 'α', 'β'],
@@ -12,11 +12,12 @@ const INPUTS = {
   2: ['X_IG', 'Y_IG', 'LOS_ID', 'd_ID'],
   3: ['X_IG', 'Y_IG', 'd_ID', 'θ_D'],
 };
-// HLP genes 1, 2, 3 (the goal to pretend): Okabe–Ito sky blue, yellow, reddish purple.
-const GENE_COLOURS = ['#9dd2f1', '#f3ea86', '#e3b1cf'];
-const NEG = [0, 114, 178]; // steer right: blue
-const POS = [213, 94, 0]; // steer left: vermillion
-const MID = [251, 251, 247];
+// HLP genes 1, 2, 3 (the goal to pretend) in the goals' colours; LLP consequents from
+// blue (steer right) through the field's colour to vermillion (steer left).
+const GENE_COLOURS = GOAL_COLOURS;
+const NEG = RGB.defender;
+const POS = RGB.invader;
+const MID = RGB.field;
 
 function mix(a, b, t) {
   return `rgb(${a.map((v, i) => Math.round(v + (b[i] - v) * t)).join(',')})`;

@@ -1,4 +1,4 @@
-//! End-to-end tests of the evolve and train panels (issue 6), registered in the `tests!`
+//! End-to-end tests of the evolve and train panels, registered in the `tests!`
 //! table at the end and run after the playground's tests.
 //!
 //! The page's side of the contract (kept in sync with `www/evolve/evolve.js` and

@@ -1,4 +1,4 @@
-//! End-to-end tests of the watch and play panel (issue 5; `www/play/play.js`,
+//! End-to-end tests of the watch and play panel (`www/play/play.js`,
 //! `#play-panel`). The page's side of the contract is commented at the top of play.js:
 //! `#play-panel`'s dataset (`ready`, `mode`, `speeds`, `goal`, `input`, `member`, `step`,
 //! `steps`, `games`, `outcome`, `goalChanges`, `firstFrameMs`, `frameMs`, `drawMs`) and

@@ -1,0 +1,34 @@
+// The files shipped with the page under www/policies/ (written by `feint train-llp` and
+// `feint evolve`), fetched once each and shared by every panel. Their names are here and
+// nowhere else. Paths are relative to this module, so the page works under any subpath.
+
+const files = new Map(); // path under www/ -> Promise<string>
+
+/** The URL of a file under www/. */
+export function assetUrl(path) {
+  return new URL(`../${path}`, import.meta.url);
+}
+
+/**
+ * The text of a shipped file (path under www/), fetched once; a failed fetch is not kept,
+ * so the next call tries again. Rejects with a sentence naming the file.
+ */
+export function shippedText(path) {
+  if (!files.has(path)) {
+    const p = fetch(assetUrl(path)).then((r) => {
+      if (!r.ok) throw new Error(`could not load www/${path} (HTTP ${r.status})`);
+      return r.text();
+    });
+    p.catch(() => files.delete(path));
+    files.set(path, p);
+  }
+  return files.get(path);
+}
+
+/** The shipped `feint-llp` rule base of a speed scenario. */
+export const llpPath = (speeds) => `policies/llp-${speeds}.json`;
+/** The shipped `feint-front` of one case (goal and input set 1–3). */
+export const frontPath = (speeds, goal, input) => `policies/fronts/front-${speeds}-g${goal}-i${input}.json`;
+
+export const shippedLlp = (speeds) => shippedText(llpPath(speeds));
+export const shippedFront = (speeds, goal, input) => shippedText(frontPath(speeds, goal, input));
