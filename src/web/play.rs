@@ -23,7 +23,8 @@ pub const ROW_LEN: usize = 9;
 
 /// The names of a row's columns, as the page reads them (`www/lib/core.js` builds its
 /// `ROW` layout from them, so no JS file counts columns).
-pub const ROW_COLUMNS: [&str; ROW_LEN] = ["t", "xI", "yI", "hI", "xD", "yD", "hD", "goal", "belief"];
+pub const ROW_COLUMNS: [&str; ROW_LEN] =
+    ["t", "xI", "yI", "hI", "xD", "yD", "hD", "goal", "belief"];
 
 fn case(llp_json: &str, goal: u32) -> Result<Case, JsError> {
     let llp = RuleBaseFile::parse(llp_json).map_err(js_error)?;
