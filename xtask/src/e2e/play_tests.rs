@@ -177,7 +177,7 @@ fn workspace_root() -> PathBuf {
 /// `feint <args> --json` natively (building the binary if needed), parsed.
 fn native_json(args: &[&str]) -> Result<Value> {
     let root = workspace_root();
-    let bin = root.join("target/release/feint");
+    let bin = crate::wasm::target_dir(&root).join("release/feint");
     if !bin.is_file() {
         let ok = Command::new(env!("CARGO"))
             .current_dir(&root)
