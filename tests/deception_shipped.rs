@@ -6,8 +6,7 @@ use std::process::Command;
 
 use feint::deception::front::FrontFile;
 use feint::deception::{play, Case, InputSet, InvaderHlp};
-use feint::experiment::evolve::case_for;
-use feint::game::{Outcome, Speeds};
+use feint::game::{Goal, Outcome, Speeds};
 use feint::learn::file::RuleBaseFile;
 
 fn root() -> &'static str {
@@ -35,8 +34,8 @@ fn front(s: Speeds, g: u8, i: u8) -> FrontFile {
 fn each_front(mut f: impl FnMut(Speeds, u8, u8, &Case, &FrontFile)) {
     for s in Speeds::ALL {
         let rb = llp(s);
-        for g in 1..=3u8 {
-            let case = case_for(&rb, g).expect("case");
+        for goal in Goal::ALL {
+            let (g, case) = (goal.number(), Case::from_rule_base(&rb, goal));
             for i in 1..=3u8 {
                 f(s, g, i, &case, &front(s, g, i));
             }
@@ -89,9 +88,9 @@ fn lanes_replay_every_shipped_member_as_the_scalar_game() {
 fn non_deceptive_invader_is_always_captured() {
     for s in Speeds::ALL {
         let f = llp(s);
-        for g in 1..=3 {
+        for g in Goal::ALL {
             let r = play(
-                &case_for(&f, g).expect("case"),
+                &Case::from_rule_base(&f, g),
                 &InvaderHlp::NonDeceptive,
                 false,
             );
@@ -373,7 +372,7 @@ fn repro_quick_writes_the_report() {
 #[test]
 fn committed_report_is_current() {
     let out = format!("{}/repro-shipped", env!("CARGO_TARGET_TMPDIR"));
-    let _ = std::fs::remove_dir_all(&out);
+    std::fs::remove_dir_all(&out).ok();
     let o = feint(&["repro", "--use-shipped-fronts", "--out", &out]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let committed = std::path::Path::new(root()).join("docs/repro");
@@ -405,20 +404,20 @@ fn committed_report_is_current() {
 
 #[test]
 fn evolve_is_identical_on_one_and_many_threads() {
-    use feint::deception::front::EvolveSettings;
+    use feint::deception::settings::EvolveSettings;
     use feint::experiment::evolve::EvolveState;
     use feint::moo::Parallel;
     let f = llp(Speeds::SuperiorInvader);
     let settings = EvolveSettings {
-        speeds: Speeds::SuperiorInvader,
-        goal: 1,
-        input: 3,
         pop: 30,
         gens: 5,
-        crossover: 0.8,
-        mutation: 0.2,
         seed: 42,
-        llp: "test".into(),
+        ..EvolveSettings::paper(
+            Speeds::SuperiorInvader,
+            Goal::ALL[0],
+            InputSet::Three,
+            "test".into(),
+        )
     };
     let run = |threads: usize| {
         let pool = rayon::ThreadPoolBuilder::new()
@@ -429,8 +428,7 @@ fn evolve_is_identical_on_one_and_many_threads() {
             let mut st = EvolveState::new(settings.clone()).expect("state");
             let p = st.problem(&f).expect("problem");
             while !st.is_done() {
-                st.nsga.next_generation(&Parallel(&p)).expect("generation");
-                st.record();
+                st.step(&Parallel(&p)).expect("generation");
             }
             let ff = st.front_file();
             (ff.members, ff.hypervolume)

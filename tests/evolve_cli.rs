@@ -13,7 +13,7 @@ fn feint() -> Command {
 
 fn dir(name: &str) -> PathBuf {
     let d = Path::new(env!("CARGO_TARGET_TMPDIR")).join(name);
-    let _ = std::fs::remove_dir_all(&d);
+    std::fs::remove_dir_all(&d).ok();
     std::fs::create_dir_all(&d).expect("tmp dir");
     d
 }
@@ -82,8 +82,8 @@ fn killed_run_resumes_to_the_same_front() {
     while !ckpt.exists() && t.elapsed() < Duration::from_secs(60) {
         std::thread::sleep(Duration::from_millis(5));
     }
-    let _ = child.kill();
-    let _ = child.wait();
+    child.kill().ok();
+    child.wait().ok();
     assert!(ckpt.exists(), "a checkpoint was written");
     if !out.exists() {
         let resumed = run_to_end(&out, &["--resume"]);
@@ -152,4 +152,35 @@ fn bad_flags_and_files_give_clear_errors() {
         String::from_utf8_lossy(&o.stderr)
     );
     assert!(!d.join("f.json").exists());
+}
+
+#[test]
+fn runs_too_large_to_hold_are_refused_before_allocating() {
+    let d = dir("evolve-huge");
+    let out = d.join("f.json");
+    let o = feint()
+        .args([
+            "evolve", "--speeds", "equal", "--goal", "1", "--input", "1", "--pop", "100000000",
+            "--policies",
+        ])
+        .arg(policies())
+        .arg("--out")
+        .arg(&out)
+        .output()
+        .expect("run");
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(1), "{err}");
+    assert_eq!(
+        err.trim_end(),
+        "feint: population must be from 4 to 20000, got 100000000"
+    );
+    assert!(!out.exists() && !d.join("f.json.ckpt").exists());
+    let o = feint()
+        .args(["moo-bench", "--problem", "zdt1", "--pop", "100000000"])
+        .output()
+        .expect("run");
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(1), "{err}");
+    assert_eq!(err.lines().count(), 1, "{err}");
+    assert!(err.contains("GB of genes, more than the"), "{err}");
 }

@@ -4,6 +4,7 @@
 use feint::experiment::capture::{capture_cases, CAPTURE_TOLERANCE};
 use feint::game::{Outcome, Speeds};
 use feint::learn::file::RuleBaseFile;
+use feint::learn::FaclConfig;
 use proptest::prelude::*;
 
 fn shipped(s: Speeds) -> String {
@@ -20,7 +21,7 @@ fn shipped_files_load_and_pass_the_capture_test() {
     for s in Speeds::ALL {
         let f = RuleBaseFile::parse(&shipped(s)).expect("shipped file parses");
         assert_eq!(f.speeds, s);
-        assert_eq!(f.epochs, 20_000);
+        assert_eq!(f.epochs, FaclConfig::paper().epochs);
         for c in capture_cases(&f) {
             assert_eq!(c.outcome, Outcome::Capture, "{s} G{}", c.goal);
             let d = c.distance_to_optimal.expect("optimal point");
@@ -114,7 +115,9 @@ proptest! {
 
     #[test]
     fn arbitrary_text_never_panics(s in ".{0,400}") {
-        let _ = RuleBaseFile::parse(&s);
+        // No text this short is a rule base; each is refused with a sentence.
+        let e = RuleBaseFile::parse(&s).unwrap_err();
+        prop_assert!(e.starts_with("rule-base file"), "{}", e);
     }
 
     #[test]

@@ -120,9 +120,7 @@ fn checkpoint_and_resume_equals_an_uninterrupted_run() {
 #[test]
 fn integer_checkpoint_resumes_exactly_too() {
     let p = Genes3 { n: 101 };
-    let config = Nsga2Config::paper()
-        .with_population(30)
-        .with_generations(12);
+    let config = Nsga2Config::integer_coded(30, 12, 0.8, 0.2);
     let mut full = Nsga2::new(config.clone(), p.space(), 2, 5).unwrap();
     full.run(&p).unwrap();
     let mut a = Nsga2::new(config, p.space(), 2, 5).unwrap();
@@ -174,7 +172,7 @@ fn ask_tell_equals_next_generation() {
 #[test]
 fn one_and_many_threads_give_identical_runs() {
     let p = Genes3 { n: 301 };
-    let config = Nsga2Config::paper().with_population(40).with_generations(8);
+    let config = Nsga2Config::integer_coded(40, 8, 0.8, 0.2);
     let run = |threads: usize| {
         let pool = rayon::ThreadPoolBuilder::new()
             .num_threads(threads)
@@ -242,9 +240,7 @@ fn zdt1_reaches_a_good_hypervolume() {
 fn duplicate_elimination_keeps_the_population_distinct() {
     let p = Genes3 { n: 40 };
     let mut on = Nsga2::new(
-        Nsga2Config::paper()
-            .with_population(60)
-            .with_generations(25),
+        Nsga2Config::integer_coded(60, 25, 0.8, 0.2),
         p.space(),
         2,
         8,
@@ -257,9 +253,7 @@ fn duplicate_elimination_keeps_the_population_distinct() {
             assert_ne!(pop.genome(i), pop.genome(j), "members {j} and {i}");
         }
     }
-    let mut config = Nsga2Config::paper()
-        .with_population(60)
-        .with_generations(25);
+    let mut config = Nsga2Config::integer_coded(60, 25, 0.8, 0.2);
     config.eliminate_duplicates = false;
     let mut off = Nsga2::new(config, p.space(), 2, 8).unwrap();
     off.run(&p).unwrap();
@@ -303,7 +297,7 @@ fn integer_genes_stay_in_bounds() {
     }
     // The full i32 range, where the span (2^32) does not fit a u32.
     let space = Space::uniform(20, i32::MIN, i32::MAX).unwrap();
-    let mut config = Nsga2Config::paper().with_population(20).with_generations(5);
+    let mut config = Nsga2Config::integer_coded(20, 5, 0.8, 0.2);
     config
         .mutations
         .push(Mutation::RandomResetting(RandomResetting {
@@ -365,21 +359,28 @@ fn insertion_mutation_moves_a_gene_between_positions() {
 #[test]
 fn configurations_are_validated_with_clear_messages() {
     let s = Space::uniform(10, 1u8, 3).unwrap();
-    let e = Nsga2::new(Nsga2Config::paper().with_population(2), s.clone(), 2, 0).unwrap_err();
+    let e = Nsga2::new(Nsga2Config::integer_coded(2, 400, 0.8, 0.2), s.clone(), 2, 0).unwrap_err();
     assert_eq!(e, "Nsga2Config: population must be >= 4, got 2");
     let e = Nsga2::new(Nsga2Config::real_coded(), s.clone(), 2, 0).unwrap_err();
     assert!(e.starts_with("Sbx: needs real (f64) genes"), "{e}");
-    let mut c = Nsga2Config::paper();
+    let mut c = Nsga2Config::integer_coded(1000, 400, 0.8, 0.2);
     c.crossover = Crossover::Uniform(UniformCrossover::new(1.5));
     assert!(Nsga2::new(c, s.clone(), 2, 0)
         .unwrap_err()
         .contains("prob must be in [0, 1], got 1.5"));
     let uneven = Space::new(vec![0u8, 0], vec![1, 2]).unwrap();
-    assert!(Nsga2::new(Nsga2Config::paper(), uneven, 2, 0)
+    assert!(Nsga2::new(Nsga2Config::integer_coded(1000, 400, 0.8, 0.2), uneven, 2, 0)
         .unwrap_err()
         .starts_with("InsertionMutation"));
-    assert!(Nsga2::new(Nsga2Config::paper().with_generations(0), s.clone(), 2, 0).is_err());
-    assert!(Nsga2::new(Nsga2Config::paper(), s, 0, 0).is_err());
+    assert!(Nsga2::new(Nsga2Config::integer_coded(1000, 0, 0.8, 0.2), s.clone(), 2, 0).is_err());
+    assert!(Nsga2::new(Nsga2Config::integer_coded(1000, 400, 0.8, 0.2), s.clone(), 0, 0).is_err());
+    // Runs too large to hold, or to count exactly, are refused before anything is allocated.
+    let huge = Nsga2Config::integer_coded(100_000_000, 400, 0.8, 0.2);
+    let e = Nsga2::new(huge, Space::uniform(2401, 1u8, 3).unwrap(), 2, 0).unwrap_err();
+    assert!(e.contains("GB of genes, more than the"), "{e}");
+    let long = Nsga2Config::integer_coded(100, usize::MAX / 2, 0.8, 0.2);
+    let e = Nsga2::new(long, s, 2, 0).unwrap_err();
+    assert!(e.contains("more than 2^53"), "{e}");
     assert!(Space::new(vec![3u8], vec![1])
         .unwrap_err()
         .contains("lower <= upper"));
@@ -392,7 +393,7 @@ fn configurations_are_validated_with_clear_messages() {
 #[test]
 fn tell_rejects_bad_objectives_and_keeps_the_batch() {
     let p = Genes3 { n: 8 };
-    let mut n = Nsga2::new(Nsga2Config::paper().with_population(6), p.space(), 2, 0).unwrap();
+    let mut n = Nsga2::new(Nsga2Config::integer_coded(6, 400, 0.8, 0.2), p.space(), 2, 0).unwrap();
     assert!(n.tell(vec![]).unwrap_err().contains("call ask first"));
     let xs = n.ask();
     assert!(n

@@ -57,7 +57,9 @@ fn check_boundary(b: &Boundary) {
             prop_assert_finite(&p);
         }
     }
-    let _ = b.paper_points(16).iter().all(finite);
+    for p in b.paper_points(16) {
+        prop_assert_finite(&p);
+    }
 }
 
 fn prop_assert_finite(p: &Point) {

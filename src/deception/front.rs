@@ -6,8 +6,8 @@
 
 use serde::{Deserialize, Serialize};
 
+use super::settings::EvolveSettings;
 use super::{InputSet, HLP_RULES, PENALTY};
-use crate::game::Speeds;
 
 pub const FORMAT: &str = "feint-front";
 pub const VERSION: u32 = 1;
@@ -20,23 +20,6 @@ pub struct Member {
     pub objectives: [f64; 2],
     /// Packed genes ([`pack_genes`]).
     pub genes: String,
-}
-
-/// The settings an evolve run used (everything needed to reproduce it).
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct EvolveSettings {
-    pub speeds: Speeds,
-    /// 1-based, as on the command line.
-    pub goal: u8,
-    pub input: u8,
-    pub pop: u32,
-    pub gens: u32,
-    pub crossover: f64,
-    pub mutation: f64,
-    pub seed: u64,
-    /// The LLP rule-base file's seed and weights the games used (for provenance).
-    pub llp: String,
 }
 
 /// A front file.
@@ -68,17 +51,9 @@ impl FrontFile {
     }
 
     pub fn validate(&self) -> Result<(), String> {
-        let s = &self.settings;
-        if !(1..=3).contains(&s.goal) {
-            return Err(format!(
-                "front file: goal must be 1, 2 or 3, got {}",
-                s.goal
-            ));
-        }
-        InputSet::from_number(s.input).map_err(|e| format!("front file: {e}"))?;
-        if s.pop < 4 || s.gens < 1 {
-            return Err("front file: pop must be >= 4 and gens >= 1".into());
-        }
+        self.settings
+            .validate()
+            .map_err(|e| format!("front file: {e}"))?;
         if self.members.is_empty() {
             return Err("front file: no members".into());
         }
@@ -106,7 +81,7 @@ impl FrontFile {
     }
 
     pub fn input_set(&self) -> InputSet {
-        InputSet::from_number(self.settings.input).unwrap_or(InputSet::One)
+        self.settings.input_set().unwrap_or(InputSet::One)
     }
 
     /// The genes of member `k`.

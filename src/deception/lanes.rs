@@ -565,7 +565,11 @@ mod tests {
         let scalar = play(None);
         assert!(scalar.iter().all(Option::is_some));
         let builds = Build::all_available();
-        assert!(builds.contains(&Build::Plain));
+        // The optimiser's build is the fastest available vector build.
+        assert_eq!(
+            Build::best(),
+            builds.iter().copied().find(|&b| b != Build::Plain)
+        );
         for b in builds {
             assert_eq!(play(Some(b)), scalar, "{}", b.name());
         }

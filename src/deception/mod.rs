@@ -11,13 +11,19 @@ pub mod explain;
 pub mod front;
 pub mod lanes;
 pub mod problem;
+pub mod settings;
+
+pub use problem::{deception_hypervolume, DECEPTION_REFERENCE};
 
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 
 use crate::belief::{Belief, DistanceDecrease};
 use crate::fuzzy::Grid;
-use crate::game::{bearing, dist, Distances, Game, Outcome, Point, Speeds, Start, FIELD, MAX_DIST};
+use crate::game::{
+    bearing, dist, Distances, Game, Goal, Outcome, Point, Speeds, Start, FIELD, MAX_DIST,
+};
+use crate::learn::file::RuleBaseFile;
 use crate::policy::{FuzzyController, Steer};
 
 /// Triangles per HLP input (SPEC §2: K = 7).
@@ -161,6 +167,20 @@ pub struct Case {
     pub true_goal: usize,
     pub invader_llp: FuzzyController,
     pub defender_llp: FuzzyController,
+}
+
+impl Case {
+    /// The case of true goal `goal` in the speed scenario of `llp`, with both of its
+    /// trained controllers.
+    pub fn from_rule_base(llp: &RuleBaseFile, goal: Goal) -> Case {
+        let (invader_llp, defender_llp) = llp.controllers();
+        Case {
+            speeds: llp.speeds,
+            true_goal: goal.index(),
+            invader_llp,
+            defender_llp,
+        }
+    }
 }
 
 /// One recorded step: `[t, xI, yI, headingI, xD, yD, headingD, invader_goal, defender_belief]`
@@ -383,7 +403,6 @@ fn row(g: &Game, invader_goal: usize, belief: usize) -> TrajectoryRow {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::policy::GreedyInvader;
 
     /// `step_goal` shares one measurement of the distances between the terminal rules, the
     /// belief and the next observation; this is the step without sharing, measured anew
@@ -463,11 +482,9 @@ mod tests {
             .contains("gene 7"));
     }
 
-    fn greedy_case(goal: usize) -> Case {
-        // Fuzzy controllers that reproduce greedy steering approximately are not needed
-        // here: zero consequents steer straight, enough to exercise the bookkeeping.
+    fn straight_case(goal: usize) -> Case {
+        // Zero consequents steer straight, enough to exercise the bookkeeping.
         let z = FuzzyController::new(vec![0.0; crate::policy::LLP_RULES]).expect("ctrl");
-        let _ = GreedyInvader;
         Case {
             speeds: Speeds::Equal,
             true_goal: goal,
@@ -484,7 +501,7 @@ mod tests {
             *g = 1 + (i % 3) as u8;
         }
         let h = InvaderHlp::fuzzy(InputSet::One, genes).expect("hlp");
-        let r = play(&greedy_case(1), &h, true);
+        let r = play(&straight_case(1), &h, true);
         let rows = &r.trajectory;
         let mut changes = 0;
         for w in rows[..rows.len() - 1].windows(2) {

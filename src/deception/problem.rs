@@ -3,7 +3,22 @@
 
 use super::{choose_fuzzy, play_with, Case, InputSet, HLP_RULES};
 use crate::fuzzy::Grid;
-use crate::moo::{Problem, Space};
+use crate::moo::{normalised_hypervolume, Problem, Space};
+
+/// The hypervolume reference point of the deception problem in `(f1, f2)`: 40 goal
+/// changes and `1/d` = 1 (docs/MODEL.md, "Evolving the HLP").
+pub const DECEPTION_REFERENCE: [f64; 2] = [40.0, 1.0];
+
+/// The deception problem's hypervolume: reference [`DECEPTION_REFERENCE`], normalised by
+/// its box `40 * 1`, the scale of the paper's Table 2.
+pub fn deception_hypervolume<P: AsRef<[f64]>>(points: &[P]) -> Result<f64, String> {
+    normalised_hypervolume(points, &DECEPTION_REFERENCE, &[0.0, 0.0])
+}
+
+/// The decision space: one gene in `{1, 2, 3}` per HLP rule.
+pub fn hlp_space() -> Result<Space<u8>, String> {
+    Space::uniform(HLP_RULES, 1, 3)
+}
 
 /// One case (speed scenario, true goal, LLPs) with one HLP input set.
 pub struct DeceptionProblem {
@@ -37,7 +52,7 @@ impl Problem for DeceptionProblem {
     type Gene = u8;
 
     fn space(&self) -> Space<u8> {
-        match Space::uniform(HLP_RULES, 1, 3) {
+        match hlp_space() {
             Ok(s) => s,
             Err(e) => panic!("DeceptionProblem::space: {e}"),
         }

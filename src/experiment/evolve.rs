@@ -1,31 +1,16 @@
-//! One evolve run of the deception problem (SPEC §7), shared by `feint evolve`,
-//! `feint repro` and the page: settings, the optimiser, the hypervolume history, and the
-//! final front as a [`FrontFile`].
+//! One evolve run of the deception problem (docs/MODEL.md, "Evolving the HLP"), shared by
+//! `feint evolve`, `feint repro` and the page: the optimiser, the hypervolume history, when
+//! to stop, and the final front as a [`FrontFile`]. The settings and their rules are
+//! [`crate::deception::settings`].
 
 use serde::{Deserialize, Serialize};
 
-use crate::deception::front::{pack_genes, EvolveSettings, FrontFile, Member, FORMAT, VERSION};
+use crate::deception::front::{pack_genes, FrontFile, Member, FORMAT, VERSION};
 use crate::deception::problem::DeceptionProblem;
-use crate::deception::{Case, InputSet, PENALTY};
+use crate::deception::settings::EvolveSettings;
+use crate::deception::{deception_hypervolume, Case, PENALTY};
 use crate::learn::file::RuleBaseFile;
-use crate::moo::{
-    deception_hypervolume, Crossover, InsertionMutation, Mutation, Nsga2, Nsga2Config, Population,
-    UniformCrossover,
-};
-
-/// The case a front belongs to, from the LLP file of its speed scenario.
-pub fn case_for(llp: &RuleBaseFile, goal: u8) -> Result<Case, String> {
-    if !(1..=3).contains(&goal) {
-        return Err(format!("goal must be 1, 2 or 3, got {goal}"));
-    }
-    let (invader_llp, defender_llp) = llp.controllers();
-    Ok(Case {
-        speeds: llp.speeds,
-        true_goal: (goal - 1) as usize,
-        invader_llp,
-        defender_llp,
-    })
-}
+use crate::moo::{Evaluator, Nsga2, Population};
 
 /// A short provenance string for the LLP file a run used.
 pub fn llp_provenance(llp: &RuleBaseFile) -> String {
@@ -39,17 +24,6 @@ pub fn llp_provenance(llp: &RuleBaseFile) -> String {
     )
 }
 
-/// The optimiser's configuration for the settings (the paper's operators, SPEC §7).
-pub fn nsga_config(s: &EvolveSettings) -> Nsga2Config {
-    Nsga2Config {
-        crossover: Crossover::Uniform(UniformCrossover::new(s.crossover)),
-        mutations: vec![Mutation::Insertion(InsertionMutation { prob: s.mutation })],
-        ..Nsga2Config::paper()
-            .with_population(s.pop as usize)
-            .with_generations(s.gens as usize)
-    }
-}
-
 /// A resumable run: everything a checkpoint needs.
 #[derive(Serialize, Deserialize)]
 pub struct EvolveState {
@@ -61,11 +35,11 @@ pub struct EvolveState {
 }
 
 impl EvolveState {
+    /// A run that has evaluated nothing yet; the settings must pass
+    /// [`EvolveSettings::validate`].
     pub fn new(settings: EvolveSettings) -> Result<Self, String> {
-        InputSet::from_number(settings.input)?;
-        let c = nsga_config(&settings);
-        let space = crate::moo::Space::uniform(crate::deception::HLP_RULES, 1u8, 3u8)?;
-        let nsga = Nsga2::new(c, space, 2, settings.seed)?;
+        settings.validate()?;
+        let nsga = Nsga2::new(settings.nsga_config(), crate::deception::problem::hlp_space()?, 2, settings.seed)?;
         Ok(EvolveState {
             settings,
             nsga,
@@ -74,18 +48,55 @@ impl EvolveState {
         })
     }
 
+    /// The deception problem of this run's case, with the LLPs of `llp`.
     pub fn problem(&self, llp: &RuleBaseFile) -> Result<DeceptionProblem, String> {
-        let input = InputSet::from_number(self.settings.input)?;
+        let input = self.settings.input_set()?;
         Ok(DeceptionProblem::new(
-            case_for(llp, self.settings.goal)?,
+            Case::from_rule_base(llp, self.settings.goal),
             input,
         ))
     }
 
-    /// Record the hypervolume of the generation just told.
-    pub fn record(&mut self) {
+    /// The genomes to evaluate next, row-major ([`crate::deception::HLP_RULES`] genes
+    /// each); asking again before telling returns the same genomes.
+    pub fn ask(&mut self) -> &[u8] {
+        self.nsga.ask_flat()
+    }
+
+    /// The objectives of the asked genomes (two per genome, same order), evaluated
+    /// elsewhere in `wall_s` seconds: completes the generation and records its
+    /// hypervolume and wall time.
+    pub fn tell(&mut self, objectives: &[f64], wall_s: f64) -> Result<(), String> {
+        self.nsga.tell_flat(objectives)?;
+        self.record(wall_s);
+        Ok(())
+    }
+
+    /// One generation evaluated by `eval`, its hypervolume recorded. The core reads no
+    /// clock: a driver that times the step adds the time with [`EvolveState::add_wall_s`].
+    pub fn step<E: Evaluator<Gene = u8>>(&mut self, eval: &E) -> Result<(), String> {
+        self.nsga.next_generation(eval)?;
+        self.record(0.0);
+        Ok(())
+    }
+
+    /// Adds `wall_s` seconds to the run's wall time (ignored unless finite and positive).
+    pub fn add_wall_s(&mut self, wall_s: f64) {
+        if wall_s.is_finite() && wall_s > 0.0 {
+            self.wall_s += wall_s;
+        }
+    }
+
+    /// The hypervolume of the generation just completed, and its wall time.
+    fn record(&mut self, wall_s: f64) {
         self.hypervolume
             .push(front_hypervolume(self.nsga.population()));
+        self.add_wall_s(wall_s);
+    }
+
+    /// Generations completed (the initial population is the first).
+    pub fn generation(&self) -> usize {
+        self.nsga.generation()
     }
 
     pub fn is_done(&self) -> bool {
@@ -103,6 +114,27 @@ impl EvolveState {
             wall_s: self.wall_s,
             members: front_members(self.nsga.population()),
         }
+    }
+}
+
+/// When a driver stops stepping a run.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Termination {
+    /// At the settings' generation budget: the run is complete.
+    Budget,
+    /// After `after` generations of this call, or at the budget if that comes first: the
+    /// state is left to be resumed.
+    Pause { after: u32 },
+}
+
+impl Termination {
+    /// Whether to stop once `this_call` generations were stepped in this call.
+    pub fn is_reached(self, st: &EvolveState, this_call: u32) -> bool {
+        st.is_done()
+            || match self {
+                Termination::Budget => false,
+                Termination::Pause { after } => this_call >= after,
+            }
     }
 }
 

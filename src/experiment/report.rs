@@ -4,7 +4,7 @@ use std::fmt::Write;
 
 use super::capture::CaptureCase;
 use super::paper;
-use super::svg::{Figure, Panel, DEFENDER, GOAL, INPUT_COLOURS, INVADER, MUTED, OPTIMAL};
+use super::svg::{Figure, Panel, DEFENDER, GOAL, INPUT_COLOURS, INVADER, OPTIMAL};
 use crate::deception::{DeceptionResult, PENALTY};
 use crate::game::{test_goals, Speeds, FIELD, GOAL_RADIUS};
 
@@ -161,7 +161,6 @@ pub fn fronts_figure(speeds: Speeds, fronts: &[[Vec<[f64; 2]>; 3]; 3]) -> String
             (INPUT_COLOURS[2], "Input 3"),
         ],
     );
-    let _ = MUTED;
     fig.finish()
 }
 
@@ -171,16 +170,16 @@ pub fn table2_md(hv: &[[[f64; 3]; 3]; 3]) -> String {
     for (si, speeds) in Speeds::ALL.iter().enumerate() {
         let p = paper::table2(*speeds);
         for g in 0..3 {
-            let _ = write!(s, "| {speeds} | G{} |", g + 1);
+            write!(s, "| {speeds} | G{} |", g + 1).ok();
             for i in 0..3 {
                 let ours = hv[si][g][i];
                 match p {
                     Some(t) => {
                         let mark = if ours >= t[g][i] { "**" } else { "" };
-                        let _ = write!(s, " {mark}{ours:.3}{mark} / {:.3} |", t[g][i]);
+                        write!(s, " {mark}{ours:.3}{mark} / {:.3} |", t[g][i]).ok();
                     }
                     None => {
-                        let _ = write!(s, " {ours:.3} / – |");
+                        write!(s, " {ours:.3} / – |").ok();
                     }
                 }
             }
@@ -196,7 +195,7 @@ pub fn table3_md(sel: &[[[Option<[f64; 2]>; 3]; 3]; 3]) -> String {
     for (si, speeds) in Speeds::ALL.iter().enumerate() {
         let p = paper::table3(*speeds);
         for i in 0..3 {
-            let _ = write!(s, "| {speeds} | Input {} |", i + 1);
+            write!(s, "| {speeds} | Input {} |", i + 1).ok();
             for g in 0..3 {
                 let ours = match sel[si][g][i] {
                     Some(o) if o[0] < PENALTY => format!("{}, {:.3}", o[0], o[1]),
@@ -205,7 +204,7 @@ pub fn table3_md(sel: &[[[Option<[f64; 2]>; 3]; 3]; 3]) -> String {
                 let theirs = p.map_or("–".to_string(), |t| {
                     format!("{}, {:.3}", t[g][i].0, t[g][i].1)
                 });
-                let _ = write!(s, " {ours} / {theirs} |");
+                write!(s, " {ours} / {theirs} |").ok();
             }
             s.push('\n');
         }

@@ -9,7 +9,6 @@ pub const DEFENDER: &str = "#0072B2";
 pub const GOAL: &str = "#009E73";
 pub const OPTIMAL: &str = "#CC79A7";
 pub const INPUT_COLOURS: [&str; 3] = ["#E69F00", "#56B4E9", "#000000"];
-pub const MUTED: &str = "#777777";
 
 /// A figure made of panels.
 pub struct Figure {
@@ -55,24 +54,24 @@ impl Figure {
 
     /// A panel with a frame, ticks, labels and a title.
     pub fn panel(&mut self, p: Panel, title: &str, xlabel: &str, ylabel: &str) -> Panel {
-        let _ = write!(
+        write!(
             self.body,
             r##"<rect x="{:.1}" y="{:.1}" width="{:.1}" height="{:.1}" fill="#fff" stroke="#333" stroke-width="1"/>"##,
             p.x, p.y, p.w, p.h
-        );
+        ).ok();
         for k in 0..=4 {
             let fx = p.xr.0 + (p.xr.1 - p.xr.0) * k as f64 / 4.0;
             let fy = p.yr.0 + (p.yr.1 - p.yr.0) * k as f64 / 4.0;
             let (x, y) = (p.px(fx), p.py(fy));
-            let _ = write!(
+            write!(
                 self.body,
                 r##"<line x1="{x:.1}" y1="{:.1}" x2="{x:.1}" y2="{:.1}" stroke="#333"/><text x="{x:.1}" y="{:.1}" font-size="10" text-anchor="middle">{}</text>"##,
                 p.y + p.h,
                 p.y + p.h + 4.0,
                 p.y + p.h + 15.0,
                 tick(fx)
-            );
-            let _ = write!(
+            ).ok();
+            write!(
                 self.body,
                 r##"<line x1="{:.1}" y1="{y:.1}" x2="{:.1}" y2="{y:.1}" stroke="#333"/><text x="{:.1}" y="{:.1}" font-size="10" text-anchor="end">{}</text>"##,
                 p.x - 4.0,
@@ -80,26 +79,26 @@ impl Figure {
                 p.x - 6.0,
                 y + 3.5,
                 tick(fy)
-            );
+            ).ok();
         }
         self.text(p.x + p.w / 2.0, p.y - 6.0, title, 12.0, "middle");
         self.text(p.x + p.w / 2.0, p.y + p.h + 30.0, xlabel, 11.0, "middle");
-        let _ = write!(
+        write!(
             self.body,
             r##"<text transform="translate({:.1},{:.1}) rotate(-90)" font-size="11" text-anchor="middle">{}</text>"##,
             p.x - 32.0,
             p.y + p.h / 2.0,
             esc(ylabel)
-        );
+        ).ok();
         p
     }
 
     pub fn text(&mut self, x: f64, y: f64, s: &str, size: f64, anchor: &str) {
-        let _ = write!(
+        write!(
             self.body,
             r##"<text x="{x:.1}" y="{y:.1}" font-size="{size}" text-anchor="{anchor}">{}</text>"##,
             esc(s)
-        );
+        ).ok();
     }
 
     /// A polyline in data coordinates.
@@ -116,21 +115,21 @@ impl Figure {
         }
         let mut d = String::new();
         for (k, &(x, y)) in pts.iter().enumerate() {
-            let _ = write!(
+            write!(
                 d,
                 "{}{:.2},{:.2}",
                 if k == 0 { "M" } else { "L" },
                 p.px(x),
                 p.py(y)
-            );
+            ).ok();
         }
         let dash = dash
             .map(|s| format!(r#" stroke-dasharray="{s}""#))
             .unwrap_or_default();
-        let _ = write!(
+        write!(
             self.body,
             r#"<path d="{d}" fill="none" stroke="{colour}" stroke-width="{width}"{dash}/>"#
-        );
+        ).ok();
     }
 
     /// A step plot (for goal indices over time).
@@ -168,18 +167,18 @@ impl Figure {
         } else {
             r / (p.xr.1 - p.xr.0) * p.w
         };
-        let _ = write!(
+        write!(
             self.body,
             r#"<circle cx="{:.2}" cy="{:.2}" r="{rp:.2}" fill="{fill}" stroke="{stroke}" stroke-width="1.2"/>"#,
             p.px(x),
             p.py(y)
-        );
+        ).ok();
     }
 
     /// A cross marker.
     pub fn cross(&mut self, p: &Panel, x: f64, y: f64, colour: &str) {
         let (cx, cy) = (p.px(x), p.py(y));
-        let _ = write!(
+        write!(
             self.body,
             r#"<path d="M{:.1},{:.1}L{:.1},{:.1}M{:.1},{:.1}L{:.1},{:.1}" stroke="{colour}" stroke-width="2"/>"#,
             cx - 5.0,
@@ -190,18 +189,18 @@ impl Figure {
             cy + 5.0,
             cx + 5.0,
             cy - 5.0
-        );
+        ).ok();
     }
 
     /// A legend row: a colour swatch and a label.
     pub fn legend(&mut self, x: f64, y: f64, items: &[(&str, &str)]) {
         let mut cx = x;
         for (colour, label) in items {
-            let _ = write!(
+            write!(
                 self.body,
                 r#"<rect x="{cx:.1}" y="{:.1}" width="14" height="4" fill="{colour}"/>"#,
                 y - 4.0
-            );
+            ).ok();
             self.text(cx + 18.0, y, label, 11.0, "start");
             cx += 26.0 + 6.5 * label.len() as f64;
         }

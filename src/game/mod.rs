@@ -98,6 +98,72 @@ impl std::fmt::Display for Speeds {
     }
 }
 
+/// One of the three test goals, numbered 1, 2 and 3 as in the paper (G1, G2, G3), on the
+/// command line, in files and in the page; [`Goal::index`] is its place in
+/// [`TEST_GOALS`]. [`Goal::from_number`] is the one check of a goal number; files
+/// (de)serialise the number.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
+#[serde(try_from = "u8", into = "u8")]
+pub struct Goal(u8);
+
+impl Goal {
+    pub const ALL: [Goal; 3] = [Goal(1), Goal(2), Goal(3)];
+
+    /// The goal numbered `n`: 1, 2 or 3.
+    pub fn from_number(n: u32) -> Result<Goal, String> {
+        match n {
+            1..=3 => Ok(Goal(n as u8)),
+            _ => Err(format!("goal must be 1, 2 or 3, got {n}")),
+        }
+    }
+
+    /// The goal written as its number (the command line's `--goal`).
+    pub fn parse(s: &str) -> Result<Goal, String> {
+        let n = s
+            .trim()
+            .parse::<u32>()
+            .map_err(|_| format!("goal must be 1, 2 or 3, got {s:?}"))?;
+        Goal::from_number(n)
+    }
+
+    /// The goal at `index` (0-based) of the three test goals.
+    pub fn from_index(index: usize) -> Result<Goal, String> {
+        match index {
+            0..=2 => Ok(Goal(index as u8 + 1)),
+            _ => Err(format!("goal index must be 0, 1 or 2, got {index}")),
+        }
+    }
+
+    /// 1, 2 or 3.
+    pub fn number(self) -> u8 {
+        self.0
+    }
+
+    /// 0, 1 or 2: the goal's place among the test goals.
+    pub fn index(self) -> usize {
+        usize::from(self.0 - 1)
+    }
+}
+
+impl TryFrom<u8> for Goal {
+    type Error = String;
+    fn try_from(n: u8) -> Result<Goal, String> {
+        Goal::from_number(u32::from(n))
+    }
+}
+
+impl From<Goal> for u8 {
+    fn from(g: Goal) -> u8 {
+        g.0
+    }
+}
+
+impl std::fmt::Display for Goal {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{}", self.0)
+    }
+}
+
 /// How a game ended.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]

@@ -269,10 +269,7 @@ mod tests {
 
     #[test]
     fn decay_ends_at_ten_percent() {
-        let c = FaclConfig {
-            epochs: 20_000,
-            ..FaclConfig::paper()
-        };
+        let c = FaclConfig::paper();
         assert_eq!(c.decay(0), 1.0);
         assert!((c.decay(c.epochs) - 0.1).abs() < 1e-15);
         // The per-epoch factor is 10^(log10(0.1)/epochs).

@@ -13,9 +13,6 @@
 
 use std::collections::BTreeMap;
 
-/// The reference point of the deception problem in `(f1, f2)` (SPEC §7).
-pub const DECEPTION_REFERENCE: [f64; 2] = [40.0, 1.0];
-
 /// The hypervolume of `points` with respect to `reference`.
 ///
 /// # Example
@@ -69,12 +66,6 @@ pub fn normalised_hypervolume<P: AsRef<[f64]>>(
         return Err(format!("normalised_hypervolume: the box from ideal to reference must have a positive finite volume, got {volume}"));
     }
     Ok(hypervolume(points, reference)? / volume)
-}
-
-/// The deception problem's hypervolume (SPEC §7): reference `(40, 1)` in `(f1, f2)`,
-/// normalised by `40 * 1`, the scale of the paper's Table 2.
-pub fn deception_hypervolume<P: AsRef<[f64]>>(points: &[P]) -> Result<f64, String> {
-    normalised_hypervolume(points, &DECEPTION_REFERENCE, &[0.0, 0.0])
 }
 
 /// Points `pts` (row-major, all strictly inside the reference box) in any dimension.

@@ -9,7 +9,7 @@
 //! - [`crowding`]: crowding distance, total (never NaN);
 //! - [`operators`]: crossover, mutation, selection;
 //! - [`nsga2`]: the configuration presets and the step-wise / ask–tell optimiser;
-//! - [`hypervolume`]: exact hypervolume, and the deception problem's normalisation;
+//! - [`hypervolume`]: exact hypervolume, and normalised by a box;
 //! - [`problems`]: ZDT1–3 and DTLZ2.
 //!
 //! Architecture Invariant: nothing here does I/O, reads a clock or uses a platform crate;
@@ -31,7 +31,7 @@
 //!     }
 //! }
 //!
-//! let config = Nsga2Config::paper().with_population(40).with_generations(10);
+//! let config = Nsga2Config::integer_coded(40, 10, 0.8, 0.2);
 //! let mut nsga = Nsga2::new(config, Toy.space(), Toy.n_obj(), 7).unwrap();
 //! // Ask/tell, as a worker pool would drive it:
 //! while !nsga.is_done() {
@@ -53,9 +53,7 @@ pub mod problems;
 pub mod sort;
 
 pub use crowding::crowding_distance;
-pub use hypervolume::{
-    deception_hypervolume, hypervolume, normalised_hypervolume, DECEPTION_REFERENCE,
-};
+pub use hypervolume::{hypervolume, normalised_hypervolume};
 pub use nsga2::{Nsga2, Nsga2Config};
 pub use operators::{
     Crossover, InsertionMutation, Mutation, PolynomialMutation, RandomResetting, Sbx, Tournament,

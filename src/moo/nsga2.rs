@@ -44,6 +44,15 @@ use crate::rng::{child_seed, rng_from_seed, Rng};
 /// duplicates are accepted (pymoo's `n_max_iterations`).
 const MAX_DEDUP_ROUNDS: usize = 100;
 
+/// The most bytes of genes a run may hold at once. A larger run is refused with a
+/// sentence before anything is allocated: asked for more memory than the machine has, the
+/// allocator would abort the process instead of returning an error.
+pub const MAX_GENE_BYTES: u128 = 16 << 30;
+
+/// The most evaluations a run may budget: counts up to 2^53 stay exact as `f64`, the
+/// number JavaScript reads them as.
+pub const MAX_EVALUATIONS: u128 = 1 << 53;
+
 /// The settings of a run.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Nsga2Config {
@@ -66,23 +75,28 @@ pub struct Nsga2Config {
 }
 
 impl Nsga2Config {
-    /// The paper's settings (SPEC §7): population 1000, 400 generations, uniform crossover
-    /// with probability 0.8 per mating (genes swapped with probability 0.5), insertion
-    /// mutation with probability 0.2 per child, binary tournament on (rank, crowding),
-    /// elitist survival.
+    /// The integer-coded NSGA-II of the deception problem (docs/MODEL.md, "Evolving the
+    /// HLP"): population and offspring `population`, a budget of `generations`, uniform
+    /// crossover with probability `crossover` per mating (genes swapped with probability
+    /// 0.5), insertion mutation with probability `mutation` per child, binary tournament
+    /// on (rank, crowding), elitist survival.
     ///
-    /// Duplicate elimination is on, which the paper does not state: without it about
-    /// 16% of the children (no crossover and no mutation: 0.2 * 0.8) are copies of a
-    /// parent and their evaluations are wasted. Set `eliminate_duplicates = false` for
-    /// the literal algorithm.
-    pub fn paper() -> Self {
+    /// Duplicate elimination is on, which the paper does not state: without it a child
+    /// that neither crossover nor mutation touched is a copy of a parent, and its
+    /// evaluation is wasted. Set `eliminate_duplicates = false` for the literal algorithm.
+    pub fn integer_coded(
+        population: usize,
+        generations: usize,
+        crossover: f64,
+        mutation: f64,
+    ) -> Self {
         Nsga2Config {
-            population: 1000,
-            offspring: 1000,
-            generations: 400,
+            population,
+            offspring: population,
+            generations,
             tournament: Tournament::RankAndCrowding,
-            crossover: Crossover::Uniform(UniformCrossover::new(0.8)),
-            mutations: vec![Mutation::Insertion(InsertionMutation { prob: 0.2 })],
+            crossover: Crossover::Uniform(UniformCrossover::new(crossover)),
+            mutations: vec![Mutation::Insertion(InsertionMutation { prob: mutation })],
             eliminate_duplicates: true,
         }
     }
@@ -140,6 +154,29 @@ impl Nsga2Config {
         }
         if self.generations < 1 {
             return Err("Nsga2Config: generations must be >= 1 (the initial population is generation 1), got 0".into());
+        }
+        // Held at once: the population and the offspring, and as much again for the next
+        // population and the spare batch.
+        let genes = 2 * (self.population as u128 + self.offspring as u128) * space.n_var() as u128;
+        let bytes = genes * std::mem::size_of::<G>() as u128;
+        let limit = MAX_GENE_BYTES.min(isize::MAX as u128);
+        if bytes > limit {
+            return Err(format!(
+                "Nsga2Config: population {} and offspring {} of {} genes need {:.1} GB of genes, more than the {:.1} GB a run may hold",
+                self.population,
+                self.offspring,
+                space.n_var(),
+                bytes as f64 / 1e9,
+                limit as f64 / 1e9
+            ));
+        }
+        let evaluations = self.population as u128
+            + self.offspring as u128 * (self.generations as u128 - 1);
+        if evaluations > MAX_EVALUATIONS {
+            return Err(format!(
+                "Nsga2Config: population {} over {} generations is {evaluations} evaluations, more than 2^53 (counted exactly)",
+                self.population, self.generations
+            ));
         }
         self.crossover.validate::<G>()?;
         for m in &self.mutations {

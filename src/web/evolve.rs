@@ -17,24 +17,19 @@ use serde_json::Value;
 use wasm_bindgen::prelude::*;
 
 use super::{install_panic_hook, js_error, to_js};
-use crate::deception::front::{pack_genes, unpack_genes, EvolveSettings, FrontFile, Member};
+use crate::deception::front::{pack_genes, unpack_genes, FrontFile, Member};
 use crate::deception::problem::DeceptionProblem;
-use crate::deception::{InputSet, HLP_RULES};
+use crate::deception::settings::EvolveSettings;
+use crate::deception::{Case, InputSet, HLP_RULES};
 use crate::experiment::bench::{bench_workload, BenchWorkload};
-use crate::experiment::evolve::{case_for, front_members, llp_provenance, EvolveState};
-use crate::game::Speeds;
+use crate::experiment::evolve::{front_members, llp_provenance, EvolveState};
+use crate::game::{Goal, Speeds};
 use crate::learn::file::RuleBaseFile;
 
 /// Genes per genome (the HLP's rule count); `www/evolve/pool.js` (`GENES`) slices by it.
 pub const GENES: usize = HLP_RULES;
 /// Objectives per genome (`[m, 1/d]`).
 pub const OBJECTIVES: usize = 2;
-
-/// The largest population the page accepts: 20,000 genomes are 48 MB of genes per
-/// generation, about what a browser tab can hold twice.
-const MAX_POP: u32 = 20_000;
-/// The largest number of generations the page accepts.
-const MAX_GENS: u32 = 100_000;
 
 /// The `format` of the page's checkpoint text.
 const CHECKPOINT_FORMAT: &str = "feint-evolve-web";
@@ -76,7 +71,8 @@ impl WebEvaluator {
     pub fn new(llp_json: &str, goal: u8, input: u8) -> Result<WebEvaluator, JsError> {
         install_panic_hook();
         let llp = parse_llp(llp_json, None)?;
-        let case = case_for(&llp, goal).map_err(js_error)?;
+        let goal = Goal::from_number(u32::from(goal)).map_err(js_error)?;
+        let case = Case::from_rule_base(&llp, goal);
         let input = InputSet::from_number(input).map_err(js_error)?;
         Ok(WebEvaluator {
             problem: DeceptionProblem::new(case, input),
@@ -193,27 +189,7 @@ impl WebEvolve {
         install_panic_hook();
         let speeds = Speeds::parse(speeds).map_err(js_error)?;
         let llp = parse_llp(llp_json, Some(speeds))?;
-        if !(1..=3).contains(&goal) {
-            return Err(js_error(format!("goal must be 1, 2 or 3, got {goal}")));
-        }
-        InputSet::from_number(input).map_err(js_error)?;
-        if !(4..=MAX_POP).contains(&pop) {
-            return Err(js_error(format!(
-                "population must be from 4 to {MAX_POP}, got {pop}"
-            )));
-        }
-        if !(1..=MAX_GENS).contains(&gens) {
-            return Err(js_error(format!(
-                "generations must be from 1 to {MAX_GENS}, got {gens}"
-            )));
-        }
-        for (name, p) in [("crossover", crossover), ("mutation", mutation)] {
-            if !(p.is_finite() && (0.0..=1.0).contains(&p)) {
-                return Err(js_error(format!(
-                    "{name} probability must be in [0, 1], got {p}"
-                )));
-            }
-        }
+        let goal = Goal::from_number(u32::from(goal)).map_err(js_error)?;
         let settings = EvolveSettings {
             speeds,
             goal,
@@ -249,18 +225,13 @@ impl WebEvolve {
     /// The genomes to evaluate next, row-major ([`GENES`] each). Asking again before
     /// telling returns the same genomes.
     pub fn ask(&mut self) -> Vec<u8> {
-        self.state.nsga.ask_flat().to_vec()
+        self.state.ask().to_vec()
     }
 
     /// The objectives of the asked genomes ([`OBJECTIVES`] each, same order); completes
     /// the generation, records its hypervolume and adds `wall_s` to the run's wall time.
     pub fn tell(&mut self, objectives: &[f64], wall_s: f64) -> Result<(), JsError> {
-        self.state.nsga.tell_flat(objectives).map_err(js_error)?;
-        self.state.record();
-        if wall_s.is_finite() && wall_s > 0.0 {
-            self.state.wall_s += wall_s;
-        }
-        Ok(())
+        self.state.tell(objectives, wall_s).map_err(js_error)
     }
 
     /// Completed generations (the initial population is the first).
@@ -303,21 +274,14 @@ impl WebEvolve {
         members_to_js(&front_members(self.state.nsga.population()))
     }
 
-    /// The settings as `{speeds, goal, input, pop, gens, crossover, mutation, seed, llp}`
-    /// (`seed` is a string: a u64 does not fit a JS number).
+    /// The settings as `feint-front` writes them, `{speeds, goal, input, pop, gens,
+    /// crossover, mutation, seed, llp}`, except that `seed` is a string: a u64 does not fit
+    /// a JS number.
     pub fn settings(&self) -> Result<JsValue, JsError> {
         let s = &self.state.settings;
-        to_js(&serde_json::json!({
-            "speeds": s.speeds.name(),
-            "goal": s.goal,
-            "input": s.input,
-            "pop": s.pop,
-            "gens": s.gens,
-            "crossover": s.crossover,
-            "mutation": s.mutation,
-            "seed": s.seed.to_string(),
-            "llp": s.llp,
-        }))
+        let mut v = serde_json::to_value(s).map_err(|e| js_error(format!("settings: {e}")))?;
+        v["seed"] = Value::String(s.seed.to_string());
+        to_js(&v)
     }
 
     /// The front so far as a `feint-front` file (what `feint evolve` writes at the end).
@@ -359,7 +323,7 @@ impl WebBench {
         let workload = match llp_json {
             Some(text) => {
                 let llp = parse_llp(&text, Some(Speeds::Equal))?;
-                BenchWorkload::with_llps(case_for(&llp, 1).map_err(js_error)?)
+                BenchWorkload::with_llps(Case::from_rule_base(&llp, Goal::ALL[0]))
             }
             None => BenchWorkload::new(),
         };

@@ -15,6 +15,7 @@ pub mod evolve;
 pub mod train;
 // Watch and play modes (issue 5; www/play/).
 pub mod play;
+mod rules;
 
 use std::sync::Once;
 
@@ -24,7 +25,7 @@ use wasm_bindgen::prelude::*;
 use crate::belief::{Belief, DistanceDecrease};
 use crate::deception::{Case, DeceptionGame};
 use crate::game::{
-    Game, Speeds, Start, CAPTURE_RADIUS, DT, FIELD, GOAL_RADIUS, MAX_STEER, MAX_STEPS, WHEELBASE,
+    Game, Goal, Speeds, Start, CAPTURE_RADIUS, DT, FIELD, GOAL_RADIUS, MAX_STEER, MAX_STEPS, WHEELBASE,
 };
 use crate::learn::file::RuleBaseFile;
 use crate::policy::{GreedyDefender, GreedyInvader, Steer};
@@ -117,12 +118,8 @@ impl WebGame {
     pub fn new(speeds: &str, goal: u32) -> Result<WebGame, JsError> {
         install_panic_hook();
         let speeds = Speeds::parse(speeds).map_err(|e| js_error(format!("WebGame: {e}")))?;
-        if !(1..=3).contains(&goal) {
-            return Err(js_error(format!(
-                "WebGame: goal must be 1, 2 or 3, got {goal}"
-            )));
-        }
-        let start = Start::test(goal as usize - 1);
+        let goal = Goal::from_number(goal).map_err(|e| js_error(format!("WebGame: {e}")))?;
+        let start = Start::test(goal.index());
         let mut g = WebGame {
             driver: Driver::Baseline {
                 game: Game::new(speeds, &start),

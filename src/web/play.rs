@@ -14,7 +14,7 @@ use wasm_bindgen::prelude::*;
 use super::{install_panic_hook, js_error, to_js};
 use crate::deception::front::{unpack_genes, FrontFile, Member};
 use crate::deception::{play, Case, DeceptionGame, InputSet, InvaderHlp};
-use crate::experiment::evolve::case_for;
+use crate::game::Goal;
 use crate::learn::file::RuleBaseFile;
 
 /// Values per trajectory row: `[t, xI, yI, headingI, xD, yD, headingD, invaderGoal,
@@ -23,10 +23,8 @@ pub const ROW_LEN: usize = 9;
 
 fn case(llp_json: &str, goal: u32) -> Result<Case, JsError> {
     let llp = RuleBaseFile::parse(llp_json).map_err(js_error)?;
-    if !(1..=3).contains(&goal) {
-        return Err(js_error(format!("goal must be 1, 2 or 3, got {goal}")));
-    }
-    case_for(&llp, goal as u8).map_err(js_error)
+    let goal = Goal::from_number(goal).map_err(js_error)?;
+    Ok(Case::from_rule_base(&llp, goal))
 }
 
 /// The invader of the page's `input` convention: 0 non-deceptive, 1–3 an HLP over that

@@ -28,6 +28,7 @@
 
 import { drawFront, drawLines, hit, COLORS, grouped } from './charts.js';
 import { startTrainPanel } from './train.js';
+import init, { runRules } from '../pkg/feint.js';
 
 const KEYS = {
   checkpoint: 'feint.evolve.v1.checkpoint',
@@ -39,7 +40,11 @@ const KEYS = {
 // How many earlier fronts fade behind the current one.
 const HISTORY = 8;
 
-const PAPER = { pop: 1000, gens: 400, crossover: 0.8, mutation: 0.2 };
+// The paper's preset and the bounds of a run, from the core (runRules, src/web/rules.rs).
+async function rules() {
+  await init();
+  return runRules();
+}
 
 const $ = (id) => {
   const el = document.getElementById(id);
@@ -448,7 +453,7 @@ function start() {
     el.seed.value = String(s.seed);
   }
 
-  function readForm() {
+  function readForm({ limits }) {
     const int = (input, name, lo, hi) => {
       const v = Number(input.value);
       if (!Number.isInteger(v) || v < lo || v > hi) throw new Error(`${name} must be a whole number from ${lo} to ${hi}.`);
@@ -456,7 +461,8 @@ function start() {
     };
     const prob = (input, name) => {
       const v = Number(input.value);
-      if (input.value.trim() === '' || !(v >= 0 && v <= 1)) throw new Error(`${name} must be a probability from 0 to 1.`);
+      const { min, max } = limits.probability;
+      if (input.value.trim() === '' || !(v >= min && v <= max)) throw new Error(`${name} must be a probability from ${min} to ${max}.`);
       return v;
     };
     const seed = el.seed.value.trim();
@@ -465,8 +471,8 @@ function start() {
       speeds: el.speeds.value,
       goal: Number(el.goal.value),
       input: Number(el.input.value),
-      pop: int(el.pop, 'Population', 4, 20000),
-      gens: int(el.gens, 'Generations', 1, 100000),
+      pop: int(el.pop, 'Population', limits.pop.min, limits.pop.max),
+      gens: int(el.gens, 'Generations', limits.gens.min, limits.gens.max),
       crossover: prob(el.crossover, 'Crossover probability'),
       mutation: prob(el.mutation, 'Mutation probability'),
       seed,
@@ -491,7 +497,7 @@ function start() {
     showError('');
     let settings;
     try {
-      settings = readForm();
+      settings = readForm(await rules());
     } catch (e) {
       showError(errorText(e));
       return;
@@ -591,12 +597,14 @@ function start() {
   el.pause.addEventListener('click', () => coordinator && coordinator.postMessage({ type: 'pause' }));
   el.resume.addEventListener('click', () => coordinator && coordinator.postMessage({ type: 'resume' }));
   el.stop.addEventListener('click', () => coordinator && coordinator.postMessage({ type: 'stop' }));
-  el.paper.addEventListener('click', () => {
-    el.pop.value = String(PAPER.pop);
-    el.gens.value = String(PAPER.gens);
-    el.crossover.value = String(PAPER.crossover);
-    el.mutation.value = String(PAPER.mutation);
-  });
+  el.paper.addEventListener('click', () =>
+    rules().then(({ paper }) => {
+      el.pop.value = String(paper.pop);
+      el.gens.value = String(paper.gens);
+      el.crossover.value = String(paper.crossover);
+      el.mutation.value = String(paper.mutation);
+    }, (e) => showError(errorText(e)))
+  );
   el.workers.addEventListener('change', () => {
     el.workers.value = String(workers());
     if (coordinator) coordinator.postMessage({ type: 'workers', n: workers() });

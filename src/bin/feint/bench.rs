@@ -7,12 +7,12 @@ use std::path::PathBuf;
 use std::time::Instant;
 
 use feint::deception::lanes::{vector_isa, Build, LANES};
+use feint::deception::Case;
 use feint::experiment::bench::{
     bench_workload, bench_workload_build, bench_workload_lanes, BenchResult, BenchWorkload, Part,
     StepInputs,
 };
-use feint::experiment::evolve::case_for;
-use feint::game::Speeds;
+use feint::game::{Goal, Speeds};
 
 use crate::policies::{load_front, load_llp, DEFAULT_POLICIES};
 
@@ -101,7 +101,7 @@ fn part_costs(w: &BenchWorkload, repeats: usize) -> Vec<(Part, f64)> {
 pub fn run(a: Args) -> Result<(), String> {
     // With the shipped LLPs when present (realistic games); otherwise pseudo-random ones.
     let w = match load_llp(&a.policies, Speeds::Equal) {
-        Ok(f) => BenchWorkload::with_llps(case_for(&f, 1)?),
+        Ok(f) => BenchWorkload::with_llps(Case::from_rule_base(&f, Goal::ALL[0])),
         Err(_) => BenchWorkload::new(),
     };
     // The optimiser's engine (lanes) and one game at a time (the page, `feint play`),

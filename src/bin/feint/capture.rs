@@ -8,7 +8,7 @@ use rayon::prelude::*;
 use feint::experiment::capture::{capture_cases, worst_error, CaptureCase, CAPTURE_TOLERANCE};
 use feint::game::Speeds;
 use feint::learn::file::RuleBaseFile;
-use feint::learn::Trainer;
+use feint::learn::{FaclConfig, Trainer};
 
 use crate::io::write_atomic;
 use crate::policies::{load_llp, DEFAULT_POLICIES};
@@ -87,7 +87,7 @@ pub struct SweepArgs {
     /// Comma-separated seeds.
     #[arg(long, default_value = "1,2,3")]
     seeds: String,
-    #[arg(long, default_value_t = 20_000)]
+    #[arg(long, default_value_t = FaclConfig::paper().epochs)]
     epochs: u32,
     /// Write the best setting's rule-base file here.
     #[arg(long)]

@@ -5,9 +5,9 @@ use std::time::Instant;
 
 use indicatif::{ProgressBar, ProgressStyle};
 
-use feint::deception::front::EvolveSettings;
-use feint::experiment::evolve::{llp_provenance, EvolveState};
-use feint::game::Speeds;
+use feint::deception::settings::{EvolveSettings, Preset};
+use feint::experiment::evolve::{llp_provenance, EvolveState, Termination};
+use feint::game::{Goal, Speeds};
 use feint::learn::file::RuleBaseFile;
 use feint::moo::Parallel;
 
@@ -19,23 +19,24 @@ pub struct Args {
     #[arg(long, value_parser = Speeds::parse)]
     pub speeds: Speeds,
     /// The invader's true goal: 1, 2 or 3.
-    #[arg(long, value_parser = clap::value_parser!(u8).range(1..=3))]
-    pub goal: u8,
+    #[arg(long, value_parser = Goal::parse)]
+    pub goal: Goal,
     /// HLP input set: 1, 2 or 3.
     #[arg(long, value_parser = clap::value_parser!(u8).range(1..=3))]
     pub input: u8,
-    #[arg(long, default_value_t = 1000)]
+    /// Population (and offspring per generation).
+    #[arg(long, default_value_t = Preset::PAPER.pop)]
     pub pop: u32,
     /// Generations, the initial population counting as the first.
-    #[arg(long, default_value_t = 400)]
+    #[arg(long, default_value_t = Preset::PAPER.gens)]
     pub gens: u32,
     #[arg(long, default_value_t = 1)]
     pub seed: u64,
     /// Uniform-crossover probability per mating.
-    #[arg(long, default_value_t = 0.8)]
+    #[arg(long, default_value_t = Preset::PAPER.crossover)]
     pub crossover: f64,
     /// Insertion-mutation probability per child.
-    #[arg(long, default_value_t = 0.2)]
+    #[arg(long, default_value_t = Preset::PAPER.mutation)]
     pub mutation: f64,
     /// Folder with the LLP files (llp-<speeds>.json).
     #[arg(long, default_value = DEFAULT_POLICIES)]
@@ -49,11 +50,20 @@ pub struct Args {
     /// Do not write <out>.ckpt every generation (a killed run then cannot be resumed).
     #[arg(long)]
     pub no_checkpoint: bool,
-    /// Stop after this many generations of this invocation (for tests of --resume).
-    #[arg(long, hide = true)]
+    /// Stop after N generations of this invocation and keep the checkpoint, to continue
+    /// with --resume.
+    #[arg(long, value_name = "N")]
     pub stop_after: Option<u32>,
     #[arg(long)]
     pub quiet: bool,
+}
+
+impl Args {
+    /// When this invocation stops: at the budget, or paused after `--stop-after N`.
+    pub fn termination(&self) -> Termination {
+        self.stop_after
+            .map_or(Termination::Budget, |after| Termination::Pause { after })
+    }
 }
 
 pub fn checkpoint_path(out: &Path) -> PathBuf {
@@ -80,6 +90,7 @@ pub fn settings(a: &Args, llp: &RuleBaseFile) -> EvolveSettings {
 pub fn evolve(a: &Args, llp: &RuleBaseFile, pb: &ProgressBar) -> Result<EvolveState, String> {
     let ckpt = checkpoint_path(&a.out);
     let wanted = settings(a, llp);
+    wanted.validate()?;
     let mut st = if a.resume && ckpt.exists() {
         let st: EvolveState = serde_json::from_str(&read_text(&ckpt)?)
             .map_err(|e| format!("{}: not a valid checkpoint ({e})", ckpt.display()))?;
@@ -98,14 +109,14 @@ pub fn evolve(a: &Args, llp: &RuleBaseFile, pb: &ProgressBar) -> Result<EvolveSt
     let eval = Parallel(&problem);
     pb.set_length(a.gens as u64);
     pb.set_position(st.hypervolume.len() as u64);
+    let termination = a.termination();
     let mut this_run = 0;
-    while !st.is_done() {
+    while !termination.is_reached(&st, this_run) {
         let t = Instant::now();
         let before = st.nsga.evaluations();
-        st.nsga.next_generation(&eval)?;
-        st.record();
+        st.step(&eval)?;
         let dt = t.elapsed().as_secs_f64();
-        st.wall_s += dt;
+        st.add_wall_s(dt);
         if !a.no_checkpoint {
             write_atomic(
                 &ckpt,
@@ -123,9 +134,6 @@ pub fn evolve(a: &Args, llp: &RuleBaseFile, pb: &ProgressBar) -> Result<EvolveSt
             st.hypervolume.last().copied().unwrap_or(0.0)
         ));
         this_run += 1;
-        if a.stop_after.is_some_and(|n| this_run >= n) {
-            return Ok(st);
-        }
     }
     Ok(st)
 }
@@ -153,7 +161,7 @@ pub fn run(a: Args) -> Result<(), String> {
     }
     let f = st.front_file();
     write_atomic(&a.out, f.to_json().as_bytes())?;
-    let _ = std::fs::remove_file(checkpoint_path(&a.out));
+    std::fs::remove_file(checkpoint_path(&a.out)).ok();
     eprintln!(
         "{} evaluations in {:.1} s; front of {} members, normalised hypervolume {:.4}; wrote {}",
         f.evaluations,

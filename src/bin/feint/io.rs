@@ -30,7 +30,7 @@ pub fn write_atomic(path: &Path, contents: &[u8]) -> Result<(), String> {
             .map_err(|e| format!("cannot rename {} to {}: {e}", tmp.display(), path.display()))
     })();
     if result.is_err() {
-        let _ = std::fs::remove_file(&tmp);
+        std::fs::remove_file(&tmp).ok();
     }
     result
 }

@@ -5,9 +5,8 @@ use std::path::PathBuf;
 use feint::deception::explain::{explain, ControllerFiring};
 use feint::deception::front::FrontFile;
 use feint::deception::{play, Case, InputSet, InvaderHlp};
-use feint::experiment::evolve::case_for;
 use feint::experiment::select::select_members;
-use feint::game::Speeds;
+use feint::game::{Goal, Speeds};
 
 use crate::policies::{load_front, load_llp, DEFAULT_POLICIES};
 
@@ -17,8 +16,8 @@ pub struct GameArgs {
     #[arg(long, value_parser = Speeds::parse)]
     speeds: Speeds,
     /// The invader's true goal: 1, 2 or 3.
-    #[arg(long, value_parser = clap::value_parser!(u8).range(1..=3))]
-    goal: u8,
+    #[arg(long, value_parser = Goal::parse)]
+    goal: Goal,
     /// HLP input set: 1, 2 or 3 (with the shipped front of that case).
     #[arg(long, value_parser = clap::value_parser!(u8).range(1..=3), required_unless_present = "non_deceptive", conflicts_with = "non_deceptive")]
     input: Option<u8>,
@@ -35,14 +34,15 @@ pub struct GameArgs {
 impl GameArgs {
     fn case_and_hlp(&self) -> Result<(Case, InvaderHlp), String> {
         let llp = load_llp(&self.policies, self.speeds)?;
-        let case = case_for(&llp, self.goal)?;
+        let case = Case::from_rule_base(&llp, self.goal);
         let hlp = match self.input {
             None => InvaderHlp::NonDeceptive,
             Some(input) => {
-                let front = load_front(&self.policies, self.speeds, self.goal, input)?;
+                let goal = self.goal.number();
+                let front = load_front(&self.policies, self.speeds, goal, input)?;
                 let k = match self.member {
                     Some(k) => k,
-                    None => selected_member(&self.policies, self.speeds, self.goal, input)?,
+                    None => selected_member(&self.policies, self.speeds, goal, input)?,
                 };
                 InvaderHlp::fuzzy(InputSet::from_number(input)?, front.genes(k)?)?
             }
@@ -105,8 +105,8 @@ pub fn play_cmd(a: PlayArgs) -> Result<(), String> {
 pub struct FrontArgs {
     #[arg(long, value_parser = Speeds::parse)]
     speeds: Speeds,
-    #[arg(long, value_parser = clap::value_parser!(u8).range(1..=3))]
-    goal: u8,
+    #[arg(long, value_parser = Goal::parse)]
+    goal: Goal,
     #[arg(long, value_parser = clap::value_parser!(u8).range(1..=3))]
     input: u8,
     #[arg(long, default_value = DEFAULT_POLICIES)]
@@ -116,8 +116,9 @@ pub struct FrontArgs {
 }
 
 pub fn front_cmd(a: FrontArgs) -> Result<(), String> {
-    let f = load_front(&a.policies, a.speeds, a.goal, a.input)?;
-    let selected = selected_member(&a.policies, a.speeds, a.goal, a.input)?;
+    let goal = a.goal.number();
+    let f = load_front(&a.policies, a.speeds, goal, a.input)?;
+    let selected = selected_member(&a.policies, a.speeds, goal, a.input)?;
     let hv = f.hypervolume.last().copied().unwrap_or(0.0);
     if a.json {
         let objectives: Vec<[f64; 2]> = f.members.iter().map(|m| m.objectives).collect();

@@ -6,13 +6,13 @@ use std::time::Instant;
 use indicatif::ProgressBar;
 
 use feint::deception::front::{FrontFile, Member};
-use feint::deception::{play, InputSet, InvaderHlp, PENALTY};
+use feint::deception::settings::Preset;
+use feint::deception::{play, Case, InputSet, InvaderHlp, PENALTY};
 use feint::experiment::capture::{capture_cases, CaptureCase, CAPTURE_TOLERANCE};
-use feint::experiment::evolve::case_for;
 use feint::experiment::llp::play_single_goal;
 use feint::experiment::report;
 use feint::experiment::select::select_members;
-use feint::game::{Outcome, Speeds};
+use feint::game::{Goal, Outcome, Speeds};
 
 use crate::evolve::{evolve, Args as EvolveArgs};
 use crate::io::write_atomic;
@@ -32,10 +32,10 @@ pub struct Args {
     /// Report on the fronts in <policies>/fronts instead of evolving new ones.
     #[arg(long)]
     use_shipped_fronts: bool,
-    /// Override the population (default: 1000, or 24 with --quick).
+    /// Override the population (default: the paper's 1000, or 24 with --quick).
     #[arg(long)]
     pop: Option<u32>,
-    /// Override the generations (default: 400, or 6 with --quick).
+    /// Override the generations (default: the paper's 400, or 6 with --quick).
     #[arg(long)]
     gens: Option<u32>,
     #[arg(long, default_value_t = 1)]
@@ -51,7 +51,10 @@ pub fn run(a: Args) -> Result<(), String> {
     let (pop, gens) = match (a.quick, a.pop, a.gens) {
         (_, Some(p), Some(g)) => (p, g),
         (true, p, g) => (p.unwrap_or(24), g.unwrap_or(6)),
-        (false, p, g) => (p.unwrap_or(1000), g.unwrap_or(400)),
+        (false, p, g) => (
+            p.unwrap_or(Preset::PAPER.pop),
+            g.unwrap_or(Preset::PAPER.gens),
+        ),
     };
     let figs = a.out.join("figures");
     let llps = Speeds::ALL
@@ -84,7 +87,10 @@ pub fn run(a: Args) -> Result<(), String> {
     let mut non_deceptive = Vec::new();
     for f in &llps {
         let games: Vec<_> = (1..=3u8)
-            .map(|g| case_for(f, g).map(|c| (g, play(&c, &InvaderHlp::NonDeceptive, true))))
+            .map(|g| {
+                let c = Case::from_rule_base(f, Goal::try_from(g)?);
+                Ok::<_, String>((g, play(&c, &InvaderHlp::NonDeceptive, true)))
+            })
             .collect::<Result<_, _>>()?;
         let refs: Vec<(u8, &_)> = games.iter().map(|(g, r)| (*g, r)).collect();
         let name = format!("fig5-6-non-deceptive-{}.svg", f.speeds.name());
@@ -109,13 +115,13 @@ pub fn run(a: Args) -> Result<(), String> {
                     let out = front_path(&a.out, f.speeds, goal, input);
                     let ea = EvolveArgs {
                         speeds: f.speeds,
-                        goal,
+                        goal: Goal::try_from(goal)?,
                         input,
                         pop,
                         gens,
                         seed: a.seed,
-                        crossover: 0.8,
-                        mutation: 0.2,
+                        crossover: Preset::PAPER.crossover,
+                        mutation: Preset::PAPER.mutation,
                         policies: a.policies.clone(),
                         out: out.clone(),
                         resume: false,
@@ -126,7 +132,7 @@ pub fn run(a: Args) -> Result<(), String> {
                     let st = evolve(&ea, f, &pb)?;
                     let ff = st.front_file();
                     write_atomic(&out, ff.to_json().as_bytes())?;
-                    let _ = std::fs::remove_file(crate::evolve::checkpoint_path(&out));
+                    std::fs::remove_file(crate::evolve::checkpoint_path(&out)).ok();
                     eprintln!(
                         "{} G{goal} input {input}: HV {:.4}, {} members, {:.1} s",
                         f.speeds,
@@ -174,7 +180,7 @@ pub fn run(a: Args) -> Result<(), String> {
                 let front = &fronts[si][(goal - 1) as usize][(input - 1) as usize];
                 let k = selected_idx[si][(goal - 1) as usize][(input - 1) as usize];
                 let hlp = InvaderHlp::fuzzy(InputSet::from_number(input)?, front.genes(k)?)?;
-                games.push((goal, k, play(&case_for(f, goal)?, &hlp, true)));
+                games.push((goal, k, play(&Case::from_rule_base(f, Goal::try_from(goal)?), &hlp, true)));
             }
             let refs: Vec<(u8, &_)> = games.iter().map(|(g, _, r)| (*g, r)).collect();
             let name = format!("fig8-13-deceptive-{}-input{input}.svg", f.speeds.name());

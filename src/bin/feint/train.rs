@@ -16,7 +16,7 @@ pub struct Args {
     #[arg(long, value_parser = Speeds::parse)]
     pub speeds: Speeds,
     /// Training games.
-    #[arg(long, default_value_t = 20_000)]
+    #[arg(long, default_value_t = FaclConfig::paper().epochs)]
     pub epochs: u32,
     #[arg(long, default_value_t = 1)]
     pub seed: u64,
