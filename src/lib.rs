@@ -21,7 +21,7 @@ pub mod moo;
 pub mod optimal;
 pub mod policy;
 pub mod rng;
-// The playground's URL-hash view state (issue 5).
+// The playground's URL-hash view state.
 pub mod viewstate;
 
 #[cfg(target_arch = "wasm32")]

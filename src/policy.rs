@@ -10,7 +10,7 @@ use std::f64::consts::PI;
 use crate::fuzzy::{Firing, Grid};
 use crate::game::{clip_steer, MAX_DIST};
 
-/// Number of triangles per LLP input (SPEC §2: K = 5, 625 rules).
+/// Number of triangles per LLP input (docs/MODEL.md, "Fuzzy inference": K = 5, 625 rules).
 pub const LLP_K: u32 = 5;
 /// Number of LLP rules.
 pub const LLP_RULES: usize = 625;

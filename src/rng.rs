@@ -1,4 +1,4 @@
-//! The one portable, seeded generator of the core (SPEC §8).
+//! The one portable, seeded generator of the core (docs/MODEL.md, "Determinism").
 //!
 //! Every random choice in feint takes a `&mut Rng` that the caller made from a `u64` seed.
 //! `Pcg64Mcg` is value-stable across platforms and crate versions of `rand_pcg` 0.10, so a

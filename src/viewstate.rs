@@ -1,4 +1,4 @@
-//! The playground's view state in the URL hash (issue 5), version 1:
+//! The playground's view state in the URL hash, version 1:
 //! `#v=1&mode=watch&speeds=equal&goal=2&input=1&member=K&tier=4&seed=S&hide=controls,legend&show=optimal,rules`.
 //!
 //! [`parse`] is total: any string gives a valid [`ViewState`] and a list of notices, one

@@ -1,4 +1,4 @@
-//! Property tests of the game and the fuzzy core (issue 2): thousands of random cases.
+//! Property tests of the game and the fuzzy core: thousands of random cases.
 
 use feint::fuzzy::{Grid, Partition};
 use feint::game::{

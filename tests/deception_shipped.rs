@@ -1,4 +1,4 @@
-//! The shipped fronts (issue 4): they load, replaying a member reproduces its stored
+//! The shipped fronts: they load, replaying a member reproduces its stored
 //! objectives, the non-deceptive invader is captured in all nine cases, the CLI's JSON has
 //! the documented keys, and `feint repro --quick` writes the whole report.
 

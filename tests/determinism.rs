@@ -1,4 +1,5 @@
-//! SPEC §8: a seeded trajectory hashes to the same value natively and in wasm. This test
+//! A seeded trajectory hashes to the same value natively and in wasm (docs/MODEL.md,
+//! "Determinism"). This test
 //! pins the native hashes to `tests/golden/trajectory_hash.json`; `tests/wasm_determinism.rs`
 //! checks the same file in wasm, so both passing means the two targets agree bit for bit.
 //!

@@ -28,7 +28,7 @@ struct Case {
 }
 
 impl Case {
-    /// The capture radius the model accounts for (SPEC §5: only the superior invader's oval).
+    /// The capture radius the model accounts for (docs/MODEL.md, "Optimal strategy": only the superior invader's oval).
     fn rho_used(&self) -> f64 {
         match self.model {
             BoundaryModel::Spec if self.vd >= self.vi => 0.0,

@@ -1,4 +1,4 @@
-//! Hand-computed cases of the optimal strategy (SPEC §5) from the paper's test start.
+//! Hand-computed cases of the optimal strategy (docs/MODEL.md, "Optimal strategy") from the paper's test start.
 
 use feint::game::{test_goals, Speeds, Start, CAPTURE_RADIUS};
 use feint::optimal::{solve, solve_for, solve_for_with, solve_with, Boundary, BoundaryModel, Rect};

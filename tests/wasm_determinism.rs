@@ -1,4 +1,4 @@
-//! SPEC §8 in wasm: the seeded trajectory hashes computed by the wasm build (through the
+//! Determinism in wasm (docs/MODEL.md, "Determinism"): the seeded trajectory hashes computed by the wasm build (through the
 //! exported `trajectoryHash`) equal the native ones pinned in
 //! `tests/golden/trajectory_hash.json` (checked natively by `tests/determinism.rs`).
 //! Runs in Node: `cargo xtask test --only wasm`.

@@ -1,4 +1,4 @@
-//! The defender's belief about the invader's true goal (its higher-level policy, SPEC §4).
+//! The defender's belief about the invader's true goal (its higher-level policy, docs/MODEL.md, "Belief").
 //!
 //! Belief models sit behind [`Belief`] so other defenders (an optimal-strategy defender,
 //! smarter belief functions) can be swapped in without touching the game loop.

@@ -1,5 +1,5 @@
 //! Which fuzzy rules fire in each controller at one instant of a deception game: the
-//! playground's "rules firing" overlay (issue 5) and anyone asking "why did it turn?".
+//! playground's "rules firing" overlay and anyone asking "why did it turn?".
 //!
 //! An instant is a [`TrajectoryRow`] (what `feint play --json` prints and the page
 //! replays): the poses, the goal the invader heads for and the defender's belief. From it

@@ -6,8 +6,8 @@
 //! step, their state held lane by lane (structure of arrays), so each operation of the
 //! step runs on all lanes in one loop the compiler vectorises (AVX-512 or AVX2 when the
 //! CPU has them, chosen at run time). Elsewhere, wasm32 included, the optimiser plays one
-//! game at a time: the plain build of the lanes is slower than that (`feint bench` times
-//! every build). A lane whose game ends is refilled with the next chromosome, so the
+//! game at a time: without wide vectors the lane bookkeeping costs more than it saves
+//! (`feint bench` times every build). A lane whose game ends is refilled with the next chromosome, so the
 //! lanes stay busy.
 //!
 //! This is a second implementation of [`DeceptionGame::step_goal`] with the HLP's choice
@@ -110,8 +110,8 @@ pub fn play_rows(
 /// [`play_rows`] for the rows `next()` hands out, until it returns `None`: a lane that
 /// finishes a game asks for the next row, so threads sharing one `next` share the work to
 /// the end. It runs the best build this CPU has ([`Build::best`]), or one game at a time
-/// where there is none (the plain build is slower than one game at a time: about 0.7 x in
-/// `feint bench`'s "lanes builds" line on this project's machine).
+/// where there is none: without wide vectors, holding eight games lane by lane costs more
+/// than it saves (`feint bench`'s "lanes builds" line times every build).
 pub fn play_rows_from(
     case: &Case,
     input: InputSet,

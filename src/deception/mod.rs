@@ -1,4 +1,4 @@
-//! The deceptive invader: its higher-level policy (HLP) and the deception game (SPEC §6–7).
+//! The deceptive invader: its higher-level policy (HLP) and the deception game (docs/MODEL.md, "Higher-level policy" and "Evolving the HLP").
 //!
 //! The HLP is a 2401-rule zero-order Takagi–Sugeno system (4 inputs, K = 7) whose
 //! consequents are goal numbers in `{1, 2, 3}`; its weighted output in `[1, 3]` maps to a
@@ -26,14 +26,14 @@ use crate::game::{
 use crate::learn::file::RuleBaseFile;
 use crate::policy::{FuzzyController, Steer};
 
-/// Triangles per HLP input (SPEC §2: K = 7).
+/// Triangles per HLP input (docs/MODEL.md, "Fuzzy inference": K = 7).
 pub const HLP_K: u32 = 7;
 /// Number of HLP rules, the chromosome length.
 pub const HLP_RULES: usize = 2401;
-/// The penalty objectives after a capture or a timeout (SPEC §7).
+/// The penalty objectives after a capture or a timeout (docs/MODEL.md, "Evolving the HLP").
 pub const PENALTY: f64 = 1000.0;
 
-/// The three HLP input sets of SPEC §6, all about the true goal.
+/// The three HLP input sets, all about the true goal (docs/MODEL.md, "Higher-level policy").
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
 pub enum InputSet {
     /// `[X_IG, Y_IG, X_ID, Y_ID]`, offsets goal − invader and defender − invader.
@@ -100,7 +100,7 @@ impl InputSet {
     }
 }
 
-/// Map the HLP's weighted output in `[1, 3]` to a goal (0-based) by thirds (SPEC §2).
+/// Map the HLP's weighted output in `[1, 3]` to a goal (0-based) by thirds (docs/MODEL.md, "Fuzzy inference").
 #[inline]
 pub fn goal_from_output(u: f64) -> usize {
     if u < 5.0 / 3.0 {
@@ -196,13 +196,13 @@ pub struct DeceptionResult {
     pub goal_changes: u32,
     /// Invader–defender distance at the end.
     pub terminal_distance: f64,
-    /// `[f1, f2]` = `[m, 1/d]` after an invasion, `[1000, 1000]` otherwise (SPEC §7).
+    /// `[f1, f2]` = `[m, 1/d]` after an invasion, `[1000, 1000]` otherwise (docs/MODEL.md, "Evolving the HLP").
     pub objectives: [f64; 2],
     /// Filled when recording was asked for; the last row is the terminal state.
     pub trajectory: Vec<TrajectoryRow>,
 }
 
-/// The objectives of SPEC §7 for a finished game.
+/// The objectives of a finished game (docs/MODEL.md, "Evolving the HLP").
 pub fn objectives(outcome: Outcome, goal_changes: u32, terminal_distance: f64) -> [f64; 2] {
     if outcome == Outcome::Invasion {
         [goal_changes as f64, 1.0 / terminal_distance]

@@ -1,4 +1,4 @@
-//! The deception problem for the optimiser (SPEC §7): 2401 genes in `{1, 2, 3}`, two
+//! The deception problem for the optimiser (docs/MODEL.md, "Evolving the HLP"): 2401 genes in `{1, 2, 3}`, two
 //! minimised objectives `[m, 1/d]`, one deterministic game per evaluation.
 
 use super::{choose_fuzzy, play_with, Case, InputSet, HLP_RULES};
@@ -70,7 +70,8 @@ impl Problem for DeceptionProblem {
 
     /// [`super::lanes`]: several games per vector instruction where the CPU has AVX-512
     /// or AVX2, the same objectives bit for bit; one game at a time elsewhere, including
-    /// wasm32 (the lanes' plain build is about 0.7 x the scalar game natively, `feint bench`).
+    /// wasm32 (without wide vectors the lanes cost more than they save; `feint bench` times
+    /// both).
     fn evaluate_rows(
         &self,
         genomes: &[u8],

@@ -1,5 +1,5 @@
 //! Seeded reference games whose whole trajectory is hashed, for the native-versus-wasm
-//! determinism check (SPEC §8): the same seed must give the same hash on every target.
+//! determinism check (docs/MODEL.md, "Determinism"): the same seed must give the same hash on every target.
 
 use crate::game::{Game, Speeds, Start};
 use crate::policy::{FuzzyController, Steer, LLP_RULES};

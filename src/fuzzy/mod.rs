@@ -1,4 +1,4 @@
-//! Zero-order Takagi–Sugeno inference over triangular strong partitions (SPEC §2).
+//! Zero-order Takagi–Sugeno inference over triangular strong partitions (docs/MODEL.md, "Fuzzy inference").
 //!
 //! A [`Grid`] is the full rule grid over `n` inputs with `K` triangles each. Evaluation
 //! is sparse: with a strong partition at most two triangles of each input are non-zero, so
@@ -350,9 +350,10 @@ fn dot4_k<T: Consequent, const K: u32, const L: usize>(
 
 /// The weighted mean of eq. 2–3 for one evaluation (the scalar path of [`Grid::dot4`]):
 /// the same operations in the same order as [`dot4_sum_lanes`] (which the lanes use), with
-/// the prefix products hoisted and the consequents read as they are needed, which keeps
-/// the scalar path as fast as it was (the generic form measured about 15 % slower in the
-/// browser). `dot4_lanes_is_dot4` holds the two to the same bits.
+/// the prefix products hoisted and the consequents read as they are needed: one evaluation
+/// has no lanes to amortise the generic form's arrays over, and the browser's game steps
+/// one evaluation at a time (`cargo xtask bench-web` times it). `dot4_lanes_is_dot4`
+/// holds the two to the same bits.
 #[inline(always)]
 fn dot4_sum(m: &[[f64; 2]; 4], weight: impl Fn(usize, usize, usize, usize) -> f64) -> f64 {
     let mut num = 0.0;

@@ -1,4 +1,4 @@
-//! The game of guarding several territories (SPEC §1), as a Gymnasium-like environment.
+//! The game of guarding several territories (docs/MODEL.md, "The game"), as a Gymnasium-like environment.
 //!
 //! ## Action space
 //! Each agent's steering angle `theta`, continuous, clipped to `[-pi/4, pi/4]` (a NaN
@@ -286,7 +286,7 @@ impl Start {
         }
     }
 
-    /// A training start (SPEC §3): uniform positions and headings for both agents and one
+    /// A training start (docs/MODEL.md, "Lower-level policies"): uniform positions and headings for both agents and one
     /// uniformly placed goal, redrawn until the start is not already terminal.
     pub fn random(rng: &mut Rng) -> Start {
         loop {
@@ -482,7 +482,7 @@ impl Game {
         self.observe(invader_goal, defender_goal)
     }
 
-    /// Restart from a random training start drawn from `rng` (SPEC §3).
+    /// Restart from a random training start drawn from `rng` (docs/MODEL.md, "Lower-level policies").
     pub fn reset_random(&mut self, rng: &mut Rng) -> Observation {
         let s = Start::random(rng);
         self.reset(&s, 0, 0)

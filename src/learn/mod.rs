@@ -1,4 +1,4 @@
-//! Fuzzy actor–critic learning (FACL) of both agents' lower-level policies (SPEC §3).
+//! Fuzzy actor–critic learning (FACL) of both agents' lower-level policies (docs/MODEL.md, "Lower-level policies").
 //!
 //! A [`Trainer`] owns both agents' actor and critic consequents over the 625-rule LLP
 //! partition and learns from one game per [`Trainer::run_epoch`] call. Loops, progress
@@ -8,13 +8,13 @@
 //! `u = Σ Φ w`, `u' = clip(u + N(0, σ))`, `δ = r + γ V(s') − V(s)` (`V(s') = 0` at a
 //! terminal state), critic `z_l += α δ Φ_l(s)`, actor `w_l += β δ ((u' − u)/σ) Φ_l(s)`.
 //!
-//! Choices where SPEC and paper are silent, written down:
+//! Choices where the paper is silent (docs/MODEL.md, "Lower-level policies"):
 //! - A timeout is a truncation, not a terminal state: `V(s')` is bootstrapped there
-//!   (the Gymnasium convention; SPEC §3 zeroes `V(s')` only at terminal states).
+//!   (the Gymnasium convention).
 //! - Both agents' updates use `δ` computed with the critic before this step's update,
-//!   and the actor update uses the clipped executed action `u'` (SPEC §3).
+//!   and the actor update uses the clipped executed action `u'`.
 //! - The learning rates of epoch `e` (0-based) are `rate0 · 0.1^(e / epochs)`, which is
-//!   the SPEC's per-epoch factor `10^(log10(0.1)/epochs)` applied `e` times, so the rate
+//!   the per-epoch factor `10^(log10(0.1)/epochs)` applied `e` times, so the rate
 //!   after the last epoch is exactly 10 % of the start.
 
 pub mod file;
@@ -26,7 +26,8 @@ use crate::game::{clip_steer, Action, Game, Outcome, RewardWeights, Speeds, Star
 use crate::policy::{llp_grid, FuzzyController, LLP_RULES};
 use crate::rng::{normal, rng_from_seed, Rng};
 
-/// FACL hyper-parameters; [`FaclConfig::paper`] is SPEC §3.
+/// FACL hyper-parameters; [`FaclConfig::paper`] is the paper's (docs/MODEL.md,
+/// "Lower-level policies").
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct FaclConfig {
     /// Discount factor γ.
@@ -97,7 +98,7 @@ pub struct ActorCritic {
 }
 
 impl ActorCritic {
-    /// Both start at zero (SPEC §3).
+    /// Both start at zero (docs/MODEL.md, "Lower-level policies").
     pub fn zeros() -> Self {
         ActorCritic {
             actor: vec![0.0; LLP_RULES],
@@ -185,7 +186,7 @@ impl Trainer {
         self.epoch >= self.config.epochs
     }
 
-    /// One training game from a random start with a random goal (SPEC §3).
+    /// One training game from a random start with a random goal (docs/MODEL.md, "Lower-level policies").
     pub fn run_epoch(&mut self) -> EpochReport {
         let c = self.config;
         let rate = c.decay(self.epoch);

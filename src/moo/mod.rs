@@ -1,5 +1,5 @@
 //! A generic NSGA-II: problems, non-dominated sorting, crowding distance, variation
-//! operators, hypervolume, and standard test problems (SPEC §7).
+//! operators, hypervolume, and standard test problems (docs/MODEL.md, "Evolving the HLP").
 //!
 //! Code map, in reading order:
 //! - [`problem`]: the [`Gene`] types (`u8`, `i32`, `f64`), the decision [`Space`], the

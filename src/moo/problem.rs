@@ -60,9 +60,8 @@ pub trait Gene:
 }
 
 /// A gene buffer in checkpoint form. Small integers (`u8` below 64, such as the deception
-/// problem's `{1, 2, 3}`) are one character each, so a population of 1000 x 2401 genes
-/// is a 2.4 MB string that JSON writes and reads in a few milliseconds; everything else
-/// is a plain array.
+/// problem's `{1, 2, 3}`) are one character each, a string JSON writes and reads without
+/// parsing a number per gene; everything else is a plain array.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub enum PackedGenes {
     /// `u8` genes below 64, one character of [`DIGITS`] each (`1` is `'1'`).

@@ -1,4 +1,4 @@
-//! The optimal strategy for point agents (SPEC §5, paper §4.3): the boundary of the
+//! The optimal strategy for point agents (docs/MODEL.md, "Optimal strategy", paper §4.3): the boundary of the
 //! invader's dominance region, whether the goal lies in it, and the optimal capture point.
 //!
 //! Point agents move in straight lines at constant speed; the invader at `I` with speed
@@ -13,7 +13,7 @@
 //!
 //! ## The boundary ([`BoundaryModel::Spec`], the default)
 //!
-//! SPEC §5 fixes one curve per speed scenario:
+//! One curve per speed scenario (docs/MODEL.md, "Optimal strategy"):
 //!
 //! | scenario | boundary | capture radius |
 //! |---|---|---|
@@ -80,7 +80,7 @@
 //! ```
 //!
 //! ## References
-//! - Paper §4.3 and eq. 16–18; SPEC §5.
+//! - Paper §4.3 and eq. 16–18; docs/MODEL.md, "Optimal strategy".
 
 mod boundary;
 mod minimise;
@@ -103,7 +103,7 @@ pub const MAX_SPEED: f64 = 1e9;
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum BoundaryModel {
-    /// SPEC §5: bisector (equal speeds) and Apollonius circle (superior defender) ignore the
+    /// The model of docs/MODEL.md, "Optimal strategy": bisector (equal speeds) and Apollonius circle (superior defender) ignore the
     /// capture radius; a superior invader gets the Cartesian oval.
     #[default]
     Spec,
@@ -243,7 +243,7 @@ impl Boundary {
     }
 }
 
-/// [`solve_with`] in the SPEC model ([`BoundaryModel::Spec`]).
+/// [`solve_with`] in the model of docs/MODEL.md ([`BoundaryModel::Spec`]).
 pub fn solve(
     invader: Point,
     defender: Point,
@@ -299,7 +299,7 @@ pub fn solve_with(
     })
 }
 
-/// [`solve_for_with`] in the SPEC model.
+/// [`solve_for_with`] in the model of docs/MODEL.md ([`BoundaryModel::Spec`]).
 pub fn solve_for(speeds: Speeds, start: &Start, goal_index: usize) -> Result<Solution, String> {
     solve_for_with(speeds, start, goal_index, BoundaryModel::Spec)
 }

@@ -1,4 +1,4 @@
-//! Evolve in the browser (issue 6): the NSGA-II run that `www/evolve/coordinator.js`
+//! Evolve in the browser: the NSGA-II run that `www/evolve/coordinator.js`
 //! drives ask/tell, the evaluator each pool worker (`www/evolve/worker.js`) owns, and the
 //! `feint bench` workload for `cargo xtask bench-web`.
 //!
@@ -291,8 +291,8 @@ impl WebEvolve {
     }
 
     /// The whole run as compact text: the state `feint evolve` checkpoints, with every
-    /// genome packed base-3 as in `feint-front` (about 650 KB at population 1000, instead
-    /// of 2.4 MB), so that it fits in localStorage.
+    /// genome packed base-3 as in `feint-front` (five genes per byte instead of one per
+    /// character), so that it fits in localStorage.
     pub fn checkpoint(&self) -> Result<String, JsError> {
         encode_checkpoint(&self.state).map_err(js_error)
     }

@@ -364,7 +364,7 @@ pub fn field_info() -> Result<JsValue, JsError> {
     })
 }
 
-/// The determinism check's hash (SPEC §8) computed in wasm, as a decimal `u64` string
+/// The determinism check's hash (docs/MODEL.md, "Determinism") computed in wasm, as a decimal `u64` string
 /// (a JS number cannot hold it): it must equal the native
 /// [`crate::experiment::trace::seeded_trajectory_hash`] for the same arguments.
 #[wasm_bindgen(js_name = trajectoryHash)]

@@ -228,7 +228,7 @@ pub fn view_state_hash(state: JsValue) -> Result<String, JsError> {
     Ok(st.to_hash())
 }
 
-/// The optimal-strategy overlay (SPEC §5) from the current positions, for the page:
+/// The optimal-strategy overlay (docs/MODEL.md, "Optimal strategy") from the current positions, for the page:
 /// `[invaderWins (0/1), captureX, captureY (NaN when the invader wins), pieces,
 /// n_1, x, y, x, y, … (n_1 points), n_2, …]`, the dominance boundary clipped to the field.
 #[wasm_bindgen(js_name = optimalOverlay)]

@@ -1,4 +1,4 @@
-//! Train in the browser (issue 6): FACL of both LLPs in a worker
+//! Train in the browser: FACL of both LLPs in a worker
 //! (`www/evolve/train-worker.js`), one [`crate::learn::Trainer`] epoch at a time, with the
 //! capture test of paper Fig. 4 and the actor surface for the heat map.
 //!
@@ -24,7 +24,7 @@ fn outcome_code(o: Outcome) -> u8 {
     }
 }
 
-/// The LLP inputs' ranges, in input order `[d_ID, d_G, alpha, beta]` (SPEC §2).
+/// The LLP inputs' ranges, in input order `[d_ID, d_G, alpha, beta]` (docs/MODEL.md, "Fuzzy inference").
 const INPUT_RANGES: [(f64, f64); 4] = [
     (0.0, MAX_DIST),
     (0.0, MAX_DIST),

@@ -35,7 +35,7 @@ fn for_each_picked(rng: &mut Rng, n: usize, p: f64, mut f: impl FnMut(&mut Rng, 
     }
 }
 
-/// Insertion mutation (SPEC §7): with probability `prob` per child, one gene is taken out
+/// Insertion mutation (docs/MODEL.md, "Evolving the HLP"): with probability `prob` per child, one gene is taken out
 /// and put back at another position; the genes between shift by one. The multiset of
 /// genes is unchanged, so bounds that are the same for every variable stay satisfied.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]

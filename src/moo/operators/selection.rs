@@ -21,13 +21,12 @@ pub(crate) fn shuffle(rng: &mut Rng, xs: &mut [u32]) {
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub enum Tournament {
     /// The lower rank wins: the crowded-comparison operator of the NSGA-II paper (Deb et
-    /// al. 2002, section III-C) and SPEC §7.
+    /// al. 2002, section III-C), which the paper uses (docs/MODEL.md, "Evolving the HLP").
     RankAndCrowding,
     /// The dominating contestant wins; contestants that do not dominate each other are
     /// compared by crowding even if their ranks differ. This is what Deb's own NSGA-II C
-    /// code and pymoo do; it keeps more diversity (on ZDT3 with population 100 x 250
-    /// generations it lost the last front segment in 2 of 300 seeds, against 10 of 300
-    /// for the rank comparison).
+    /// code and pymoo do; it keeps more diversity, since a contestant of a worse front
+    /// that no one dominates still competes on crowding.
     DominanceAndCrowding,
 }
 
