@@ -104,7 +104,11 @@ fn shipped_members_replay_to_their_objectives() {
     let mut invading_cases = 0;
     each_front(|s, g, i, case, fr| {
         assert_eq!(
-            (fr.settings.speeds, fr.settings.goal, fr.settings.input),
+            (
+                fr.settings.speeds,
+                fr.settings.goal.number(),
+                fr.settings.input
+            ),
             (s, g, i)
         );
         assert_eq!(fr.hypervolume.len() as u32, fr.settings.gens);

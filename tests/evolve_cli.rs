@@ -160,7 +160,15 @@ fn runs_too_large_to_hold_are_refused_before_allocating() {
     let out = d.join("f.json");
     let o = feint()
         .args([
-            "evolve", "--speeds", "equal", "--goal", "1", "--input", "1", "--pop", "100000000",
+            "evolve",
+            "--speeds",
+            "equal",
+            "--goal",
+            "1",
+            "--input",
+            "1",
+            "--pop",
+            "100000000",
             "--policies",
         ])
         .arg(policies())

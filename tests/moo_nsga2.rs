@@ -128,18 +128,24 @@ fn integer_checkpoint_resumes_exactly_too() {
         a.next_generation(&p).unwrap();
     }
     let saved = serde_json::to_string(&a).unwrap();
-    // Genes in {1, 2, 3} are stored one character each.
-    assert!(saved.contains(r#"{"Digits":"#), "{}", &saved[..200]);
+    // Genes in {1, 2, 3} are stored base 3, five per byte.
+    assert!(saved.contains(r#"{"Base3":{"min":1,"#), "{}", &saved[..200]);
     let mut b: Nsga2<u8> = serde_json::from_str(&saved).unwrap();
     b.run(&p).unwrap();
     assert_eq!(b, full);
     // A corrupted checkpoint is an error, not a panic.
-    let at = saved.find(r#"{"Digits":""#).unwrap() + r#"{"Digits":""#.len();
+    let at = saved.find(r#""data":""#).unwrap() + r#""data":""#.len();
     let corrupt = format!("{}*{}", &saved[..at], &saved[at + 1..]);
     assert!(serde_json::from_str::<Nsga2<u8>>(&corrupt)
         .unwrap_err()
         .to_string()
-        .contains("not a gene digit"));
+        .contains("not base64"));
+    // Genes outside the decision space are refused too.
+    let wide = saved.replace(r#"{"Base3":{"min":1,"#, r#"{"Base3":{"min":2,"#);
+    assert!(serde_json::from_str::<Nsga2<u8>>(&wide)
+        .unwrap_err()
+        .to_string()
+        .contains("outside the decision space"));
 }
 
 #[test]
@@ -359,7 +365,13 @@ fn insertion_mutation_moves_a_gene_between_positions() {
 #[test]
 fn configurations_are_validated_with_clear_messages() {
     let s = Space::uniform(10, 1u8, 3).unwrap();
-    let e = Nsga2::new(Nsga2Config::integer_coded(2, 400, 0.8, 0.2), s.clone(), 2, 0).unwrap_err();
+    let e = Nsga2::new(
+        Nsga2Config::integer_coded(2, 400, 0.8, 0.2),
+        s.clone(),
+        2,
+        0,
+    )
+    .unwrap_err();
     assert_eq!(e, "Nsga2Config: population must be >= 4, got 2");
     let e = Nsga2::new(Nsga2Config::real_coded(), s.clone(), 2, 0).unwrap_err();
     assert!(e.starts_with("Sbx: needs real (f64) genes"), "{e}");
@@ -369,11 +381,28 @@ fn configurations_are_validated_with_clear_messages() {
         .unwrap_err()
         .contains("prob must be in [0, 1], got 1.5"));
     let uneven = Space::new(vec![0u8, 0], vec![1, 2]).unwrap();
-    assert!(Nsga2::new(Nsga2Config::integer_coded(1000, 400, 0.8, 0.2), uneven, 2, 0)
-        .unwrap_err()
-        .starts_with("InsertionMutation"));
-    assert!(Nsga2::new(Nsga2Config::integer_coded(1000, 0, 0.8, 0.2), s.clone(), 2, 0).is_err());
-    assert!(Nsga2::new(Nsga2Config::integer_coded(1000, 400, 0.8, 0.2), s.clone(), 0, 0).is_err());
+    assert!(Nsga2::new(
+        Nsga2Config::integer_coded(1000, 400, 0.8, 0.2),
+        uneven,
+        2,
+        0
+    )
+    .unwrap_err()
+    .starts_with("InsertionMutation"));
+    assert!(Nsga2::new(
+        Nsga2Config::integer_coded(1000, 0, 0.8, 0.2),
+        s.clone(),
+        2,
+        0
+    )
+    .is_err());
+    assert!(Nsga2::new(
+        Nsga2Config::integer_coded(1000, 400, 0.8, 0.2),
+        s.clone(),
+        0,
+        0
+    )
+    .is_err());
     // Runs too large to hold, or to count exactly, are refused before anything is allocated.
     let huge = Nsga2Config::integer_coded(100_000_000, 400, 0.8, 0.2);
     let e = Nsga2::new(huge, Space::uniform(2401, 1u8, 3).unwrap(), 2, 0).unwrap_err();
@@ -393,7 +422,13 @@ fn configurations_are_validated_with_clear_messages() {
 #[test]
 fn tell_rejects_bad_objectives_and_keeps_the_batch() {
     let p = Genes3 { n: 8 };
-    let mut n = Nsga2::new(Nsga2Config::integer_coded(6, 400, 0.8, 0.2), p.space(), 2, 0).unwrap();
+    let mut n = Nsga2::new(
+        Nsga2Config::integer_coded(6, 400, 0.8, 0.2),
+        p.space(),
+        2,
+        0,
+    )
+    .unwrap();
     assert!(n.tell(vec![]).unwrap_err().contains("call ask first"));
     let xs = n.ask();
     assert!(n

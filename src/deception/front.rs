@@ -99,75 +99,14 @@ impl FrontFile {
     }
 }
 
-const B64: &[u8; 64] = b"ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-
 /// Pack genes in `{1, 2, 3}` base-3 (five per byte) and base64-encode them.
 pub fn pack_genes(genes: &[u8]) -> String {
-    let bytes: Vec<u8> = genes
-        .chunks(5)
-        .map(|c| {
-            c.iter()
-                .rev()
-                .fold(0u8, |acc, &g| acc * 3 + (g.clamp(1, 3) - 1))
-        })
-        .collect();
-    let mut out = String::with_capacity(bytes.len().div_ceil(3) * 4);
-    for c in bytes.chunks(3) {
-        let n = (c[0] as u32) << 16
-            | (*c.get(1).unwrap_or(&0) as u32) << 8
-            | *c.get(2).unwrap_or(&0) as u32;
-        for k in 0..4 {
-            if k <= c.len() {
-                out.push(B64[(n >> (18 - 6 * k) & 63) as usize] as char);
-            } else {
-                out.push('=');
-            }
-        }
-    }
-    out
+    crate::moo::base3::encode(genes, 1)
 }
 
 /// The inverse of [`pack_genes`] for a 2401-gene chromosome.
 pub fn unpack_genes(s: &str) -> Result<Vec<u8>, String> {
-    let mut bytes = Vec::with_capacity(s.len() * 3 / 4);
-    let mut acc = 0u32;
-    let mut bits = 0;
-    for ch in s.bytes() {
-        if ch == b'=' {
-            break;
-        }
-        let v = B64
-            .iter()
-            .position(|&b| b == ch)
-            .ok_or_else(|| format!("packed genes contain {:?}, not base64", ch as char))?;
-        acc = acc << 6 | v as u32;
-        bits += 6;
-        if bits >= 8 {
-            bits -= 8;
-            bytes.push((acc >> bits & 0xff) as u8);
-        }
-    }
-    let need = HLP_RULES.div_ceil(5);
-    if bytes.len() != need {
-        return Err(format!(
-            "packed genes hold {} bytes, expected {need} (2401 genes)",
-            bytes.len()
-        ));
-    }
-    let mut genes = Vec::with_capacity(HLP_RULES);
-    for (i, &b) in bytes.iter().enumerate() {
-        if b >= 243 {
-            return Err(format!("packed byte {i} is {b}, must be < 243"));
-        }
-        let mut v = b;
-        for _ in 0..5 {
-            if genes.len() < HLP_RULES {
-                genes.push(v % 3 + 1);
-            }
-            v /= 3;
-        }
-    }
-    Ok(genes)
+    crate::moo::base3::decode(s, HLP_RULES, 1)
 }
 
 #[cfg(test)]

@@ -159,12 +159,7 @@ mod tests {
     use super::*;
 
     fn settings() -> EvolveSettings {
-        EvolveSettings::paper(
-            Speeds::Equal,
-            Goal::ALL[0],
-            InputSet::One,
-            "test".into(),
-        )
+        EvolveSettings::paper(Speeds::Equal, Goal::ALL[0], InputSet::One, "test".into())
     }
 
     #[test]
@@ -210,6 +205,9 @@ mod tests {
         assert!(json.contains("\"goal\":1,"), "{json}");
         let bad = json.replace("\"goal\":1,", "\"goal\":0,");
         let e = serde_json::from_str::<EvolveSettings>(&bad).unwrap_err();
-        assert!(e.to_string().contains("goal must be 1, 2 or 3, got 0"), "{e}");
+        assert!(
+            e.to_string().contains("goal must be 1, 2 or 3, got 0"),
+            "{e}"
+        );
     }
 }

@@ -39,7 +39,12 @@ impl EvolveState {
     /// [`EvolveSettings::validate`].
     pub fn new(settings: EvolveSettings) -> Result<Self, String> {
         settings.validate()?;
-        let nsga = Nsga2::new(settings.nsga_config(), crate::deception::problem::hlp_space()?, 2, settings.seed)?;
+        let nsga = Nsga2::new(
+            settings.nsga_config(),
+            crate::deception::problem::hlp_space()?,
+            2,
+            settings.seed,
+        )?;
         Ok(EvolveState {
             settings,
             nsga,

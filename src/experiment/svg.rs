@@ -98,7 +98,8 @@ impl Figure {
             self.body,
             r##"<text x="{x:.1}" y="{y:.1}" font-size="{size}" text-anchor="{anchor}">{}</text>"##,
             esc(s)
-        ).ok();
+        )
+        .ok();
     }
 
     /// A polyline in data coordinates.
@@ -121,7 +122,8 @@ impl Figure {
                 if k == 0 { "M" } else { "L" },
                 p.px(x),
                 p.py(y)
-            ).ok();
+            )
+            .ok();
         }
         let dash = dash
             .map(|s| format!(r#" stroke-dasharray="{s}""#))
@@ -129,7 +131,8 @@ impl Figure {
         write!(
             self.body,
             r#"<path d="{d}" fill="none" stroke="{colour}" stroke-width="{width}"{dash}/>"#
-        ).ok();
+        )
+        .ok();
     }
 
     /// A step plot (for goal indices over time).
@@ -200,7 +203,8 @@ impl Figure {
                 self.body,
                 r#"<rect x="{cx:.1}" y="{:.1}" width="14" height="4" fill="{colour}"/>"#,
                 y - 4.0
-            ).ok();
+            )
+            .ok();
             self.text(cx + 18.0, y, label, 11.0, "start");
             cx += 26.0 + 6.5 * label.len() as f64;
         }

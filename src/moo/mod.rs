@@ -43,6 +43,7 @@
 //! assert!(hypervolume(&front, &[17.0, 17.0]).unwrap() > 0.0);
 //! ```
 
+pub mod base3;
 pub mod crowding;
 pub mod hypervolume;
 pub mod nsga2;

@@ -170,8 +170,8 @@ impl Nsga2Config {
                 limit as f64 / 1e9
             ));
         }
-        let evaluations = self.population as u128
-            + self.offspring as u128 * (self.generations as u128 - 1);
+        let evaluations =
+            self.population as u128 + self.offspring as u128 * (self.generations as u128 - 1);
         if evaluations > MAX_EVALUATIONS {
             return Err(format!(
                 "Nsga2Config: population {} over {} generations is {evaluations} evaluations, more than 2^53 (counted exactly)",
@@ -354,6 +354,19 @@ impl<G: Gene> Nsga2<G> {
                     "Nsga2: pending genomes must be a multiple of {} genes, got {}",
                     s.space.n_var(),
                     q.len()
+                ));
+            }
+        }
+        let n_var = s.space.n_var();
+        let buffers = [Some(&p.genomes), s.pending.as_ref()];
+        for (name, buffer) in ["population", "pending"].iter().zip(buffers) {
+            let genomes = buffer.map_or(&[][..], |b| b.as_slice());
+            if let Some(k) = genomes
+                .chunks_exact(n_var)
+                .position(|x| !s.space.contains(x))
+            {
+                return Err(format!(
+                    "Nsga2: {name} genome {k} has genes outside the decision space"
                 ));
             }
         }

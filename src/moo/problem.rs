@@ -59,11 +59,14 @@ pub trait Gene:
     }
 }
 
-/// A gene buffer in checkpoint form. Small integers (`u8` below 64, such as the deception
-/// problem's `{1, 2, 3}`) are one character each, a string JSON writes and reads without
-/// parsing a number per gene; everything else is a plain array.
+/// A gene buffer in checkpoint form. Genes of three neighbouring values (such as the
+/// deception problem's `{1, 2, 3}`) are packed base 3, five per byte ([`super::base3`]);
+/// other small integers (`u8` below 64) are one character each; everything else is a plain
+/// array. Strings are what JSON writes and reads without parsing a number per gene.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub enum PackedGenes {
+    /// `u8` genes in `min..=min + 2`, `len` of them, packed by [`super::base3::encode`].
+    Base3 { min: u8, len: u64, data: String },
     /// `u8` genes below 64, one character of [`DIGITS`] each (`1` is `'1'`).
     Digits(String),
     /// Any `u8` genes.
@@ -147,6 +150,15 @@ impl Gene for u8 {
         true
     }
     fn pack(xs: &[u8]) -> PackedGenes {
+        if let (Some(&min), Some(&max)) = (xs.iter().min(), xs.iter().max()) {
+            if max - min <= 2 {
+                return PackedGenes::Base3 {
+                    min,
+                    len: xs.len() as u64,
+                    data: super::base3::encode(xs, min),
+                };
+            }
+        }
         if xs.iter().all(|&g| g < 64) {
             let ascii: Vec<u8> = xs.iter().map(|&g| DIGITS[g as usize]).collect();
             // DIGITS is ASCII, so this cannot fail; bytes are the fallback all the same.
@@ -165,6 +177,11 @@ impl Gene for u8 {
                         .ok_or_else(|| format!("PackedGenes: {:?} is not a gene digit", c as char))
                 })
                 .collect(),
+            PackedGenes::Base3 { min, len, data } => {
+                let len = usize::try_from(len)
+                    .map_err(|_| format!("PackedGenes: {len} genes do not fit in memory"))?;
+                super::base3::decode(&data, len, min).map_err(|e| format!("PackedGenes: {e}"))
+            }
             PackedGenes::Bytes(v) => Ok(v),
             _ => Err("PackedGenes: expected u8 genes".into()),
         }

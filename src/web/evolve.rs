@@ -17,7 +17,7 @@ use serde_json::Value;
 use wasm_bindgen::prelude::*;
 
 use super::{install_panic_hook, js_error, to_js};
-use crate::deception::front::{pack_genes, unpack_genes, FrontFile, Member};
+use crate::deception::front::{FrontFile, Member};
 use crate::deception::problem::DeceptionProblem;
 use crate::deception::settings::EvolveSettings;
 use crate::deception::{Case, InputSet, HLP_RULES};
@@ -33,7 +33,9 @@ pub const OBJECTIVES: usize = 2;
 
 /// The `format` of the page's checkpoint text.
 const CHECKPOINT_FORMAT: &str = "feint-evolve-web";
-const CHECKPOINT_VERSION: u32 = 1;
+/// Version 2: the gene buffers as the core packs them. Version 1 packed them here, by
+/// their place in the serialised optimiser; such a run is refused with a sentence.
+const CHECKPOINT_VERSION: u32 = 2;
 
 fn parse_llp(json: &str, speeds: Option<Speeds>) -> Result<RuleBaseFile, JsError> {
     let llp = RuleBaseFile::parse(json).map_err(js_error)?;
@@ -345,84 +347,39 @@ impl WebBench {
     }
 }
 
-/// The page's checkpoint: a header and the serialised [`EvolveState`] whose gene buffers
-/// (`nsga.population.genomes`, `nsga.pending`) are packed base-3.
+/// The page's checkpoint: a header and the [`EvolveState`] exactly as `feint evolve`
+/// checkpoints it (the core packs the gene buffers base 3, [`crate::moo::PackedGenes`]).
 #[derive(Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
-struct Checkpoint {
+struct Checkpoint<S> {
     format: String,
     version: u32,
-    state: Value,
-}
-
-/// The gene buffers of a serialised `Nsga2<u8>`: `{"Digits": "1231..."}` (one character
-/// per gene, `crate::moo::PackedGenes`); the page stores them base-3 instead.
-const GENE_BUFFERS: [&[&str]; 2] = [&["nsga", "population", "genomes"], &["nsga", "pending"]];
-
-fn buffer_mut<'a>(state: &'a mut Value, path: &[&str]) -> Option<&'a mut Value> {
-    let mut v = state;
-    for key in path {
-        v = v.get_mut(*key)?;
-    }
-    v.get_mut("Digits")
+    state: S,
 }
 
 fn encode_checkpoint(state: &EvolveState) -> Result<String, String> {
-    let mut v = serde_json::to_value(state).map_err(|e| format!("checkpoint: {e}"))?;
-    for path in GENE_BUFFERS {
-        if let Some(d) = buffer_mut(&mut v, path) {
-            let digits = d.as_str().unwrap_or_default();
-            if digits.len() % GENES != 0 {
-                return Err(format!(
-                    "checkpoint: a gene buffer of {} genes is not whole genomes",
-                    digits.len()
-                ));
-            }
-            let genes: Vec<u8> = digits.bytes().map(|c| c.wrapping_sub(b'0')).collect();
-            if genes.iter().any(|g| !(1..=3).contains(g)) {
-                return Err("checkpoint: genes must be 1, 2 or 3".into());
-            }
-            let packed: String = genes.chunks_exact(GENES).map(pack_genes).collect();
-            *d = Value::String(packed);
-        }
-    }
     serde_json::to_string(&Checkpoint {
-        format: CHECKPOINT_FORMAT.into(),
+        format: CHECKPOINT_FORMAT.to_string(),
         version: CHECKPOINT_VERSION,
-        state: v,
+        state,
     })
     .map_err(|e| format!("checkpoint: {e}"))
 }
 
 fn decode_checkpoint(text: &str) -> Result<EvolveState, String> {
-    let c: Checkpoint =
-        serde_json::from_str(text).map_err(|e| format!("saved run: not a checkpoint ({e})"))?;
-    if c.format != CHECKPOINT_FORMAT || c.version != CHECKPOINT_VERSION {
-        return Err(format!(
-            "saved run: format {:?} version {} is not {CHECKPOINT_FORMAT:?} version {CHECKPOINT_VERSION}",
-            c.format, c.version
-        ));
-    }
-    let mut v = c.state;
-    // One packed genome is as long as pack_genes makes it.
-    let width = pack_genes(&[1; GENES]).len();
-    for path in GENE_BUFFERS {
-        if let Some(d) = buffer_mut(&mut v, path) {
-            let packed = d.as_str().unwrap_or_default();
-            if packed.len() % width != 0 || !packed.is_ascii() {
-                return Err(format!(
-                    "saved run: a packed gene buffer of {} characters is not whole genomes",
-                    packed.len()
-                ));
+    let v = crate::format::parse_versioned(text, "saved run", CHECKPOINT_FORMAT, CHECKPOINT_VERSION)
+        .map_err(|e| {
+            if e.contains("version 1 is not supported") {
+                "saved run: it was saved by an earlier version of this page and cannot be resumed; discard it and start again".to_string()
+            } else {
+                e
             }
-            let mut digits = String::with_capacity(packed.len() / width * GENES);
-            for k in 0..packed.len() / width {
-                let genes = unpack_genes(&packed[k * width..(k + 1) * width])
-                    .map_err(|e| format!("saved run: genome {k}: {e}"))?;
-                digits.extend(genes.iter().map(|&g| char::from(b'0' + g)));
-            }
-            *d = Value::String(digits);
-        }
-    }
-    serde_json::from_value(v).map_err(|e| format!("saved run: {e}"))
+        })?;
+    let c: Checkpoint<EvolveState> =
+        serde_json::from_value(v).map_err(|e| format!("saved run: {e}"))?;
+    c.state
+        .settings
+        .validate()
+        .map_err(|e| format!("saved run: {e}"))?;
+    Ok(c.state)
 }

@@ -25,7 +25,8 @@ use wasm_bindgen::prelude::*;
 use crate::belief::{Belief, DistanceDecrease};
 use crate::deception::{Case, DeceptionGame};
 use crate::game::{
-    Game, Goal, Speeds, Start, CAPTURE_RADIUS, DT, FIELD, GOAL_RADIUS, MAX_STEER, MAX_STEPS, WHEELBASE,
+    Game, Goal, Speeds, Start, CAPTURE_RADIUS, DT, FIELD, GOAL_RADIUS, MAX_STEER, MAX_STEPS,
+    WHEELBASE,
 };
 use crate::learn::file::RuleBaseFile;
 use crate::policy::{GreedyDefender, GreedyInvader, Steer};

@@ -118,7 +118,7 @@ pub fn parse_front(json: &str) -> Result<JsValue, JsError> {
     let f = FrontFile::parse(json).map_err(js_error)?;
     to_js(&FrontDto {
         speeds: f.settings.speeds.name(),
-        goal: f.settings.goal,
+        goal: f.settings.goal.number(),
         input: f.settings.input,
         objectives: f.members.iter().map(|m| m.objectives).collect(),
         genes: f.members.iter().map(|m| m.genes.clone()).collect(),

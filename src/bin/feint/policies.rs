@@ -40,7 +40,7 @@ pub fn load_front(dir: &Path, speeds: Speeds, goal: u8, input: u8) -> Result<Fro
     let p = front_path(dir, speeds, goal, input);
     let f = FrontFile::parse(&read_text(&p)?).map_err(|e| format!("{}: {e}", p.display()))?;
     let s = &f.settings;
-    if s.speeds != speeds || s.goal != goal || s.input != input {
+    if s.speeds != speeds || s.goal.number() != goal || s.input != input {
         return Err(format!(
             "{}: holds case {} G{} input {}, expected {} G{goal} input {input}",
             p.display(),

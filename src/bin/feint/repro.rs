@@ -180,7 +180,11 @@ pub fn run(a: Args) -> Result<(), String> {
                 let front = &fronts[si][(goal - 1) as usize][(input - 1) as usize];
                 let k = selected_idx[si][(goal - 1) as usize][(input - 1) as usize];
                 let hlp = InvaderHlp::fuzzy(InputSet::from_number(input)?, front.genes(k)?)?;
-                games.push((goal, k, play(&Case::from_rule_base(f, Goal::try_from(goal)?), &hlp, true)));
+                games.push((
+                    goal,
+                    k,
+                    play(&Case::from_rule_base(f, Goal::try_from(goal)?), &hlp, true),
+                ));
             }
             let refs: Vec<(u8, &_)> = games.iter().map(|(g, _, r)| (*g, r)).collect();
             let name = format!("fig8-13-deceptive-{}-input{input}.svg", f.speeds.name());
