@@ -1,9 +1,24 @@
-//! The deception problem for the optimiser (SPEC §7): 2401 genes in `{1, 2, 3}`, two
+//! The deception problem for the optimiser (docs/MODEL.md, "Evolving the HLP"): 2401 genes in `{1, 2, 3}`, two
 //! minimised objectives `[m, 1/d]`, one deterministic game per evaluation.
 
 use super::{choose_fuzzy, play_with, Case, InputSet, HLP_RULES};
 use crate::fuzzy::Grid;
-use crate::moo::{Problem, Space};
+use crate::moo::{normalised_hypervolume, Problem, Space};
+
+/// The hypervolume reference point of the deception problem in `(f1, f2)`: 40 goal
+/// changes and `1/d` = 1 (docs/MODEL.md, "Evolving the HLP").
+pub const DECEPTION_REFERENCE: [f64; 2] = [40.0, 1.0];
+
+/// The deception problem's hypervolume: reference [`DECEPTION_REFERENCE`], normalised by
+/// its box `40 * 1`, the scale of the paper's Table 2.
+pub fn deception_hypervolume<P: AsRef<[f64]>>(points: &[P]) -> Result<f64, String> {
+    normalised_hypervolume(points, &DECEPTION_REFERENCE, &[0.0, 0.0])
+}
+
+/// The decision space: one gene in `{1, 2, 3}` per HLP rule.
+pub fn hlp_space() -> Result<Space<u8>, String> {
+    Space::uniform(HLP_RULES, 1, 3)
+}
 
 /// One case (speed scenario, true goal, LLPs) with one HLP input set.
 pub struct DeceptionProblem {
@@ -37,7 +52,7 @@ impl Problem for DeceptionProblem {
     type Gene = u8;
 
     fn space(&self) -> Space<u8> {
-        match Space::uniform(HLP_RULES, 1, 3) {
+        match hlp_space() {
             Ok(s) => s,
             Err(e) => panic!("DeceptionProblem::space: {e}"),
         }
@@ -55,7 +70,8 @@ impl Problem for DeceptionProblem {
 
     /// [`super::lanes`]: several games per vector instruction where the CPU has AVX-512
     /// or AVX2, the same objectives bit for bit; one game at a time elsewhere, including
-    /// wasm32 (the lanes' plain build is about 0.7 x the scalar game natively, `feint bench`).
+    /// wasm32 (without wide vectors the lanes cost more than they save; `feint bench` times
+    /// both).
     fn evaluate_rows(
         &self,
         genomes: &[u8],

@@ -1,4 +1,4 @@
-//! Evolve in the browser (issue 6): the NSGA-II run that `www/evolve/coordinator.js`
+//! Evolve in the browser: the NSGA-II run that `www/evolve/coordinator.js`
 //! drives ask/tell, the evaluator each pool worker (`www/evolve/worker.js`) owns, and the
 //! `feint bench` workload for `cargo xtask bench-web`.
 //!
@@ -17,12 +17,13 @@ use serde_json::Value;
 use wasm_bindgen::prelude::*;
 
 use super::{install_panic_hook, js_error, to_js};
-use crate::deception::front::{pack_genes, unpack_genes, EvolveSettings, FrontFile, Member};
+use crate::deception::front::{FrontFile, Member};
 use crate::deception::problem::DeceptionProblem;
-use crate::deception::{InputSet, HLP_RULES};
+use crate::deception::settings::EvolveSettings;
+use crate::deception::{Case, InputSet, HLP_RULES};
 use crate::experiment::bench::{bench_workload, BenchWorkload};
-use crate::experiment::evolve::{case_for, front_members, llp_provenance, EvolveState};
-use crate::game::Speeds;
+use crate::experiment::evolve::{front_members, llp_provenance, EvolveState};
+use crate::game::{Goal, Speeds};
 use crate::learn::file::RuleBaseFile;
 
 /// Genes per genome (the HLP's rule count); `www/evolve/pool.js` (`GENES`) slices by it.
@@ -30,15 +31,11 @@ pub const GENES: usize = HLP_RULES;
 /// Objectives per genome (`[m, 1/d]`).
 pub const OBJECTIVES: usize = 2;
 
-/// The largest population the page accepts: 20,000 genomes are 48 MB of genes per
-/// generation, about what a browser tab can hold twice.
-const MAX_POP: u32 = 20_000;
-/// The largest number of generations the page accepts.
-const MAX_GENS: u32 = 100_000;
-
 /// The `format` of the page's checkpoint text.
 const CHECKPOINT_FORMAT: &str = "feint-evolve-web";
-const CHECKPOINT_VERSION: u32 = 1;
+/// Version 2: the gene buffers as the core packs them. Version 1 packed them here, by
+/// their place in the serialised optimiser; such a run is refused with a sentence.
+const CHECKPOINT_VERSION: u32 = 2;
 
 fn parse_llp(json: &str, speeds: Option<Speeds>) -> Result<RuleBaseFile, JsError> {
     let llp = RuleBaseFile::parse(json).map_err(js_error)?;
@@ -76,7 +73,8 @@ impl WebEvaluator {
     pub fn new(llp_json: &str, goal: u8, input: u8) -> Result<WebEvaluator, JsError> {
         install_panic_hook();
         let llp = parse_llp(llp_json, None)?;
-        let case = case_for(&llp, goal).map_err(js_error)?;
+        let goal = Goal::from_number(u32::from(goal)).map_err(js_error)?;
+        let case = Case::from_rule_base(&llp, goal);
         let input = InputSet::from_number(input).map_err(js_error)?;
         Ok(WebEvaluator {
             problem: DeceptionProblem::new(case, input),
@@ -193,27 +191,7 @@ impl WebEvolve {
         install_panic_hook();
         let speeds = Speeds::parse(speeds).map_err(js_error)?;
         let llp = parse_llp(llp_json, Some(speeds))?;
-        if !(1..=3).contains(&goal) {
-            return Err(js_error(format!("goal must be 1, 2 or 3, got {goal}")));
-        }
-        InputSet::from_number(input).map_err(js_error)?;
-        if !(4..=MAX_POP).contains(&pop) {
-            return Err(js_error(format!(
-                "population must be from 4 to {MAX_POP}, got {pop}"
-            )));
-        }
-        if !(1..=MAX_GENS).contains(&gens) {
-            return Err(js_error(format!(
-                "generations must be from 1 to {MAX_GENS}, got {gens}"
-            )));
-        }
-        for (name, p) in [("crossover", crossover), ("mutation", mutation)] {
-            if !(p.is_finite() && (0.0..=1.0).contains(&p)) {
-                return Err(js_error(format!(
-                    "{name} probability must be in [0, 1], got {p}"
-                )));
-            }
-        }
+        let goal = Goal::from_number(u32::from(goal)).map_err(js_error)?;
         let settings = EvolveSettings {
             speeds,
             goal,
@@ -249,18 +227,13 @@ impl WebEvolve {
     /// The genomes to evaluate next, row-major ([`GENES`] each). Asking again before
     /// telling returns the same genomes.
     pub fn ask(&mut self) -> Vec<u8> {
-        self.state.nsga.ask_flat().to_vec()
+        self.state.ask().to_vec()
     }
 
     /// The objectives of the asked genomes ([`OBJECTIVES`] each, same order); completes
     /// the generation, records its hypervolume and adds `wall_s` to the run's wall time.
     pub fn tell(&mut self, objectives: &[f64], wall_s: f64) -> Result<(), JsError> {
-        self.state.nsga.tell_flat(objectives).map_err(js_error)?;
-        self.state.record();
-        if wall_s.is_finite() && wall_s > 0.0 {
-            self.state.wall_s += wall_s;
-        }
-        Ok(())
+        self.state.tell(objectives, wall_s).map_err(js_error)
     }
 
     /// Completed generations (the initial population is the first).
@@ -303,21 +276,14 @@ impl WebEvolve {
         members_to_js(&front_members(self.state.nsga.population()))
     }
 
-    /// The settings as `{speeds, goal, input, pop, gens, crossover, mutation, seed, llp}`
-    /// (`seed` is a string: a u64 does not fit a JS number).
+    /// The settings as `feint-front` writes them, `{speeds, goal, input, pop, gens,
+    /// crossover, mutation, seed, llp}`, except that `seed` is a string: a u64 does not fit
+    /// a JS number.
     pub fn settings(&self) -> Result<JsValue, JsError> {
         let s = &self.state.settings;
-        to_js(&serde_json::json!({
-            "speeds": s.speeds.name(),
-            "goal": s.goal,
-            "input": s.input,
-            "pop": s.pop,
-            "gens": s.gens,
-            "crossover": s.crossover,
-            "mutation": s.mutation,
-            "seed": s.seed.to_string(),
-            "llp": s.llp,
-        }))
+        let mut v = serde_json::to_value(s).map_err(|e| js_error(format!("settings: {e}")))?;
+        v["seed"] = Value::String(s.seed.to_string());
+        to_js(&v)
     }
 
     /// The front so far as a `feint-front` file (what `feint evolve` writes at the end).
@@ -327,8 +293,8 @@ impl WebEvolve {
     }
 
     /// The whole run as compact text: the state `feint evolve` checkpoints, with every
-    /// genome packed base-3 as in `feint-front` (about 650 KB at population 1000, instead
-    /// of 2.4 MB), so that it fits in localStorage.
+    /// genome packed base-3 as in `feint-front` (five genes per byte instead of one per
+    /// character), so that it fits in localStorage.
     pub fn checkpoint(&self) -> Result<String, JsError> {
         encode_checkpoint(&self.state).map_err(js_error)
     }
@@ -359,7 +325,7 @@ impl WebBench {
         let workload = match llp_json {
             Some(text) => {
                 let llp = parse_llp(&text, Some(Speeds::Equal))?;
-                BenchWorkload::with_llps(case_for(&llp, 1).map_err(js_error)?)
+                BenchWorkload::with_llps(Case::from_rule_base(&llp, Goal::ALL[0]))
             }
             None => BenchWorkload::new(),
         };
@@ -381,84 +347,39 @@ impl WebBench {
     }
 }
 
-/// The page's checkpoint: a header and the serialised [`EvolveState`] whose gene buffers
-/// (`nsga.population.genomes`, `nsga.pending`) are packed base-3.
+/// The page's checkpoint: a header and the [`EvolveState`] exactly as `feint evolve`
+/// checkpoints it (the core packs the gene buffers base 3, [`crate::moo::PackedGenes`]).
 #[derive(Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
-struct Checkpoint {
+struct Checkpoint<S> {
     format: String,
     version: u32,
-    state: Value,
-}
-
-/// The gene buffers of a serialised `Nsga2<u8>`: `{"Digits": "1231..."}` (one character
-/// per gene, `crate::moo::PackedGenes`); the page stores them base-3 instead.
-const GENE_BUFFERS: [&[&str]; 2] = [&["nsga", "population", "genomes"], &["nsga", "pending"]];
-
-fn buffer_mut<'a>(state: &'a mut Value, path: &[&str]) -> Option<&'a mut Value> {
-    let mut v = state;
-    for key in path {
-        v = v.get_mut(*key)?;
-    }
-    v.get_mut("Digits")
+    state: S,
 }
 
 fn encode_checkpoint(state: &EvolveState) -> Result<String, String> {
-    let mut v = serde_json::to_value(state).map_err(|e| format!("checkpoint: {e}"))?;
-    for path in GENE_BUFFERS {
-        if let Some(d) = buffer_mut(&mut v, path) {
-            let digits = d.as_str().unwrap_or_default();
-            if digits.len() % GENES != 0 {
-                return Err(format!(
-                    "checkpoint: a gene buffer of {} genes is not whole genomes",
-                    digits.len()
-                ));
-            }
-            let genes: Vec<u8> = digits.bytes().map(|c| c.wrapping_sub(b'0')).collect();
-            if genes.iter().any(|g| !(1..=3).contains(g)) {
-                return Err("checkpoint: genes must be 1, 2 or 3".into());
-            }
-            let packed: String = genes.chunks_exact(GENES).map(pack_genes).collect();
-            *d = Value::String(packed);
-        }
-    }
     serde_json::to_string(&Checkpoint {
-        format: CHECKPOINT_FORMAT.into(),
+        format: CHECKPOINT_FORMAT.to_string(),
         version: CHECKPOINT_VERSION,
-        state: v,
+        state,
     })
     .map_err(|e| format!("checkpoint: {e}"))
 }
 
 fn decode_checkpoint(text: &str) -> Result<EvolveState, String> {
-    let c: Checkpoint =
-        serde_json::from_str(text).map_err(|e| format!("saved run: not a checkpoint ({e})"))?;
-    if c.format != CHECKPOINT_FORMAT || c.version != CHECKPOINT_VERSION {
-        return Err(format!(
-            "saved run: format {:?} version {} is not {CHECKPOINT_FORMAT:?} version {CHECKPOINT_VERSION}",
-            c.format, c.version
-        ));
-    }
-    let mut v = c.state;
-    // One packed genome is as long as pack_genes makes it.
-    let width = pack_genes(&[1; GENES]).len();
-    for path in GENE_BUFFERS {
-        if let Some(d) = buffer_mut(&mut v, path) {
-            let packed = d.as_str().unwrap_or_default();
-            if packed.len() % width != 0 || !packed.is_ascii() {
-                return Err(format!(
-                    "saved run: a packed gene buffer of {} characters is not whole genomes",
-                    packed.len()
-                ));
+    let v = crate::format::parse_versioned(text, "saved run", CHECKPOINT_FORMAT, CHECKPOINT_VERSION)
+        .map_err(|e| {
+            if e.contains("version 1 is not supported") {
+                "saved run: it was saved by an earlier version of this page and cannot be resumed; discard it and start again".to_string()
+            } else {
+                e
             }
-            let mut digits = String::with_capacity(packed.len() / width * GENES);
-            for k in 0..packed.len() / width {
-                let genes = unpack_genes(&packed[k * width..(k + 1) * width])
-                    .map_err(|e| format!("saved run: genome {k}: {e}"))?;
-                digits.extend(genes.iter().map(|&g| char::from(b'0' + g)));
-            }
-            *d = Value::String(digits);
-        }
-    }
-    serde_json::from_value(v).map_err(|e| format!("saved run: {e}"))
+        })?;
+    let c: Checkpoint<EvolveState> =
+        serde_json::from_value(v).map_err(|e| format!("saved run: {e}"))?;
+    c.state
+        .settings
+        .validate()
+        .map_err(|e| format!("saved run: {e}"))?;
+    Ok(c.state)
 }

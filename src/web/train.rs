@@ -24,7 +24,7 @@ fn outcome_code(o: Outcome) -> u8 {
     }
 }
 
-/// The LLP inputs' ranges, in input order `[d_ID, d_G, alpha, beta]` (the LLP inputs of eq. 11).
+/// The LLP inputs' ranges, in input order `[d_ID, d_G, alpha, beta]` (docs/MODEL.md, "Fuzzy inference").
 const INPUT_RANGES: [(f64, f64); 4] = [
     (0.0, MAX_DIST),
     (0.0, MAX_DIST),
