@@ -333,6 +333,9 @@ struct FieldDto {
     row: [&'static str; play::ROW_LEN],
     /// Genes per HLP chromosome (its rule count): the rows the evolve workers slice.
     genes: usize,
+    /// Triangles per input of an LLP and of the HLP (their rule grids are K^4).
+    llp_k: u32,
+    hlp_k: u32,
     /// The test goals, `[[x, y], ...]`.
     goals: Vec<[f64; 2]>,
     speed_scenarios: Vec<SpeedsDto>,
@@ -356,6 +359,8 @@ pub fn field_info() -> Result<JsValue, JsError> {
         frame_len: FRAME_LEN,
         row: play::ROW_COLUMNS,
         genes: crate::deception::HLP_RULES,
+        llp_k: crate::policy::LLP_K,
+        hlp_k: crate::deception::HLP_K,
         goals: crate::game::TEST_GOALS
             .iter()
             .map(|&(x, y)| [x, y])

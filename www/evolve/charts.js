@@ -100,10 +100,11 @@ function axes(ctx, w, h, xr, yr, opts) {
 }
 
 // A message in the middle of the plot box (not of the canvas, where it would cross the
-// tick labels), on a backing so grid lines do not run through it.
-function message(ctx, box, text) {
+// tick labels), or at its top (`top`, over data), on a backing so grid lines do not run
+// through it.
+function message(ctx, box, text, top = false) {
   const cx = box.x + box.w / 2;
-  const cy = box.y + box.h / 2;
+  const cy = top ? box.y + 14 : box.y + box.h / 2;
   const width = Math.min(ctx.measureText(text).width, box.w - 12);
   ctx.fillStyle = 'rgba(255, 255, 255, 0.9)';
   ctx.fillRect(cx - width / 2 - 4, cy - 9, width + 8, 18);
@@ -116,13 +117,19 @@ function message(ctx, box, text) {
 // The Pareto front: `fronts` oldest first, the last one current, each [{f1, f2}];
 // members with the penalty objectives (no invasion, f1 = 1000) are not drawn.
 // Returns the current front's points on the canvas, [{x, y, index}], for hit testing.
-export function drawFront(canvas, fronts, selected, emptyText) {
+//
+// `opts` (all optional): `emptyText`, said when no member invades; `colours`, one colour
+// per front, drawn alike instead of the current front over fading earlier ones (the
+// watch panel's three input sets); `mark` {f1, f2}, one more point drawn as a star (a
+// visitor's game), with `markMissing`, said when there is no mark to draw.
+export function drawFront(canvas, fronts, selected, opts = {}) {
   const { ctx, w, h } = prepare(canvas);
   const invading = (m) => m.f1 < 1000;
-  const all = fronts.flat().filter(invading);
+  const mark = opts.mark && invading(opts.mark) ? opts.mark : null;
+  const all = fronts.flat().filter(invading).concat(mark ? [mark] : []);
   if (all.length === 0) {
     const { box } = axes(ctx, w, h, [0, 10], [0, 0.2], { xLabel: 'f1: goal changes m', yLabel: 'f2: 1 / terminal distance' });
-    message(ctx, box, emptyText || 'No member invades yet.');
+    message(ctx, box, opts.emptyText || 'No member invades yet.');
     return [];
   }
   const xmax = Math.max(4, ...all.map((m) => m.f1)) * 1.08;
@@ -130,20 +137,21 @@ export function drawFront(canvas, fronts, selected, emptyText) {
   const lo = Math.min(...all.map((m) => m.f2));
   const hi = Math.max(...all.map((m) => m.f2));
   const pad = 0.2 * Math.max(hi - lo, 0.05);
-  const { X, Y } = axes(ctx, w, h, [0, xmax], [Math.max(0, lo - pad), hi + pad], {
+  const { X, Y, box } = axes(ctx, w, h, [0, xmax], [Math.max(0, lo - pad), hi + pad], {
     xLabel: 'f1: goal changes m',
     yLabel: 'f2: 1 / terminal distance',
     xFormat: (v) => (Number.isInteger(v) ? String(v) : ''),
   });
   const n = fronts.length;
   fronts.forEach((front, k) => {
-    const current = k === n - 1;
+    const current = k === n - 1 || !!opts.colours;
     const pts = front.filter(invading);
     if (pts.length === 0) return;
+    const colour = opts.colours ? opts.colours[k] : current ? PALETTE.invader : PALETTE.old;
     // Older fronts fade: the most recent earlier front at 45 % opacity, then less.
     ctx.globalAlpha = current ? 1 : 0.1 + 0.35 * ((k + 1) / n);
-    ctx.strokeStyle = current ? PALETTE.invader : PALETTE.old;
-    ctx.fillStyle = current ? PALETTE.invader : PALETTE.old;
+    ctx.strokeStyle = colour;
+    ctx.fillStyle = colour;
     ctx.lineWidth = current ? 1.5 : 1;
     // The attainment staircase of a minimisation front.
     ctx.beginPath();
@@ -164,6 +172,16 @@ export function drawFront(canvas, fronts, selected, emptyText) {
     }
   });
   ctx.globalAlpha = 1;
+  if (mark) {
+    ctx.fillStyle = PALETTE.ink;
+    ctx.font = '18px system-ui, sans-serif';
+    ctx.textAlign = 'center';
+    ctx.textBaseline = 'middle';
+    ctx.fillText('★', X(mark.f1), Y(mark.f2));
+    ctx.font = FONT;
+  } else if (opts.markMissing) {
+    message(ctx, box, opts.markMissing, true);
+  }
   const current = fronts[n - 1] || [];
   const hits = [];
   current.forEach((m, index) => {

@@ -16,7 +16,7 @@
 import { drawLines, drawHeatmap, drawColorBar, grouped } from './charts.js';
 import { PALETTE } from '../lib/palette.js';
 import { checkRuleBase } from '../pkg/feint.js';
-import { $, errorText, showError as say, reportError } from '../lib/dom.js';
+import { $, errorText, showError as say, reportError, download } from '../lib/dom.js';
 
 // The LLP inputs, in the order of src/web/train.rs (INPUT_RANGES) and eq. 11: distances
 // up to the field's diagonal, angles in [-π, π]; `value` is where a slider starts.
@@ -275,15 +275,7 @@ export function startTrainPanel(info) {
   el.stop.addEventListener('click', () => worker && worker.postMessage({ type: 'stop' }));
   el.exportBtn.addEventListener('click', () => {
     if (!run || !run.json) return;
-    const url = URL.createObjectURL(new Blob([run.json], { type: 'application/json' }));
-    const a = document.createElement('a');
-    a.href = url;
-    a.download = `llp-${run.settings.speeds}-seed${run.settings.seed}.json`;
-    a.hidden = true;
-    document.body.append(a);
-    a.click();
-    a.remove();
-    setTimeout(() => URL.revokeObjectURL(url), 10000);
+    download(run.json, `llp-${run.settings.speeds}-seed${run.settings.seed}.json`);
   });
   el.use.addEventListener('click', () => {
     if (!run || !run.json) return;

@@ -35,3 +35,16 @@ export function reportError(text) {
   if (typeof window.feintReportError === 'function') window.feintReportError(text);
   else console.error(text);
 }
+
+/** Offer `text` as a download named `name` (a JSON file the visitor keeps). */
+export function download(text, name) {
+  const url = URL.createObjectURL(new Blob([text], { type: 'application/json' }));
+  const a = document.createElement('a');
+  a.href = url;
+  a.download = name;
+  a.hidden = true;
+  document.body.append(a);
+  a.click();
+  a.remove();
+  setTimeout(() => URL.revokeObjectURL(url), 10000);
+}
