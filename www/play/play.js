@@ -118,7 +118,9 @@ function start(info) {
     if (!state.playing || !state.visible || !src) return;
     const tier = el.tier.value;
     const want = tier === 'end' ? Infinity : state.idx + dt * stepsPerSecond * Number(tier);
-    state.idx = Math.min(want, src.reach(Math.floor(want)));
+    const last = src.reach(Math.floor(want));
+    // A live game keeps the fraction of a step still to come; no game goes past its end.
+    state.idx = want < last + 1 ? want : last;
     state.dirty = true;
     if (!src.live && current(state) === src.count - 1) {
       setPlaying(false);
