@@ -1,28 +1,48 @@
 //! The versioned-JSON header shared by feint's file formats (`feint-llp`, `feint-front`):
 //! one place that checks `"format"` and `"version"` before any field is decoded, so a
-//! wrong file gets its own sentence rather than a field error.
+//! wrong file gets its own sentence rather than a field error, and then decodes the text
+//! straight into the file's typed structs, which reject unknown fields at every level and
+//! keys given twice.
 
-/// Parse `text` as JSON and check its header; `what` names the file kind in messages
-/// ("rule-base file", "front file").
-pub fn parse_versioned(
+use serde::de::DeserializeOwned;
+use serde::Deserialize;
+
+/// The largest file any loader reads (bytes). The largest real files are checkpoints,
+/// about 1.4 KB per individual of the population; this leaves room for every population
+/// the settings allow while a path to an endless device or a runaway file is refused.
+pub const MAX_FILE_BYTES: usize = 256 << 20;
+
+/// Only the header; every other key is skipped without being decoded.
+#[derive(Deserialize)]
+struct Header {
+    format: Option<serde_json::Value>,
+    version: Option<serde_json::Value>,
+}
+
+/// Parse `text` as JSON, check its header, then decode it as `T`; `what` names the file
+/// kind in messages ("rule-base file", "front file").
+pub fn parse_versioned<T: DeserializeOwned>(
     text: &str,
     what: &str,
     format: &str,
     version: u32,
-) -> Result<serde_json::Value, String> {
-    let v: serde_json::Value = serde_json::from_str(text).map_err(|e| {
-        if e.is_eof() {
-            format!("{what}: the text ends too early, the file looks truncated ({e})")
-        } else {
-            format!("{what}: not valid JSON ({e})")
+) -> Result<T, String> {
+    check_size(text.len(), what)?;
+    if !text.trim_start().starts_with('{') {
+        if text.trim().is_empty() {
+            return Err(format!("{what}: the file is empty, it looks truncated"));
         }
-    })?;
-    match v.get("format").and_then(|f| f.as_str()) {
-        Some(f) if f == format => {}
-        Some(other) => return Err(format!("{what}: format is {other:?}, expected {format:?}")),
-        None => return Err(format!("{what}: missing \"format\": {format:?}")),
+        return Err(format!("{what}: not a JSON object"));
     }
-    match v.get("version").and_then(|f| f.as_u64()) {
+    let h: Header = serde_json::from_str(text).map_err(|e| json_error(what, &e))?;
+    match h.format.as_ref().map(|f| f.as_str()) {
+        Some(Some(f)) if f == format => {}
+        Some(Some(other)) => {
+            return Err(format!("{what}: format is {other:?}, expected {format:?}"))
+        }
+        _ => return Err(format!("{what}: missing \"format\": {format:?}")),
+    }
+    match h.version.as_ref().and_then(|v| v.as_u64()) {
         Some(n) if n == version as u64 => {}
         Some(n) => {
             return Err(format!(
@@ -31,5 +51,26 @@ pub fn parse_versioned(
         }
         None => return Err(format!("{what}: missing or non-integer \"version\"")),
     }
-    Ok(v)
+    serde_json::from_str(text).map_err(|e| json_error(what, &e))
+}
+
+/// Refuse a file longer than [`MAX_FILE_BYTES`].
+pub fn check_size(len: usize, what: &str) -> Result<(), String> {
+    if len > MAX_FILE_BYTES {
+        return Err(format!(
+            "{what}: {len} bytes is larger than the {} MiB a file may hold",
+            MAX_FILE_BYTES >> 20
+        ));
+    }
+    Ok(())
+}
+
+fn json_error(what: &str, e: &serde_json::Error) -> String {
+    if e.is_eof() {
+        format!("{what}: the text ends too early, the file looks truncated ({e})")
+    } else if e.is_syntax() {
+        format!("{what}: not valid JSON ({e})")
+    } else {
+        format!("{what}: {e}")
+    }
 }

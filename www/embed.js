@@ -9,13 +9,51 @@
 //
 //   <script type="module" src="https://example.org/feint/www/embed.js"></script>
 //   <feint-playground mode="watch" speeds="equal" goal="1" input="0"></feint-playground>
+//
+// `base` (the page's URL) is the one option that is not view state: it becomes the
+// iframe's address, so it must be an http(s) URL or a relative one (resolved against this
+// module's URL). Anything else (`javascript:`, `data:`, `blob:`, …) would run in, or
+// replace, the embedding page's context; it is refused with a console error and a
+// message in the element, and no iframe is made.
+//
+// What the sandbox isolates: `sandbox="allow-scripts allow-same-origin"` blocks popups,
+// forms, top-level navigation, pointer lock and modal dialogs in the playground. When the
+// playground is served from another origin than the embedding page, the browser's
+// same-origin policy also keeps it out of the embedding page's DOM, storage and cookies.
+// When it is served from the embedding page's own origin, it is not isolated: a
+// same-origin frame with scripts may reach `parent.document` and could even remove its own
+// sandbox, so serve it from its own origin (a subdomain is enough) if the embedding page
+// holds anything the playground's code should not reach.
 
 /** The view-state keys an embed may set (the page's URL hash keys). */
 export const KEYS = ['mode', 'speeds', 'goal', 'input', 'member', 'tier', 'seed'];
 
-/** The URL of the playground page an embed shows, with its view state. */
+/** The schemes a `base` may have. */
+const SAFE_SCHEMES = ['http:', 'https:'];
+
+/**
+ * `base` resolved against this module's URL, or an Error saying why it is refused: only
+ * http:, https: and relative URLs are allowed.
+ */
+export function checkBase(base) {
+  let url;
+  try {
+    url = new URL(String(base), import.meta.url);
+  } catch {
+    return new Error(`feint embed: base ${JSON.stringify(String(base))} is not a URL`);
+  }
+  if (!SAFE_SCHEMES.includes(url.protocol)) {
+    return new Error(
+      `feint embed: base ${JSON.stringify(String(base))} was refused: only http:, https: and relative URLs are allowed, not ${url.protocol}`,
+    );
+  }
+  return url;
+}
+
+/** The URL of the playground page an embed shows, with its view state; throws for a `base` that {@link checkBase} refuses. */
 export function embedUrl(options = {}) {
-  const base = new URL(options.base ?? '../index.html', import.meta.url);
+  const base = checkBase(options.base ?? '../index.html');
+  if (base instanceof Error) throw base;
   const params = new URLSearchParams();
   params.set('v', '1');
   for (const k of KEYS) {
@@ -32,12 +70,25 @@ export function embedUrl(options = {}) {
 
 /**
  * Mount the playground into `element` (its children are replaced). Returns the iframe and
- * a `destroy()` that removes it.
+ * a `destroy()` that removes it. A refused `base` gives no iframe: the element shows why
+ * (as does the console), and the result is `{ iframe: null, error, destroy }`.
  */
 export function mount(element, options = {}) {
   if (!(element instanceof Element)) throw new TypeError('feint mount: element must be a DOM element');
+  let src;
+  try {
+    src = embedUrl(options);
+  } catch (error) {
+    console.error(error.message);
+    const p = document.createElement('p');
+    p.className = 'feint-embed-error';
+    p.setAttribute('role', 'alert');
+    p.textContent = `${error.message}.`;
+    element.replaceChildren(p);
+    return { iframe: null, error, destroy: () => p.remove() };
+  }
   const iframe = document.createElement('iframe');
-  iframe.src = embedUrl(options);
+  iframe.src = src;
   iframe.title = options.title ?? 'feint: deception in a pursuit game';
   iframe.loading = 'lazy';
   iframe.setAttribute('sandbox', 'allow-scripts allow-same-origin');

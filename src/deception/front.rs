@@ -61,8 +61,7 @@ impl FrontFile {
     }
 
     pub fn parse(text: &str) -> Result<Self, String> {
-        let v = crate::format::parse_versioned(text, "front file", FORMAT, VERSION)?;
-        let f: FrontFile = serde_json::from_value(v).map_err(|e| format!("front file: {e}"))?;
+        let f: FrontFile = crate::format::parse_versioned(text, "front file", FORMAT, VERSION)?;
         f.validate()?;
         Ok(f)
     }
@@ -82,6 +81,13 @@ impl FrontFile {
         if self.members.is_empty() {
             return Err("front file: no members".into());
         }
+        if self.members.len() > s.pop as usize {
+            return Err(format!(
+                "front file: {} members, more than the population of {}",
+                self.members.len(),
+                s.pop
+            ));
+        }
         for (k, m) in self.members.iter().enumerate() {
             if !m
                 .objectives
@@ -95,12 +101,58 @@ impl FrontFile {
             }
             unpack_genes(&m.genes).map_err(|e| format!("front file: member {k}: {e}"))?;
         }
+        // Both objectives are minimised, so a front sorted by f1 without duplicates or
+        // dominated members has f1 strictly rising and f2 strictly falling; `--member K`
+        // and the page's member list count on that order.
+        for (k, w) in self.members.windows(2).enumerate() {
+            let (a, b) = (w[0].objectives, w[1].objectives);
+            if a == b {
+                return Err(format!(
+                    "front file: members {k} and {} have the same objectives {a:?}",
+                    k + 1
+                ));
+            }
+            if a[0] > b[0] {
+                return Err(format!(
+                    "front file: members are not sorted by f1: member {k} {a:?} comes before member {} {b:?}",
+                    k + 1
+                ));
+            }
+            if a[1] <= b[1] {
+                return Err(format!(
+                    "front file: member {} {b:?} is dominated by member {k} {a:?}, so it is not on the front",
+                    k + 1
+                ));
+            }
+            if a[0] == b[0] {
+                return Err(format!(
+                    "front file: member {k} {a:?} is dominated by member {} {b:?}, so it is not on the front",
+                    k + 1
+                ));
+            }
+        }
+        if self.hypervolume.is_empty() {
+            return Err("front file: the hypervolume history is empty".into());
+        }
+        if self.hypervolume.len() > s.gens as usize {
+            return Err(format!(
+                "front file: {} hypervolumes, more than the {} generations",
+                self.hypervolume.len(),
+                s.gens
+            ));
+        }
         if !self
             .hypervolume
             .iter()
             .all(|h| h.is_finite() && (0.0..=1.0).contains(h))
         {
             return Err("front file: hypervolumes must be in [0, 1]".into());
+        }
+        if !(self.wall_s.is_finite() && self.wall_s >= 0.0) {
+            return Err(format!(
+                "front file: wall_s must be a finite number of seconds >= 0, got {}",
+                self.wall_s
+            ));
         }
         Ok(())
     }
@@ -125,6 +177,21 @@ impl FrontFile {
 }
 
 const B64: &[u8; 64] = b"ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+
+/// Marks a byte that is not a base64 digit in [`B64_VALUE`].
+const NOT_B64: u8 = 0xff;
+
+/// Each byte's base64 value (its index in [`B64`]), or [`NOT_B64`]: one load per
+/// character instead of a search of the alphabet.
+const B64_VALUE: [u8; 256] = {
+    let mut t = [NOT_B64; 256];
+    let mut i = 0;
+    while i < 64 {
+        t[B64[i] as usize] = i as u8;
+        i += 1;
+    }
+    t
+};
 
 /// Pack genes in `{1, 2, 3}` base-3 (five per byte) and base64-encode them.
 pub fn pack_genes(genes: &[u8]) -> String {
@@ -154,6 +221,14 @@ pub fn pack_genes(genes: &[u8]) -> String {
 
 /// The inverse of [`pack_genes`] for a 2401-gene chromosome.
 pub fn unpack_genes(s: &str) -> Result<Vec<u8>, String> {
+    let need = HLP_RULES.div_ceil(5);
+    if s.len() > need.div_ceil(3) * 4 {
+        return Err(format!(
+            "packed genes are {} characters long, expected {} (2401 genes)",
+            s.len(),
+            need.div_ceil(3) * 4
+        ));
+    }
     let mut bytes = Vec::with_capacity(s.len() * 3 / 4);
     let mut acc = 0u32;
     let mut bits = 0;
@@ -161,10 +236,10 @@ pub fn unpack_genes(s: &str) -> Result<Vec<u8>, String> {
         if ch == b'=' {
             break;
         }
-        let v = B64
-            .iter()
-            .position(|&b| b == ch)
-            .ok_or_else(|| format!("packed genes contain {:?}, not base64", ch as char))?;
+        let v = B64_VALUE[ch as usize];
+        if v == NOT_B64 {
+            return Err(format!("packed genes contain {:?}, not base64", ch as char));
+        }
         acc = acc << 6 | v as u32;
         bits += 6;
         if bits >= 8 {
@@ -172,7 +247,6 @@ pub fn unpack_genes(s: &str) -> Result<Vec<u8>, String> {
             bytes.push((acc >> bits & 0xff) as u8);
         }
     }
-    let need = HLP_RULES.div_ceil(5);
     if bytes.len() != need {
         return Err(format!(
             "packed genes hold {} bytes, expected {need} (2401 genes)",

@@ -92,6 +92,24 @@ impl EvolveState {
         self.nsga.is_done()
     }
 
+    /// The checkpoint text `feint evolve` writes after every generation.
+    pub fn to_checkpoint(&self) -> Result<String, String> {
+        serde_json::to_string(self).map_err(|e| format!("checkpoint: {e}"))
+    }
+
+    /// Read a checkpoint written by [`EvolveState::to_checkpoint`]; never panics, and says
+    /// what is wrong with a damaged one.
+    pub fn from_checkpoint(text: &str) -> Result<Self, String> {
+        crate::format::check_size(text.len(), "checkpoint")?;
+        serde_json::from_str(text).map_err(|e| {
+            if e.is_eof() {
+                format!("checkpoint: the text ends too early, the file looks truncated ({e})")
+            } else {
+                format!("checkpoint: {e}")
+            }
+        })
+    }
+
     pub fn front_file(&self) -> FrontFile {
         FrontFile {
             format: FORMAT.into(),

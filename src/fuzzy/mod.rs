@@ -51,6 +51,7 @@ fn locate_f(x: f64, min: f64, scale: f64, span: f64, last: f64) -> (f64, f64) {
 /// One input's range and number of triangles; centres are uniformly spaced from `min` to
 /// `max`, neighbours cross at 0.5, inputs outside the range are clamped.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct Partition {
     pub min: f64,
     pub max: f64,

@@ -290,6 +290,7 @@ pub fn test_goals() -> Vec<Point> {
 
 /// The weights of eq. 12.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct RewardWeights {
     pub wi: f64,
     pub wd: f64,

@@ -80,9 +80,8 @@ impl RuleBaseFile {
 
     /// Parse and validate a file's text.
     pub fn parse(text: &str) -> Result<Self, String> {
-        let v = crate::format::parse_versioned(text, "rule-base file", FORMAT, VERSION)?;
         let f: RuleBaseFile =
-            serde_json::from_value(v).map_err(|e| format!("rule-base file: {e}"))?;
+            crate::format::parse_versioned(text, "rule-base file", FORMAT, VERSION)?;
         f.validate()?;
         Ok(f)
     }

@@ -28,6 +28,7 @@ use crate::rng::{normal, rng_from_seed, Rng};
 
 /// FACL hyper-parameters; [`FaclConfig::paper`] is SPEC §3.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct FaclConfig {
     /// Discount factor γ.
     pub gamma: f64,
@@ -91,6 +92,7 @@ impl FaclConfig {
 
 /// One agent's actor and critic consequents.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct ActorCritic {
     pub actor: Vec<f64>,
     pub critic: Vec<f64>,

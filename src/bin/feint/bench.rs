@@ -6,7 +6,9 @@
 use std::path::PathBuf;
 use std::time::Instant;
 
+use feint::deception::front::{pack_genes, EvolveSettings, FrontFile, Member, FORMAT, VERSION};
 use feint::deception::lanes::{vector_isa, Build, LANES};
+use feint::deception::HLP_RULES;
 use feint::experiment::bench::{
     bench_workload, bench_workload_build, bench_workload_lanes, BenchResult, BenchWorkload, Part,
     StepInputs,
@@ -30,6 +32,63 @@ pub struct Args {
     /// Folder with the shipped LLPs and fronts (for realistic game lengths and the measured budget).
     #[arg(long, default_value = DEFAULT_POLICIES)]
     policies: PathBuf,
+    /// Members of the synthetic front whose loading is timed (the paper's population).
+    #[arg(long, default_value_t = 1000)]
+    front_members: u32,
+}
+
+/// A valid front of `n` members at population `n` (distinct genes, objectives on a
+/// falling line), as `feint evolve` would write it.
+fn synthetic_front(n: u32) -> Result<String, String> {
+    let members = (0..n)
+        .map(|k| {
+            let genes: Vec<u8> = (0..HLP_RULES)
+                .map(|i| 1 + ((i as u64 * 7 + k as u64 * 13) % 3) as u8)
+                .collect();
+            Member {
+                objectives: [k as f64, 0.05 + 0.9 * (n - k) as f64 / n as f64],
+                genes: pack_genes(&genes),
+            }
+        })
+        .collect();
+    let f = FrontFile {
+        format: FORMAT.into(),
+        version: VERSION,
+        code_version: env!("CARGO_PKG_VERSION").into(),
+        settings: EvolveSettings {
+            speeds: Speeds::Equal,
+            goal: 1,
+            input: 1,
+            pop: n.max(4),
+            gens: 1,
+            crossover: 0.8,
+            mutation: 0.2,
+            seed: 1,
+            llp: "synthetic".into(),
+        },
+        hypervolume: vec![0.5],
+        evaluations: n as u64,
+        wall_s: 0.0,
+        members,
+    };
+    f.validate()?;
+    Ok(f.to_json())
+}
+
+/// The median time to load (parse and check) `text` as a front, over `repeats` loads.
+fn front_load_s(text: &str, repeats: usize) -> Result<f64, String> {
+    FrontFile::parse(text)?; // warm-up
+    let mut times: Vec<f64> = (0..repeats.max(1))
+        .map(|_| {
+            let t = Instant::now();
+            let f = FrontFile::parse(text);
+            let dt = t.elapsed().as_secs_f64();
+            std::hint::black_box(f.is_ok());
+            dt
+        })
+        .collect();
+    times.sort_by(f64::total_cmp);
+    Ok(times[times.len() / 2])
 }
 
 /// The paper's budget: 27 cases × 1000 × 400 evaluations (the initial population is the first generation).
@@ -149,10 +208,17 @@ pub fn run(a: Args) -> Result<(), String> {
             }
         }
     }
+    let front = synthetic_front(a.front_members)?;
+    let front_s = front_load_s(&front, a.repeats)?;
+    let front_mb_per_s = front.len() as f64 / 1e6 / front_s;
     if a.json {
         println!(
             "{}",
             serde_json::json!({
+                "front_load_members": a.front_members,
+                "front_load_bytes": front.len(),
+                "front_load_s": front_s,
+                "front_load_mb_per_s": front_mb_per_s,
                 "workload": w.describe(),
                 "game_steps_per_s": median,
                 "engine": engine,
@@ -224,6 +290,13 @@ pub fn run(a: Args) -> Result<(), String> {
                 "paper budget measured  - (shipped fronts missing or not at the paper's budget)"
             ),
         }
+        println!(
+            "front file load        {:.1} ms for {} members ({:.1} MB, {front_mb_per_s:.0} MB/s; median of {})",
+            front_s * 1e3,
+            a.front_members,
+            front.len() as f64 / 1e6,
+            a.repeats
+        );
     }
     Ok(())
 }

@@ -89,7 +89,7 @@ pub struct SweepArgs {
     seeds: String,
     #[arg(long, default_value_t = 20_000)]
     epochs: u32,
-    /// Write the best setting's rule-base file here.
+    /// Write the best setting's rule-base file here (missing folders are created).
     #[arg(long)]
     out_best: Option<PathBuf>,
     /// One JSON object per line instead of a table.
@@ -98,6 +98,9 @@ pub struct SweepArgs {
 }
 
 pub fn sweep(a: SweepArgs) -> Result<(), String> {
+    if let Some(p) = &a.out_best {
+        crate::io::check_out_file(p)?;
+    }
     let wis: Vec<f64> = list(&a.wi)?;
     let wds: Vec<f64> = list(&a.wd)?;
     let seeds: Vec<u64> = list(&a.seeds)?;

@@ -40,7 +40,8 @@ pub struct Args {
     /// Folder with the LLP files (llp-<speeds>.json).
     #[arg(long, default_value = DEFAULT_POLICIES)]
     pub policies: PathBuf,
-    /// Output front file (feint-front JSON); the checkpoint is <out>.ckpt.
+    /// Output front file (feint-front JSON); the checkpoint is <out>.ckpt. Missing
+    /// folders on the path are created.
     #[arg(long)]
     pub out: PathBuf,
     /// Continue from <out>.ckpt.
@@ -81,7 +82,7 @@ pub fn evolve(a: &Args, llp: &RuleBaseFile, pb: &ProgressBar) -> Result<EvolveSt
     let ckpt = checkpoint_path(&a.out);
     let wanted = settings(a, llp);
     let mut st = if a.resume && ckpt.exists() {
-        let st: EvolveState = serde_json::from_str(&read_text(&ckpt)?)
+        let st = EvolveState::from_checkpoint(&read_text(&ckpt)?)
             .map_err(|e| format!("{}: not a valid checkpoint ({e})", ckpt.display()))?;
         if st.settings != wanted {
             return Err(format!(
@@ -107,12 +108,7 @@ pub fn evolve(a: &Args, llp: &RuleBaseFile, pb: &ProgressBar) -> Result<EvolveSt
         let dt = t.elapsed().as_secs_f64();
         st.wall_s += dt;
         if !a.no_checkpoint {
-            write_atomic(
-                &ckpt,
-                serde_json::to_string(&st)
-                    .map_err(|e| e.to_string())?
-                    .as_bytes(),
-            )?;
+            write_atomic(&ckpt, st.to_checkpoint()?.as_bytes())?;
         }
         let front = st.nsga.population().front_objectives().len();
         pb.set_position(st.hypervolume.len() as u64);
@@ -131,6 +127,7 @@ pub fn evolve(a: &Args, llp: &RuleBaseFile, pb: &ProgressBar) -> Result<EvolveSt
 }
 
 pub fn run(a: Args) -> Result<(), String> {
+    crate::io::check_out_file(&a.out)?;
     let llp = load_llp(&a.policies, a.speeds)?;
     let pb = if a.quiet {
         ProgressBar::hidden()

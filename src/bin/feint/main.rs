@@ -3,7 +3,7 @@
 //! Each subcommand lives in its own module; this file only parses and dispatches.
 //! Errors are printed as one sentence and exit with status 2 (bad input) or 1 (failure).
 
-use clap::{Parser, Subcommand};
+use clap::{CommandFactory, FromArgMatches, Parser, Subcommand};
 
 mod bench;
 mod capture;
@@ -50,8 +50,33 @@ enum Command {
     MooBench(moo_bench::Args),
 }
 
+/// The command line with every option that takes a value accepting a negative number
+/// (`--crossover -0.1`), so that the option's own range check answers rather than clap's
+/// "unexpected argument '-0'".
+fn command() -> clap::Command {
+    let mut cmd = Cli::command();
+    let subcommands: Vec<String> = cmd
+        .get_subcommands()
+        .map(|s| s.get_name().to_string())
+        .collect();
+    for name in subcommands {
+        cmd = cmd.mut_subcommand(name, |mut sub| {
+            let ids: Vec<clap::Id> = sub
+                .get_arguments()
+                .filter(|a| a.get_action().takes_values() && !a.is_positional())
+                .map(|a| a.get_id().clone())
+                .collect();
+            for id in ids {
+                sub = sub.mut_arg(id, |a| a.allow_negative_numbers(true));
+            }
+            sub
+        });
+    }
+    cmd
+}
+
 fn main() {
-    let cli = Cli::parse();
+    let cli = Cli::from_arg_matches(&command().get_matches()).unwrap_or_else(|e| e.exit());
     let result = match cli.command {
         Command::Bench(a) => bench::run(a),
         Command::TrainLlp(a) => train::run(a),

@@ -23,7 +23,7 @@ pub struct GameArgs {
     #[arg(long, value_parser = clap::value_parser!(u8).range(1..=3), required_unless_present = "non_deceptive", conflicts_with = "non_deceptive")]
     input: Option<u8>,
     /// Front member (0-based, sorted by goal changes); default: the Table 3 selection.
-    #[arg(long, requires = "input")]
+    #[arg(long, requires = "input", conflicts_with = "non_deceptive")]
     member: Option<usize>,
     /// The invader always heads for its true goal.
     #[arg(long)]

@@ -23,7 +23,8 @@ pub struct Args {
     /// A small budget (population 24, 6 generations) for tests.
     #[arg(long)]
     quick: bool,
-    /// Output folder: REPORT.md, results.json, figures/*.svg, fronts/*.json.
+    /// Output folder: REPORT.md, results.json, figures/*.svg, fronts/*.json (created,
+    /// with any missing parents).
     #[arg(long)]
     out: PathBuf,
     /// Folder with the LLP files (and the fronts, with --use-shipped-fronts).
@@ -47,6 +48,7 @@ fn idx(s: Speeds) -> usize {
 }
 
 pub fn run(a: Args) -> Result<(), String> {
+    crate::io::check_out_folder(&a.out)?;
     let t0 = Instant::now();
     let (pop, gens) = match (a.quick, a.pop, a.gens) {
         (_, Some(p), Some(g)) => (p, g),

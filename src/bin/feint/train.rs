@@ -26,7 +26,7 @@ pub struct Args {
     /// Reward weight W_D of eq. 12.
     #[arg(long, default_value_t = RewardWeights::PAPER.wd)]
     pub wd: f64,
-    /// Output rule-base file (feint-llp JSON).
+    /// Output rule-base file (feint-llp JSON). Missing folders on the path are created.
     #[arg(long)]
     pub out: PathBuf,
     /// No progress bar.
@@ -43,6 +43,7 @@ pub fn config(epochs: u32, wi: f64, wd: f64) -> FaclConfig {
 }
 
 pub fn run(a: Args) -> Result<(), String> {
+    crate::io::check_out_file(&a.out)?;
     let c = config(a.epochs, a.wi, a.wd);
     let mut t = Trainer::new(c, a.speeds, a.seed)?;
     let pb = if a.quiet {

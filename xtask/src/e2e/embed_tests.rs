@@ -52,6 +52,99 @@ async fn embed_api_mount_and_element(h: &Harness) -> Result<()> {
     h.assert_no_console_errors().await
 }
 
+/// A `base` that is not http(s) or relative (`javascript:`, `data:`) makes no iframe, through
+/// the element and through `mount()`: the script never runs in the embedding page, the
+/// element says why and the console has one error each. Relative and http(s) bases work.
+async fn embed_base_refuses_script_urls(h: &Harness) -> Result<()> {
+    h.set_viewport(1440, 900).await?;
+    h.goto(&h.url("www/embed-demo.html")).await?;
+    h.wait_for("document.querySelectorAll('iframe').length === 2", LOAD)
+        .await?;
+    h.js(r#"
+        const el = document.createElement('feint-playground');
+        el.id = 'xss-el';
+        el.setAttribute('base', 'javascript:parent.__feintXss = 1;//');
+        document.body.prepend(el);
+        const div = document.createElement('div');
+        div.id = 'xss-mount';
+        document.body.prepend(div);
+        const ok = document.createElement('feint-playground');
+        ok.id = 'relative-el';
+        ok.setAttribute('base', '../index.html');
+        ok.setAttribute('height', '50px');
+        document.body.append(ok);
+        import(new URL('embed.js', location.href).href).then((m) => {
+          const r = m.mount(div, { base: 'data:text/html,<script>parent.__feintXss = 2</script>' });
+          window.__mounted = {
+            iframe: r.iframe === null,
+            error: String(r.error && r.error.message),
+            https: String(m.checkBase('https://example.org/feint/index.html').href),
+            protocolRelative: String(m.checkBase('//example.org/x').protocol),
+            vbscript: m.checkBase('vbscript:x') instanceof Error,
+          };
+        });
+        return 0;"#)
+        .await?;
+    h.wait_for(
+        "window.__mounted && document.querySelector('#xss-el .feint-embed-error')",
+        LOAD,
+    )
+    .await?;
+    let v = h
+        .js(r#"return {
+            elFrames: document.querySelectorAll('#xss-el iframe').length,
+            mountFrames: document.querySelectorAll('#xss-mount iframe').length,
+            elText: document.querySelector('#xss-el').textContent,
+            mountText: document.querySelector('#xss-mount').textContent,
+            relative: (document.querySelector('#relative-el iframe') || {}).src || null,
+            xss: window.__feintXss === undefined ? null : window.__feintXss,
+            mounted: window.__mounted,
+        };"#)
+        .await?;
+    ensure!(
+        v["xss"].is_null(),
+        "script from base ran in the embedding page: {v}"
+    );
+    ensure!(
+        v["elFrames"] == 0 && v["mountFrames"] == 0,
+        "a refused base makes no iframe: {v}"
+    );
+    for key in ["elText", "mountText"] {
+        let t = v[key].as_str().unwrap_or_default();
+        ensure!(
+            t.contains("was refused") && t.contains("only http:, https: and relative URLs"),
+            "{key}: the element says why: {v}"
+        );
+    }
+    ensure!(
+        v["mounted"]["iframe"] == true && v["mounted"]["vbscript"] == true,
+        "mount() returns no iframe and checkBase refuses vbscript: {v}"
+    );
+    ensure!(
+        v["mounted"]["https"] == "https://example.org/feint/index.html"
+            && (v["mounted"]["protocolRelative"] == "https:"
+                || v["mounted"]["protocolRelative"] == "http:"),
+        "http(s) bases are accepted: {v}"
+    );
+    let rel = v["relative"].as_str().unwrap_or_default();
+    ensure!(
+        rel.starts_with(&h.url("index.html#v=1")),
+        "a relative base resolves against embed.js: {v}"
+    );
+    h.js("document.getElementById('xss-el').scrollIntoView({block: 'start'}); return 0;")
+        .await?;
+    h.screenshot("embed-base-refused").await?;
+    h.set_viewport(390, 844).await?;
+    h.screenshot("embed-base-refused-390").await?;
+    let errors = h.console_errors().await?;
+    let refused = errors.iter().filter(|e| e.contains("was refused")).count();
+    ensure!(
+        refused >= 2 && errors.iter().all(|e| e.contains("was refused")),
+        "one console error per refused base and nothing else: {errors:?}"
+    );
+    Ok(())
+}
+
 /// The optimal-strategy overlay: ticking #pl-optimal draws the dominance boundary and the
 /// optimal capture point from the current positions (the core's `optimal::solve`).
 async fn optimal_overlay_draws(h: &Harness) -> Result<()> {
@@ -78,5 +171,6 @@ async fn optimal_overlay_draws(h: &Harness) -> Result<()> {
 
 tests! {
     embed_api_mount_and_element: 150,
+    embed_base_refuses_script_urls: 90,
     optimal_overlay_draws: 120,
 }
