@@ -44,7 +44,7 @@ export function checkBase(base) {
   }
   if (!SAFE_SCHEMES.includes(url.protocol)) {
     return new Error(
-      `feint embed: base ${JSON.stringify(String(base))} was refused: only http:, https: and relative URLs are allowed, not ${url.protocol}`,
+      `feint embed: base ${JSON.stringify(String(base))} was refused: it is a ${url.protocol} URL, and only http:, https: and relative URLs are allowed`,
     );
   }
   return url;
