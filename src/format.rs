@@ -7,10 +7,11 @@
 use serde::de::DeserializeOwned;
 use serde::Deserialize;
 
-/// The largest file any loader reads (bytes). The largest real files are checkpoints,
-/// about 1.4 KB per individual of the population; this leaves room for every population
-/// the settings allow while a path to an endless device or a runaway file is refused.
-pub const MAX_FILE_BYTES: usize = 256 << 20;
+/// The largest file any loader reads (bytes). The largest real files are checkpoints and
+/// fronts of the largest population the settings allow, whose genomes are packed base 3;
+/// this leaves them room several times over, while a runaway file is refused before it
+/// is parsed.
+pub const MAX_FILE_BYTES: usize = 64 << 20;
 
 /// Only the header; every other key is skipped without being decoded.
 #[derive(Deserialize)]

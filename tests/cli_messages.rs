@@ -17,7 +17,7 @@ fn policies() -> String {
 
 fn dir(name: &str) -> PathBuf {
     let d = Path::new(env!("CARGO_TARGET_TMPDIR")).join(name);
-    let _ = std::fs::remove_dir_all(&d);
+    std::fs::remove_dir_all(&d).ok();
     std::fs::create_dir_all(&d).expect("tmp dir");
     d
 }
@@ -36,8 +36,8 @@ fn run_within(mut cmd: Command, limit: Duration) -> Output {
             return child.wait_with_output().expect("output");
         }
         if t.elapsed() > limit {
-            let _ = child.kill();
-            let _ = child.wait();
+            child.kill().ok();
+            child.wait().ok();
             panic!("feint was still running after {limit:?}");
         }
         std::thread::sleep(Duration::from_millis(20));

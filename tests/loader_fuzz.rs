@@ -9,8 +9,10 @@
 //! The generator is seeded, so a failure reproduces; proptest shrinks it to a small case.
 
 use feint::deception::front::FrontFile;
+use feint::deception::settings::EvolveSettings;
+use feint::deception::InputSet;
 use feint::experiment::evolve::{llp_provenance, EvolveState};
-use feint::game::Speeds;
+use feint::game::{Goal, Speeds};
 use feint::learn::file::RuleBaseFile;
 use proptest::prelude::*;
 use proptest::test_runner::{Config, RngAlgorithm, TestRng, TestRunner};
@@ -27,22 +29,21 @@ fn read(rel: &str) -> String {
 /// A small run's checkpoint after two of its four generations.
 fn checkpoint() -> String {
     let llp = RuleBaseFile::parse(&read("www/policies/llp-equal.json")).expect("llp");
-    let settings = feint::deception::front::EvolveSettings {
-        speeds: Speeds::Equal,
-        goal: 3,
-        input: 2,
+    let settings = EvolveSettings {
         pop: 8,
         gens: 4,
-        crossover: 0.8,
-        mutation: 0.2,
         seed: 5,
-        llp: llp_provenance(&llp),
+        ..EvolveSettings::paper(
+            Speeds::Equal,
+            Goal::ALL[2],
+            InputSet::Two,
+            llp_provenance(&llp),
+        )
     };
     let mut st = EvolveState::new(settings).expect("state");
     let problem = st.problem(&llp).expect("problem");
     for _ in 0..2 {
-        st.nsga.next_generation(&problem).expect("generation");
-        st.record();
+        st.step(&problem).expect("generation");
     }
     st.to_checkpoint().expect("checkpoint")
 }
@@ -292,8 +293,7 @@ fn mutated_checkpoints_never_panic() {
     let (ok, refused) = fuzz(3, &original, |t| {
         let st = EvolveState::from_checkpoint(t)?;
         // What a resumed run uses of it: whether it is done, and its front.
-        let _ = st.is_done();
-        let _ = st.front_file().to_json();
+        std::hint::black_box((st.is_done(), st.front_file().to_json()));
         st.to_checkpoint()
     });
     assert_eq!(ok + refused, CASES);

@@ -6,15 +6,15 @@
 use std::path::PathBuf;
 use std::time::Instant;
 
-use feint::deception::front::{pack_genes, EvolveSettings, FrontFile, Member, FORMAT, VERSION};
+use feint::deception::front::{pack_genes, FrontFile, Member, FORMAT, VERSION};
 use feint::deception::lanes::{vector_isa, Build, LANES};
-use feint::deception::HLP_RULES;
+use feint::deception::settings::EvolveSettings;
+use feint::deception::{Case, InputSet, HLP_RULES};
 use feint::experiment::bench::{
     bench_workload, bench_workload_build, bench_workload_lanes, BenchResult, BenchWorkload, Part,
     StepInputs,
 };
-use feint::experiment::evolve::case_for;
-use feint::game::Speeds;
+use feint::game::{Goal, Speeds};
 
 use crate::policies::{load_front, load_llp, DEFAULT_POLICIES};
 
@@ -56,15 +56,14 @@ fn synthetic_front(n: u32) -> Result<String, String> {
         version: VERSION,
         code_version: env!("CARGO_PKG_VERSION").into(),
         settings: EvolveSettings {
-            speeds: Speeds::Equal,
-            goal: 1,
-            input: 1,
             pop: n.max(4),
             gens: 1,
-            crossover: 0.8,
-            mutation: 0.2,
-            seed: 1,
-            llp: "synthetic".into(),
+            ..EvolveSettings::paper(
+                Speeds::Equal,
+                Goal::ALL[0],
+                InputSet::One,
+                "synthetic".into(),
+            )
         },
         hypervolume: vec![0.5],
         evaluations: n as u64,
@@ -160,7 +159,7 @@ fn part_costs(w: &BenchWorkload, repeats: usize) -> Vec<(Part, f64)> {
 pub fn run(a: Args) -> Result<(), String> {
     // With the shipped LLPs when present (realistic games); otherwise pseudo-random ones.
     let w = match load_llp(&a.policies, Speeds::Equal) {
-        Ok(f) => BenchWorkload::with_llps(case_for(&f, 1)?),
+        Ok(f) => BenchWorkload::with_llps(Case::from_rule_base(&f, Goal::ALL[0])),
         Err(_) => BenchWorkload::new(),
     };
     // The optimiser's engine (lanes) and one game at a time (the page, `feint play`),
