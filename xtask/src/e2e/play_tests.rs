@@ -1,4 +1,4 @@
-//! End-to-end tests of the watch and play panel (issue 5; `www/play/play.js`,
+//! End-to-end tests of the watch and play panel (`www/play/play.js`,
 //! `#play-panel`). The page's side of the contract is commented at the top of play.js:
 //! `#play-panel`'s dataset (`ready`, `mode`, `speeds`, `goal`, `input`, `member`, `step`,
 //! `steps`, `games`, `outcome`, `goalChanges`, `firstFrameMs`, `frameMs`, `drawMs`) and
@@ -177,7 +177,7 @@ fn workspace_root() -> PathBuf {
 /// `feint <args> --json` natively (building the binary if needed), parsed.
 fn native_json(args: &[&str]) -> Result<Value> {
     let root = workspace_root();
-    let bin = root.join("target/release/feint");
+    let bin = crate::wasm::target_dir(&root).join("release/feint");
     if !bin.is_file() {
         let ok = Command::new(env!("CARGO"))
             .current_dir(&root)
