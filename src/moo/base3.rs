@@ -4,6 +4,21 @@
 
 const B64: &[u8; 64] = b"ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
 
+/// Marks a byte that is not a base64 digit in [`B64_VALUE`].
+const NOT_B64: u8 = 0xff;
+
+/// Each byte's base64 value (its index in [`B64`]), or [`NOT_B64`]: one load per
+/// character instead of a search of the alphabet (which was most of a front's load time).
+const B64_VALUE: [u8; 256] = {
+    let mut t = [NOT_B64; 256];
+    let mut i = 0;
+    while i < 64 {
+        t[B64[i] as usize] = i as u8;
+        i += 1;
+    }
+    t
+};
+
 /// `genes`, each taken as its offset from `min` clamped to `0..=2`, packed and encoded.
 pub fn encode(genes: &[u8], min: u8) -> String {
     let bytes: Vec<u8> = genes
@@ -32,6 +47,14 @@ pub fn encode(genes: &[u8], min: u8) -> String {
 
 /// The inverse of [`encode`] for `len` genes: each in `min..=min + 2`.
 pub fn decode(s: &str, len: usize, min: u8) -> Result<Vec<u8>, String> {
+    let need = len.div_ceil(5);
+    let width = need.div_ceil(3) * 4;
+    if s.len() > width {
+        return Err(format!(
+            "packed genes are {} characters long, expected {width} ({len} genes)",
+            s.len()
+        ));
+    }
     let mut bytes = Vec::with_capacity(s.len() * 3 / 4);
     let mut acc = 0u32;
     let mut bits = 0;
@@ -39,10 +62,10 @@ pub fn decode(s: &str, len: usize, min: u8) -> Result<Vec<u8>, String> {
         if ch == b'=' {
             break;
         }
-        let v = B64
-            .iter()
-            .position(|&b| b == ch)
-            .ok_or_else(|| format!("packed genes contain {:?}, not base64", ch as char))?;
+        let v = B64_VALUE[ch as usize];
+        if v == NOT_B64 {
+            return Err(format!("packed genes contain {:?}, not base64", ch as char));
+        }
         acc = acc << 6 | v as u32;
         bits += 6;
         if bits >= 8 {
@@ -50,7 +73,6 @@ pub fn decode(s: &str, len: usize, min: u8) -> Result<Vec<u8>, String> {
             bytes.push((acc >> bits & 0xff) as u8);
         }
     }
-    let need = len.div_ceil(5);
     if bytes.len() != need {
         return Err(format!(
             "packed genes hold {} bytes, expected {need} ({len} genes)",

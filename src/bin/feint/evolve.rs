@@ -41,7 +41,8 @@ pub struct Args {
     /// Folder with the LLP files (llp-<speeds>.json).
     #[arg(long, default_value = DEFAULT_POLICIES)]
     pub policies: PathBuf,
-    /// Output front file (feint-front JSON); the checkpoint is <out>.ckpt.
+    /// Output front file (feint-front JSON); the checkpoint is <out>.ckpt. Missing
+    /// folders on the path are created.
     #[arg(long)]
     pub out: PathBuf,
     /// Continue from <out>.ckpt.
@@ -92,7 +93,7 @@ pub fn evolve(a: &Args, llp: &RuleBaseFile, pb: &ProgressBar) -> Result<EvolveSt
     let wanted = settings(a, llp);
     wanted.validate()?;
     let mut st = if a.resume && ckpt.exists() {
-        let st: EvolveState = serde_json::from_str(&read_text(&ckpt)?)
+        let st = EvolveState::from_checkpoint(&read_text(&ckpt)?)
             .map_err(|e| format!("{}: not a valid checkpoint ({e})", ckpt.display()))?;
         if st.settings != wanted {
             return Err(format!(
@@ -118,12 +119,7 @@ pub fn evolve(a: &Args, llp: &RuleBaseFile, pb: &ProgressBar) -> Result<EvolveSt
         let dt = t.elapsed().as_secs_f64();
         st.add_wall_s(dt);
         if !a.no_checkpoint {
-            write_atomic(
-                &ckpt,
-                serde_json::to_string(&st)
-                    .map_err(|e| e.to_string())?
-                    .as_bytes(),
-            )?;
+            write_atomic(&ckpt, st.to_checkpoint()?.as_bytes())?;
         }
         let front = st.nsga.population().front_objectives().len();
         pb.set_position(st.hypervolume.len() as u64);
@@ -139,6 +135,7 @@ pub fn evolve(a: &Args, llp: &RuleBaseFile, pb: &ProgressBar) -> Result<EvolveSt
 }
 
 pub fn run(a: Args) -> Result<(), String> {
+    crate::io::check_out_file(&a.out)?;
     let llp = load_llp(&a.policies, a.speeds)?;
     let pb = if a.quiet {
         ProgressBar::hidden()
