@@ -15,7 +15,6 @@ pub mod experiment;
 pub mod format;
 pub mod fuzzy;
 pub mod game;
-pub mod lanemath;
 pub mod learn;
 pub mod moo;
 pub mod optimal;

@@ -23,146 +23,30 @@
 //! **invasion** (invader within 1 of its *true* goal, terminated), **timeout** at 200 s
 //! (2000 steps, truncated).
 
-use nalgebra::Vector2;
+mod car;
+mod geometry;
+mod scenario;
+
+pub use car::{car_step, clip_steer, Pose, DT, MAX_STEER, WHEELBASE};
+pub use geometry::{bearing, dist, wrap_angle, wrap_angle_select, Point};
+pub use scenario::{test_goals, Goal, Speeds, Start, TEST_GOALS};
+
+use car::move_car;
 use serde::{Deserialize, Serialize};
-use std::f64::consts::{FRAC_PI_4, PI, TAU};
+use std::f64::consts::PI;
 
-use crate::rng::{below, uniform, Rng};
-
-/// A point on the field.
-pub type Point = Vector2<f64>;
+use crate::rng::Rng;
 
 /// Side of the square field `[0, FIELD] x [0, FIELD]`.
 pub const FIELD: f64 = 50.0;
 /// Largest distance on the field, the upper end of every distance input.
 pub const MAX_DIST: f64 = FIELD * std::f64::consts::SQRT_2;
-/// Integration step (s).
-pub const DT: f64 = 0.1;
-/// Distance between the axles of the car model (eq. 1).
-pub const WHEELBASE: f64 = 0.3;
-/// Largest steering angle.
-pub const MAX_STEER: f64 = FRAC_PI_4;
 /// Goal radius: the invader invades within this distance of its true goal.
 pub const GOAL_RADIUS: f64 = 1.0;
 /// Capture radius.
 pub const CAPTURE_RADIUS: f64 = 1.0;
 /// The time limit in steps (200 s).
 pub const MAX_STEPS: u32 = 2000;
-/// The test goals G1, G2, G3 (paper Table 1).
-pub const TEST_GOALS: [(f64, f64); 3] = [(10.0, 40.0), (25.0, 25.0), (40.0, 10.0)];
-
-/// The three speed scenarios.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum Speeds {
-    Equal,
-    SuperiorInvader,
-    SuperiorDefender,
-}
-
-impl Speeds {
-    pub const ALL: [Speeds; 3] = [
-        Speeds::Equal,
-        Speeds::SuperiorInvader,
-        Speeds::SuperiorDefender,
-    ];
-
-    /// `(invader, defender)` speed in units per second.
-    pub fn values(self) -> (f64, f64) {
-        match self {
-            Speeds::Equal => (1.0, 1.0),
-            Speeds::SuperiorInvader => (1.1, 1.0),
-            Speeds::SuperiorDefender => (1.0, 1.1),
-        }
-    }
-
-    /// The name used on the command line, in files and in URLs.
-    pub fn name(self) -> &'static str {
-        match self {
-            Speeds::Equal => "equal",
-            Speeds::SuperiorInvader => "superior-invader",
-            Speeds::SuperiorDefender => "superior-defender",
-        }
-    }
-
-    pub fn parse(s: &str) -> Result<Speeds, String> {
-        Speeds::ALL.into_iter().find(|v| v.name() == s).ok_or_else(|| {
-            format!("unknown speed scenario {s:?}: expected equal, superior-invader or superior-defender")
-        })
-    }
-}
-
-impl std::fmt::Display for Speeds {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(self.name())
-    }
-}
-
-/// One of the three test goals, numbered 1, 2 and 3 as in the paper (G1, G2, G3), on the
-/// command line, in files and in the page; [`Goal::index`] is its place in
-/// [`TEST_GOALS`]. [`Goal::from_number`] is the one check of a goal number; files
-/// (de)serialise the number.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
-#[serde(try_from = "u8", into = "u8")]
-pub struct Goal(u8);
-
-impl Goal {
-    pub const ALL: [Goal; 3] = [Goal(1), Goal(2), Goal(3)];
-
-    /// The goal numbered `n`: 1, 2 or 3.
-    pub fn from_number(n: u32) -> Result<Goal, String> {
-        match n {
-            1..=3 => Ok(Goal(n as u8)),
-            _ => Err(format!("goal must be 1, 2 or 3, got {n}")),
-        }
-    }
-
-    /// The goal written as its number (the command line's `--goal`).
-    pub fn parse(s: &str) -> Result<Goal, String> {
-        let n = s
-            .trim()
-            .parse::<u32>()
-            .map_err(|_| format!("goal must be 1, 2 or 3, got {s:?}"))?;
-        Goal::from_number(n)
-    }
-
-    /// The goal at `index` (0-based) of the three test goals.
-    pub fn from_index(index: usize) -> Result<Goal, String> {
-        match index {
-            0..=2 => Ok(Goal(index as u8 + 1)),
-            _ => Err(format!("goal index must be 0, 1 or 2, got {index}")),
-        }
-    }
-
-    /// 1, 2 or 3.
-    pub fn number(self) -> u8 {
-        self.0
-    }
-
-    /// 0, 1 or 2: the goal's place among the test goals.
-    pub fn index(self) -> usize {
-        usize::from(self.0 - 1)
-    }
-}
-
-impl TryFrom<u8> for Goal {
-    type Error = String;
-    fn try_from(n: u8) -> Result<Goal, String> {
-        Goal::from_number(u32::from(n))
-    }
-}
-
-impl From<Goal> for u8 {
-    fn from(g: Goal) -> u8 {
-        g.0
-    }
-}
-
-impl std::fmt::Display for Goal {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "{}", self.0)
-    }
-}
 
 /// How a game ended.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
@@ -181,177 +65,6 @@ impl Outcome {
             Outcome::Timeout => "timeout",
         }
     }
-}
-
-/// A car's position and heading.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-pub struct Pose {
-    pub pos: Point,
-    /// World-frame heading in `(-pi, pi]`.
-    pub heading: f64,
-}
-
-impl Pose {
-    pub fn new(x: f64, y: f64, heading: f64) -> Pose {
-        Pose {
-            pos: Point::new(x, y),
-            heading: wrap_angle(heading),
-        }
-    }
-}
-
-/// Wrap an angle to `(-pi, pi]`.
-#[inline]
-pub fn wrap_angle(a: f64) -> f64 {
-    if a > -PI && a <= PI {
-        return a;
-    }
-    if !a.is_finite() {
-        return 0.0;
-    }
-    wrap_turns(a)
-}
-
-/// [`wrap_angle`] with no early return: every path computed, the answer selected, so a
-/// loop over several angles can be vectorised. The same bits for every input.
-#[inline(always)]
-pub fn wrap_angle_select(a: f64) -> f64 {
-    let turned = wrap_turns(a);
-    if a > -PI && a <= PI {
-        a
-    } else if !a.is_finite() {
-        0.0
-    } else {
-        turned
-    }
-}
-
-/// The whole turns taken off a finite angle outside `(-pi, pi]`. `floor` is exact on
-/// every target (std's and libm's agree on every input).
-#[inline(always)]
-fn wrap_turns(a: f64) -> f64 {
-    let mut a = a - TAU * ((a + PI) / TAU).floor();
-    // Now a is in [-pi, pi) up to rounding; move the closed end to +pi.
-    if a <= -PI {
-        a += TAU;
-    }
-    if a > PI {
-        a -= TAU;
-    }
-    a
-}
-
-/// `atan2` through `libm`, so both targets give the same bits.
-#[inline]
-pub fn bearing(from: &Point, to: &Point) -> f64 {
-    libm::atan2(to.y - from.y, to.x - from.x)
-}
-
-/// Euclidean distance (`sqrt` is exact on every target).
-#[inline]
-pub fn dist(a: &Point, b: &Point) -> f64 {
-    let dx = a.x - b.x;
-    let dy = a.y - b.y;
-    (dx * dx + dy * dy).sqrt()
-}
-
-/// Where a game starts: both poses, the goals and which of them is the invader's true goal.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-pub struct Start {
-    pub invader: Pose,
-    pub defender: Pose,
-    pub goals: Vec<Point>,
-    /// Index into `goals` (0-based).
-    pub true_goal: usize,
-}
-
-impl Start {
-    /// The test start of the paper with the three test goals; `true_goal` is 0-based.
-    pub fn test(true_goal: usize) -> Start {
-        Start {
-            invader: Pose::new(5.0, 5.0, FRAC_PI_4),
-            defender: Pose::new(30.0, 30.0, -3.0 * FRAC_PI_4),
-            goals: test_goals(),
-            true_goal: true_goal.min(2),
-        }
-    }
-
-    /// The test start against a single goal (the LLP validation, paper Fig. 4).
-    pub fn test_single(goal: usize) -> Start {
-        let g = test_goals()[goal.min(2)];
-        Start {
-            goals: vec![g],
-            true_goal: 0,
-            ..Start::test(0)
-        }
-    }
-
-    /// A training start (docs/MODEL.md, "Lower-level policies"): uniform positions and headings for both agents and one
-    /// uniformly placed goal, redrawn until the start is not already terminal.
-    pub fn random(rng: &mut Rng) -> Start {
-        loop {
-            let pose = |rng: &mut Rng| {
-                Pose::new(
-                    uniform(rng, 0.0, FIELD),
-                    uniform(rng, 0.0, FIELD),
-                    uniform(rng, -PI, PI),
-                )
-            };
-            let invader = pose(rng);
-            let defender = pose(rng);
-            let goal = Point::new(uniform(rng, 0.0, FIELD), uniform(rng, 0.0, FIELD));
-            if dist(&invader.pos, &defender.pos) > CAPTURE_RADIUS
-                && dist(&invader.pos, &goal) > GOAL_RADIUS
-            {
-                return Start {
-                    invader,
-                    defender,
-                    goals: vec![goal],
-                    true_goal: 0,
-                };
-            }
-        }
-    }
-
-    /// A random start among the test goals: random poses, a random true goal of the three.
-    pub fn random_with_test_goals(rng: &mut Rng) -> Start {
-        let mut s = Start::random(rng);
-        s.goals = test_goals();
-        s.true_goal = below(rng, 3) as usize;
-        s
-    }
-
-    /// Checks that a start is usable: finite, inside the field, at least one goal.
-    pub fn validate(&self) -> Result<(), String> {
-        let inside = |p: &Point| {
-            p.x.is_finite()
-                && p.y.is_finite()
-                && (0.0..=FIELD).contains(&p.x)
-                && (0.0..=FIELD).contains(&p.y)
-        };
-        if !inside(&self.invader.pos) || !inside(&self.defender.pos) {
-            return Err("Start: agents must be inside the field [0, 50] x [0, 50]".into());
-        }
-        if !self.invader.heading.is_finite() || !self.defender.heading.is_finite() {
-            return Err("Start: headings must be finite".into());
-        }
-        if self.goals.is_empty() || !self.goals.iter().all(inside) {
-            return Err("Start: needs at least one goal inside the field".into());
-        }
-        if self.true_goal >= self.goals.len() {
-            return Err(format!(
-                "Start: true goal {} of {} goals",
-                self.true_goal + 1,
-                self.goals.len()
-            ));
-        }
-        Ok(())
-    }
-}
-
-/// The test goals as points.
-pub fn test_goals() -> Vec<Point> {
-    TEST_GOALS.iter().map(|&(x, y)| Point::new(x, y)).collect()
 }
 
 /// The weights of eq. 12.
@@ -662,16 +375,6 @@ pub fn rewards(
     (r_inv, r_def)
 }
 
-/// Clip a steering command to the action range; NaN steers straight.
-#[inline]
-pub fn clip_steer(theta: f64) -> f64 {
-    if theta.is_nan() {
-        0.0
-    } else {
-        theta.clamp(-MAX_STEER, MAX_STEER)
-    }
-}
-
 /// The terminal rules after `steps` steps, from the invader–defender distance and the
 /// invader's distance to its true goal: capture first, then invasion, then the time limit.
 #[inline(always)]
@@ -687,41 +390,10 @@ pub fn terminal_rule(d_id: f64, d_true_goal: f64, steps: u32) -> Option<Outcome>
     }
 }
 
-/// Explicit Euler step of eq. 1, then the walls: position clamped, heading kept.
-#[inline]
-fn move_car(p: &mut Pose, v: f64, steer: f64) {
-    let (s, c) = libm::sincos(p.heading);
-    (p.pos.x, p.pos.y, p.heading) =
-        car_step(p.pos.x, p.pos.y, p.heading, v, steer, s, c, wrap_angle);
-}
-
-/// Eq. 1 for a car at `(x, y)` with heading `h` whose sine and cosine are `s` and `c`:
-/// the new position and heading, the heading wrapped by `wrap` ([`wrap_angle`], or
-/// [`wrap_angle_select`] in a loop over lanes: the same bits). The one place the motion's
-/// arithmetic lives (the lane-parallel game of `deception::lanes` calls it too).
-#[inline(always)]
-#[allow(clippy::too_many_arguments)]
-pub fn car_step(
-    x: f64,
-    y: f64,
-    h: f64,
-    v: f64,
-    steer: f64,
-    s: f64,
-    c: f64,
-    wrap: impl Fn(f64) -> f64,
-) -> (f64, f64, f64) {
-    let theta = clip_steer(steer);
-    (
-        (x + v * c * DT).clamp(0.0, FIELD),
-        (y + v * s * DT).clamp(0.0, FIELD),
-        wrap(h + v * theta / WHEELBASE * DT),
-    )
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
+    use std::f64::consts::{FRAC_PI_4, TAU};
 
     #[test]
     fn wrap_is_half_open() {

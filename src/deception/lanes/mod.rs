@@ -13,11 +13,13 @@
 //! This is a second implementation of [`DeceptionGame::step_goal`] with the HLP's choice
 //! in front, and it must stay the same game: it calls the same arithmetic
 //! (`Grid::dot4_lanes` runs `dot4`'s sum in the same order, [`car_step`], [`terminal_rule`], the belief's
-//! `update_distances`, [`crate::lanemath`] is libm bit for bit), and the tests check every
+//! `update_distances`, [`math`] is libm bit for bit), and the tests check every
 //! game's outcome, step count, goal changes and objectives against [`super::play`] bit
 //! for bit, for random and shipped chromosomes in every case. The scalar game stays the
 //! reference (the page, `feint play`, recorded trajectories); this one only ever returns
 //! what `play` would.
+
+pub mod math;
 
 use std::f64::consts::PI;
 
@@ -25,7 +27,6 @@ use super::{goal_from_output, objectives, Case, DeceptionGame, InputSet};
 use crate::belief::DistanceDecrease;
 use crate::fuzzy::Grid;
 use crate::game::{car_step, clip_steer, terminal_rule, wrap_angle_select, Outcome, Point};
-use crate::lanemath;
 use crate::moo::in_order;
 
 /// Games stepped together.
@@ -349,7 +350,7 @@ fn run<const L: usize>(
             ody[l] = s.dy[l] - s.iy[l];
             odx[l] = s.dx[l] - s.ix[l];
         }
-        let los = lanemath::atan2(&ody, &odx);
+        let los = math::atan2(&ody, &odx);
         // The HLP (InputSet::features, choose_fuzzy).
         let mut x = [[0.0; L]; 4];
         for l in 0..L {
@@ -394,8 +395,8 @@ fn run<const L: usize>(
             gdx[l] = pick(b, gxs) - s.dx[l];
             d_ig[l] = pick(c, [s.d_goal[0][l], s.d_goal[1][l], s.d_goal[2][l]]);
         }
-        let bi = lanemath::atan2(&giy, &gix);
-        let bd = lanemath::atan2(&gdy, &gdx);
+        let bi = math::atan2(&giy, &gix);
+        let bd = math::atan2(&gdy, &gdx);
         let mut oi = [[0.0; L]; 4];
         let mut od = [[0.0; L]; 4];
         for l in 0..L {
@@ -412,8 +413,8 @@ fn run<const L: usize>(
         let si = inv_grid.dot4_lanes(inv_w, &llp_off, &oi);
         let sd = def_grid.dot4_lanes(def_w, &llp_off, &od);
         // Both moves (eq. 1), then the distances of the new state (Game::distances).
-        let (s_i, c_i) = lanemath::sincos(&s.ih);
-        let (s_d, c_d) = lanemath::sincos(&s.dh);
+        let (s_i, c_i) = math::sincos(&s.ih);
+        let (s_d, c_d) = math::sincos(&s.dh);
         for l in 0..L {
             (s.ix[l], s.iy[l], s.ih[l]) = car_step(
                 s.ix[l],
