@@ -61,3 +61,34 @@ pub fn dist(a: &Point, b: &Point) -> f64 {
     let dy = a.y - b.y;
     (dx * dx + dy * dy).sqrt()
 }
+
+/// `v / |v|`, or `None` for a zero or non-finite vector (scaled first so that tiny and huge
+/// vectors normalise without under- or overflow).
+pub fn unit(v: &Point) -> Option<Point> {
+    let m = v.x.abs().max(v.y.abs());
+    if !(m > 0.0 && m.is_finite()) {
+        return None;
+    }
+    let s = v / m;
+    let n = s.norm();
+    (n > 0.0 && n.is_finite()).then(|| s / n)
+}
+
+/// `v` turned by +90 degrees.
+#[inline]
+pub fn perp(v: &Point) -> Point {
+    Point::new(-v.y, v.x)
+}
+
+/// `e` turned by `angle` (libm, so both targets agree).
+#[inline]
+pub fn turn(e: &Point, angle: f64) -> Point {
+    let (s, c) = (libm::sin(angle), libm::cos(angle));
+    Point::new(c * e.x - s * e.y, s * e.x + c * e.y)
+}
+
+/// Whether both coordinates are finite.
+#[inline]
+pub fn finite_point(p: &Point) -> bool {
+    p.x.is_finite() && p.y.is_finite()
+}

@@ -28,7 +28,9 @@ mod geometry;
 mod scenario;
 
 pub use car::{car_step, clip_steer, Pose, DT, MAX_STEER, WHEELBASE};
-pub use geometry::{bearing, dist, wrap_angle, wrap_angle_select, Point};
+pub use geometry::{
+    bearing, dist, finite_point, perp, turn, unit, wrap_angle, wrap_angle_select, Point,
+};
 pub use scenario::{test_goals, Goal, Speeds, Start, TEST_GOALS};
 
 use car::move_car;

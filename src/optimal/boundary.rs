@@ -3,46 +3,14 @@
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 
+use super::clip::{clip_polyline, clip_segment, Rect};
 use super::minimise::{closest_on_curve, ParamCurve};
-use crate::game::{dist, Point, FIELD, MAX_DIST};
+use super::oval::{Oval, OvalCurve};
+use crate::game::{dist, finite_point as finite, perp, unit, Point, MAX_DIST};
 
 /// How far an open curve (line, hyperbola branch) reaches in [`Boundary::sample`], measured
 /// from the midpoint of the invader and the defender: twice the field's diagonal.
 pub const OPEN_EXTENT: f64 = 2.0 * MAX_DIST;
-
-/// An axis-aligned rectangle, the clipping window of [`Boundary::clipped`].
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-pub struct Rect {
-    pub min: Point,
-    pub max: Point,
-}
-
-impl Rect {
-    /// The playing field `[0, 50] x [0, 50]`.
-    pub const FIELD: Rect = Rect {
-        min: Point::new(0.0, 0.0),
-        max: Point::new(FIELD, FIELD),
-    };
-
-    fn is_valid(&self) -> bool {
-        let ok = |v: f64| v.is_finite();
-        ok(self.min.x)
-            && ok(self.min.y)
-            && ok(self.max.x)
-            && ok(self.max.y)
-            && self.min.x <= self.max.x
-            && self.min.y <= self.max.y
-    }
-
-    fn corners(&self) -> [Point; 4] {
-        [
-            self.min,
-            Point::new(self.max.x, self.min.y),
-            self.max,
-            Point::new(self.min.x, self.max.y),
-        ]
-    }
-}
 
 /// The boundary of the invader's dominance region for point agents.
 ///
@@ -98,49 +66,6 @@ pub enum Boundary {
     /// The invader starts inside the capture disc (`|I - D| <= rho`): it is captured at
     /// `at` (its own position) at time zero and has no dominance region.
     Captured { at: Point },
-}
-
-/// The four shapes a [`Boundary::CartesianOval`] can take.
-#[derive(Clone, Copy, Debug, PartialEq)]
-enum Oval {
-    /// `lambda < 1`: star-shaped about `D`, one point on every ray from `D`.
-    AroundDefender,
-    /// `lambda > 1`, `d > rho`: star-shaped about `I`.
-    AroundInvader,
-    /// `lambda = 1`, `d > rho`.
-    Hyperbola,
-    /// Invalid parameters, or `lambda >= 1` with `d <= rho`: no point at all.
-    Empty,
-}
-
-/// `v / |v|`, or `None` for a zero or non-finite vector (scaled first so that tiny and huge
-/// vectors normalise without under- or overflow).
-pub(crate) fn unit(v: &Point) -> Option<Point> {
-    let m = v.x.abs().max(v.y.abs());
-    if !(m > 0.0 && m.is_finite()) {
-        return None;
-    }
-    let s = v / m;
-    let n = s.norm();
-    (n > 0.0 && n.is_finite()).then(|| s / n)
-}
-
-/// `v` turned by +90 degrees.
-#[inline]
-fn perp(v: &Point) -> Point {
-    Point::new(-v.y, v.x)
-}
-
-/// `e` turned by `angle` (libm, so both targets agree).
-#[inline]
-fn turn(e: &Point, angle: f64) -> Point {
-    let (s, c) = (libm::sin(angle), libm::cos(angle));
-    Point::new(c * e.x - s * e.y, s * e.x + c * e.y)
-}
-
-#[inline]
-fn finite(p: &Point) -> bool {
-    p.x.is_finite() && p.y.is_finite()
 }
 
 impl Boundary {
@@ -205,28 +130,14 @@ impl Boundary {
     }
 
     fn oval(&self) -> Oval {
-        let Boundary::CartesianOval {
-            invader,
-            defender,
-            lambda,
-            rho,
-        } = *self
-        else {
-            return Oval::Empty;
-        };
-        let ok = lambda.is_finite() && lambda > 0.0 && rho.is_finite() && rho >= 0.0;
-        if !ok || !finite(&invader) || !finite(&defender) {
-            return Oval::Empty;
-        }
-        let d = dist(&invader, &defender);
-        if lambda < 1.0 {
-            Oval::AroundDefender
-        } else if d <= rho {
-            Oval::Empty
-        } else if lambda == 1.0 {
-            Oval::Hyperbola
-        } else {
-            Oval::AroundInvader
+        match *self {
+            Boundary::CartesianOval {
+                invader,
+                defender,
+                lambda,
+                rho,
+            } => Oval::of(&invader, &defender, lambda, rho),
+            _ => Oval::Empty,
         }
     }
 
@@ -260,58 +171,17 @@ impl Boundary {
         }
     }
 
-    /// The parametrisation of an oval or hyperbola. For the hyperbola the range covers the
-    /// part of the branch that can hold the point nearest to `goal`, or reaches `extent`
-    /// from the midpoint of `I`, `D` without a goal.
+    /// The parametrisation of an oval or hyperbola (see [`OvalCurve::new`]).
     fn oval_curve(&self, goal: Option<&Point>, extent: f64) -> Option<OvalCurve> {
-        let Boundary::CartesianOval {
-            invader,
-            defender,
-            lambda,
-            rho,
-        } = *self
-        else {
-            return None;
-        };
-        let shape = self.oval();
-        if shape == Oval::Empty {
-            return None;
+        match *self {
+            Boundary::CartesianOval {
+                invader,
+                defender,
+                lambda,
+                rho,
+            } => OvalCurve::new(invader, defender, lambda, rho, goal, extent),
+            _ => None,
         }
-        let d = dist(&invader, &defender);
-        let e_id = unit(&(defender - invader)).unwrap_or(Point::new(1.0, 0.0));
-        let midpoint = (invader + defender) * 0.5;
-        let a = 0.5 * rho;
-        let c = 0.5 * d;
-        let b = ((c - a) * (c + a)).max(0.0).sqrt();
-        let mut curve = OvalCurve {
-            shape,
-            invader,
-            defender,
-            lambda,
-            rho,
-            d,
-            e_id,
-            midpoint,
-            a,
-            b,
-            lo: -PI,
-            hi: PI,
-        };
-        if shape == Oval::Hyperbola {
-            // A point P(t) of the branch has |P - M| >= b |sinh t|; beyond the bound it is
-            // farther from the goal than the vertex (or outside the extent).
-            let vertex = midpoint - e_id * a;
-            let reach = match goal {
-                Some(g) => dist(g, &midpoint) + dist(g, &vertex),
-                None => extent,
-            };
-            let ratio = reach / b;
-            let ratio = if ratio.is_finite() { ratio } else { 1e300 };
-            let t = libm::asinh(ratio.max(1e-9)) * (1.0 + 1e-9) + 1e-9;
-            curve.lo = -t;
-            curve.hi = t;
-        }
-        Some(curve)
     }
 
     /// The curve as a polyline of about `n` segments (at least 4): closed curves as a
@@ -539,107 +409,6 @@ impl Boundary {
     }
 }
 
-/// A [`Boundary::CartesianOval`] as a parametrised curve: polar angle around the defender
-/// (from `D -> I`) for `lambda < 1`, around the invader (from `I -> D`) for `lambda > 1`,
-/// and `P(t) = M - a cosh(t) e + b sinh(t) e_perp` for the hyperbola branch (`lambda = 1`;
-/// `M` the midpoint, `e` the unit vector `I -> D`, `a = rho / 2`, `b^2 = (d / 2)^2 - a^2`).
-struct OvalCurve {
-    shape: Oval,
-    invader: Point,
-    defender: Point,
-    lambda: f64,
-    rho: f64,
-    d: f64,
-    /// Unit vector `I -> D`.
-    e_id: Point,
-    midpoint: Point,
-    a: f64,
-    b: f64,
-    lo: f64,
-    hi: f64,
-}
-
-impl ParamCurve for OvalCurve {
-    fn point(&self, t: f64) -> Point {
-        match self.shape {
-            Oval::AroundDefender => {
-                let u = turn(&(-self.e_id), t);
-                let r = radius_around_defender(
-                    self.lambda,
-                    self.rho,
-                    self.d,
-                    libm::cos(t),
-                    libm::sin(t),
-                );
-                self.defender + u * r
-            }
-            Oval::AroundInvader => {
-                let u = turn(&self.e_id, t);
-                self.invader
-                    + u * radius_around_invader(self.lambda, self.rho, self.d, libm::cos(t))
-            }
-            Oval::Hyperbola | Oval::Empty => {
-                self.midpoint - self.e_id * (self.a * libm::cosh(t))
-                    + perp(&self.e_id) * (self.b * libm::sinh(t))
-            }
-        }
-    }
-
-    fn normal(&self, p: &Point) -> Option<Point> {
-        let g = unit(&(p - self.defender))? - unit(&(p - self.invader))? * self.lambda;
-        (g.norm_squared() > 0.0 && finite(&g)).then_some(g)
-    }
-
-    fn range(&self) -> (f64, f64) {
-        (self.lo, self.hi)
-    }
-
-    fn periodic(&self) -> bool {
-        self.shape != Oval::Hyperbola
-    }
-}
-
-/// Distance from `D` to the oval `|P - D| - rho = lambda |P - I|` (`lambda < 1`) along the
-/// ray at angle `theta` from the direction `D -> I` (`c = cos theta`, `s = sin theta`).
-///
-/// With `r = |P - D|`: `(1 - lambda^2) r^2 - 2 (rho - lambda^2 d c) r + (rho^2 - lambda^2 d^2) = 0`.
-/// Along the ray `r - rho - lambda |P - I|` increases strictly (its derivative is at least
-/// `1 - lambda`) and is `<= 0` at `r = rho`, so exactly one root is valid, the larger (the
-/// other, when positive, solves `r - rho = -lambda |P - I|`). The discriminant is
-/// `lambda^2 ((rho - d c)^2 + (1 - lambda^2) d^2 s^2) >= 0`.
-fn radius_around_defender(lambda: f64, rho: f64, d: f64, c: f64, s: f64) -> f64 {
-    let a = (1.0 - lambda) * (1.0 + lambda);
-    let b = rho - lambda * lambda * d * c;
-    let cc = (rho - lambda * d) * (rho + lambda * d);
-    let q = rho - d * c;
-    let disc = lambda * lambda * (q * q + a * d * d * s * s);
-    let root = disc.max(0.0).sqrt();
-    let r = if b >= 0.0 {
-        (b + root) / a
-    } else {
-        cc / (b - root)
-    };
-    r.max(0.0)
-}
-
-/// Distance from `I` to the oval (`lambda > 1`, `d > rho`) along the ray at angle `phi`
-/// from `I -> D` (`c = cos phi`): the only positive root of
-/// `(1 - lambda^2) R^2 - 2 (lambda rho + d c) R + (d^2 - rho^2) = 0` (the product of the
-/// roots is negative); along the ray `|P - D| - rho - lambda R` decreases strictly from
-/// `d - rho > 0`.
-fn radius_around_invader(lambda: f64, rho: f64, d: f64, c: f64) -> f64 {
-    let m = (lambda - 1.0) * (lambda + 1.0);
-    let b = lambda * rho + d * c;
-    let e = (d - rho) * (d + rho);
-    let root = (b * b + m * e).max(0.0).sqrt();
-    let r = if b > 0.0 {
-        e / (b + root)
-    } else {
-        (root - b) / m
-    };
-    r.max(0.0)
-}
-
 /// The point of the Apollonius circle nearest to `g`, computed along the ray from the
 /// centre through `g` as the root of the defining quadratic
 /// `|P - D|^2 - lambda^2 |P - I|^2 = 0` nearest to `g`. This stays accurate when the speeds
@@ -690,86 +459,6 @@ fn apollonius_closest(
     }
 }
 
-/// Liang–Barsky: the part of segment `p`–`q` inside `r`, with whether each end was cut.
-fn clip_segment(p: &Point, q: &Point, r: &Rect) -> Option<(Point, Point, bool, bool)> {
-    let dx = q - p;
-    let (mut t0, mut t1) = (0.0f64, 1.0f64);
-    for (pk, qk) in [
-        (-dx.x, p.x - r.min.x),
-        (dx.x, r.max.x - p.x),
-        (-dx.y, p.y - r.min.y),
-        (dx.y, r.max.y - p.y),
-    ] {
-        if pk == 0.0 {
-            if qk < 0.0 {
-                return None;
-            }
-        } else {
-            let t = qk / pk;
-            if pk < 0.0 {
-                t0 = t0.max(t);
-            } else {
-                t1 = t1.min(t);
-            }
-        }
-    }
-    if t0.is_nan() || t1.is_nan() || t0 > t1 {
-        return None;
-    }
-    let a = if t0 > 0.0 { p + dx * t0 } else { *p };
-    let b = if t1 < 1.0 { p + dx * t1 } else { *q };
-    Some((a, b, t0 > 0.0, t1 < 1.0))
-}
-
-/// Clip a polyline to `r`, splitting it where it leaves the window.
-fn clip_polyline(points: &[Point], r: &Rect) -> Vec<Vec<Point>> {
-    let mut pieces = Vec::new();
-    let mut cur: Vec<Point> = Vec::new();
-    for w in points.windows(2) {
-        match clip_segment(&w[0], &w[1], r) {
-            Some((a, b, cut_start, cut_end)) => {
-                if cur.is_empty() || cut_start {
-                    if cur.len() >= 2 {
-                        pieces.push(std::mem::take(&mut cur));
-                    }
-                    cur.clear();
-                    cur.push(a);
-                }
-                cur.push(b);
-                if cut_end {
-                    if cur.len() >= 2 {
-                        pieces.push(std::mem::take(&mut cur));
-                    }
-                    cur.clear();
-                }
-            }
-            None => {
-                if cur.len() >= 2 {
-                    pieces.push(std::mem::take(&mut cur));
-                }
-                cur.clear();
-            }
-        }
-    }
-    if cur.len() >= 2 {
-        pieces.push(cur);
-    }
-    // A closed loop cut once by the window comes out as two pieces that meet at the loop's
-    // start; join them.
-    if pieces.len() >= 2 && points.first() == points.last() {
-        let last_end = pieces.last().and_then(|p| p.last()).copied();
-        let first_start = pieces.first().and_then(|p| p.first()).copied();
-        if last_end.is_some() && last_end == first_start && points.first() == first_start.as_ref() {
-            if let Some(mut tail) = pieces.pop() {
-                tail.pop();
-                tail.extend(pieces[0].iter().copied());
-                pieces[0] = tail;
-            }
-        }
-    }
-    pieces
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -779,22 +468,6 @@ mod tests {
         assert!(unit(&Point::new(0.0, 0.0)).is_none());
         let u = unit(&Point::new(1e-300, 1e-300)).expect("non-zero");
         assert!((u.norm() - 1.0).abs() < 1e-15);
-    }
-
-    #[test]
-    fn radii_solve_their_equations() {
-        let (lambda, rho, d) = (1.0 / 1.1, 1.0, 20.0);
-        for k in 0..64 {
-            let t = -PI + 2.0 * PI * k as f64 / 64.0;
-            let r = radius_around_defender(lambda, rho, d, libm::cos(t), libm::sin(t));
-            // |P - I| with P at distance r from D, angle t from D -> I.
-            let pi = (r * r + d * d - 2.0 * r * d * libm::cos(t)).sqrt();
-            assert!((r - rho - lambda * pi).abs() < 1e-9, "t = {t}");
-            let lambda = 1.1;
-            let r = radius_around_invader(lambda, rho, d, libm::cos(t));
-            let pd = (r * r + d * d - 2.0 * r * d * libm::cos(t)).sqrt();
-            assert!((pd - rho - lambda * r).abs() < 1e-9, "t = {t}");
-        }
     }
 
     #[test]

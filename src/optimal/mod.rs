@@ -83,9 +83,12 @@
 //! - Paper §4.3 and eq. 16–18; docs/MODEL.md, "Optimal strategy".
 
 mod boundary;
+mod clip;
 mod minimise;
+mod oval;
 
-pub use boundary::{Boundary, Rect, OPEN_EXTENT};
+pub use boundary::{Boundary, OPEN_EXTENT};
+pub use clip::Rect;
 
 use serde::{Deserialize, Serialize};
 
@@ -214,7 +217,7 @@ impl Boundary {
             });
         }
         if v_invader == v_defender {
-            let normal = boundary::unit(&(defender - invader)).ok_or_else(|| {
+            let normal = crate::game::unit(&(defender - invader)).ok_or_else(|| {
                 format!(
                     "optimal: the invader and the defender are too close ({d:e}) for a bisector"
                 )
