@@ -4,7 +4,7 @@
 // Tests may unwrap: a panic is a failure, with its message.
 #![allow(clippy::unwrap_used)]
 
-use feint::deception::deception_hypervolume;
+use feint::deception::problem::deception_hypervolume;
 use feint::moo::{hypervolume, normalised_hypervolume};
 use feint::rng::{rng_from_seed, uniform01};
 use proptest::prelude::*;

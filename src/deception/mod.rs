@@ -13,8 +13,6 @@ pub mod lanes;
 pub mod problem;
 pub mod settings;
 
-pub use problem::{deception_hypervolume, DECEPTION_REFERENCE};
-
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 

@@ -6,9 +6,10 @@
 use serde::{Deserialize, Serialize};
 
 use crate::deception::front::{pack_genes, FrontFile, Member, FORMAT, VERSION};
+use crate::deception::problem::deception_hypervolume;
 use crate::deception::problem::DeceptionProblem;
 use crate::deception::settings::EvolveSettings;
-use crate::deception::{deception_hypervolume, Case, PENALTY};
+use crate::deception::{Case, PENALTY};
 use crate::learn::file::RuleBaseFile;
 use crate::moo::{Evaluator, Nsga2, Population};
 

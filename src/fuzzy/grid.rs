@@ -5,7 +5,12 @@ use serde::{Deserialize, Serialize};
 
 use super::kernel::{dot4_any, dot4_k, dot4_k1, Consequent, Kernel4};
 use super::partition::Partition;
-use super::{MAX_FIRING, MAX_INPUTS};
+
+/// The largest number of inputs a grid may have; it bounds [`Firing`] to 16 rules so
+/// evaluation needs no allocation.
+pub const MAX_INPUTS: usize = 4;
+/// The largest number of firing rules (`2^MAX_INPUTS`).
+pub const MAX_FIRING: usize = 1 << MAX_INPUTS;
 
 /// The rules that fire for one input vector: indices and normalised strengths. Only the
 /// first `len` entries are meaningful.

@@ -12,7 +12,7 @@ mod grid;
 mod kernel;
 mod partition;
 
-pub use grid::{Firing, Grid};
+pub use grid::{Firing, Grid, MAX_FIRING, MAX_INPUTS};
 pub use kernel::Consequent;
 pub use partition::Partition;
 
@@ -20,12 +20,6 @@ pub use partition::Partition;
 use kernel::dot4_any;
 #[cfg(test)]
 use partition::{locate, locate_f};
-
-/// The largest number of inputs a grid may have; it bounds [`Firing`] to 16 rules so
-/// evaluation needs no allocation.
-pub const MAX_INPUTS: usize = 4;
-/// The largest number of firing rules (`2^MAX_INPUTS`).
-pub const MAX_FIRING: usize = 1 << MAX_INPUTS;
 
 #[cfg(test)]
 mod tests {

@@ -4,8 +4,7 @@
 use serde::{Deserialize, Serialize};
 use std::f64::consts::FRAC_PI_4;
 
-use super::geometry::{wrap_angle, Point};
-use super::FIELD;
+use super::geometry::{wrap_angle, Point, FIELD};
 
 /// Integration step (s).
 pub const DT: f64 = 0.1;

@@ -4,6 +4,11 @@
 use nalgebra::Vector2;
 use std::f64::consts::{PI, TAU};
 
+/// Side of the square field `[0, FIELD] x [0, FIELD]`.
+pub const FIELD: f64 = 50.0;
+/// Largest distance on the field, the upper end of every distance input.
+pub const MAX_DIST: f64 = FIELD * std::f64::consts::SQRT_2;
+
 /// A point on the field.
 pub type Point = Vector2<f64>;
 

@@ -29,9 +29,10 @@ mod scenario;
 
 pub use car::{car_step, clip_steer, Pose, DT, MAX_STEER, WHEELBASE};
 pub use geometry::{
-    bearing, dist, finite_point, perp, turn, unit, wrap_angle, wrap_angle_select, Point,
+    bearing, dist, finite_point, perp, turn, unit, wrap_angle, wrap_angle_select, Point, FIELD,
+    MAX_DIST,
 };
-pub use scenario::{test_goals, Goal, Speeds, Start, TEST_GOALS};
+pub use scenario::{test_goals, Goal, Speeds, Start, CAPTURE_RADIUS, GOAL_RADIUS, TEST_GOALS};
 
 use car::move_car;
 use serde::{Deserialize, Serialize};
@@ -39,14 +40,6 @@ use std::f64::consts::PI;
 
 use crate::rng::Rng;
 
-/// Side of the square field `[0, FIELD] x [0, FIELD]`.
-pub const FIELD: f64 = 50.0;
-/// Largest distance on the field, the upper end of every distance input.
-pub const MAX_DIST: f64 = FIELD * std::f64::consts::SQRT_2;
-/// Goal radius: the invader invades within this distance of its true goal.
-pub const GOAL_RADIUS: f64 = 1.0;
-/// Capture radius.
-pub const CAPTURE_RADIUS: f64 = 1.0;
 /// The time limit in steps (200 s).
 pub const MAX_STEPS: u32 = 2000;
 

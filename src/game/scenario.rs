@@ -5,9 +5,13 @@ use serde::{Deserialize, Serialize};
 use std::f64::consts::{FRAC_PI_4, PI};
 
 use super::car::Pose;
-use super::geometry::{dist, Point};
-use super::{CAPTURE_RADIUS, FIELD, GOAL_RADIUS};
+use super::geometry::{dist, Point, FIELD};
 use crate::rng::{below, uniform, Rng};
+
+/// Goal radius: the invader invades within this distance of its true goal.
+pub const GOAL_RADIUS: f64 = 1.0;
+/// Capture radius.
+pub const CAPTURE_RADIUS: f64 = 1.0;
 
 /// The test goals G1, G2, G3 (paper Table 1).
 pub const TEST_GOALS: [(f64, f64); 3] = [(10.0, 40.0), (25.0, 25.0), (40.0, 10.0)];

@@ -9,7 +9,7 @@
 use std::collections::HashMap;
 use std::hash::{BuildHasherDefault, Hasher};
 
-use super::Nsga2Config;
+use super::config::Nsga2Config;
 use crate::moo::operators::selection::{binary_tournament, Contestants};
 use crate::moo::population::Population;
 use crate::moo::problem::{Gene, Space};
