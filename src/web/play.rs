@@ -1,4 +1,4 @@
-//! Watch and play modes of the playground (issue 5; `www/play/`): thin handles over the
+//! Watch and play modes of the playground (`www/play/`): thin handles over the
 //! core's deception game.
 //!
 //! * [`watch_game`] plays one whole game with [`crate::deception::play`] (the function
@@ -20,6 +20,11 @@ use crate::learn::file::RuleBaseFile;
 /// Values per trajectory row: `[t, xI, yI, headingI, xD, yD, headingD, invaderGoal,
 /// defenderBelief]`, goals 1-based, exactly the rows of `feint play --json`.
 pub const ROW_LEN: usize = 9;
+
+/// The names of a row's columns, as the page reads them (`www/lib/core.js` builds its
+/// `ROW` layout from them, so no JS file counts columns).
+pub const ROW_COLUMNS: [&str; ROW_LEN] =
+    ["t", "xI", "yI", "hI", "xD", "yD", "hD", "goal", "belief"];
 
 fn case(llp_json: &str, goal: u32) -> Result<Case, JsError> {
     let llp = RuleBaseFile::parse(llp_json).map_err(js_error)?;
