@@ -44,18 +44,23 @@ impl FrontFile {
     }
 
     pub fn parse(text: &str) -> Result<Self, String> {
-        let v = crate::format::parse_versioned(text, "front file", FORMAT, VERSION)?;
-        let f: FrontFile = serde_json::from_value(v).map_err(|e| format!("front file: {e}"))?;
+        let f: FrontFile = crate::format::parse_versioned(text, "front file", FORMAT, VERSION)?;
         f.validate()?;
         Ok(f)
     }
 
     pub fn validate(&self) -> Result<(), String> {
-        self.settings
-            .validate()
-            .map_err(|e| format!("front file: {e}"))?;
+        let s = &self.settings;
+        s.validate().map_err(|e| format!("front file: {e}"))?;
         if self.members.is_empty() {
             return Err("front file: no members".into());
+        }
+        if self.members.len() > s.pop as usize {
+            return Err(format!(
+                "front file: {} members, more than the population of {}",
+                self.members.len(),
+                s.pop
+            ));
         }
         for (k, m) in self.members.iter().enumerate() {
             if !m
@@ -70,12 +75,58 @@ impl FrontFile {
             }
             unpack_genes(&m.genes).map_err(|e| format!("front file: member {k}: {e}"))?;
         }
+        // Both objectives are minimised, so a front sorted by f1 without duplicates or
+        // dominated members has f1 strictly rising and f2 strictly falling; `--member K`
+        // and the page's member list count on that order.
+        for (k, w) in self.members.windows(2).enumerate() {
+            let (a, b) = (w[0].objectives, w[1].objectives);
+            if a == b {
+                return Err(format!(
+                    "front file: members {k} and {} have the same objectives {a:?}",
+                    k + 1
+                ));
+            }
+            if a[0] > b[0] {
+                return Err(format!(
+                    "front file: members are not sorted by f1: member {k} {a:?} comes before member {} {b:?}",
+                    k + 1
+                ));
+            }
+            if a[1] <= b[1] {
+                return Err(format!(
+                    "front file: member {} {b:?} is dominated by member {k} {a:?}, so it is not on the front",
+                    k + 1
+                ));
+            }
+            if a[0] == b[0] {
+                return Err(format!(
+                    "front file: member {k} {a:?} is dominated by member {} {b:?}, so it is not on the front",
+                    k + 1
+                ));
+            }
+        }
+        if self.hypervolume.is_empty() {
+            return Err("front file: the hypervolume history is empty".into());
+        }
+        if self.hypervolume.len() > s.gens as usize {
+            return Err(format!(
+                "front file: {} hypervolumes, more than the {} generations",
+                self.hypervolume.len(),
+                s.gens
+            ));
+        }
         if !self
             .hypervolume
             .iter()
             .all(|h| h.is_finite() && (0.0..=1.0).contains(h))
         {
             return Err("front file: hypervolumes must be in [0, 1]".into());
+        }
+        if !(self.wall_s.is_finite() && self.wall_s >= 0.0) {
+            return Err(format!(
+                "front file: wall_s must be a finite number of seconds >= 0, got {}",
+                self.wall_s
+            ));
         }
         Ok(())
     }

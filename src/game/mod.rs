@@ -64,6 +64,7 @@ impl Outcome {
 
 /// The weights of eq. 12.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct RewardWeights {
     pub wi: f64,
     pub wd: f64,
