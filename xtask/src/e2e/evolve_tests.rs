@@ -913,6 +913,32 @@ async fn train_import_rule_base(h: &Harness) -> Result<()> {
     h.assert_no_console_errors().await
 }
 
+/// The form's bounds and the "Paper budget" button come from the core (`runRules`): a
+/// population below the core's lower bound is refused with its bounds, and the button
+/// fills in the paper's preset.
+async fn evolve_rules_from_the_core(h: &Harness) -> Result<()> {
+    open(h).await?;
+    h.js("document.getElementById('ev-pop').value = '3';
+         document.getElementById('ev-start').scrollIntoView({block: 'center'});")
+        .await?;
+    h.click("#ev-start").await?;
+    h.wait_for("!document.getElementById('ev-error').hidden", LOAD)
+        .await?;
+    let msg = h.text("#ev-error").await?;
+    ensure!(
+        msg.contains("Population must be a whole number from 4 to 20000"),
+        "the error box says {msg:?}"
+    );
+    h.click("#ev-paper").await?;
+    h.wait_for("document.getElementById('ev-pop').value === '1000'", LOAD)
+        .await?;
+    let v = h
+        .js("return ['ev-pop', 'ev-gens', 'ev-crossover', 'ev-mutation'].map((id) => document.getElementById(id).value).join(' ');")
+        .await?;
+    ensure!(v == "1000 400 0.8 0.2", "the paper budget filled in {v:?}");
+    h.assert_no_console_errors().await
+}
+
 tests! {
     evolve_small_run: 400,
     evolve_workers_1_and_3: 300,
@@ -924,5 +950,6 @@ tests! {
     train_short_run: 400,
     evolve_layouts: 200,
     evolve_error_is_visible: 60,
+    evolve_rules_from_the_core: 60,
     train_import_rule_base: 90,
 }
