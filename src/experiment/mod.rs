@@ -2,8 +2,10 @@
 
 pub mod bench;
 pub mod capture;
+pub mod deceivability;
 pub mod evolve;
 pub mod llp;
+pub mod narrated;
 pub mod paper;
 pub mod report;
 pub mod select;

@@ -13,6 +13,7 @@ mod moo_bench;
 mod play;
 mod policies;
 mod repro;
+mod study;
 mod train;
 
 #[derive(Parser)]
@@ -46,6 +47,9 @@ enum Command {
     Explain(play::ExplainArgs),
     /// Every table and figure of the paper for all 27 cases: REPORT.md, SVG figures, results.json.
     Repro(repro::Args),
+    /// Measured studies over many LLP settings (`study deceivability`, `study calibrate`).
+    #[command(subcommand)]
+    Study(study::Study),
     /// NSGA-II on a standard test problem (ZDT1-3, DTLZ2): hypervolume of the final front.
     MooBench(moo_bench::Args),
 }
@@ -62,6 +66,7 @@ fn main() {
         Command::Front(a) => play::front_cmd(a),
         Command::Explain(a) => play::explain_cmd(a),
         Command::Repro(a) => repro::run(a),
+        Command::Study(s) => study::run(s),
         Command::MooBench(a) => moo_bench::run(a),
     };
     if let Err(e) = result {

@@ -8,8 +8,10 @@ use indicatif::ProgressBar;
 use feint::deception::front::{FrontFile, Member};
 use feint::deception::{play, InputSet, InvaderHlp, PENALTY};
 use feint::experiment::capture::{capture_cases, CaptureCase, CAPTURE_TOLERANCE};
+use feint::experiment::deceivability::{self, Story, StudyFile};
 use feint::experiment::evolve::case_for;
 use feint::experiment::llp::play_single_goal;
+use feint::experiment::narrated;
 use feint::experiment::report;
 use feint::experiment::select::select_members;
 use feint::game::{Outcome, Speeds};
@@ -40,7 +42,15 @@ pub struct Args {
     gens: Option<u32>,
     #[arg(long, default_value_t = 1)]
     seed: u64,
+    /// The deceivability study to report on (`feint study deceivability`); its section
+    /// says how to make it when the file is missing. Calibration files
+    /// (`feint study calibrate`) beside it are reported too.
+    #[arg(long, default_value = DEFAULT_STUDY)]
+    study: PathBuf,
 }
+
+/// Where the shipped study lives, beside the report.
+const DEFAULT_STUDY: &str = "docs/repro/deceivability.json";
 
 fn idx(s: Speeds) -> usize {
     Speeds::ALL.iter().position(|&x| x == s).unwrap_or(0)
@@ -259,7 +269,7 @@ pub fn run(a: Args) -> Result<(), String> {
         ));
     }
     md.push_str("\n## Table 3: selected members (f1 = goal changes, f2 = 1/terminal distance)\n\n");
-    md.push_str("Selection rule (`experiment::select`): m* = the largest of the three fronts' smallest m; each front gives its member with the smallest f2 among m ≤ m*.\n\n");
+    md.push_str("Selection rule (`experiment::select`, a knee rule): each front's knee is its invading member farthest from the line through its two extremes, objectives scaled to [0, 1] over the front (fewest changes with one or two invaders); then the knee m that the most of the three fronts have a member at (then the one closest to the knees, then the smaller) is taken on every front that has it, the others keep their knee.\n\n");
     md.push_str(&report::table3_md(&sel));
     md.push_str("\n## Figs 8–13: the selected deceptive members\n\n| scenario | input | G1 | G2 | G3 |\n|---|---|---|---|---|\n");
     let mut invasions = 0;
@@ -285,6 +295,44 @@ pub fn run(a: Args) -> Result<(), String> {
         md.push_str(&format!(
             "\n![{s} input {input}](figures/fig8-13-deceptive-{}-input{input}.svg)\n",
             s.name()
+        ));
+    }
+    md.push_str("\n## Figs 8–13: the paper's narrated games and ours\n\n");
+    md.push_str("The paper tells one game of each deception figure in words. Beside it, the shipped member of the same case whose game tells the same story: the same sequence of pretended goals, ending within 15 % of the paper's end time (at least 85 % of its last narrated time where it states no end); where no member does, the closest one (fewest edits to the goal sequence, then the closest end). Times in seconds; the belief is the defender's (eq. 13).\n\n");
+    let papers = narrated::paper_stories();
+    let mut ours = Vec::new();
+    for p in &papers {
+        let si = idx(p.speeds);
+        let front = &fronts[si][(p.goal - 1) as usize][(p.input - 1) as usize];
+        let case = case_for(&llps[si], p.goal)?;
+        let mut games = Vec::new();
+        for k in 0..front.members.len() {
+            let hlp = InvaderHlp::fuzzy(InputSet::from_number(p.input)?, front.genes(k)?)?;
+            let r = play(&case, &hlp, true);
+            games.push(Story::of(&r.trajectory, r.outcome));
+        }
+        ours.push(games);
+    }
+    md.push_str(&narrated::table_md(&papers, &ours));
+
+    md.push_str("\n## How deceivable is the defender\n\n");
+    if a.study.exists() {
+        let text = std::fs::read_to_string(&a.study)
+            .map_err(|e| format!("cannot read {}: {e}", a.study.display()))?;
+        let study = StudyFile::parse(&text).map_err(|e| format!("{}: {e}", a.study.display()))?;
+        write_atomic(
+            &figs.join("deceivability.svg"),
+            deceivability::figure(&study).as_bytes(),
+        )?;
+        md.push_str(&deceivability::study_md(
+            &study,
+            "figures/deceivability.svg",
+        ));
+        md.push_str(&calibration_md(&a.study)?);
+    } else {
+        md.push_str(&format!(
+            "No study file at `{}`: `feint study deceivability --speeds equal,superior-invader --out docs/repro` makes it.\n",
+            a.study.display()
         ));
     }
     write_atomic(&a.out.join("REPORT.md"), md.as_bytes())?;
@@ -320,4 +368,51 @@ pub fn run(a: Args) -> Result<(), String> {
         t0.elapsed().as_secs_f64()
     );
     Ok(())
+}
+
+/// The calibration files (`feint study calibrate`) beside the study, as the report's
+/// paragraph on the paper-calibrated LLPs.
+fn calibration_md(study: &std::path::Path) -> Result<String, String> {
+    let dir = study.parent().unwrap_or(std::path::Path::new("."));
+    let mut s = String::new();
+    for sp in [Speeds::Equal, Speeds::SuperiorInvader] {
+        let p = dir.join(format!("calibration-{}.json", sp.name()));
+        if !p.exists() {
+            continue;
+        }
+        let text =
+            std::fs::read_to_string(&p).map_err(|e| format!("cannot read {}: {e}", p.display()))?;
+        let v: serde_json::Value = serde_json::from_str(&text)
+            .map_err(|e| format!("{}: not a calibration file ({e})", p.display()))?;
+        let shipped = v["shipped"]["shortfall"].as_f64().unwrap_or(f64::NAN);
+        let cands = v["candidates"].as_array().cloned().unwrap_or_default();
+        let best = cands.iter().min_by(|a, b| {
+            a["shortfall"]
+                .as_f64()
+                .unwrap_or(f64::INFINITY)
+                .total_cmp(&b["shortfall"].as_f64().unwrap_or(f64::INFINITY))
+        });
+        s.push_str(&format!(
+            "\n**Paper-calibrated LLPs, {sp}** (`feint study calibrate`): of {} passing settings, the {} with the least study shortfall were re-evolved in all 9 cases at population {} × {} generations. Total Table 2 shortfall: shipped LLPs {shipped:.3}",
+            v["passing_settings"], v["re_evolved"], v["budget"]["pop"], v["budget"]["gens"]
+        ));
+        if let Some(b) = best {
+            let bs = b["shortfall"].as_f64().unwrap_or(f64::INFINITY);
+            s.push_str(&format!(
+                "; best calibrated W_I {:.2}, W_D {:.2}, seed {}: {bs:.3} (9 cells {}). {}\n",
+                b["wi"].as_f64().unwrap_or(0.0),
+                b["wd"].as_f64().unwrap_or(0.0),
+                b["seed"],
+                b["hypervolume"],
+                if bs < shipped {
+                    "It is closer to the paper than the shipped LLPs."
+                } else {
+                    "The shipped LLPs are at least as close, so they stay."
+                }
+            ));
+        } else {
+            s.push_str(".\n");
+        }
+    }
+    Ok(s)
 }

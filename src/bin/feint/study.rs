@@ -1,0 +1,590 @@
+//! `feint study`: measured studies over many LLP settings.
+//!
+//! `deceivability` trains, capture-tests and deceives every (W_I, W_D, seed) setting of a
+//! grid (`experiment::deceivability`), the settings in parallel, and keeps
+//! `DIR/deceivability.json` current after every setting, so a killed study continues
+//! where it stopped. `calibrate` applies the paper-calibrated LLP rule to a study: among
+//! the settings that pass the capture test, the least total Table 2 shortfall after
+//! re-evolving all 9 cases at the paper's budget, against the shipped LLPs' fronts.
+
+use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+use std::sync::Mutex;
+use std::time::Instant;
+
+use indicatif::{ProgressBar, ProgressStyle};
+
+use feint::deception::front::FrontFile;
+use feint::experiment::deceivability::{
+    default_grid, figure, run_setting, table2_shortfall, train, Budget, Setting, SettingResult,
+    StudyFile,
+};
+use feint::experiment::paper;
+use feint::game::Speeds;
+use feint::learn::file::RuleBaseFile;
+
+use crate::evolve::{evolve, Args as EvolveArgs};
+use crate::io::{read_text, write_atomic};
+use crate::policies::{front_path, load_front, load_llp, DEFAULT_POLICIES};
+
+#[derive(clap::Subcommand)]
+pub enum Study {
+    /// Train, capture-test and deceive every LLP setting of a grid: DIR/deceivability.json and .svg.
+    Deceivability(Args),
+    /// The paper-calibrated LLPs: re-evolve the best passing settings of a study at the paper's budget.
+    Calibrate(CalibrateArgs),
+}
+
+pub fn run(s: Study) -> Result<(), String> {
+    match s {
+        Study::Deceivability(a) => deceivability(a),
+        Study::Calibrate(a) => calibrate(a),
+    }
+}
+
+/// A comma-separated list of values.
+fn list<T: std::str::FromStr>(s: &str, what: &str) -> Result<Vec<T>, String> {
+    let v: Vec<T> = s
+        .split(',')
+        .map(|x| {
+            x.trim()
+                .parse::<T>()
+                .map_err(|_| format!("--{what}: cannot parse {x:?} in {s:?}"))
+        })
+        .collect::<Result<_, _>>()?;
+    if v.is_empty() {
+        return Err(format!("--{what} is empty"));
+    }
+    Ok(v)
+}
+
+#[derive(clap::Args)]
+pub struct Args {
+    /// Speed scenarios, comma-separated (equal, superior-invader, superior-defender).
+    #[arg(long)]
+    speeds: String,
+    /// Comma-separated W_I values (default 0.50, 0.55, ..., 0.90).
+    #[arg(long)]
+    wi: Option<String>,
+    /// Comma-separated W_D values (default 0.30, 0.35, ..., 0.90).
+    #[arg(long)]
+    wd: Option<String>,
+    /// Comma-separated training seeds (default 1,2,3,4).
+    #[arg(long)]
+    seeds: Option<String>,
+    /// FACL training games per setting.
+    #[arg(long, default_value_t = 20_000)]
+    epochs: u32,
+    /// Population of each evolve run.
+    #[arg(long, default_value_t = 200)]
+    pop: u32,
+    /// Generations of each evolve run (the initial population counting as the first).
+    #[arg(long, default_value_t = 60)]
+    gens: u32,
+    /// Output folder: deceivability.json (kept current, resumed from) and deceivability.svg.
+    #[arg(long)]
+    out: PathBuf,
+    /// Print the summary as one JSON object instead of tables.
+    #[arg(long)]
+    json: bool,
+    /// Run at most this many new settings in this invocation (for tests of resuming).
+    #[arg(long, hide = true)]
+    stop_after: Option<usize>,
+    #[arg(long)]
+    quiet: bool,
+}
+
+fn study_path(dir: &Path) -> PathBuf {
+    dir.join("deceivability.json")
+}
+
+fn load_study(path: &Path, budget: &Budget) -> Result<StudyFile, String> {
+    if !path.exists() {
+        return Ok(StudyFile::new(budget.clone()));
+    }
+    let f = StudyFile::parse(&read_text(path)?).map_err(|e| format!("{}: {e}", path.display()))?;
+    if f.budget != *budget {
+        return Err(format!(
+            "{} was made with another budget ({:?}); use another --out or delete it to start over",
+            path.display(),
+            f.budget
+        ));
+    }
+    Ok(f)
+}
+
+fn deceivability(a: Args) -> Result<(), String> {
+    let t0 = Instant::now();
+    let speeds: Vec<Speeds> = a
+        .speeds
+        .split(',')
+        .map(|s| Speeds::parse(s.trim()).map_err(|e| format!("--speeds: {e}")))
+        .collect::<Result<_, _>>()?;
+    let (dwi, dwd, dseeds) = default_grid();
+    let wis: Vec<f64> = a.wi.as_deref().map_or(Ok(dwi), |s| list(s, "wi"))?;
+    let wds: Vec<f64> = a.wd.as_deref().map_or(Ok(dwd), |s| list(s, "wd"))?;
+    let seeds: Vec<u64> = a
+        .seeds
+        .as_deref()
+        .map_or(Ok(dseeds), |s| list(s, "seeds"))?;
+    if a.pop < 4 || a.pop % 2 != 0 {
+        return Err(format!(
+            "--pop must be an even number of at least 4, got {}",
+            a.pop
+        ));
+    }
+    if a.gens == 0 {
+        return Err("--gens must be at least 1".into());
+    }
+    let budget = Budget {
+        epochs: a.epochs,
+        pop: a.pop,
+        gens: a.gens,
+        ..Budget::reduced()
+    };
+    for &wi in &wis {
+        for &wd in &wds {
+            feint::experiment::deceivability::facl_config(a.epochs, wi, wd).validate()?;
+        }
+    }
+    // Seeds outermost, then the scenarios interleaved: a study stopped early has covered
+    // the whole grid of weights for its first seeds, in every scenario.
+    let mut grid = Vec::new();
+    for &seed in &seeds {
+        for &wi in &wis {
+            for &wd in &wds {
+                for &s in &speeds {
+                    grid.push(Setting {
+                        speeds: s,
+                        wi,
+                        wd,
+                        seed,
+                    });
+                }
+            }
+        }
+    }
+    let path = study_path(&a.out);
+    let file = load_study(&path, &budget)?;
+    let mut pending: Vec<Setting> = grid.iter().filter(|s| !file.has(s)).copied().collect();
+    let done_before = grid.len() - pending.len();
+    if let Some(n) = a.stop_after {
+        pending.truncate(n);
+    }
+    eprintln!(
+        "{} settings ({} already in {}), {} to run on {} threads",
+        grid.len(),
+        done_before,
+        path.display(),
+        pending.len(),
+        rayon::current_num_threads()
+    );
+    let pb = if a.quiet {
+        ProgressBar::hidden()
+    } else {
+        ProgressBar::new(pending.len() as u64)
+    };
+    pb.set_style(
+        ProgressStyle::with_template("{bar:30} {pos}/{len} settings  {elapsed}  ETA {eta}  {msg}")
+            .map_err(|e| e.to_string())?,
+    );
+    let shared = Mutex::new((file, t0.elapsed().as_secs_f64()));
+    // Each setting is independent and seeded, and the file keeps grid order, so the
+    // results do not depend on the threads. The threads take settings in order from one
+    // counter, and every finished setting is written at once.
+    let next = AtomicUsize::new(0);
+    let one = |s: &Setting| -> Result<(), String> {
+        let t = Instant::now();
+        let mut r = run_setting(s, &budget)?;
+        r.wall_s = t.elapsed().as_secs_f64();
+        let msg = format!(
+            "last: {} W_I {} W_D {} seed {}: HV {:.3}",
+            s.speeds, s.wi, s.wd, s.seed, r.mean_hypervolume
+        );
+        let mut g = shared
+            .lock()
+            .map_err(|_| "a study thread panicked".to_string())?;
+        let (file, mark) = &mut *g;
+        file.insert(r);
+        let now = t0.elapsed().as_secs_f64();
+        file.elapsed_s += now - *mark;
+        *mark = now;
+        write_atomic(&path, file.to_json().as_bytes())?;
+        pb.inc(1);
+        pb.set_message(msg);
+        Ok(())
+    };
+    let failed = AtomicBool::new(false);
+    std::thread::scope(|sc| {
+        let workers: Vec<_> = (0..rayon::current_num_threads().max(1))
+            .map(|_| {
+                sc.spawn(|| -> Result<(), String> {
+                    while !failed.load(Ordering::Relaxed) {
+                        let k = next.fetch_add(1, Ordering::Relaxed);
+                        let Some(s) = pending.get(k) else {
+                            return Ok(());
+                        };
+                        if let Err(e) = one(s) {
+                            failed.store(true, Ordering::Relaxed);
+                            return Err(e);
+                        }
+                    }
+                    Ok(())
+                })
+            })
+            .collect();
+        workers
+            .into_iter()
+            .map(|w| {
+                w.join()
+                    .unwrap_or_else(|_| Err("a study thread panicked".into()))
+            })
+            .collect::<Result<Vec<()>, String>>()
+    })?;
+    pb.finish_and_clear();
+    let (mut file, mark) = shared
+        .into_inner()
+        .map_err(|_| "a study thread panicked".to_string())?;
+    file.elapsed_s += t0.elapsed().as_secs_f64() - mark;
+    write_atomic(&path, file.to_json().as_bytes())?;
+    write_atomic(&a.out.join("deceivability.svg"), figure(&file).as_bytes())?;
+    let in_grid: Vec<&SettingResult> = file
+        .settings
+        .iter()
+        .filter(|r| grid.contains(&r.setting()))
+        .collect();
+    let missing = grid.len() - in_grid.len();
+    print_summary(&file, &speeds, missing, a.json)?;
+    eprintln!(
+        "this run: {} settings in {:.1} s; the file: {} settings, {:.1} s of wall time ({:.1} s of setting work); wrote {} and deceivability.svg",
+        pending.len(),
+        t0.elapsed().as_secs_f64(),
+        file.settings.len(),
+        file.elapsed_s,
+        file.wall_s,
+        path.display()
+    );
+    Ok(())
+}
+
+fn fmt_opt(v: Option<f64>, digits: usize) -> String {
+    v.map_or("–".into(), |x| format!("{x:.digits$}"))
+}
+
+/// Per scenario: how many settings pass, the best passing settings, the best hypervolume
+/// any passing setting reaches per goal against the paper, and whether each goal invades
+/// with some passing setting.
+fn print_summary(
+    file: &StudyFile,
+    speeds: &[Speeds],
+    missing: usize,
+    json: bool,
+) -> Result<(), String> {
+    let mut out = Vec::new();
+    for &s in speeds {
+        let all = file.settings.iter().filter(|r| r.speeds == s).count();
+        let passing = file.passing(s);
+        let best_per_goal: Vec<serde_json::Value> = (0..3)
+            .map(|g| {
+                let best = passing
+                    .iter()
+                    .max_by(|a, b| a.cases[g].hypervolume.total_cmp(&b.cases[g].hypervolume));
+                serde_json::json!({
+                    "goal": g + 1,
+                    "best_hypervolume": best.map(|r| r.cases[g].hypervolume),
+                    "paper_hypervolume": paper::table2(s).map(|t| t[g][file.budget.input as usize - 1]),
+                    "best_setting": best.map(|r| serde_json::json!({"wi": r.wi, "wd": r.wd, "seed": r.seed})),
+                    "invading_passing_settings": passing.iter().filter(|r| r.cases[g].invades).count(),
+                })
+            })
+            .collect();
+        out.push(serde_json::json!({
+            "speeds": s.name(),
+            "settings": all,
+            "passing": passing.len(),
+            "best": passing.iter().take(5).map(|r| serde_json::json!({
+                "wi": r.wi, "wd": r.wd, "seed": r.seed, "worst_capture_error": r.worst_capture_error(),
+                "shortfall": r.shortfall(), "mean_hypervolume": r.mean_hypervolume,
+                "cases": r.cases,
+            })).collect::<Vec<_>>(),
+            "per_goal": best_per_goal,
+        }));
+        if json {
+            continue;
+        }
+        println!(
+            "{s}: {all} settings, {} pass the capture test (every goal captured within 1.0 of the optimal point)",
+            passing.len()
+        );
+        println!(
+            "  best passing settings (least Table 2 shortfall over the 3 goals, input set {}):",
+            file.budget.input
+        );
+        for r in passing.iter().take(5) {
+            let cells: Vec<String> = r
+                .cases
+                .iter()
+                .map(|c| {
+                    format!(
+                        "G{} {:.3} m {} d {} lag {}",
+                        c.goal,
+                        c.hypervolume,
+                        fmt_opt(c.m, 0),
+                        fmt_opt(c.d, 1),
+                        fmt_opt(c.belief_lag_s, 1)
+                    )
+                })
+                .collect();
+            println!(
+                "    W_I {:.2} W_D {:.2} seed {}  error {:.2}  shortfall {:.3}  {}",
+                r.wi,
+                r.wd,
+                r.seed,
+                r.worst_capture_error(),
+                r.shortfall(),
+                cells.join("  ")
+            );
+        }
+        for v in &best_per_goal {
+            println!(
+                "  G{}: best hypervolume of a passing setting {} (paper {}), {} passing settings invade",
+                v["goal"],
+                fmt_opt(v["best_hypervolume"].as_f64(), 3),
+                fmt_opt(v["paper_hypervolume"].as_f64(), 3),
+                v["invading_passing_settings"]
+            );
+        }
+    }
+    if missing > 0 && !json {
+        println!("{missing} settings of the grid are not in the file yet (run the same command again to continue)");
+    }
+    if json {
+        println!(
+            "{}",
+            serde_json::json!({"scenarios": out, "missing": missing, "elapsed_s": file.elapsed_s, "wall_s": file.wall_s})
+        );
+    }
+    Ok(())
+}
+
+#[derive(clap::Args)]
+pub struct CalibrateArgs {
+    /// The speed scenario (one the paper reports: equal or superior-invader).
+    #[arg(long, value_parser = Speeds::parse)]
+    speeds: Speeds,
+    /// The study file (deceivability.json) to take the passing settings from.
+    #[arg(long)]
+    from: PathBuf,
+    /// Re-evolve this many passing settings, least study shortfall first (default: all).
+    #[arg(long)]
+    top: Option<usize>,
+    /// The paper's budget.
+    #[arg(long, default_value_t = 1000)]
+    pop: u32,
+    #[arg(long, default_value_t = 400)]
+    gens: u32,
+    /// The shipped LLPs and fronts to compare with.
+    #[arg(long, default_value = DEFAULT_POLICIES)]
+    policies: PathBuf,
+    /// Output folder: calibration-<speeds>.json, and per candidate its LLP file and 9 fronts.
+    #[arg(long)]
+    out: PathBuf,
+}
+
+/// One candidate's 9 hypervolumes at the paper's budget.
+#[derive(serde::Serialize, serde::Deserialize, Clone)]
+struct Candidate {
+    wi: f64,
+    wd: f64,
+    seed: u64,
+    /// The study's shortfall (reduced budget, input set 1), the order candidates are tried in.
+    study_shortfall: f64,
+    /// `[goal][input]`.
+    hypervolume: [[f64; 3]; 3],
+    shortfall: f64,
+    wall_s: f64,
+}
+
+fn calibrate(a: CalibrateArgs) -> Result<(), String> {
+    let t0 = Instant::now();
+    if paper::table2(a.speeds).is_none() {
+        return Err(format!(
+            "the paper reports no Table 2 for {}; calibrate equal or superior-invader",
+            a.speeds
+        ));
+    }
+    let study =
+        StudyFile::parse(&read_text(&a.from)?).map_err(|e| format!("{}: {e}", a.from.display()))?;
+    let passing = study.passing(a.speeds);
+    if passing.is_empty() {
+        return Err(format!(
+            "{}: no {} setting passes the capture test",
+            a.from.display(),
+            a.speeds
+        ));
+    }
+    let n = a.top.unwrap_or(passing.len()).min(passing.len());
+    // The shipped LLPs' 9 cells, from their fronts (the paper's budget).
+    let mut shipped = [[0.0; 3]; 3];
+    for g in 0..3 {
+        for i in 0..3 {
+            let f = load_front(&a.policies, a.speeds, g as u8 + 1, i as u8 + 1)?;
+            shipped[g][i] = f.hypervolume.last().copied().unwrap_or(0.0);
+        }
+    }
+    let shipped_shortfall = table2_shortfall(a.speeds, &shipped).unwrap_or(0.0);
+    let log = a.out.join(format!("calibration-{}.json", a.speeds.name()));
+    let mut done: Vec<Candidate> = if log.exists() {
+        let v: serde_json::Value = serde_json::from_str(&read_text(&log)?)
+            .map_err(|e| format!("{}: not a calibration file ({e})", log.display()))?;
+        serde_json::from_value(v["candidates"].clone())
+            .map_err(|e| format!("{}: not a calibration file ({e})", log.display()))?
+    } else {
+        Vec::new()
+    };
+    eprintln!(
+        "{}: {} passing settings, re-evolving the {n} with the least study shortfall at population {} x {} generations",
+        a.speeds,
+        passing.len(),
+        a.pop,
+        a.gens
+    );
+    let pb = ProgressBar::hidden();
+    for r in passing.iter().take(n) {
+        if done
+            .iter()
+            .any(|c| (c.wi, c.wd, c.seed) == (r.wi, r.wd, r.seed))
+        {
+            continue;
+        }
+        let t = Instant::now();
+        let setting = r.setting();
+        let llp: RuleBaseFile = train(&setting, study.budget.epochs)?;
+        let dir = a.out.join(format!(
+            "{}-wi{:.2}-wd{:.2}-seed{}",
+            a.speeds.name(),
+            r.wi,
+            r.wd,
+            r.seed
+        ));
+        let llp_file = dir.join(format!("llp-{}.json", a.speeds.name()));
+        write_atomic(&llp_file, llp.to_json().as_bytes())?;
+        let mut hv = [[0.0; 3]; 3];
+        for g in 1..=3u8 {
+            for i in 1..=3u8 {
+                let out = front_path(&dir, a.speeds, g, i);
+                let ea = EvolveArgs {
+                    speeds: a.speeds,
+                    goal: g,
+                    input: i,
+                    pop: a.pop,
+                    gens: a.gens,
+                    seed: 1,
+                    crossover: 0.8,
+                    mutation: 0.2,
+                    policies: dir.clone(),
+                    out: out.clone(),
+                    resume: false,
+                    no_checkpoint: true,
+                    stop_after: None,
+                    quiet: true,
+                };
+                let st = evolve(&ea, &llp, &pb)?;
+                let ff: FrontFile = st.front_file();
+                write_atomic(&out, ff.to_json().as_bytes())?;
+                hv[(g - 1) as usize][(i - 1) as usize] =
+                    ff.hypervolume.last().copied().unwrap_or(0.0);
+            }
+        }
+        let c = Candidate {
+            wi: r.wi,
+            wd: r.wd,
+            seed: r.seed,
+            study_shortfall: r.shortfall(),
+            hypervolume: hv,
+            shortfall: table2_shortfall(a.speeds, &hv).unwrap_or(0.0),
+            wall_s: t.elapsed().as_secs_f64(),
+        };
+        eprintln!(
+            "  W_I {:.2} W_D {:.2} seed {}: shortfall {:.3} (shipped {:.3}), {:.0} s",
+            c.wi, c.wd, c.seed, c.shortfall, shipped_shortfall, c.wall_s
+        );
+        done.push(c);
+        write_log(
+            &log,
+            &a,
+            passing.len(),
+            n,
+            &shipped,
+            shipped_shortfall,
+            &done,
+        )?;
+    }
+    write_log(
+        &log,
+        &a,
+        passing.len(),
+        n,
+        &shipped,
+        shipped_shortfall,
+        &done,
+    )?;
+    let best = done
+        .iter()
+        .min_by(|x, y| x.shortfall.total_cmp(&y.shortfall))
+        .ok_or("no candidate was evolved")?;
+    let llp = load_llp(&a.policies, a.speeds)?;
+    println!(
+        "{}: shipped LLPs (W_I {} W_D {} seed {}) total Table 2 shortfall {:.3}",
+        a.speeds, llp.facl.weights.wi, llp.facl.weights.wd, llp.seed, shipped_shortfall
+    );
+    println!(
+        "best of {} re-evolved passing settings: W_I {:.2} W_D {:.2} seed {}, shortfall {:.3}, cells (G x input) {:?}",
+        done.len(),
+        best.wi,
+        best.wd,
+        best.seed,
+        best.shortfall,
+        best.hypervolume
+    );
+    println!(
+        "decision: {}",
+        if best.shortfall < shipped_shortfall {
+            "the calibrated setting is closer to Table 2 than the shipped LLPs; ship it"
+        } else {
+            "the shipped LLPs are at least as close to Table 2; keep them"
+        }
+    );
+    eprintln!(
+        "{:.0} s; wrote {}",
+        t0.elapsed().as_secs_f64(),
+        log.display()
+    );
+    Ok(())
+}
+
+fn write_log(
+    log: &Path,
+    a: &CalibrateArgs,
+    passing: usize,
+    n: usize,
+    shipped: &[[f64; 3]; 3],
+    shipped_shortfall: f64,
+    done: &[Candidate],
+) -> Result<(), String> {
+    let v = serde_json::json!({
+        "speeds": a.speeds.name(),
+        "from": a.from.display().to_string(),
+        "budget": {"pop": a.pop, "gens": a.gens, "seed": 1},
+        "passing_settings": passing,
+        "re_evolved": n,
+        "shipped": {"hypervolume": shipped, "shortfall": shipped_shortfall},
+        "candidates": done,
+    });
+    write_atomic(
+        log,
+        serde_json::to_string_pretty(&v)
+            .map_err(|e| e.to_string())?
+            .as_bytes(),
+    )
+}
