@@ -5,9 +5,8 @@
 use std::process::Command;
 
 use feint::deception::front::FrontFile;
-use feint::deception::{play, InputSet, InvaderHlp};
+use feint::deception::{play, Case, InputSet, InvaderHlp};
 use feint::experiment::deceivability::Story;
-use feint::experiment::evolve::case_for;
 use feint::experiment::narrated::{paper_stories, table_md};
 use feint::learn::file::RuleBaseFile;
 
@@ -44,7 +43,7 @@ fn study(out: &str, extra: &[&str]) -> std::process::Output {
 #[test]
 fn study_json_has_the_documented_keys_and_resumes() {
     let out = format!("{}/study-tiny", env!("CARGO_TARGET_TMPDIR"));
-    let _ = std::fs::remove_dir_all(&out);
+    std::fs::remove_dir_all(&out).ok();
     let file = format!("{out}/deceivability.json");
 
     // A study stopped after one setting keeps it in the file.
@@ -167,7 +166,7 @@ fn narrated_games_table_is_current() {
             .expect("read"),
         )
         .expect("front");
-        let case = case_for(&llp, p.goal).expect("case");
+        let case = Case::from_rule_base(&llp, p.goal.try_into().expect("goal"));
         let games: Vec<Story> = (0..front.members.len())
             .map(|k| {
                 let hlp = InvaderHlp::fuzzy(

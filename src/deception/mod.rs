@@ -1,4 +1,4 @@
-//! The deceptive invader: its higher-level policy (HLP) and the deception game (SPEC §6–7).
+//! The deceptive invader: its higher-level policy (HLP) and the deception game (docs/MODEL.md, "Higher-level policy" and "Evolving the HLP").
 //!
 //! The HLP is a 2401-rule zero-order Takagi–Sugeno system (4 inputs, K = 7) whose
 //! consequents are goal numbers in `{1, 2, 3}`; its weighted output in `[1, 3]` maps to a
@@ -11,23 +11,29 @@ pub mod explain;
 pub mod front;
 pub mod lanes;
 pub mod problem;
+pub mod settings;
+
+pub use problem::{deception_hypervolume, DECEPTION_REFERENCE};
 
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 
 use crate::belief::{Belief, DistanceDecrease};
 use crate::fuzzy::Grid;
-use crate::game::{bearing, dist, Distances, Game, Outcome, Point, Speeds, Start, FIELD, MAX_DIST};
+use crate::game::{
+    bearing, dist, Distances, Game, Goal, Outcome, Point, Speeds, Start, FIELD, MAX_DIST,
+};
+use crate::learn::file::RuleBaseFile;
 use crate::policy::{FuzzyController, Steer};
 
-/// Triangles per HLP input (SPEC §2: K = 7).
+/// Triangles per HLP input (docs/MODEL.md, "Fuzzy inference": K = 7).
 pub const HLP_K: u32 = 7;
 /// Number of HLP rules, the chromosome length.
 pub const HLP_RULES: usize = 2401;
-/// The penalty objectives after a capture or a timeout (SPEC §7).
+/// The penalty objectives after a capture or a timeout (docs/MODEL.md, "Evolving the HLP").
 pub const PENALTY: f64 = 1000.0;
 
-/// The three HLP input sets of SPEC §6, all about the true goal.
+/// The three HLP input sets, all about the true goal (docs/MODEL.md, "Higher-level policy").
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
 pub enum InputSet {
     /// `[X_IG, Y_IG, X_ID, Y_ID]`, offsets goal − invader and defender − invader.
@@ -94,7 +100,7 @@ impl InputSet {
     }
 }
 
-/// Map the HLP's weighted output in `[1, 3]` to a goal (0-based) by thirds (SPEC §2).
+/// Map the HLP's weighted output in `[1, 3]` to a goal (0-based) by thirds (docs/MODEL.md, "Fuzzy inference").
 #[inline]
 pub fn goal_from_output(u: f64) -> usize {
     if u < 5.0 / 3.0 {
@@ -163,6 +169,20 @@ pub struct Case {
     pub defender_llp: FuzzyController,
 }
 
+impl Case {
+    /// The case of true goal `goal` in the speed scenario of `llp`, with both of its
+    /// trained controllers.
+    pub fn from_rule_base(llp: &RuleBaseFile, goal: Goal) -> Case {
+        let (invader_llp, defender_llp) = llp.controllers();
+        Case {
+            speeds: llp.speeds,
+            true_goal: goal.index(),
+            invader_llp,
+            defender_llp,
+        }
+    }
+}
+
 /// One recorded step: `[t, xI, yI, headingI, xD, yD, headingD, invader_goal, defender_belief]`
 /// with goals 1-based, as `feint play --json` prints it.
 pub type TrajectoryRow = [f64; 9];
@@ -176,13 +196,13 @@ pub struct DeceptionResult {
     pub goal_changes: u32,
     /// Invader–defender distance at the end.
     pub terminal_distance: f64,
-    /// `[f1, f2]` = `[m, 1/d]` after an invasion, `[1000, 1000]` otherwise (SPEC §7).
+    /// `[f1, f2]` = `[m, 1/d]` after an invasion, `[1000, 1000]` otherwise (docs/MODEL.md, "Evolving the HLP").
     pub objectives: [f64; 2],
     /// Filled when recording was asked for; the last row is the terminal state.
     pub trajectory: Vec<TrajectoryRow>,
 }
 
-/// The objectives of SPEC §7 for a finished game.
+/// The objectives of a finished game (docs/MODEL.md, "Evolving the HLP").
 pub fn objectives(outcome: Outcome, goal_changes: u32, terminal_distance: f64) -> [f64; 2] {
     if outcome == Outcome::Invasion {
         [goal_changes as f64, 1.0 / terminal_distance]
@@ -383,7 +403,6 @@ fn row(g: &Game, invader_goal: usize, belief: usize) -> TrajectoryRow {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::policy::GreedyInvader;
 
     /// `step_goal` shares one measurement of the distances between the terminal rules, the
     /// belief and the next observation; this is the step without sharing, measured anew
@@ -463,11 +482,9 @@ mod tests {
             .contains("gene 7"));
     }
 
-    fn greedy_case(goal: usize) -> Case {
-        // Fuzzy controllers that reproduce greedy steering approximately are not needed
-        // here: zero consequents steer straight, enough to exercise the bookkeeping.
+    fn straight_case(goal: usize) -> Case {
+        // Zero consequents steer straight, enough to exercise the bookkeeping.
         let z = FuzzyController::new(vec![0.0; crate::policy::LLP_RULES]).expect("ctrl");
-        let _ = GreedyInvader;
         Case {
             speeds: Speeds::Equal,
             true_goal: goal,
@@ -484,7 +501,7 @@ mod tests {
             *g = 1 + (i % 3) as u8;
         }
         let h = InvaderHlp::fuzzy(InputSet::One, genes).expect("hlp");
-        let r = play(&greedy_case(1), &h, true);
+        let r = play(&straight_case(1), &h, true);
         let rows = &r.trajectory;
         let mut changes = 0;
         for w in rows[..rows.len() - 1].windows(2) {

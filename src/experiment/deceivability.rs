@@ -13,12 +13,13 @@
 use serde::{Deserialize, Serialize};
 
 use super::capture::{capture_cases, CAPTURE_TOLERANCE};
-use super::evolve::{case_for, front_hypervolume, front_members, EvolveState};
+use super::evolve::{front_hypervolume, front_members, EvolveState};
 use super::paper;
 use super::select::knee;
-use crate::deception::front::{EvolveSettings, Member};
-use crate::deception::{play, InputSet, InvaderHlp, TrajectoryRow, PENALTY};
-use crate::game::{Outcome, RewardWeights, Speeds};
+use crate::deception::front::Member;
+use crate::deception::settings::EvolveSettings;
+use crate::deception::{play, Case, InputSet, InvaderHlp, TrajectoryRow, PENALTY};
+use crate::game::{Goal, Outcome, RewardWeights, Speeds};
 use crate::learn::file::RuleBaseFile;
 use crate::learn::{FaclConfig, Trainer};
 
@@ -261,7 +262,7 @@ pub fn evolve_case(
 ) -> Result<(Vec<Member>, f64), String> {
     let mut st = EvolveState::new(EvolveSettings {
         speeds: llp.speeds,
-        goal,
+        goal: Goal::try_from(goal)?,
         input,
         pop,
         gens,
@@ -272,7 +273,7 @@ pub fn evolve_case(
     })?;
     let problem = st.problem(llp)?;
     while !st.is_done() {
-        st.nsga.next_generation(&problem)?;
+        st.step(&problem)?;
     }
     let pop = st.nsga.population();
     Ok((front_members(pop), front_hypervolume(pop)))
@@ -348,7 +349,11 @@ fn knee_case(
     };
     let genes = crate::deception::front::unpack_genes(&front[k].genes)?;
     let hlp = InvaderHlp::fuzzy(InputSet::from_number(input)?, genes)?;
-    let r = play(&case_for(llp, goal)?, &hlp, true);
+    let r = play(
+        &Case::from_rule_base(llp, Goal::try_from(goal)?),
+        &hlp,
+        true,
+    );
     let story = Story::of(&r.trajectory, r.outcome);
     Ok(KneeGame {
         m: Some(r.goal_changes as f64),
@@ -448,7 +453,7 @@ pub fn study_md(file: &StudyFile, figure: &str) -> String {
         }
     }
     let b = &file.budget;
-    let _ = writeln!(
+    writeln!(
         s,
         "`feint study deceivability` trained {} LLP settings ({} FACL games each), ran the capture test and evolved the three goals with input set {} (population {}, {} generations, seed {}): {:.0} s of wall time on this machine, shared with other work while it ran ({:.0} s of work summed over the settings, which run in parallel).\n",
         file.settings.len(),
@@ -459,19 +464,19 @@ pub fn study_md(file: &StudyFile, figure: &str) -> String {
         b.evolve_seed,
         file.elapsed_s,
         file.wall_s
-    );
-    let _ = writeln!(s, "![capture error against hypervolume]({figure})\n");
+    ).ok();
+    writeln!(s, "![capture error against hypervolume]({figure})\n").ok();
     let mut parts = Vec::new();
     let mut reached_any = false;
     for &sp in &scenarios {
         let all = file.settings.iter().filter(|r| r.speeds == sp).count();
         let passing = file.passing(sp);
-        let _ = writeln!(
+        writeln!(
             s,
             "**{sp}**: {} of {all} settings pass the capture test. The best passing settings (least Table 2 shortfall over the three goals, input set {}):\n",
             passing.len(),
             b.input
-        );
+        ).ok();
         s.push_str("| W_I | W_D | seed | capture error | G1 HV / paper | G2 HV / paper | G3 HV / paper | Table 3 member: m, d, belief lag (G1; G2; G3) |\n|---|---|---|---|---|---|---|---|\n");
         let cell = |c: &CaseResult| {
             format!(
@@ -489,7 +494,7 @@ pub fn study_md(file: &StudyFile, figure: &str) -> String {
             _ => "no invasion".into(),
         };
         for r in passing.iter().take(5) {
-            let _ = writeln!(
+            writeln!(
                 s,
                 "| {:.2} | {:.2} | {} | {:.2} | {} | {} | {} | {} |",
                 r.wi,
@@ -500,7 +505,8 @@ pub fn study_md(file: &StudyFile, figure: &str) -> String {
                 cell(&r.cases[1]),
                 cell(&r.cases[2]),
                 r.cases.iter().map(member).collect::<Vec<_>>().join("; ")
-            );
+            )
+            .ok();
         }
         let mut best = Vec::new();
         s.push_str("\n| goal | best HV of a passing setting (W_I, W_D, seed) | paper | passing settings whose front invades |\n|---|---|---|---|\n");
@@ -516,7 +522,7 @@ pub fn study_md(file: &StudyFile, figure: &str) -> String {
                     reached_any = true;
                 }
             }
-            let _ = writeln!(
+            writeln!(
                 s,
                 "| G{} | {} | {} | {inv} of {} |",
                 g + 1,
@@ -526,7 +532,8 @@ pub fn study_md(file: &StudyFile, figure: &str) -> String {
                 )),
                 paper_hv.map_or("–".into(), |p| format!("{p:.3}")),
                 passing.len()
-            );
+            )
+            .ok();
         }
         s.push('\n');
         if best.is_empty() {
@@ -553,7 +560,7 @@ pub fn study_md(file: &StudyFile, figure: &str) -> String {
         ));
     }
     if !parts.is_empty() {
-        let _ = writeln!(
+        writeln!(
             s,
             "**Conclusion.** Among the LLPs that pass the capture test, {} at this budget: {}.\n",
             if reached_any {
@@ -562,7 +569,8 @@ pub fn study_md(file: &StudyFile, figure: &str) -> String {
                 "none reaches the paper's hypervolume in any cell"
             },
             parts.join("; ")
-        );
+        )
+        .ok();
     }
     s
 }
@@ -572,11 +580,12 @@ pub fn study_md(file: &StudyFile, figure: &str) -> String {
 /// paper's Table 2 for each scenario. Settings whose defender lets a goal through sit in
 /// a column right of the axis.
 pub fn figure(file: &StudyFile) -> String {
-    use super::svg::{Figure, Panel, DEFENDER, INVADER, MUTED};
+    use super::svg::{Figure, Panel, DEFENDER, GOAL, INVADER};
+    const MUTED: &str = "#777777";
     let colour = |s: Speeds| match s {
         Speeds::Equal => DEFENDER,
         Speeds::SuperiorInvader => INVADER,
-        Speeds::SuperiorDefender => "#009E73",
+        Speeds::SuperiorDefender => GOAL,
     };
     let finite: Vec<f64> = file
         .settings

@@ -191,7 +191,7 @@ pub fn table_md(papers: &[PaperStory], ours: &[Vec<Story>]) -> String {
     );
     for (p, games) in papers.iter().zip(ours) {
         let case = format!("{}, G{}, input {}", p.speeds, p.goal, p.input);
-        let _ = writeln!(
+        writeln!(
             s,
             "| Fig. {}({}) | {case} | paper | {} | {} | {} |",
             p.figure,
@@ -202,14 +202,15 @@ pub fn table_md(papers: &[PaperStory], ours: &[Vec<Story>]) -> String {
                 format!("invasion, not stated (after {:.1})", p.last_narrated_s),
                 |e| format!("invasion at {e:.1}")
             )
-        );
+        )
+        .ok();
         match best_match(p, games) {
             None => {
-                let _ = writeln!(s, "| | | ours | (no front) | | |");
+                writeln!(s, "| | | ours | (no front) | | |").ok();
             }
             Some((k, told)) => {
                 let g = &games[k];
-                let _ = writeln!(
+                writeln!(
                     s,
                     "| | | ours: member {k}{} | {} | {} | {} at {:.1} |",
                     if told {
@@ -221,7 +222,8 @@ pub fn table_md(papers: &[PaperStory], ours: &[Vec<Story>]) -> String {
                     switches_text(&g.belief, 8),
                     g.outcome.name(),
                     g.end_s
-                );
+                )
+                .ok();
             }
         }
     }

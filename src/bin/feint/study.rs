@@ -20,7 +20,7 @@ use feint::experiment::deceivability::{
     StudyFile,
 };
 use feint::experiment::paper;
-use feint::game::Speeds;
+use feint::game::{Goal, Speeds};
 use feint::learn::file::RuleBaseFile;
 
 use crate::evolve::{evolve, Args as EvolveArgs};
@@ -475,7 +475,7 @@ fn calibrate(a: CalibrateArgs) -> Result<(), String> {
                 let out = front_path(&dir, a.speeds, g, i);
                 let ea = EvolveArgs {
                     speeds: a.speeds,
-                    goal: g,
+                    goal: Goal::try_from(g)?,
                     input: i,
                     pop: a.pop,
                     gens: a.gens,
