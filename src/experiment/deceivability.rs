@@ -535,8 +535,31 @@ pub fn study_md(file: &StudyFile, figure: &str) -> String {
             )
             .ok();
         }
+        // The trade-off: the most deceivable defender of any setting, and how far it
+        // misses the optimal capture point.
+        let top_any = file
+            .settings
+            .iter()
+            .filter(|r| r.speeds == sp)
+            .max_by(|x, y| x.mean_hypervolume.total_cmp(&y.mean_hypervolume));
+        if let Some(t) = top_any {
+            let e = t.worst_capture_error();
+            writeln!(
+                s,
+                "\nThe highest mean hypervolume of any {sp} setting, passing or not: {:.3} (W_I {:.2}, W_D {:.2}, seed {}), whose largest capture error is {}.",
+                t.mean_hypervolume,
+                t.wi,
+                t.wd,
+                t.seed,
+                if e.is_finite() { format!("{e:.2}") } else { "a goal not captured".into() }
+            )
+            .ok();
+        }
         s.push('\n');
         if best.is_empty() {
+            parts.push(format!(
+                "with {sp} none of the {all} settings passes the capture test"
+            ));
             continue;
         }
         let g2 = passing.iter().filter(|r| r.cases[1].invades).count();
@@ -554,7 +577,7 @@ pub fn study_md(file: &StudyFile, figure: &str) -> String {
             String::new()
         };
         parts.push(format!(
-            "with {sp} they reach {} per goal{paper_range} and {g2} of {} let G2 invade",
+            "with {sp} the best of them reach {} per goal{paper_range}, and {g2} of {} let G2 invade",
             range(best.iter().map(|b| b.0).collect()),
             passing.len()
         ));
@@ -587,27 +610,29 @@ pub fn figure(file: &StudyFile) -> String {
         Speeds::SuperiorInvader => INVADER,
         Speeds::SuperiorDefender => GOAL,
     };
-    let finite: Vec<f64> = file
+    let worst = file
         .settings
         .iter()
         .map(|r| r.worst_capture_error())
         .filter(|e| e.is_finite())
-        .collect();
-    let xmax = (finite.iter().copied().fold(2.0, f64::max) * 1.05).ceil();
-    let lost_x = xmax * 1.06;
-    let mut fig = Figure::new(760.0, 470.0);
+        .fold(2.0, f64::max);
+    // Four ticks at whole numbers, and room right of the largest error for the column
+    // of settings that let a goal through.
+    let xmax = 4.0 * ((worst * 1.02 + 2.0) / 4.0).ceil();
+    let (sep, lost_x) = (xmax - 1.5, xmax - 0.75);
+    let mut fig = Figure::new(900.0, 500.0);
     let p = Panel {
         x: 70.0,
         y: 40.0,
-        w: 600.0,
-        h: 340.0,
-        xr: (0.0, xmax * 1.1),
+        w: 780.0,
+        h: 360.0,
+        xr: (0.0, xmax),
         yr: (0.0, 1.0),
     };
     let p = fig.panel(
         p,
-        "How deceivable is the defender: capture error against hypervolume, one point per LLP setting",
-        "largest capture error of the three goals (Fig. 4 test), \"lost\" = a goal not captured",
+        "How deceivable is the defender: one point per LLP setting",
+        "largest capture error of the three goals (Fig. 4 test); right of the grey line: a goal not captured",
         "mean normalised hypervolume (input set 1)",
     );
     let mut scenarios: Vec<Speeds> = Vec::new();
@@ -616,39 +641,31 @@ pub fn figure(file: &StudyFile) -> String {
             scenarios.push(r.speeds);
         }
     }
-    for (k, &s) in scenarios.iter().enumerate() {
+    let mut bands = Vec::new();
+    for &s in &scenarios {
         if let Some(t) = paper::table2(s) {
             let cells = t.iter().flatten();
             let lo = cells.clone().copied().fold(f64::INFINITY, f64::min);
             let hi = cells.copied().fold(f64::NEG_INFINITY, f64::max);
             for y in [lo, hi] {
-                fig.line(
-                    &p,
-                    &[(0.0, y), (xmax * 1.1, y)],
-                    colour(s),
-                    1.0,
-                    Some("6 3"),
-                );
+                fig.line(&p, &[(0.0, y), (sep, y)], colour(s), 1.0, Some("6 3"));
             }
-            fig.text(
-                p.px(xmax * 1.1) - 4.0,
-                p.py(hi) - 4.0 - 12.0 * k as f64,
-                &format!("paper Table 2, {s}: {lo:.3}–{hi:.3}"),
-                10.0,
-                "end",
-            );
+            bands.push((
+                colour(s),
+                format!("paper's Table 2, {s}: {lo:.3}–{hi:.3} (dashed)"),
+            ));
         }
     }
     fig.line(&p, &[(1.0, 0.0), (1.0, 1.0)], MUTED, 1.2, Some("2 2"));
     fig.text(
         p.px(1.0) + 4.0,
-        p.py(0.97),
+        p.py(0.03),
         "Fig. 4 threshold 1.0",
         10.0,
         "start",
     );
-    fig.line(&p, &[(xmax, 0.0), (xmax, 1.0)], MUTED, 0.6, None);
-    fig.text(p.px(lost_x), p.py(0.0) - 4.0, "lost", 10.0, "middle");
+    fig.line(&p, &[(sep, 0.0), (sep, 1.0)], MUTED, 0.8, None);
+    fig.text(p.px(lost_x), p.py(0.03), "lost", 10.0, "middle");
     for r in &file.settings {
         let e = r.worst_capture_error();
         let x = if e.is_finite() { e } else { lost_x };
@@ -656,13 +673,14 @@ pub fn figure(file: &StudyFile) -> String {
         let fill = if r.passes_capture_test { c } else { "none" };
         fig.circle(&p, x, r.mean_hypervolume, 2.6, true, c, fill);
     }
-    let mut legend: Vec<(&str, String)> = scenarios
+    let names: Vec<(&str, String)> = scenarios
         .iter()
-        .map(|&s| (colour(s), format!("{s} (filled: passes Fig. 4)")))
+        .map(|&s| (colour(s), format!("{s} (filled: passes the capture test)")))
         .collect();
-    legend.push((MUTED, "dashed: paper's Table 2 range".into()));
-    let items: Vec<(&str, &str)> = legend.iter().map(|(c, l)| (*c, l.as_str())).collect();
-    fig.legend(70.0, 455.0, &items);
+    let items: Vec<(&str, &str)> = names.iter().map(|(c, l)| (*c, l.as_str())).collect();
+    fig.legend(70.0, 462.0, &items);
+    let items: Vec<(&str, &str)> = bands.iter().map(|(c, l)| (*c, l.as_str())).collect();
+    fig.legend(70.0, 484.0, &items);
     fig.finish()
 }
 

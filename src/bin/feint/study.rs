@@ -15,6 +15,7 @@ use std::time::Instant;
 use indicatif::{ProgressBar, ProgressStyle};
 
 use feint::deception::front::FrontFile;
+use feint::deception::settings::Preset;
 use feint::experiment::deceivability::{
     default_grid, figure, run_setting, table2_shortfall, train, Budget, Setting, SettingResult,
     StudyFile,
@@ -433,6 +434,7 @@ fn calibrate(a: CalibrateArgs) -> Result<(), String> {
         }
     }
     let shipped_shortfall = table2_shortfall(a.speeds, &shipped).unwrap_or(0.0);
+    let shipped_llp = load_llp(&a.policies, a.speeds)?;
     let log = a.out.join(format!("calibration-{}.json", a.speeds.name()));
     let mut done: Vec<Candidate> = if log.exists() {
         let v: serde_json::Value = serde_json::from_str(&read_text(&log)?)
@@ -470,8 +472,22 @@ fn calibrate(a: CalibrateArgs) -> Result<(), String> {
         let llp_file = dir.join(format!("llp-{}.json", a.speeds.name()));
         write_atomic(&llp_file, llp.to_json().as_bytes())?;
         let mut hv = [[0.0; 3]; 3];
+        // The shipped LLPs are this very rule base: their fronts are its paper-budget run
+        // (the same settings give the same fronts bit for bit), so it is not run again.
+        let is_shipped = llp.to_json() == shipped_llp.to_json()
+            && (a.pop, a.gens) == (Preset::PAPER.pop, Preset::PAPER.gens);
+        if is_shipped {
+            hv = shipped;
+            eprintln!(
+                "  W_I {:.2} W_D {:.2} seed {} is the shipped rule base: its shipped fronts count",
+                r.wi, r.wd, r.seed
+            );
+        }
         for g in 1..=3u8 {
             for i in 1..=3u8 {
+                if is_shipped {
+                    continue;
+                }
                 let out = front_path(&dir, a.speeds, g, i);
                 let ea = EvolveArgs {
                     speeds: a.speeds,
@@ -533,7 +549,7 @@ fn calibrate(a: CalibrateArgs) -> Result<(), String> {
         .iter()
         .min_by(|x, y| x.shortfall.total_cmp(&y.shortfall))
         .ok_or("no candidate was evolved")?;
-    let llp = load_llp(&a.policies, a.speeds)?;
+    let llp = shipped_llp;
     println!(
         "{}: shipped LLPs (W_I {} W_D {} seed {}) total Table 2 shortfall {:.3}",
         a.speeds, llp.facl.weights.wi, llp.facl.weights.wd, llp.seed, shipped_shortfall
