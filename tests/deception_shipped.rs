@@ -356,11 +356,13 @@ fn repro_quick_writes_the_report() {
     .expect("parse");
     assert_eq!(v["cases"].as_array().expect("cases").len(), 27);
     assert_eq!(v["capture_test"].as_array().expect("rows").len(), 9);
+    // The deceivability study's figure comes with the shipped study file.
+    let study = std::path::Path::new(root()).join("docs/repro/deceivability.json");
     assert_eq!(
         std::fs::read_dir(format!("{out}/figures"))
             .expect("figures")
             .count(),
-        16
+        16 + usize::from(study.exists())
     );
     assert_eq!(
         std::fs::read_dir(format!("{out}/fronts"))

@@ -465,6 +465,41 @@ pub fn study_md(file: &StudyFile, figure: &str) -> String {
         file.elapsed_s,
         file.wall_s
     ).ok();
+    let (wis, wds, seeds) = default_grid();
+    let in_grid = file
+        .settings
+        .iter()
+        .filter(|r| {
+            r.speeds != Speeds::SuperiorDefender
+                && wis.contains(&r.wi)
+                && wds.contains(&r.wd)
+                && seeds.contains(&r.seed)
+        })
+        .count();
+    let full = wis.len() * wds.len() * seeds.len() * 2;
+    let mut per_seed: Vec<(u64, usize)> = Vec::new();
+    for r in &file.settings {
+        match per_seed.iter_mut().find(|(k, _)| *k == r.seed) {
+            Some(e) => e.1 += 1,
+            None => per_seed.push((r.seed, 1)),
+        }
+    }
+    per_seed.sort();
+    writeln!(
+        s,
+        "The file holds {in_grid} of the default grid's {full} settings (W_I 0.50–0.90 × W_D 0.30–0.90 in steps of 0.05 × seeds 1–4, equal and superior-invader){}; settings per training seed: {}. Running the same command again continues it.\n",
+        if in_grid < file.settings.len() {
+            format!(" and {} others", file.settings.len() - in_grid)
+        } else {
+            String::new()
+        },
+        per_seed
+            .iter()
+            .map(|(k, n)| format!("seed {k}: {n}"))
+            .collect::<Vec<_>>()
+            .join(", ")
+    )
+    .ok();
     writeln!(s, "![capture error against hypervolume]({figure})\n").ok();
     let mut parts = Vec::new();
     let mut reached_any = false;

@@ -409,11 +409,25 @@ fn calibration_md(study: &std::path::Path) -> Result<String, String> {
         if let Some(b) = best {
             let bs = b["shortfall"].as_f64().unwrap_or(f64::INFINITY);
             s.push_str(&format!(
-                "; best calibrated W_I {:.2}, W_D {:.2}, seed {}: {bs:.3} (9 cells {}). {}\n",
+                "; best calibrated W_I {:.2}, W_D {:.2}, seed {}: {bs:.3} (G1–G3 × inputs 1–3: {}). {}\n",
                 b["wi"].as_f64().unwrap_or(0.0),
                 b["wd"].as_f64().unwrap_or(0.0),
                 b["seed"],
-                b["hypervolume"],
+                b["hypervolume"]
+                    .as_array()
+                    .map(|rows| rows
+                        .iter()
+                        .map(|r| r
+                            .as_array()
+                            .map(|c| c
+                                .iter()
+                                .map(|x| format!("{:.3}", x.as_f64().unwrap_or(0.0)))
+                                .collect::<Vec<_>>()
+                                .join(", "))
+                            .unwrap_or_default())
+                        .collect::<Vec<_>>()
+                        .join("; "))
+                    .unwrap_or_default(),
                 if bs < shipped {
                     "It is closer to the paper than the shipped LLPs."
                 } else {
