@@ -6,9 +6,10 @@
 use serde::{Deserialize, Serialize};
 
 use crate::deception::front::{pack_genes, FrontFile, Member, FORMAT, VERSION};
+use crate::deception::problem::deception_hypervolume;
 use crate::deception::problem::DeceptionProblem;
 use crate::deception::settings::EvolveSettings;
-use crate::deception::{deception_hypervolume, Case, PENALTY};
+use crate::deception::{Case, PENALTY};
 use crate::learn::file::RuleBaseFile;
 use crate::moo::{Evaluator, Nsga2, Population};
 
@@ -106,6 +107,24 @@ impl EvolveState {
 
     pub fn is_done(&self) -> bool {
         self.nsga.is_done()
+    }
+
+    /// The checkpoint text `feint evolve` writes after every generation.
+    pub fn to_checkpoint(&self) -> Result<String, String> {
+        serde_json::to_string(self).map_err(|e| format!("checkpoint: {e}"))
+    }
+
+    /// Read a checkpoint written by [`EvolveState::to_checkpoint`]; never panics, and says
+    /// what is wrong with a damaged one.
+    pub fn from_checkpoint(text: &str) -> Result<Self, String> {
+        crate::format::check_size(text.len(), "checkpoint")?;
+        serde_json::from_str(text).map_err(|e| {
+            if e.is_eof() {
+                format!("checkpoint: the text ends too early, the file looks truncated ({e})")
+            } else {
+                format!("checkpoint: {e}")
+            }
+        })
     }
 
     pub fn front_file(&self) -> FrontFile {
