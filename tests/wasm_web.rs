@@ -105,6 +105,7 @@ fn trained_game_equals_the_core_deception_game() {
             true_goal: goal as usize - 1,
             invader_llp: invader_llp.clone(),
             defender_llp: defender_llp.clone(),
+            defender: feint::belief::Defender::default(),
         };
         let core = play(&case, &InvaderHlp::NonDeceptive, true);
         let mut g = WebGame::new("superior-invader", goal).expect("valid game");

@@ -1,39 +1,92 @@
-//! The defender's belief about the invader's true goal (its higher-level policy, docs/MODEL.md, "Belief").
+//! The defender's belief about the invader's true goal (its higher-level policy,
+//! docs/MODEL.md, "Belief" and "Defenders").
 //!
-//! Belief models sit behind [`Belief`] so other defenders (an optimal-strategy defender,
-//! smarter belief functions) can be swapped in without touching the game loop.
+//! Belief models sit behind [`Belief`]; a [`Defender`] names one model and its
+//! parameters (`NAME[:k=v,...]`, parsed in one place, [`Defender::parse`]) and makes its
+//! state for a game ([`Defender::model`]):
+//!
+//! | name | model | parameters |
+//! |---|---|---|
+//! | `distance-decrease` | [`DistanceDecrease`], eq. 13, the paper's and the default | — |
+//! | `smoothed` | [`Smoothed`], eq. 13 on exponentially weighted distance changes | `tau` (s) |
+//! | `bayes` | [`Bayes`], inverse planning: a posterior over the goals | `kappa` |
+//! | `guard` | [`Guard`], no inference: the goal the defender is closest to losing | — |
+
+mod bayes;
+mod distance;
+mod guard;
+mod smoothed;
+mod spec;
+
+pub use bayes::Bayes;
+pub use distance::DistanceDecrease;
+pub use guard::Guard;
+pub use smoothed::Smoothed;
+pub use spec::Defender;
 
 use crate::game::{dist, Point};
 
 /// The largest number of goals a belief model tracks without allocating.
 pub use crate::game::MAX_GOALS;
 
-/// A belief model: which goal (0-based) the defender thinks the invader is heading for.
-pub trait Belief {
-    /// The belief at the first step, from the invader's start position.
-    fn reset(&mut self, invader: &Point, goals: &[Point]) -> usize;
-    /// The belief after the invader moved to `invader` in the last step.
-    fn update(&mut self, invader: &Point, goals: &[Point]) -> usize;
-    /// The current belief.
-    fn current(&self) -> usize;
+/// What a belief model sees after a step: both positions, the goals (at most
+/// [`MAX_GOALS`] are weighed) and the invader's distance to each.
+#[derive(Clone, Copy, Debug)]
+pub struct Scene<'a> {
+    pub invader: Point,
+    pub defender: Point,
+    pub goals: &'a [Point],
+    n: usize,
+    dist: [f64; MAX_GOALS],
 }
 
-/// Eq. 13: first the goal nearest to the invader, then the goal whose distance to the
-/// invader decreased most during the last step (`argmin_j d_j(t) - d_j(t-1)`); ties go to
-/// the lower goal number.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct DistanceDecrease {
-    prev: [f64; MAX_GOALS],
-    current: usize,
-}
-
-impl Default for DistanceDecrease {
-    fn default() -> Self {
-        DistanceDecrease {
-            prev: [0.0; MAX_GOALS],
-            current: 0,
+impl<'a> Scene<'a> {
+    /// The scene, measuring the invader's distances to the goals.
+    pub fn new(invader: Point, defender: Point, goals: &'a [Point]) -> Self {
+        let n = goals.len().min(MAX_GOALS);
+        let mut d = [0.0; MAX_GOALS];
+        for j in 0..n {
+            d[j] = dist(&invader, &goals[j]);
+        }
+        Scene {
+            invader,
+            defender,
+            goals,
+            n,
+            dist: d,
         }
     }
+
+    /// The scene with the invader's goal distances measured already (the game's
+    /// `Distances`, the same numbers [`Scene::new`] computes).
+    pub fn measured(invader: Point, defender: Point, goals: &'a [Point], d: &[f64]) -> Self {
+        let n = goals.len().min(d.len()).min(MAX_GOALS);
+        let mut m = [0.0; MAX_GOALS];
+        m[..n].copy_from_slice(&d[..n]);
+        Scene {
+            invader,
+            defender,
+            goals,
+            n,
+            dist: m,
+        }
+    }
+
+    /// The invader's distance to each weighed goal.
+    #[inline]
+    pub fn distances(&self) -> &[f64] {
+        &self.dist[..self.n]
+    }
+}
+
+/// A belief model: which goal (0-based) the defender thinks the invader is heading for.
+pub trait Belief {
+    /// The belief at the first step, from the start positions.
+    fn reset(&mut self, s: &Scene) -> usize;
+    /// The belief after both cars moved in the last step.
+    fn update(&mut self, s: &Scene) -> usize;
+    /// The current belief.
+    fn current(&self) -> usize;
 }
 
 /// Index of the smallest value; the first one wins ties.
@@ -48,90 +101,51 @@ fn argmin(v: &[f64]) -> usize {
     best
 }
 
-impl DistanceDecrease {
-    /// [`Belief::update`] from the invader's distance to each goal (at most
-    /// [`MAX_GOALS`]), when the game has measured them already.
-    #[inline]
-    pub fn update_distances(&mut self, d: &[f64]) -> usize {
-        let n = d.len().min(MAX_GOALS);
-        let mut change = [0.0; MAX_GOALS];
-        for j in 0..n {
-            change[j] = d[j] - self.prev[j];
-            self.prev[j] = d[j];
+/// The state of one defender's belief model in one game.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Model {
+    DistanceDecrease(DistanceDecrease),
+    Smoothed(Smoothed),
+    Bayes(Bayes),
+    Guard(Guard),
+}
+
+impl Model {
+    /// The posterior over the goals, for a model that keeps one ([`Bayes`]).
+    pub fn posterior(&self) -> Option<&[f64]> {
+        match self {
+            Model::Bayes(b) => Some(b.posterior()),
+            _ => None,
         }
-        self.current = argmin(&change[..n]);
-        self.current
     }
 }
 
-impl Belief for DistanceDecrease {
-    fn reset(&mut self, invader: &Point, goals: &[Point]) -> usize {
-        let n = goals.len().min(MAX_GOALS);
-        for j in 0..n {
-            self.prev[j] = dist(invader, &goals[j]);
+impl Belief for Model {
+    fn reset(&mut self, s: &Scene) -> usize {
+        match self {
+            Model::DistanceDecrease(b) => b.reset(s),
+            Model::Smoothed(b) => b.reset(s),
+            Model::Bayes(b) => b.reset(s),
+            Model::Guard(b) => b.reset(s),
         }
-        self.current = argmin(&self.prev[..n]);
-        self.current
     }
 
     #[inline]
-    fn update(&mut self, invader: &Point, goals: &[Point]) -> usize {
-        let n = goals.len().min(MAX_GOALS);
-        let mut d = [0.0; MAX_GOALS];
-        for j in 0..n {
-            d[j] = dist(invader, &goals[j]);
+    fn update(&mut self, s: &Scene) -> usize {
+        match self {
+            Model::DistanceDecrease(b) => b.update_distances(s.distances()),
+            Model::Smoothed(b) => b.update(s),
+            Model::Bayes(b) => b.update(s),
+            Model::Guard(b) => b.update(s),
         }
-        self.update_distances(&d[..n])
     }
 
     fn current(&self) -> usize {
-        self.current
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::game::test_goals;
-
-    #[test]
-    fn first_step_is_the_nearest_goal() {
-        let goals = test_goals();
-        let mut b = DistanceDecrease::default();
-        // From the test start (5, 5): G2 (25, 25) is 28.3 away, G1 and G3 35.4.
-        assert_eq!(b.reset(&Point::new(5.0, 5.0), &goals), 1);
-        assert_eq!(b.current(), 1);
-        assert_eq!(b.reset(&Point::new(12.0, 38.0), &goals), 0);
-    }
-
-    #[test]
-    fn follows_the_fastest_decrease() {
-        let goals = test_goals();
-        let mut b = DistanceDecrease::default();
-        let mut p = Point::new(5.0, 5.0);
-        b.reset(&p, &goals);
-        // Heading straight up: G1 (10, 40) gets closer fastest.
-        p.y += 0.1;
-        assert_eq!(b.update(&p, &goals), 0);
-        // Then straight right: G3 (40, 10).
-        p.x += 0.1;
-        assert_eq!(b.update(&p, &goals), 2);
-        // Then along the diagonal: G2.
-        p += Point::new(0.07, 0.07);
-        assert_eq!(b.update(&p, &goals), 1);
-        // Standing still: every change is 0, a tie, so the lowest goal wins.
-        assert_eq!(b.update(&p, &goals), 0);
-    }
-
-    #[test]
-    fn ties_go_to_the_lower_goal() {
-        let goals = [Point::new(0.0, 10.0), Point::new(10.0, 10.0)];
-        let mut b = DistanceDecrease::default();
-        let mut p = Point::new(5.0, 0.0);
-        assert_eq!(b.reset(&p, &goals), 0);
-        p.y += 0.5;
-        assert_eq!(b.update(&p, &goals), 0);
-        p.x += 0.5; // now closer to goal 2's side
-        assert_eq!(b.update(&p, &goals), 1);
+        match self {
+            Model::DistanceDecrease(b) => b.current(),
+            Model::Smoothed(b) => b.current(),
+            Model::Bayes(b) => b.current(),
+            Model::Guard(b) => b.current(),
+        }
     }
 }

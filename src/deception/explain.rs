@@ -116,6 +116,7 @@ mod tests {
             true_goal: 1,
             invader_llp: FuzzyController::new(w()).expect("625"),
             defender_llp: FuzzyController::new(w()).expect("625"),
+            defender: crate::belief::Defender::default(),
         }
     }
 

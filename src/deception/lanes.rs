@@ -22,7 +22,7 @@
 use std::f64::consts::PI;
 
 use super::{goal_from_output, objectives, Case, DeceptionGame, InputSet};
-use crate::belief::DistanceDecrease;
+use crate::belief::{DistanceDecrease, Model};
 use crate::fuzzy::Grid;
 use crate::game::{car_step, clip_steer, terminal_rule, wrap_angle_select, Outcome, Point};
 use crate::lanemath;
@@ -205,7 +205,10 @@ pub fn play_rows_with(
         return;
     }
     let dg = DeceptionGame::new(case);
-    let build = build.filter(|b| b.available() && dg.game.goals.len() == NG);
+    // The lanes hold eq. 13's state; other defenders play the scalar game.
+    let build = build.filter(|b| {
+        b.available() && dg.game.goals.len() == NG && case.defender.is_distance_decrease()
+    });
     match build {
         #[cfg(target_arch = "x86_64")]
         // SAFETY: `available` found the instructions the build is compiled for.
@@ -219,7 +222,8 @@ pub fn play_rows_with(
         },
         Some(_) => run::<LANES>(case, input, grid, genomes, n_var, &dg, next, done),
         None => {
-            // One game at a time (also any number of goals but the paper's three).
+            // One game at a time (also any number of goals but the paper's three, and
+            // every defender but eq. 13's).
             while let Some(k) = next() {
                 let Some(genes) = genomes.get(k * n_var..(k + 1) * n_var) else {
                     break;
@@ -285,7 +289,11 @@ fn run<const L: usize>(
     let t = Template {
         inv: (g.invader.pos.x, g.invader.pos.y, g.invader.heading),
         def: (g.defender.pos.x, g.defender.pos.y, g.defender.heading),
-        belief: dg.belief,
+        // `play_rows_with` runs the lanes for eq. 13's defender only.
+        belief: match dg.belief() {
+            Model::DistanceDecrease(b) => *b,
+            _ => DistanceDecrease::default(),
+        },
         belief_goal: dg.belief_goal,
         d_id: dg.dists.d_id,
         d_goal: [
@@ -538,6 +546,28 @@ mod tests {
             }
         }
         assert!(steps > 10_000, "{steps}");
+    }
+
+    /// Defenders other than eq. 13's play the scalar game, so `play_rows` is `play` for
+    /// them too, and a defender changes the games.
+    #[test]
+    fn other_defenders_play_the_scalar_game() {
+        let w = BenchWorkload::new();
+        let input = InputSet::One;
+        let genomes = random_genomes(7, 5);
+        let base: Vec<_> = genomes
+            .iter()
+            .map(|g| play(&w.case, &InvaderHlp::fuzzy(input, g.clone()).expect("hlp"), false))
+            .collect();
+        let mut differs = false;
+        for d in crate::belief::Defender::all_default().into_iter().skip(1) {
+            let case = w.case.clone().with_defender(d);
+            check(&case, input, &genomes);
+            differs |= genomes.iter().zip(&base).any(|(g, b)| {
+                play(&case, &InvaderHlp::fuzzy(input, g.clone()).expect("hlp"), false) != *b
+            });
+        }
+        assert!(differs, "no defender changed any game");
     }
 
     /// Every build this CPU can run, and one game at a time, give the same games.

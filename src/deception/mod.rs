@@ -18,7 +18,7 @@ pub use problem::{deception_hypervolume, DECEPTION_REFERENCE};
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 
-use crate::belief::{Belief, DistanceDecrease};
+use crate::belief::{Belief, Defender, Model, Scene};
 use crate::fuzzy::Grid;
 use crate::game::{
     bearing, dist, Distances, Game, Goal, Outcome, Point, Speeds, Start, FIELD, MAX_DIST,
@@ -167,6 +167,8 @@ pub struct Case {
     pub true_goal: usize,
     pub invader_llp: FuzzyController,
     pub defender_llp: FuzzyController,
+    /// The defender's belief model (docs/MODEL.md, "Defenders").
+    pub defender: Defender,
 }
 
 impl Case {
@@ -179,7 +181,14 @@ impl Case {
             true_goal: goal.index(),
             invader_llp,
             defender_llp,
+            defender: Defender::default(),
         }
+    }
+
+    /// This case against another defender.
+    pub fn with_defender(mut self, defender: Defender) -> Case {
+        self.defender = defender;
+        self
     }
 }
 
@@ -212,7 +221,7 @@ pub fn objectives(outcome: Outcome, goal_changes: u32, terminal_distance: f64) -
 }
 
 /// Play one deterministic deception game from the test start: invader = HLP + LLP,
-/// defender = belief (eq. 13) + LLP.
+/// defender = the case's belief model + LLP.
 pub fn play(case: &Case, hlp: &InvaderHlp, record: bool) -> DeceptionResult {
     play_with(case, |g| hlp.choose(g), record)
 }
@@ -229,7 +238,7 @@ pub fn choose_fuzzy(input: InputSet, grid: &Grid, genes: &[u8], g: &Game) -> usi
 #[derive(Clone, Debug)]
 pub struct DeceptionGame {
     pub game: Game,
-    belief: DistanceDecrease,
+    belief: Model,
     /// The defender's current belief (0-based).
     pub belief_goal: usize,
     /// The invader's goal in the last step (0-based); `None` before the first step.
@@ -251,8 +260,12 @@ impl DeceptionGame {
     /// A game from any (validated) start.
     pub fn from_start(case: &Case, start: &Start) -> Self {
         let game = Game::new(case.speeds, start);
-        let mut belief = DistanceDecrease::default();
-        let belief_goal = belief.reset(&game.invader.pos, &game.goals);
+        let mut belief = case.defender.model(case.speeds);
+        let belief_goal = belief.reset(&Scene::new(
+            game.invader.pos,
+            game.defender.pos,
+            &game.goals,
+        ));
         DeceptionGame {
             dists: game.distances(),
             dists_at: (game.invader.pos, game.defender.pos),
@@ -274,8 +287,13 @@ impl DeceptionGame {
         self.dists
     }
 
+    /// The defender's belief model in its current state (its posterior, if it keeps one).
+    pub fn belief(&self) -> &Model {
+        &self.belief
+    }
+
     /// Move both cars; then, unless the game ended, the defender's belief follows the
-    /// invader's new distances to the goals (eq. 13).
+    /// new positions (eq. 13 or another model).
     #[inline]
     fn advance(&mut self, invader_steer: f64, defender_steer: f64) -> Option<Outcome> {
         let (out, d) = self.game.advance_measured(invader_steer, defender_steer);
@@ -283,7 +301,13 @@ impl DeceptionGame {
         self.dists_at = (self.game.invader.pos, self.game.defender.pos);
         if out.is_none() {
             // The belief weighs the first MAX_GOALS goals, the ones `d` holds.
-            self.belief_goal = self.belief.update_distances(&d.invader_goals[..d.n]);
+            let scene = Scene::measured(
+                self.game.invader.pos,
+                self.game.defender.pos,
+                &self.game.goals,
+                &d.invader_goals[..d.n],
+            );
+            self.belief_goal = self.belief.update(&scene);
         }
         out
     }
@@ -414,8 +438,9 @@ mod tests {
         let case = &w.case;
         let mut dg = DeceptionGame::new(case);
         let mut game = Game::new(case.speeds, &Start::test(case.true_goal));
-        let mut belief = DistanceDecrease::default();
-        let mut believed = belief.reset(&game.invader.pos, &game.goals);
+        let mut belief = crate::belief::DistanceDecrease::default();
+        let scene = |g: &Game| Scene::new(g.invader.pos, g.defender.pos, &g.goals).distances().to_vec();
+        let mut believed = belief.reset(&Scene::new(game.invader.pos, game.defender.pos, &game.goals));
         for t in 0..400u32 {
             if t == 150 {
                 for g in [&mut dg.game, &mut game] {
@@ -431,7 +456,7 @@ mod tests {
                 case.defender_llp.steer(&obs.defender),
             );
             if reference.is_none() {
-                believed = belief.update(&game.invader.pos, &game.goals);
+                believed = belief.update_distances(&scene(&game));
             }
             assert_eq!(out, reference, "step {t}");
             assert_eq!(dg.belief_goal, believed, "step {t}");
@@ -490,6 +515,7 @@ mod tests {
             true_goal: goal,
             invader_llp: z.clone(),
             defender_llp: z,
+            defender: Defender::default(),
         }
     }
 

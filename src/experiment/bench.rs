@@ -54,6 +54,7 @@ impl BenchWorkload {
             true_goal: 0,
             invader_llp,
             defender_llp,
+            defender: crate::belief::Defender::default(),
         })
     }
 

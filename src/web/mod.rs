@@ -22,7 +22,7 @@ use std::sync::Once;
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
-use crate::belief::{Belief, DistanceDecrease};
+use crate::belief::{Belief, Defender, DistanceDecrease, Scene};
 use crate::deception::{Case, DeceptionGame};
 use crate::game::{
     Game, Goal, Speeds, Start, CAPTURE_RADIUS, DT, FIELD, GOAL_RADIUS, MAX_STEER, MAX_STEPS,
@@ -143,7 +143,7 @@ impl WebGame {
                 believed,
             } => {
                 game.reset(&self.start, self.start.true_goal, 0);
-                *believed = belief.reset(&game.invader.pos, &game.goals);
+                *believed = belief.reset(&Scene::new(game.invader.pos, game.defender.pos, &game.goals));
             }
             Driver::Trained { case, dg } => *dg = DeceptionGame::new(case),
         }
@@ -234,6 +234,7 @@ impl WebGame {
             true_goal: self.start.true_goal,
             invader_llp,
             defender_llp,
+            defender: Defender::default(),
         });
         self.driver = Driver::Trained {
             dg: DeceptionGame::new(&case),
@@ -283,7 +284,7 @@ impl WebGame {
                 let ui = GreedyInvader.steer(&obs.invader);
                 let ud = GreedyDefender { toward_goal: false }.steer(&obs.defender);
                 if game.advance(ui, ud).is_none() {
-                    *believed = belief.update(&game.invader.pos, &game.goals);
+                    *believed = belief.update(&Scene::new(game.invader.pos, game.defender.pos, &game.goals));
                 }
             }
             Driver::Trained { case, dg } => {
