@@ -45,7 +45,9 @@ impl Guard {
 
     fn decide(&mut self, s: &Scene) -> usize {
         let n = s.goals.len().min(MAX_GOALS);
-        match Boundary::new(
+        // Positions the optimal strategy rejects (not finite, or the cars on top of each
+        // other) keep the last decision.
+        if let Ok(b) = Boundary::new(
             s.invader,
             s.defender,
             self.v_invader,
@@ -53,15 +55,10 @@ impl Guard {
             CAPTURE_RADIUS,
             BoundaryModel::Spec,
         ) {
-            Ok(b) => {
-                for j in 0..n {
-                    self.margins[j] = -b.margin(&s.goals[j]) / self.v_defender;
-                }
-                self.current = super::argmin(&self.margins[..n]);
+            for j in 0..n {
+                self.margins[j] = -b.margin(&s.goals[j]) / self.v_defender;
             }
-            // Positions the optimal strategy rejects (not finite, or the cars on top of
-            // each other) keep the last decision.
-            Err(_) => {}
+            self.current = super::argmin(&self.margins[..n]);
         }
         self.current
     }

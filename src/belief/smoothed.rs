@@ -118,7 +118,10 @@ mod tests {
         let mut a = Smoothed::new(0.0);
         let mut b = super::super::DistanceDecrease::default();
         let mut p = Point::new(5.0, 5.0);
-        assert_eq!(a.reset(&Scene::new(p, def, &goals)), b.reset(&Scene::new(p, def, &goals)));
+        assert_eq!(
+            a.reset(&Scene::new(p, def, &goals)),
+            b.reset(&Scene::new(p, def, &goals))
+        );
         for k in 0..50 {
             p += Point::new(0.1 * ((k % 7) as f64 - 3.0), 0.05 * ((k % 5) as f64 - 2.0));
             let s = Scene::new(p, def, &goals);

@@ -144,7 +144,13 @@ impl Defender {
     pub fn slug(&self) -> String {
         self.to_string()
             .chars()
-            .map(|c| if c.is_ascii_alphanumeric() || c == '.' { c } else { '-' })
+            .map(|c| {
+                if c.is_ascii_alphanumeric() || c == '.' {
+                    c
+                } else {
+                    '-'
+                }
+            })
             .collect::<String>()
             .replace("--", "-")
     }
@@ -194,12 +200,28 @@ mod tests {
     #[test]
     fn parses_and_prints_canonically() {
         for (text, want, canon) in [
-            ("distance-decrease", Defender::DistanceDecrease, "distance-decrease"),
+            (
+                "distance-decrease",
+                Defender::DistanceDecrease,
+                "distance-decrease",
+            ),
             ("guard", Defender::Guard, "guard"),
-            ("smoothed", Defender::Smoothed { tau: 0.5 }, "smoothed:tau=0.5"),
-            ("smoothed:tau=2", Defender::Smoothed { tau: 2.0 }, "smoothed:tau=2"),
+            (
+                "smoothed",
+                Defender::Smoothed { tau: 0.5 },
+                "smoothed:tau=0.5",
+            ),
+            (
+                "smoothed:tau=2",
+                Defender::Smoothed { tau: 2.0 },
+                "smoothed:tau=2",
+            ),
             ("bayes", Defender::Bayes { kappa: 1.0 }, "bayes:kappa=1"),
-            (" bayes: kappa = 0.25 ", Defender::Bayes { kappa: 0.25 }, "bayes:kappa=0.25"),
+            (
+                " bayes: kappa = 0.25 ",
+                Defender::Bayes { kappa: 0.25 },
+                "bayes:kappa=0.25",
+            ),
         ] {
             let d = Defender::parse(text).expect(text);
             assert_eq!(d, want, "{text}");

@@ -557,14 +557,24 @@ mod tests {
         let genomes = random_genomes(7, 5);
         let base: Vec<_> = genomes
             .iter()
-            .map(|g| play(&w.case, &InvaderHlp::fuzzy(input, g.clone()).expect("hlp"), false))
+            .map(|g| {
+                play(
+                    &w.case,
+                    &InvaderHlp::fuzzy(input, g.clone()).expect("hlp"),
+                    false,
+                )
+            })
             .collect();
         let mut differs = false;
         for d in crate::belief::Defender::all_default().into_iter().skip(1) {
             let case = w.case.clone().with_defender(d);
             check(&case, input, &genomes);
             differs |= genomes.iter().zip(&base).any(|(g, b)| {
-                play(&case, &InvaderHlp::fuzzy(input, g.clone()).expect("hlp"), false) != *b
+                play(
+                    &case,
+                    &InvaderHlp::fuzzy(input, g.clone()).expect("hlp"),
+                    false,
+                ) != *b
             });
         }
         assert!(differs, "no defender changed any game");

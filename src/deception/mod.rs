@@ -439,8 +439,16 @@ mod tests {
         let mut dg = DeceptionGame::new(case);
         let mut game = Game::new(case.speeds, &Start::test(case.true_goal));
         let mut belief = crate::belief::DistanceDecrease::default();
-        let scene = |g: &Game| Scene::new(g.invader.pos, g.defender.pos, &g.goals).distances().to_vec();
-        let mut believed = belief.reset(&Scene::new(game.invader.pos, game.defender.pos, &game.goals));
+        let scene = |g: &Game| {
+            Scene::new(g.invader.pos, g.defender.pos, &g.goals)
+                .distances()
+                .to_vec()
+        };
+        let mut believed = belief.reset(&Scene::new(
+            game.invader.pos,
+            game.defender.pos,
+            &game.goals,
+        ));
         for t in 0..400u32 {
             if t == 150 {
                 for g in [&mut dg.game, &mut game] {

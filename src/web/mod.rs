@@ -71,7 +71,10 @@ enum Driver {
     },
     /// Trained LLPs through the core's step-wise deception game, so that a game here is
     /// the native `feint play` game bit for bit.
-    Trained { case: Box<Case>, dg: DeceptionGame },
+    Trained {
+        case: Box<Case>,
+        dg: Box<DeceptionGame>,
+    },
 }
 
 /// What the page says about the policies in use (`#policy-note`).
@@ -143,9 +146,13 @@ impl WebGame {
                 believed,
             } => {
                 game.reset(&self.start, self.start.true_goal, 0);
-                *believed = belief.reset(&Scene::new(game.invader.pos, game.defender.pos, &game.goals));
+                *believed = belief.reset(&Scene::new(
+                    game.invader.pos,
+                    game.defender.pos,
+                    &game.goals,
+                ));
             }
-            Driver::Trained { case, dg } => *dg = DeceptionGame::new(case),
+            Driver::Trained { case, dg } => **dg = DeceptionGame::new(case),
         }
     }
 
@@ -237,7 +244,7 @@ impl WebGame {
             defender: Defender::default(),
         });
         self.driver = Driver::Trained {
-            dg: DeceptionGame::new(&case),
+            dg: Box::new(DeceptionGame::new(&case)),
             case,
         };
         let source = format!(
@@ -284,7 +291,11 @@ impl WebGame {
                 let ui = GreedyInvader.steer(&obs.invader);
                 let ud = GreedyDefender { toward_goal: false }.steer(&obs.defender);
                 if game.advance(ui, ud).is_none() {
-                    *believed = belief.update(&Scene::new(game.invader.pos, game.defender.pos, &game.goals));
+                    *believed = belief.update(&Scene::new(
+                        game.invader.pos,
+                        game.defender.pos,
+                        &game.goals,
+                    ));
                 }
             }
             Driver::Trained { case, dg } => {
