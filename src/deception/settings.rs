@@ -10,6 +10,7 @@
 use serde::{Deserialize, Serialize};
 
 use super::InputSet;
+use crate::belief::Defender;
 use crate::game::{Goal, Speeds};
 use crate::moo::Nsga2Config;
 
@@ -101,6 +102,10 @@ pub struct EvolveSettings {
     pub seed: u64,
     /// The LLP rule-base file's seed and weights the games used (for provenance).
     pub llp: String,
+    /// The defender the invader is evolved against (docs/MODEL.md, "Defenders"). Absent
+    /// for the paper's defender, so files of eq. 13's runs read and write as before.
+    #[serde(default, skip_serializing_if = "Defender::is_distance_decrease")]
+    pub defender: Defender,
 }
 
 impl EvolveSettings {
@@ -117,6 +122,7 @@ impl EvolveSettings {
             mutation: p.mutation,
             seed: 1,
             llp,
+            defender: Defender::DistanceDecrease,
         }
     }
 

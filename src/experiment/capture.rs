@@ -4,7 +4,9 @@
 use serde::Serialize;
 
 use super::llp::play_single_goal;
-use crate::game::{dist, Outcome, Speeds, Start};
+use crate::belief::Defender;
+use crate::deception::{Case, DeceptionGame};
+use crate::game::{dist, Outcome, Point, Speeds, Start};
 use crate::learn::file::RuleBaseFile;
 use crate::optimal;
 
@@ -54,6 +56,38 @@ pub fn capture_cases(file: &RuleBaseFile) -> Vec<CaptureCase> {
             }
         })
         .collect()
+}
+
+/// [`capture_cases`] with the defender's belief model `defender`, each game stepped as
+/// a deception game. With a single goal every belief model believes that goal, so this
+/// checks that the model leaves the LLPs' capture as it is.
+pub fn capture_cases_with(file: &RuleBaseFile, defender: Defender) -> Vec<CaptureCase> {
+    let (invader_llp, defender_llp) = file.controllers();
+    let case = Case {
+        speeds: file.speeds,
+        true_goal: 0,
+        invader_llp,
+        defender_llp,
+        defender,
+    };
+    let mut rows = capture_cases(file);
+    for (goal, row) in rows.iter_mut().enumerate() {
+        let mut dg = DeceptionGame::from_start(&case, &Start::test_single(goal));
+        let outcome = loop {
+            if let Some(o) = dg.step_goal(&case, 0) {
+                break o;
+            }
+        };
+        let capture_point = (outcome == Outcome::Capture).then_some(dg.game.invader.pos);
+        row.outcome = outcome;
+        row.capture_point = capture_point.map(|p| [p.x, p.y]);
+        row.distance_to_optimal = match (row.capture_point, row.optimal_capture_point) {
+            (Some(a), Some(b)) => Some(dist(&Point::new(a[0], a[1]), &Point::new(b[0], b[1]))),
+            _ => None,
+        };
+        row.time_s = dg.game.time();
+    }
+    rows
 }
 
 /// The worst capture error of a file: the largest distance to optimal, infinite when a

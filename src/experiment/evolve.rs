@@ -57,7 +57,7 @@ impl EvolveState {
     pub fn problem(&self, llp: &RuleBaseFile) -> Result<DeceptionProblem, String> {
         let input = self.settings.input_set()?;
         Ok(DeceptionProblem::new(
-            Case::from_rule_base(llp, self.settings.goal),
+            Case::from_rule_base(llp, self.settings.goal).with_defender(self.settings.defender),
             input,
         ))
     }

@@ -9,3 +9,4 @@ pub mod report;
 pub mod select;
 pub mod svg;
 pub mod trace;
+pub mod transfer;

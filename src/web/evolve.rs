@@ -202,6 +202,7 @@ impl WebEvolve {
             mutation,
             seed: parse_seed(seed)?,
             llp: llp_provenance(&llp),
+            defender: crate::belief::Defender::default(),
         };
         let state = EvolveState::new(settings).map_err(js_error)?;
         Ok(WebEvolve { state })

@@ -5,7 +5,10 @@ use std::path::PathBuf;
 
 use rayon::prelude::*;
 
-use feint::experiment::capture::{capture_cases, worst_error, CaptureCase, CAPTURE_TOLERANCE};
+use feint::belief::Defender;
+use feint::experiment::capture::{
+    capture_cases, capture_cases_with, worst_error, CaptureCase, CAPTURE_TOLERANCE,
+};
 use feint::game::Speeds;
 use feint::learn::file::RuleBaseFile;
 use feint::learn::{FaclConfig, Trainer};
@@ -21,12 +24,20 @@ pub struct CaptureArgs {
     /// Print a JSON array of the 9 cases.
     #[arg(long)]
     json: bool,
+    /// Play the games as deception games against this defender, NAME[:k=v,...] (with one
+    /// goal every belief model believes it).
+    #[arg(long, value_parser = Defender::parse)]
+    defender: Option<Defender>,
 }
 
 pub fn capture_test(a: CaptureArgs) -> Result<(), String> {
     let mut all: Vec<CaptureCase> = Vec::new();
     for s in Speeds::ALL {
-        all.extend(capture_cases(&load_llp(&a.policies, s)?));
+        let f = load_llp(&a.policies, s)?;
+        all.extend(match a.defender {
+            Some(d) => capture_cases_with(&f, d),
+            None => capture_cases(&f),
+        });
     }
     if a.json {
         println!(

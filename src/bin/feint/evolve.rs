@@ -5,6 +5,7 @@ use std::time::Instant;
 
 use indicatif::{ProgressBar, ProgressStyle};
 
+use feint::belief::Defender;
 use feint::deception::settings::{EvolveSettings, Preset};
 use feint::experiment::evolve::{llp_provenance, EvolveState, Termination};
 use feint::game::{Goal, Speeds};
@@ -38,6 +39,10 @@ pub struct Args {
     /// Insertion-mutation probability per child.
     #[arg(long, default_value_t = Preset::PAPER.mutation)]
     pub mutation: f64,
+    /// The defender to evolve against, NAME[:k=v,...]: distance-decrease (the paper's),
+    /// smoothed[:tau=S], bayes[:kappa=K] or guard.
+    #[arg(long, value_parser = Defender::parse, default_value = "distance-decrease")]
+    pub defender: Defender,
     /// Folder with the LLP files (llp-<speeds>.json).
     #[arg(long, default_value = DEFAULT_POLICIES)]
     pub policies: PathBuf,
@@ -83,6 +88,7 @@ pub fn settings(a: &Args, llp: &RuleBaseFile) -> EvolveSettings {
         mutation: a.mutation,
         seed: a.seed,
         llp: llp_provenance(llp),
+        defender: a.defender,
     }
 }
 

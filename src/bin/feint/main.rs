@@ -13,6 +13,7 @@ mod moo_bench;
 mod play;
 mod policies;
 mod repro;
+mod study;
 mod train;
 
 #[derive(Parser)]
@@ -48,6 +49,8 @@ enum Command {
     Repro(repro::Args),
     /// NSGA-II on a standard test problem (ZDT1-3, DTLZ2): hypervolume of the final front.
     MooBench(moo_bench::Args),
+    /// Experiments beyond the paper's: `transfer` (deception against other defenders).
+    Study(study::Args),
 }
 
 fn main() {
@@ -63,6 +66,7 @@ fn main() {
         Command::Explain(a) => play::explain_cmd(a),
         Command::Repro(a) => repro::run(a),
         Command::MooBench(a) => moo_bench::run(a),
+        Command::Study(a) => study::run(a),
     };
     if let Err(e) = result {
         eprintln!("feint: {e}");

@@ -2,13 +2,14 @@
 
 use std::path::PathBuf;
 
+use feint::belief::Defender;
 use feint::deception::explain::{explain, ControllerFiring};
 use feint::deception::front::FrontFile;
 use feint::deception::{play, Case, InputSet, InvaderHlp};
 use feint::experiment::select::select_members;
 use feint::game::{Goal, Speeds};
 
-use crate::policies::{load_front, load_llp, DEFAULT_POLICIES};
+use crate::policies::{load_front, load_front_for, load_llp, DEFAULT_POLICIES};
 
 /// One game of the shipped policies: the case and the invader.
 #[derive(clap::Args)]
@@ -27,6 +28,14 @@ pub struct GameArgs {
     /// The invader always heads for its true goal.
     #[arg(long)]
     non_deceptive: bool,
+    /// The defender's belief model, NAME[:k=v,...]: distance-decrease (the paper's),
+    /// smoothed[:tau=S], bayes[:kappa=K] or guard.
+    #[arg(long, value_parser = Defender::parse, default_value = "distance-decrease")]
+    defender: Defender,
+    /// Take the invader's front from the fronts evolved against this defender
+    /// (<policies>/fronts/<defender>/); default: the paper's defender's, <policies>/fronts.
+    #[arg(long, value_parser = Defender::parse, default_value = "distance-decrease", requires = "input")]
+    evolved_against: Defender,
     #[arg(long, default_value = DEFAULT_POLICIES)]
     policies: PathBuf,
 }
@@ -34,15 +43,18 @@ pub struct GameArgs {
 impl GameArgs {
     fn case_and_hlp(&self) -> Result<(Case, InvaderHlp), String> {
         let llp = load_llp(&self.policies, self.speeds)?;
-        let case = Case::from_rule_base(&llp, self.goal);
+        let case = Case::from_rule_base(&llp, self.goal).with_defender(self.defender);
         let hlp = match self.input {
             None => InvaderHlp::NonDeceptive,
             Some(input) => {
                 let goal = self.goal.number();
-                let front = load_front(&self.policies, self.speeds, goal, input)?;
+                let against = self.evolved_against;
+                let front = load_front_for(&self.policies, against, self.speeds, goal, input)?;
                 let k = match self.member {
                     Some(k) => k,
-                    None => selected_member(&self.policies, self.speeds, goal, input)?,
+                    None => {
+                        selected_member_for(&self.policies, against, self.speeds, goal, input)?
+                    }
                 };
                 InvaderHlp::fuzzy(InputSet::from_number(input)?, front.genes(k)?)?
             }
@@ -66,8 +78,19 @@ pub fn selected_member(
     goal: u8,
     input: u8,
 ) -> Result<usize, String> {
+    selected_member_for(policies, Defender::DistanceDecrease, speeds, goal, input)
+}
+
+/// [`selected_member`] among the fronts evolved against `defender`.
+pub fn selected_member_for(
+    policies: &std::path::Path,
+    defender: Defender,
+    speeds: Speeds,
+    goal: u8,
+    input: u8,
+) -> Result<usize, String> {
     let fronts: Vec<FrontFile> = (1..=3)
-        .map(|i| load_front(policies, speeds, goal, i))
+        .map(|i| load_front_for(policies, defender, speeds, goal, i))
         .collect::<Result<_, _>>()?;
     let refs: Vec<&[feint::deception::front::Member]> =
         fronts.iter().map(|f| f.members.as_slice()).collect();
@@ -79,6 +102,7 @@ pub fn play_cmd(a: PlayArgs) -> Result<(), String> {
     let r = play(&case, &hlp, true);
     if a.json {
         let v = serde_json::json!({
+            "defender": case.defender.to_string(),
             "outcome": r.outcome.name(),
             "time_s": r.steps as f64 * feint::game::DT,
             "goal_changes": r.goal_changes,

@@ -2,6 +2,7 @@
 
 use std::path::{Path, PathBuf};
 
+use feint::belief::Defender;
 use feint::deception::front::FrontFile;
 use feint::game::Speeds;
 use feint::learn::file::RuleBaseFile;
@@ -16,10 +17,33 @@ pub fn llp_path(dir: &Path, speeds: Speeds) -> PathBuf {
     dir.join(format!("llp-{}.json", speeds.name()))
 }
 
-/// The front file of a case inside a policy folder.
+/// The front file of a case inside a policy folder: the invader evolved against the
+/// paper's defender.
 pub fn front_path(dir: &Path, speeds: Speeds, goal: u8, input: u8) -> PathBuf {
-    dir.join("fronts")
-        .join(format!("front-{}-g{goal}-i{input}.json", speeds.name()))
+    front_path_for(dir, Defender::DistanceDecrease, speeds, goal, input)
+}
+
+/// The folder of the fronts evolved against `defender`: `fronts/` for the paper's
+/// defender, `fronts/<defender>/` (its canonical name made a file name, `bayes-kappa-1`)
+/// for every other.
+pub fn fronts_dir(dir: &Path, defender: Defender) -> PathBuf {
+    let d = dir.join("fronts");
+    if defender.is_distance_decrease() {
+        d
+    } else {
+        d.join(defender.slug())
+    }
+}
+
+/// The front file of a case evolved against `defender`.
+pub fn front_path_for(
+    dir: &Path,
+    defender: Defender,
+    speeds: Speeds,
+    goal: u8,
+    input: u8,
+) -> PathBuf {
+    fronts_dir(dir, defender).join(format!("front-{}-g{goal}-i{input}.json", speeds.name()))
 }
 
 pub fn load_llp(dir: &Path, speeds: Speeds) -> Result<RuleBaseFile, String> {
@@ -33,11 +57,29 @@ pub fn load_llp(dir: &Path, speeds: Speeds) -> Result<RuleBaseFile, String> {
             speeds
         ));
     }
+    if s.defender != defender {
+        return Err(format!(
+            "{}: was evolved against defender {}, expected {defender}",
+            p.display(),
+            s.defender
+        ));
+    }
     Ok(f)
 }
 
 pub fn load_front(dir: &Path, speeds: Speeds, goal: u8, input: u8) -> Result<FrontFile, String> {
-    let p = front_path(dir, speeds, goal, input);
+    load_front_for(dir, Defender::DistanceDecrease, speeds, goal, input)
+}
+
+/// The front of a case evolved against `defender`, checked to hold that case and defender.
+pub fn load_front_for(
+    dir: &Path,
+    defender: Defender,
+    speeds: Speeds,
+    goal: u8,
+    input: u8,
+) -> Result<FrontFile, String> {
+    let p = front_path_for(dir, defender, speeds, goal, input);
     let f = FrontFile::parse(&read_text(&p)?).map_err(|e| format!("{}: {e}", p.display()))?;
     let s = &f.settings;
     if s.speeds != speeds || s.goal.number() != goal || s.input != input {

@@ -5,6 +5,7 @@ use std::time::Instant;
 
 use indicatif::ProgressBar;
 
+use feint::belief::Defender;
 use feint::deception::front::{FrontFile, Member};
 use feint::deception::settings::Preset;
 use feint::deception::{play, Case, InputSet, InvaderHlp, PENALTY};
@@ -16,7 +17,7 @@ use feint::game::{Goal, Outcome, Speeds};
 
 use crate::evolve::{evolve, Args as EvolveArgs};
 use crate::io::write_atomic;
-use crate::policies::{front_path, load_front, load_llp, DEFAULT_POLICIES};
+use crate::policies::{front_path_for, load_front_for, load_llp, DEFAULT_POLICIES};
 
 #[derive(clap::Args)]
 pub struct Args {
@@ -40,6 +41,11 @@ pub struct Args {
     gens: Option<u32>,
     #[arg(long, default_value_t = 1)]
     seed: u64,
+    /// The defender every game is played against and every front evolved against,
+    /// NAME[:k=v,...]; its fronts are <policies>/fronts/<defender>/ with
+    /// --use-shipped-fronts, and are written to <out>/fronts/<defender>/.
+    #[arg(long, value_parser = Defender::parse, default_value = "distance-decrease")]
+    defender: Defender,
 }
 
 fn idx(s: Speeds) -> usize {
@@ -88,7 +94,7 @@ pub fn run(a: Args) -> Result<(), String> {
     for f in &llps {
         let games: Vec<_> = (1..=3u8)
             .map(|g| {
-                let c = Case::from_rule_base(f, Goal::try_from(g)?);
+                let c = Case::from_rule_base(f, Goal::try_from(g)?).with_defender(a.defender);
                 Ok::<_, String>((g, play(&c, &InvaderHlp::NonDeceptive, true)))
             })
             .collect::<Result<_, _>>()?;
@@ -110,9 +116,9 @@ pub fn run(a: Args) -> Result<(), String> {
             let mut per_input = Vec::new();
             for input in 1..=3u8 {
                 let front = if a.use_shipped_fronts {
-                    load_front(&a.policies, f.speeds, goal, input)?
+                    load_front_for(&a.policies, a.defender, f.speeds, goal, input)?
                 } else {
-                    let out = front_path(&a.out, f.speeds, goal, input);
+                    let out = front_path_for(&a.out, a.defender, f.speeds, goal, input);
                     let ea = EvolveArgs {
                         speeds: f.speeds,
                         goal: Goal::try_from(goal)?,
@@ -128,6 +134,7 @@ pub fn run(a: Args) -> Result<(), String> {
                         no_checkpoint: true,
                         stop_after: None,
                         quiet: true,
+                        defender: a.defender,
                     };
                     let st = evolve(&ea, f, &pb)?;
                     let ff = st.front_file();
@@ -183,7 +190,11 @@ pub fn run(a: Args) -> Result<(), String> {
                 games.push((
                     goal,
                     k,
-                    play(&Case::from_rule_base(f, Goal::try_from(goal)?), &hlp, true),
+                    play(
+                        &Case::from_rule_base(f, Goal::try_from(goal)?).with_defender(a.defender),
+                        &hlp,
+                        true,
+                    ),
                 ));
             }
             let refs: Vec<(u8, &_)> = games.iter().map(|(g, _, r)| (*g, r)).collect();
@@ -222,6 +233,12 @@ pub fn run(a: Args) -> Result<(), String> {
         wall_s,
         a.policies.display()
     ));
+    if !a.defender.is_distance_decrease() {
+        md.push_str(&format!(
+            "Defender: `{}` (docs/MODEL.md, Defenders); fronts evolved and games played against it.\n\n",
+            a.defender
+        ));
+    }
     md.push_str("## Fig. 4: capture test of the LLPs\n\n![Fig. 4](figures/fig4-capture-test.svg)\n\n| scenario | goal | outcome | capture point | optimal | error |\n|---|---|---|---|---|---|\n");
     for c in &capture {
         let pt =
