@@ -62,8 +62,18 @@ fn play_and_explain_take_the_defender() {
             .all(|r| (1.0..=3.0).contains(&r[8].as_f64().expect("belief"))));
         differs |= v["trajectory"] != base["trajectory"];
         let e = json(&[
-            "explain", "--speeds", "equal", "--goal", "1", "--input", "1", "--t", "3",
-            "--defender", flag, "--json",
+            "explain",
+            "--speeds",
+            "equal",
+            "--goal",
+            "1",
+            "--input",
+            "1",
+            "--t",
+            "3",
+            "--defender",
+            flag,
+            "--json",
         ]);
         assert_eq!(e["row"], rows[30]);
     }
@@ -82,18 +92,38 @@ fn bad_defenders_are_refused_in_one_sentence() {
         fails_with(&["capture-test", "--defender", spec], part);
         fails_with(
             &[
-                "evolve", "--speeds", "equal", "--goal", "1", "--input", "1", "--out",
-                "/nonexistent/never-written.json", "--defender", spec,
+                "evolve",
+                "--speeds",
+                "equal",
+                "--goal",
+                "1",
+                "--input",
+                "1",
+                "--out",
+                "/nonexistent/never-written.json",
+                "--defender",
+                spec,
             ],
             part,
         );
         let out = dir("repro-bad-defender");
         std::fs::remove_dir_all(&out).ok();
         fails_with(
-            &["repro", "--quick", "--out", out.to_str().expect("utf-8"), "--defender", spec],
+            &[
+                "repro",
+                "--quick",
+                "--out",
+                out.to_str().expect("utf-8"),
+                "--defender",
+                spec,
+            ],
             part,
         );
-        assert!(!out.exists(), "repro wrote {} before failing", out.display());
+        assert!(
+            !out.exists(),
+            "repro wrote {} before failing",
+            out.display()
+        );
     }
 }
 
@@ -102,15 +132,34 @@ fn capture_test_plays_through_the_defender() {
     let base = json(&["capture-test", "--json"]);
     for d in ["distance-decrease", "bayes:kappa=2", "guard"] {
         // A single goal leaves every belief model that goal: the LLPs' captures stay.
-        assert_eq!(json(&["capture-test", "--json", "--defender", d]), base, "{d}");
+        assert_eq!(
+            json(&["capture-test", "--json", "--defender", d]),
+            base,
+            "{d}"
+        );
     }
 }
 
 fn evolve(policies: &Path, out: &Path, speeds: &str, goal: u8, input: u8, defender: &str) {
     let o = feint(&[
-        "evolve", "--speeds", speeds, "--goal", &goal.to_string(), "--input",
-        &input.to_string(), "--pop", "4", "--gens", "2", "--quiet", "--no-checkpoint",
-        "--policies", policies.to_str().expect("utf-8"), "--defender", defender, "--out",
+        "evolve",
+        "--speeds",
+        speeds,
+        "--goal",
+        &goal.to_string(),
+        "--input",
+        &input.to_string(),
+        "--pop",
+        "4",
+        "--gens",
+        "2",
+        "--quiet",
+        "--no-checkpoint",
+        "--policies",
+        policies.to_str().expect("utf-8"),
+        "--defender",
+        defender,
+        "--out",
         out.to_str().expect("utf-8"),
     ]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
@@ -154,10 +203,19 @@ fn transfer_matrix_has_a_cell_per_pair() {
     }
     let ps = p.to_str().expect("utf-8");
     let v = json(&[
-        "study", "transfer", "--policies", ps, "--defenders", "distance-decrease;guard", "--json",
+        "study",
+        "transfer",
+        "--policies",
+        ps,
+        "--defenders",
+        "distance-decrease;guard",
+        "--json",
     ]);
     assert_eq!(v["cases"], 18);
-    assert_eq!(v["defenders"], serde_json::json!(["distance-decrease", "guard"]));
+    assert_eq!(
+        v["defenders"],
+        serde_json::json!(["distance-decrease", "guard"])
+    );
     let cells = v["cells"].as_array().expect("cells");
     assert_eq!(cells.len(), 4);
     for c in cells {
@@ -171,7 +229,15 @@ fn transfer_matrix_has_a_cell_per_pair() {
     }
     // A defender whose fronts are missing is named in the error.
     fails_with(
-        &["study", "transfer", "--policies", ps, "--defenders", "bayes", "--json"],
+        &[
+            "study",
+            "transfer",
+            "--policies",
+            ps,
+            "--defenders",
+            "bayes",
+            "--json",
+        ],
         "bayes-kappa-1",
     );
 }

@@ -124,31 +124,27 @@ pub fn matrix_md(defenders: &[Defender], cells: &[TransferCell]) -> String {
 /// The matrix as a heat map (SVG): each cell shaded by its invasions, from white (none)
 /// to the invader's colour (all), labelled with the count and the mean hypervolume.
 pub fn heatmap_svg(defenders: &[Defender], cells: &[TransferCell]) -> String {
-    use std::fmt::Write;
     let n = defenders.len();
     let (left, top, size) = (190.0, 70.0, 120.0);
     let (w, h) = (left + size * n as f64 + 20.0, top + size * n as f64 + 40.0);
     let mut s = format!(
         r##"<svg xmlns="http://www.w3.org/2000/svg" width="{w:.0}" height="{h:.0}" viewBox="0 0 {w:.0} {h:.0}" font-family="sans-serif"><rect width="100%" height="100%" fill="#fff"/>"##
     );
-    let _ = write!(
-        s,
-        r##"<text x="{:.1}" y="22" font-size="15" text-anchor="middle">Invasions of 18 (mean hypervolume): evolved against (rows), plays (columns)</text>"##,
+    s.push_str(&format!(
+        r##"<text x="{:.1}" y="22" font-size="15" text-anchor="middle">Invasions of 18 (mean HV): rows evolved against, columns played</text>"##,
         w / 2.0
-    );
+    ));
     for (k, d) in defenders.iter().enumerate() {
         let c = left + size * (k as f64 + 0.5);
-        let _ = write!(
-            s,
+        s.push_str(&format!(
             r##"<text x="{c:.1}" y="{:.1}" font-size="12" text-anchor="middle">{d}</text>"##,
             top - 10.0
-        );
+        ));
         let r = top + size * (k as f64 + 0.5);
-        let _ = write!(
-            s,
+        s.push_str(&format!(
             r##"<text x="{:.1}" y="{r:.1}" font-size="12" text-anchor="end">{d}</text>"##,
             left - 10.0
-        );
+        ));
     }
     for (i, r) in defenders.iter().enumerate() {
         for (j, c) in defenders.iter().enumerate() {
@@ -167,16 +163,14 @@ pub fn heatmap_svg(defenders: &[Defender], cells: &[TransferCell]) -> String {
             // White to the invader's orange (#D55E00).
             let mix = |a: f64| (255.0 + (a - 255.0) * f).round() as u8;
             let (px, py) = (left + size * j as f64, top + size * i as f64);
-            let _ = write!(
-                s,
+            s.push_str(&format!(
                 r##"<rect x="{px:.1}" y="{py:.1}" width="{size:.1}" height="{size:.1}" fill="#{:02x}{:02x}{:02x}" stroke="#333"/>"##,
                 mix(213.0),
                 mix(94.0),
                 mix(0.0)
-            );
+            ));
             let ink = if f > 0.6 { "#fff" } else { "#000" };
-            let _ = write!(
-                s,
+            s.push_str(&format!(
                 r##"<text x="{:.1}" y="{:.1}" font-size="22" text-anchor="middle" fill="{ink}">{}/{}</text><text x="{:.1}" y="{:.1}" font-size="13" text-anchor="middle" fill="{ink}">HV {:.4}</text>"##,
                 px + size / 2.0,
                 py + size / 2.0,
@@ -185,7 +179,7 @@ pub fn heatmap_svg(defenders: &[Defender], cells: &[TransferCell]) -> String {
                 px + size / 2.0,
                 py + size / 2.0 + 24.0,
                 x.mean_hypervolume
-            );
+            ));
         }
     }
     s.push_str("</svg>\n");
@@ -238,9 +232,10 @@ mod tests {
         }];
         let c = cell(Defender::DistanceDecrease, &row, Defender::Guard).expect("cell");
         assert_eq!((c.cases, c.plays.as_str()), (1, "guard"));
-        let md = matrix_md(&[Defender::DistanceDecrease, Defender::Guard], &[c]);
+        let cells = [c];
+        let md = matrix_md(&[Defender::DistanceDecrease, Defender::Guard], &cells);
         assert!(md.contains("| `distance-decrease` | – |"), "{md}");
-        let svg = heatmap_svg(&[Defender::DistanceDecrease, Defender::Guard], &[c]);
+        let svg = heatmap_svg(&[Defender::DistanceDecrease, Defender::Guard], &cells);
         assert_eq!(svg.matches("<rect").count(), 2, "background and one cell");
     }
 }

@@ -52,9 +52,7 @@ impl GameArgs {
                 let front = load_front_for(&self.policies, against, self.speeds, goal, input)?;
                 let k = match self.member {
                     Some(k) => k,
-                    None => {
-                        selected_member_for(&self.policies, against, self.speeds, goal, input)?
-                    }
+                    None => selected_member_for(&self.policies, against, self.speeds, goal, input)?,
                 };
                 InvaderHlp::fuzzy(InputSet::from_number(input)?, front.genes(k)?)?
             }

@@ -17,12 +17,6 @@ pub fn llp_path(dir: &Path, speeds: Speeds) -> PathBuf {
     dir.join(format!("llp-{}.json", speeds.name()))
 }
 
-/// The front file of a case inside a policy folder: the invader evolved against the
-/// paper's defender.
-pub fn front_path(dir: &Path, speeds: Speeds, goal: u8, input: u8) -> PathBuf {
-    front_path_for(dir, Defender::DistanceDecrease, speeds, goal, input)
-}
-
 /// The folder of the fronts evolved against `defender`: `fronts/` for the paper's
 /// defender, `fronts/<defender>/` (its canonical name made a file name, `bayes-kappa-1`)
 /// for every other.
@@ -57,13 +51,6 @@ pub fn load_llp(dir: &Path, speeds: Speeds) -> Result<RuleBaseFile, String> {
             speeds
         ));
     }
-    if s.defender != defender {
-        return Err(format!(
-            "{}: was evolved against defender {}, expected {defender}",
-            p.display(),
-            s.defender
-        ));
-    }
     Ok(f)
 }
 
@@ -90,6 +77,13 @@ pub fn load_front_for(
             s.goal,
             s.input,
             speeds
+        ));
+    }
+    if s.defender != defender {
+        return Err(format!(
+            "{}: was evolved against defender {}, expected {defender}",
+            p.display(),
+            s.defender
         ));
     }
     Ok(f)

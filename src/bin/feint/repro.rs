@@ -49,6 +49,47 @@ pub struct Args {
     defender: Defender,
 }
 
+/// The transfer matrix of the shipped fronts (`feint study transfer`), with the budget of
+/// the runs against each defender, read from their files.
+fn transfer_section(
+    md: &mut String,
+    policies: &std::path::Path,
+    figs: &std::path::Path,
+) -> Result<(), String> {
+    let defenders = Defender::all_default();
+    let cells = crate::study::transfer_matrix(policies, &defenders)?;
+    md.push_str(
+        "\n## Transfer: deception evolved against one defender, played against another\n\n",
+    );
+    md.push_str("Rows: the defender the invader's fronts were evolved against; columns: the defender they play (docs/MODEL.md, Defenders). Each cell: the cases, of the 18 with equal and superior-invader speeds (3 goals x 3 input sets), in which some front member invades, and the mean normalised hypervolume of the replayed fronts. `feint study transfer` prints it.\n\n");
+    md.push_str(&feint::experiment::transfer::matrix_md(&defenders, &cells));
+    write_atomic(
+        &figs.join("transfer-matrix.svg"),
+        feint::experiment::transfer::heatmap_svg(&defenders, &cells).as_bytes(),
+    )?;
+    md.push_str("\nBudgets of the fronts (and the wall time of their 18 evolve runs, summed):");
+    for d in defenders {
+        let mut wall_s = 0.0;
+        let mut budget = (0, 0);
+        for s in feint::experiment::transfer::TRANSFER_SPEEDS {
+            for goal in 1..=3u8 {
+                for input in 1..=3u8 {
+                    let f = load_front_for(policies, d, s, goal, input)?;
+                    wall_s += f.wall_s;
+                    budget = (f.settings.pop, f.settings.gens);
+                }
+            }
+        }
+        md.push_str(&format!(
+            " `{d}` population {}, {} generations ({wall_s:.0} s);",
+            budget.0, budget.1
+        ));
+    }
+    md.pop();
+    md.push_str(".\n\n![Transfer matrix](figures/transfer-matrix.svg)\n");
+    Ok(())
+}
+
 fn idx(s: Speeds) -> usize {
     Speeds::ALL.iter().position(|&x| x == s).unwrap_or(0)
 }
@@ -315,6 +356,9 @@ pub fn run(a: Args) -> Result<(), String> {
             "\n![{s} input {input}](figures/fig8-13-deceptive-{}-input{input}.svg)\n",
             s.name()
         ));
+    }
+    if a.use_shipped_fronts && a.defender.is_distance_decrease() {
+        transfer_section(&mut md, &a.policies, &figs)?;
     }
     write_atomic(&a.out.join("REPORT.md"), md.as_bytes())?;
 

@@ -47,7 +47,10 @@ pub fn run(a: Args) -> Result<(), String> {
 }
 
 /// The 18 cases' fronts evolved against each defender, and every cell of the matrix.
-pub fn transfer_matrix(policies: &Path, defenders: &[Defender]) -> Result<Vec<TransferCell>, String> {
+pub fn transfer_matrix(
+    policies: &Path,
+    defenders: &[Defender],
+) -> Result<Vec<TransferCell>, String> {
     let mut cases: Vec<Case> = Vec::new();
     let mut keys = Vec::new();
     for s in TRANSFER_SPEEDS {
