@@ -11,7 +11,8 @@ use serde::Serialize;
 
 use crate::belief::Defender;
 use crate::deception::front::FrontFile;
-use crate::deception::{deception_hypervolume, play, Case, InvaderHlp, PENALTY};
+use crate::deception::problem::deception_hypervolume;
+use crate::deception::{play, Case, InvaderHlp, PENALTY};
 use crate::game::Speeds;
 
 /// The speed scenarios of the matrix: those in which the paper's invader deceives.
