@@ -270,6 +270,7 @@ pub fn evolve_case(
         mutation: 0.2,
         seed,
         llp: super::evolve::llp_provenance(llp),
+        defender: crate::belief::Defender::default(),
     })?;
     let problem = st.problem(llp)?;
     while !st.is_done() {

@@ -11,3 +11,4 @@ pub mod report;
 pub mod select;
 pub mod svg;
 pub mod trace;
+pub mod transfer;

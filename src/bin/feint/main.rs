@@ -7,6 +7,7 @@ use clap::{CommandFactory, FromArgMatches, Parser, Subcommand};
 
 mod bench;
 mod capture;
+mod deceivability;
 mod evolve;
 mod io;
 mod moo_bench;
@@ -47,11 +48,10 @@ enum Command {
     Explain(play::ExplainArgs),
     /// Every table and figure of the paper for all 27 cases: REPORT.md, SVG figures, results.json.
     Repro(repro::Args),
-    /// Measured studies over many LLP settings (`study deceivability`, `study calibrate`).
-    #[command(subcommand)]
-    Study(study::Study),
     /// NSGA-II on a standard test problem (ZDT1-3, DTLZ2): hypervolume of the final front.
     MooBench(moo_bench::Args),
+    /// Studies: `deceivability` and `calibrate` (LLP settings), `transfer` (other defenders).
+    Study(study::Args),
 }
 
 /// The command line with every option that takes a value accepting a negative number
@@ -91,8 +91,8 @@ fn main() {
         Command::Front(a) => play::front_cmd(a),
         Command::Explain(a) => play::explain_cmd(a),
         Command::Repro(a) => repro::run(a),
-        Command::Study(s) => study::run(s),
         Command::MooBench(a) => moo_bench::run(a),
+        Command::Study(a) => study::run(a),
     };
     if let Err(e) = result {
         eprintln!("feint: {e}");

@@ -5,6 +5,7 @@ use std::time::Instant;
 
 use indicatif::ProgressBar;
 
+use feint::belief::Defender;
 use feint::deception::front::{FrontFile, Member};
 use feint::deception::settings::Preset;
 use feint::deception::{play, Case, InputSet, InvaderHlp, PENALTY};
@@ -18,7 +19,7 @@ use feint::game::{Goal, Outcome, Speeds};
 
 use crate::evolve::{evolve, Args as EvolveArgs};
 use crate::io::write_atomic;
-use crate::policies::{front_path, load_front, load_llp, DEFAULT_POLICIES};
+use crate::policies::{front_path_for, load_front_for, load_llp, DEFAULT_POLICIES};
 
 #[derive(clap::Args)]
 pub struct Args {
@@ -48,6 +49,52 @@ pub struct Args {
     /// (`feint study calibrate`) beside it are reported too.
     #[arg(long, default_value = DEFAULT_STUDY)]
     study: PathBuf,
+    /// The defender every game is played against and every front evolved against,
+    /// NAME[:k=v,...]; its fronts are <policies>/fronts/<defender>/ with
+    /// --use-shipped-fronts, and are written to <out>/fronts/<defender>/.
+    #[arg(long, value_parser = Defender::parse, default_value = "distance-decrease")]
+    defender: Defender,
+}
+
+/// The transfer matrix of the shipped fronts (`feint study transfer`), with the budget of
+/// the runs against each defender, read from their files.
+fn transfer_section(
+    md: &mut String,
+    policies: &std::path::Path,
+    figs: &std::path::Path,
+) -> Result<(), String> {
+    let defenders = Defender::all_default();
+    let cells = crate::study::transfer_matrix(policies, &defenders)?;
+    md.push_str(
+        "\n## Transfer: deception evolved against one defender, played against another\n\n",
+    );
+    md.push_str("Rows: the defender the invader's fronts were evolved against; columns: the defender they play (docs/MODEL.md, Defenders). Each cell: the cases, of the 18 with equal and superior-invader speeds (3 goals x 3 input sets), in which some front member invades, and the mean normalised hypervolume of the replayed fronts. `feint study transfer` prints it.\n\n");
+    md.push_str(&feint::experiment::transfer::matrix_md(&defenders, &cells));
+    write_atomic(
+        &figs.join("transfer-matrix.svg"),
+        feint::experiment::transfer::heatmap_svg(&defenders, &cells).as_bytes(),
+    )?;
+    md.push_str("\nBudgets of the fronts (and the wall time of their 18 evolve runs, summed):");
+    for d in defenders {
+        let mut wall_s = 0.0;
+        let mut budget = (0, 0);
+        for s in feint::experiment::transfer::TRANSFER_SPEEDS {
+            for goal in 1..=3u8 {
+                for input in 1..=3u8 {
+                    let f = load_front_for(policies, d, s, goal, input)?;
+                    wall_s += f.wall_s;
+                    budget = (f.settings.pop, f.settings.gens);
+                }
+            }
+        }
+        md.push_str(&format!(
+            " `{d}` population {}, {} generations ({wall_s:.0} s);",
+            budget.0, budget.1
+        ));
+    }
+    md.pop();
+    md.push_str(".\n\n![Transfer matrix](figures/transfer-matrix.svg)\n");
+    Ok(())
 }
 
 /// Where the shipped study lives, beside the report.
@@ -100,7 +147,7 @@ pub fn run(a: Args) -> Result<(), String> {
     for f in &llps {
         let games: Vec<_> = (1..=3u8)
             .map(|g| {
-                let c = Case::from_rule_base(f, Goal::try_from(g)?);
+                let c = Case::from_rule_base(f, Goal::try_from(g)?).with_defender(a.defender);
                 Ok::<_, String>((g, play(&c, &InvaderHlp::NonDeceptive, true)))
             })
             .collect::<Result<_, _>>()?;
@@ -122,9 +169,9 @@ pub fn run(a: Args) -> Result<(), String> {
             let mut per_input = Vec::new();
             for input in 1..=3u8 {
                 let front = if a.use_shipped_fronts {
-                    load_front(&a.policies, f.speeds, goal, input)?
+                    load_front_for(&a.policies, a.defender, f.speeds, goal, input)?
                 } else {
-                    let out = front_path(&a.out, f.speeds, goal, input);
+                    let out = front_path_for(&a.out, a.defender, f.speeds, goal, input);
                     let ea = EvolveArgs {
                         speeds: f.speeds,
                         goal: Goal::try_from(goal)?,
@@ -140,6 +187,7 @@ pub fn run(a: Args) -> Result<(), String> {
                         no_checkpoint: true,
                         stop_after: None,
                         quiet: true,
+                        defender: a.defender,
                     };
                     let st = evolve(&ea, f, &pb)?;
                     let ff = st.front_file();
@@ -195,7 +243,11 @@ pub fn run(a: Args) -> Result<(), String> {
                 games.push((
                     goal,
                     k,
-                    play(&Case::from_rule_base(f, Goal::try_from(goal)?), &hlp, true),
+                    play(
+                        &Case::from_rule_base(f, Goal::try_from(goal)?).with_defender(a.defender),
+                        &hlp,
+                        true,
+                    ),
                 ));
             }
             let refs: Vec<(u8, &_)> = games.iter().map(|(g, _, r)| (*g, r)).collect();
@@ -234,6 +286,12 @@ pub fn run(a: Args) -> Result<(), String> {
         wall_s,
         a.policies.display()
     ));
+    if !a.defender.is_distance_decrease() {
+        md.push_str(&format!(
+            "Defender: `{}` (docs/MODEL.md, Defenders); fronts evolved and games played against it.\n\n",
+            a.defender
+        ));
+    }
     md.push_str("## Fig. 4: capture test of the LLPs\n\n![Fig. 4](figures/fig4-capture-test.svg)\n\n| scenario | goal | outcome | capture point | optimal | error |\n|---|---|---|---|---|---|\n");
     for c in &capture {
         let pt =
@@ -346,6 +404,9 @@ pub fn run(a: Args) -> Result<(), String> {
             "No study file at `{}`: `feint study deceivability --speeds equal,superior-invader --out docs/repro` makes it.\n",
             a.study.display()
         ));
+    }
+    if a.use_shipped_fronts && a.defender.is_distance_decrease() {
+        transfer_section(&mut md, &a.policies, &figs)?;
     }
     write_atomic(&a.out.join("REPORT.md"), md.as_bytes())?;
 
