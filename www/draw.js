@@ -1,5 +1,6 @@
 // Rendering of the game field on a canvas. Pure drawing: no game logic, no DOM outside the
-// canvas it is given. `main.js` owns the game and calls `renderer.draw(scene)`.
+// canvas it is given. `main.js` and the watch/play panel own their games and call
+// `renderer.draw(scene)` with a trajectory row of the core's layout.
 //
 // Colours: www/lib/palette.js, shared with the charts and the legends.
 
@@ -7,10 +8,6 @@ import { PALETTE } from './lib/palette.js';
 
 // Room around the field for the axis labels, CSS px; toField() inverts the mapping.
 const MARGIN_CSS = 22;
-
-// Layout of one frame as produced by the wasm `WebGame` (src/web/mod.rs, FRAME_LEN):
-// [xI, yI, headingI, xD, yD, headingD, invaderGoal, defenderBelief], goals 1-based.
-export const FRAME = Object.freeze({ XI: 0, YI: 1, HI: 2, XD: 3, YD: 4, HD: 5, GOAL: 6, BELIEF: 7, LEN: 8 });
 
 // Trails fade over this many seconds of game time, down to TRAIL_MIN_ALPHA.
 const TRAIL_FADE_S = 40;
@@ -24,7 +21,7 @@ const TRAIL_MIN_ALPHA = 0.18;
  *   info,        // fieldInfo() from the wasm: size, goalRadius, captureRadius, dt, ...
  *   goals,       // [[x, y], ...]
  *   trueGoal,    // 1-based, or 0 to hide which goal is true
- *   frame,       // the current frame (FRAME layout)
+ *   row,         // the state drawn: a trajectory row in the core's layout (info.ROW)
  *   trails,      // { invader: Float64Array-like [x0, y0, x1, y1, ...], defender: ..., count }
  *   time,        // game time, s
  *   outcome,     // undefined | 'capture' | 'invasion' | 'timeout'
@@ -73,7 +70,8 @@ export function createRenderer(canvas) {
     drawGoals(ctx, scene, X, Y, s, lw, unit);
     drawTrail(ctx, scene.trails.invader, scene.trails.count, scene, PALETTE.invader, X, Y, lw);
     drawTrail(ctx, scene.trails.defender, scene.trails.count, scene, PALETTE.defender, X, Y, lw);
-    const f = scene.frame;
+    const f = scene.row;
+    const R = scene.info.ROW;
     drawBelief(ctx, scene, X, Y, lw);
     if (scene.pretend) drawPretend(ctx, scene, X, Y, s, lw); // watch and play (www/play/)
     if (scene.optimal) drawOptimal(ctx, scene.optimal, X, Y, lw); // www/play/ overlay checkbox
@@ -83,12 +81,12 @@ export function createRenderer(canvas) {
     ctx.strokeStyle = PALETTE.defender;
     ctx.lineWidth = lw(1.5);
     ctx.beginPath();
-    ctx.arc(X(f[FRAME.XD]), Y(f[FRAME.YD]), Math.max(info.captureRadius * s, lw(3)), 0, 2 * Math.PI);
+    ctx.arc(X(f[R.xD]), Y(f[R.yD]), Math.max(info.captureRadius * s, lw(3)), 0, 2 * Math.PI);
     ctx.stroke();
     ctx.restore();
     const carLen = Math.max(1.7 * s, lw(16));
-    drawCar(ctx, X(f[FRAME.XD]), Y(f[FRAME.YD]), f[FRAME.HD], carLen, PALETTE.defender, lw);
-    drawCar(ctx, X(f[FRAME.XI]), Y(f[FRAME.YI]), f[FRAME.HI], carLen, PALETTE.invader, lw);
+    drawCar(ctx, X(f[R.xD]), Y(f[R.yD]), f[R.hD], carLen, PALETTE.defender, lw);
+    drawCar(ctx, X(f[R.xI]), Y(f[R.yI]), f[R.hI], carLen, PALETTE.invader, lw);
     if (scene.outcome) drawOutcome(ctx, scene, X, Y, s, lw, unit, px);
   }
 
@@ -185,8 +183,9 @@ function drawTrail(ctx, pts, count, scene, colour, X, Y, lw) {
 
 // The defender's belief (eq. 13): a dotted line to the goal it thinks the invader wants.
 function drawBelief(ctx, scene, X, Y, lw) {
-  const f = scene.frame;
-  const b = f[FRAME.BELIEF];
+  const f = scene.row;
+  const R = scene.info.ROW;
+  const b = f[R.belief];
   const goal = scene.goals[b - 1];
   if (!goal) return;
   ctx.save();
@@ -194,7 +193,7 @@ function drawBelief(ctx, scene, X, Y, lw) {
   ctx.lineWidth = lw(1.5);
   ctx.setLineDash([lw(2), lw(4)]);
   ctx.beginPath();
-  ctx.moveTo(X(f[FRAME.XD]), Y(f[FRAME.YD]));
+  ctx.moveTo(X(f[R.xD]), Y(f[R.yD]));
   ctx.lineTo(X(goal[0]), Y(goal[1]));
   ctx.stroke();
   ctx.restore();
@@ -203,10 +202,11 @@ function drawBelief(ctx, scene, X, Y, lw) {
 // Watch and play modes: the goal the invader pretends to head for (a dashed line in its
 // colour and a ring) and a ring on the goal the defender believes in.
 function drawPretend(ctx, scene, X, Y, s, lw) {
-  const f = scene.frame;
+  const f = scene.row;
+  const R = scene.info.ROW;
   const r = Math.max(scene.info.goalRadius * s, lw(4));
-  const pretended = scene.goals[f[FRAME.GOAL] - 1];
-  const believed = scene.goals[f[FRAME.BELIEF] - 1];
+  const pretended = scene.goals[f[R.goal] - 1];
+  const believed = scene.goals[f[R.belief] - 1];
   ctx.save();
   if (believed) {
     ctx.strokeStyle = PALETTE.belief;
@@ -220,7 +220,7 @@ function drawPretend(ctx, scene, X, Y, s, lw) {
     ctx.lineWidth = lw(2);
     ctx.setLineDash([lw(8), lw(5)]);
     ctx.beginPath();
-    ctx.moveTo(X(f[FRAME.XI]), Y(f[FRAME.YI]));
+    ctx.moveTo(X(f[R.xI]), Y(f[R.yI]));
     ctx.lineTo(X(pretended[0]), Y(pretended[1]));
     ctx.stroke();
     ctx.setLineDash([]);
@@ -299,7 +299,8 @@ function drawCar(ctx, x, y, heading, len, colour, lw) {
 }
 
 function drawOutcome(ctx, scene, X, Y, s, lw, unit, px) {
-  const f = scene.frame;
+  const f = scene.row;
+  const R = scene.info.ROW;
   const label = {
     capture: `Captured at t = ${scene.time.toFixed(1)} s`,
     invasion: `Invasion of G${scene.trueGoal} at t = ${scene.time.toFixed(1)} s`,
@@ -307,8 +308,8 @@ function drawOutcome(ctx, scene, X, Y, s, lw, unit, px) {
   }[scene.outcome];
   if (scene.outcome === 'capture') {
     // Mark the capture point (midway between the cars).
-    const cx = X((f[FRAME.XI] + f[FRAME.XD]) / 2);
-    const cy = Y((f[FRAME.YI] + f[FRAME.YD]) / 2);
+    const cx = X((f[R.xI] + f[R.xD]) / 2);
+    const cy = Y((f[R.yI] + f[R.yD]) / 2);
     const r = lw(9);
     ctx.save();
     ctx.strokeStyle = PALETTE.ink;

@@ -1,5 +1,8 @@
-// The playground's wiring: load the wasm core, own the running game, connect the controls,
-// drive the animation. Drawing lives in draw.js; error capture in errors.js.
+// The playground's own field at the top of the page: a live game from the paper's test
+// start, stepped in wasm by the same game component as the watch/play panel (a PlayGame
+// behind a live source, www/play/source.js) and drawn by draw.js in the same row layout.
+// The invader heads straight for its true goal (no deception); the defender steers by its
+// belief. Without the shipped rule bases the greedy baselines drive, and the page says why.
 //
 // Contract with the e2e tests (xtask/src/e2e/tests.rs), kept in sync on both sides:
 //   document.body.dataset.ready    'true' once the wasm is loaded and a first frame drawn
@@ -12,14 +15,11 @@
 //   document.body.dataset.firstFrameMs / .drawMs   time to first frame, mean draw time
 //   #outcome, #clock, #policy-note, #error   (index.html)
 
-import { WebGame } from './pkg/feint.js';
-import { createRenderer, FRAME } from './draw.js';
+import { PlayGame } from './pkg/feint.js';
+import { createRenderer } from './draw.js';
 import { $, errorText, reportError } from './lib/dom.js';
-import { shippedLlp } from './lib/assets.js';
-import { loadCore, fillScenarioSelects } from './lib/core.js';
-
-// Game seconds per second of wall-clock time at each playback tier.
-const STEPS_PER_SECOND = 10; // 1 / dt: real time
+import { loadCore, fillScenarioSelects, shippedRuleBase } from './lib/core.js';
+import { liveSource } from './play/source.js';
 
 // Show a failure on the page (errors.js); if nothing can run, say so in the status line.
 function report(message, { stopped = true } = {}) {
@@ -28,32 +28,18 @@ function report(message, { stopped = true } = {}) {
   if (outcome && stopped) outcome.textContent = 'Not running: see the message above.';
 }
 
-class Trail {
-  constructor(capacity) {
-    this.invader = new Float64Array(2 * capacity);
-    this.defender = new Float64Array(2 * capacity);
-    this.count = 0;
-  }
-  push(f, k) {
-    if (this.count * 2 >= this.invader.length) return;
-    const i = 2 * this.count;
-    this.invader[i] = f[k + FRAME.XI];
-    this.invader[i + 1] = f[k + FRAME.YI];
-    this.defender[i] = f[k + FRAME.XD];
-    this.defender[i + 1] = f[k + FRAME.YD];
-    this.count++;
-  }
-}
-
-function policyNote(p) {
-  if (p.trained) {
+// What drives the cars, for #policy-note: `rb` is the rule base's info(), or null while
+// the greedy baselines drive.
+function policyNote(rb) {
+  if (rb) {
     return (
-      `Trained policies in use: both cars are driven by ${p.source}; the defender steers by its belief ` +
-      `(${p.belief}). This game is not deceptive: the invader heads straight for its true goal.`
+      `Trained policies in use: both cars are driven by FACL-trained LLPs (${rb.epochs} epochs, seed ${rb.seed}, W_I = ${rb.wi}, W_D = ${rb.wd}); ` +
+      "the defender steers by its belief (eq. 13: the goal the invader's distance shrank most toward). " +
+      'This game is not deceptive: the invader heads straight for its true goal.'
     );
   }
   return (
-    `Baseline policies in use. Invader: ${p.invader}. Defender: ${p.defender}. ` +
+    'Baseline policies in use. Invader: greedy baseline: steers straight at its goal. Defender: greedy baseline: steers straight at the invader. ' +
     'No trained rule base is loaded, so no learned or deceptive play is shown.'
   );
 }
@@ -78,16 +64,9 @@ function start(info) {
   const controls = { speeds: $('speeds'), goal: $('goal'), playback: $('playback'), restart: $('restart') };
   const clock = $('clock');
   const outcomeEl = $('outcome');
-  const goals = info.goals;
-  let game = null;
-  let trail = null;
-  let frame = null;
-  let carry = 0;
-  let last = 0;
-  let dirty = true;
-  let frames = 0;
-  let drawMs = 0;
-  let games = 0;
+  const stepsPerSecond = 1 / info.dt; // real time at playback 1
+  const view = { source: null, goal: 1, carry: 0, last: 0, dirty: true, onScreen: null };
+  const perf = { frames: 0, drawMs: 0, games: 0 };
 
   // Games start asynchronously (the policy file may still be on its way); a newer
   // request supersedes an older one still waiting.
@@ -96,45 +75,29 @@ function start(info) {
     const mine = ++request;
     const speeds = controls.speeds.value;
     const goal = Number(controls.goal.value);
-    let text = null;
+    let rb = null;
     let failure = null;
     try {
-      // The shipped rule base of the scenario (www/policies/, checked by loadRuleBase).
-      text = await shippedLlp(speeds);
+      rb = await shippedRuleBase(speeds);
     } catch (e) {
       failure = errorText(e);
     }
     if (mine !== request) return;
-    const next = new WebGame(speeds, goal);
-    if (text !== null) {
-      try {
-        next.loadRuleBase(text);
-      } catch (e) {
-        failure = errorText(e);
-      }
-    }
     if (failure !== null) {
-      report(
-        `Could not load the trained policies for ${speeds} speeds: ${failure}. ` +
-          'The greedy baselines drive instead.',
-        { stopped: false }
-      );
+      report(`Could not load the trained policies for ${speeds} speeds: ${failure}. The greedy baselines drive instead.`, { stopped: false });
     }
-    if (game) game.free();
-    game = next;
-    trail = new Trail(info.maxSteps + 1);
-    frame = game.frame();
-    trail.push(frame, 0);
-    carry = 0;
-    games++;
-    body.dataset.games = String(games);
-    body.dataset.speeds = speeds;
-    body.dataset.goal = String(goal);
-    body.dataset.trained = String(game.policies().trained);
+    // The non-deceptive invader: every step heads for the true goal.
+    const game = rb ? new PlayGame(rb, goal) : PlayGame.baseline(speeds, goal);
+    if (view.source) view.source.free();
+    view.source = liveSource(info, game, (g) => g.stepGoal(goal));
+    view.goal = goal;
+    view.carry = 0;
+    perf.games++;
+    Object.assign(body.dataset, { games: String(perf.games), speeds, goal: String(goal), trained: String(!!rb) });
     delete body.dataset.outcome;
     outcomeEl.textContent = outcomeText(undefined);
-    $('policy-note').textContent = policyNote(game.policies());
-    dirty = true;
+    $('policy-note').textContent = policyNote(rb ? rb.info() : null);
+    view.dirty = true;
   }
 
   function restart() {
@@ -142,43 +105,35 @@ function start(info) {
   }
 
   function advance(dtSeconds) {
-    if (!game || game.outcome) return;
-    carry += dtSeconds * STEPS_PER_SECOND * Number(controls.playback.value);
-    const n = Math.floor(carry);
+    const src = view.source;
+    if (!src || src.outcome) return;
+    view.carry += dtSeconds * stepsPerSecond * Number(controls.playback.value);
+    const n = Math.floor(view.carry);
     if (n <= 0) return;
-    carry -= n;
-    // One typed array per animation frame: FRAME.LEN values for each step taken.
-    const buf = game.advance(n);
-    for (let k = 0; k < buf.length; k += FRAME.LEN) trail.push(buf, k);
-    if (buf.length > 0) {
-      frame = buf.subarray(buf.length - FRAME.LEN);
-      dirty = true;
-    }
-    const outcome = game.outcome;
-    if (outcome) {
-      body.dataset.outcome = outcome;
-      outcomeEl.textContent = outcomeText(outcome, game.time, game.trueGoal);
+    view.carry -= n;
+    src.reach(src.count - 1 + n);
+    view.dirty = true;
+    if (src.outcome) {
+      const k = src.count - 1;
+      body.dataset.outcome = src.outcome;
+      outcomeEl.textContent = outcomeText(src.outcome, src.at(k, 't'), view.goal);
     }
   }
 
   function render() {
     const t0 = performance.now();
-    renderer.draw({
-      info,
-      goals,
-      trueGoal: game.trueGoal,
-      frame,
-      trails: trail,
-      time: game.time,
-      outcome: game.outcome,
-    });
-    clock.textContent = `t = ${game.time.toFixed(1)} s · distance ${game.distance.toFixed(1)}`;
-    frames++;
-    drawMs += performance.now() - t0;
-    body.dataset.frames = String(frames);
-    body.dataset.time = game.time.toFixed(1);
+    const src = view.source;
+    const k = src.count - 1;
+    const time = src.at(k, 't');
+    src.trail.count = src.count;
+    renderer.draw({ info, goals: info.goals, trueGoal: view.goal, row: src.row(k), trails: src.trail, time, outcome: src.outcome });
+    clock.textContent = `t = ${time.toFixed(1)} s · distance ${src.game.distance.toFixed(1)}`;
+    perf.frames++;
+    perf.drawMs += performance.now() - t0;
+    body.dataset.frames = String(perf.frames);
+    body.dataset.time = time.toFixed(1);
     // Mean draw time per frame and time to the first frame since navigation, in ms.
-    body.dataset.drawMs = (drawMs / frames).toFixed(2);
+    body.dataset.drawMs = (perf.drawMs / perf.frames).toFixed(2);
     if (body.dataset.ready !== 'true') {
       body.dataset.firstFrameMs = performance.now().toFixed(0);
       body.dataset.ready = 'true';
@@ -187,15 +142,15 @@ function start(info) {
 
   function tick(now) {
     // Clamp the step after a background tab or a breakpoint: never a burst of many seconds.
-    const dt = last ? Math.min((now - last) / 1000, 0.25) : 0;
-    last = now;
+    const dt = view.last ? Math.min((now - view.last) / 1000, 0.25) : 0;
+    view.last = now;
     try {
       // Until the observer's first report (a frame late), whether the canvas has a box:
       // none when the link's hide=page hid it (main() waits until the view is applied).
-      const shown = onScreen ?? canvas.getClientRects().length > 0;
+      const shown = view.onScreen ?? canvas.getClientRects().length > 0;
       if (shown) advance(dt);
-      if (dirty && game && shown) {
-        dirty = false;
+      if (view.dirty && view.source && shown) {
+        view.dirty = false;
         render();
       }
     } catch (e) {
@@ -207,15 +162,14 @@ function start(info) {
 
   // A canvas that is off-screen (scrolled away, or hidden by an embed's hide=page) pauses:
   // no game steps, no drawing, until it is back.
-  let onScreen = null; // unknown until the observer reports
   new IntersectionObserver((entries) => {
-    onScreen = entries[entries.length - 1].isIntersecting;
-    body.dataset.onScreen = String(onScreen);
-    if (onScreen) dirty = true;
+    view.onScreen = entries[entries.length - 1].isIntersecting;
+    body.dataset.onScreen = String(view.onScreen);
+    if (view.onScreen) view.dirty = true;
   }).observe(canvas);
 
   const observer = new ResizeObserver((entries) => {
-    if (renderer.resize(entries[0])) dirty = true;
+    if (renderer.resize(entries[0])) view.dirty = true;
   });
   try {
     observer.observe(canvas, { box: 'device-pixel-content-box' });
@@ -223,7 +177,7 @@ function start(info) {
     observer.observe(canvas); // browsers without device-pixel-content-box
   }
   window.addEventListener('resize', () => {
-    if (renderer.resize()) dirty = true;
+    if (renderer.resize()) view.dirty = true;
   });
 
   controls.restart.addEventListener('click', restart);

@@ -22,7 +22,7 @@ use crate::game::{
     bearing, dist, Distances, Game, Goal, Outcome, Point, Speeds, Start, FIELD, MAX_DIST,
 };
 use crate::learn::file::RuleBaseFile;
-use crate::policy::{FuzzyController, Steer};
+use crate::policy::{FuzzyController, GreedyDefender, GreedyInvader, Steer};
 
 /// Triangles per HLP input (docs/MODEL.md, "Fuzzy inference": K = 7).
 pub const HLP_K: u32 = 7;
@@ -157,14 +157,50 @@ impl InvaderHlp {
 }
 
 /// Everything fixed in one case of the deception problem: speed scenario, true goal and
-/// both trained LLPs.
+/// how each car steers toward the goal its observation names. That is both trained LLPs
+/// (the paper's, and the default); a `Case<Greedy>` ([`Case::greedy`]) steers with the
+/// greedy baselines instead, for a page without its trained rule bases. The game is the
+/// same either way ([`DeceptionGame`] is generic over the [`Steer`]).
 #[derive(Clone, Debug)]
-pub struct Case {
+pub struct Case<S = FuzzyController> {
     pub speeds: Speeds,
     /// The true goal, 0-based.
     pub true_goal: usize,
-    pub invader_llp: FuzzyController,
-    pub defender_llp: FuzzyController,
+    pub invader_llp: S,
+    pub defender_llp: S,
+}
+
+/// The greedy baselines of [`crate::policy`] as one [`Steer`] type, so that a [`Case`]
+/// can hold them where the trained LLPs go.
+#[derive(Clone, Copy, Debug)]
+pub enum Greedy {
+    /// Straight at the goal it heads for.
+    Invader(GreedyInvader),
+    /// Straight at the invader (or at its believed goal).
+    Defender(GreedyDefender),
+}
+
+impl Steer for Greedy {
+    #[inline]
+    fn steer(&self, features: &[f64; 4]) -> f64 {
+        match self {
+            Greedy::Invader(g) => g.steer(features),
+            Greedy::Defender(g) => g.steer(features),
+        }
+    }
+}
+
+impl Case<Greedy> {
+    /// The greedy baselines' case: the invader steers straight at its goal, the defender
+    /// straight at the invader, and the defender's belief is kept as in any case.
+    pub fn greedy(speeds: Speeds, goal: Goal) -> Self {
+        Case {
+            speeds,
+            true_goal: goal.index(),
+            invader_llp: Greedy::Invader(GreedyInvader),
+            defender_llp: Greedy::Defender(GreedyDefender { toward_goal: false }),
+        }
+    }
 }
 
 impl Case {
@@ -211,7 +247,7 @@ pub fn objectives(outcome: Outcome, goal_changes: u32, terminal_distance: f64) -
 
 /// Play one deterministic deception game from the test start: invader = HLP + LLP,
 /// defender = belief (eq. 13) + LLP.
-pub fn play(case: &Case, hlp: &InvaderHlp, record: bool) -> DeceptionResult {
+pub fn play<S: Steer>(case: &Case<S>, hlp: &InvaderHlp, record: bool) -> DeceptionResult {
     play_with(case, |g| hlp.choose(g), record)
 }
 
@@ -242,12 +278,12 @@ pub struct DeceptionGame {
 
 impl DeceptionGame {
     /// A game from the test start for `case`.
-    pub fn new(case: &Case) -> Self {
+    pub fn new<S>(case: &Case<S>) -> Self {
         Self::from_start(case, &Start::test(case.true_goal))
     }
 
     /// A game from any (validated) start.
-    pub fn from_start(case: &Case, start: &Start) -> Self {
+    pub fn from_start<S>(case: &Case<S>, start: &Start) -> Self {
         let game = Game::new(case.speeds, start);
         let mut belief = DistanceDecrease::default();
         let belief_goal = belief.reset(&game.invader.pos, &game.goals);
@@ -296,7 +332,7 @@ impl DeceptionGame {
     /// One step in which the invader heads for `choice` (0-based) with its LLP: what an
     /// HLP, or a visitor being the HLP, does.
     #[inline]
-    pub fn step_goal(&mut self, case: &Case, choice: usize) -> Option<Outcome> {
+    pub fn step_goal<S: Steer>(&mut self, case: &Case<S>, choice: usize) -> Option<Outcome> {
         if let Some(o) = self.game.outcome {
             return Some(o);
         }
@@ -319,7 +355,7 @@ impl DeceptionGame {
     /// One step in which the invader is steered directly (a visitor at the wheel). Its
     /// "goal" for `m` is the goal it appears to head for: the one its heading points
     /// closest to.
-    pub fn step_steer(&mut self, case: &Case, steer: f64) -> Option<Outcome> {
+    pub fn step_steer<S: Steer>(&mut self, case: &Case<S>, steer: f64) -> Option<Outcome> {
         if let Some(o) = self.game.outcome {
             return Some(o);
         }
@@ -353,8 +389,8 @@ impl DeceptionGame {
 }
 
 /// [`play`] with any goal-choosing function of the game state.
-pub fn play_with(
-    case: &Case,
+pub fn play_with<S: Steer>(
+    case: &Case<S>,
     mut choose: impl FnMut(&Game) -> usize,
     record: bool,
 ) -> DeceptionResult {
@@ -406,6 +442,43 @@ mod tests {
     /// belief and the next observation; this is the step without sharing, measured anew
     /// each time. They must agree bit for bit, also after the state is changed from
     /// outside (the shared distances are then measured again).
+    /// The greedy case is the greedy baselines' game: the invader steered straight at its
+    /// goal, the defender straight at the invader, the belief following eq. 13, step by
+    /// step to the end, bit for bit.
+    #[test]
+    fn greedy_case_is_the_greedy_baselines() {
+        for speeds in Speeds::ALL {
+            for goal in Goal::ALL {
+                let case = Case::greedy(speeds, goal);
+                let mut dg = DeceptionGame::new(&case);
+                let mut game = Game::new(speeds, &Start::test(goal.index()));
+                let mut belief = DistanceDecrease::default();
+                let mut believed = belief.reset(&game.invader.pos, &game.goals);
+                loop {
+                    let out = dg.step_goal(&case, goal.index());
+                    let obs = game.observe(goal.index(), believed);
+                    let reference = game.advance(
+                        GreedyInvader.steer(&obs.invader),
+                        GreedyDefender { toward_goal: false }.steer(&obs.defender),
+                    );
+                    if reference.is_none() {
+                        believed = belief.update(&game.invader.pos, &game.goals);
+                    }
+                    let t = game.steps;
+                    assert_eq!(out, reference, "{speeds} {goal:?}, step {t}");
+                    assert_eq!(dg.belief_goal, believed, "{speeds} {goal:?}, step {t}");
+                    assert_eq!(dg.row()[1..7], {
+                        let (i, d) = (&game.invader, &game.defender);
+                        [i.pos.x, i.pos.y, i.heading, d.pos.x, d.pos.y, d.heading]
+                    });
+                    if out.is_some() {
+                        break;
+                    }
+                }
+            }
+        }
+    }
+
     #[test]
     fn shared_distances_change_no_bit() {
         let w = crate::experiment::bench::BenchWorkload::new();

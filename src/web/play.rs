@@ -4,18 +4,20 @@
 //! * [`watch_game`] plays one whole game with [`crate::deception::play`] (the function
 //!   `feint play --json` calls), so the trajectory the page replays is the native one bit
 //!   for bit; the page only draws and scrubs it.
-//! * [`select_members`] is the Table 3 selection over a case's three fronts.
-//! * [`PlayGame`] is a game stepped by the visitor: steering ([`DeceptionGame::step_steer`])
-//!   or being the HLP ([`DeceptionGame::step_goal`]), against the learned defender.
+//! * [`PlayGame`] is a game stepped from the page: by the visitor, steering
+//!   ([`DeceptionGame::step_steer`]) or being the HLP ([`DeceptionGame::step_goal`]),
+//!   against the learned defender, and by the page's own field at the top, whose invader
+//!   heads for its true goal (with the greedy baselines when no rule base could load).
+//! * The rule base and the fronts come parsed, as handles ([`super::files`]).
 
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
+use super::files::WebRuleBase;
 use super::{install_panic_hook, js_error, to_js};
-use crate::deception::front::{unpack_genes, FrontFile, Member};
-use crate::deception::{play, Case, DeceptionGame, InputSet, InvaderHlp};
-use crate::game::Goal;
-use crate::learn::file::RuleBaseFile;
+use crate::deception::front::unpack_genes;
+use crate::deception::{play, Case, DeceptionGame, Greedy, InputSet, InvaderHlp};
+use crate::game::{Goal, Speeds};
 
 /// Values per trajectory row: `[t, xI, yI, headingI, xD, yD, headingD, invaderGoal,
 /// defenderBelief]`, goals 1-based, exactly the rows of `feint play --json`.
@@ -25,12 +27,6 @@ pub const ROW_LEN: usize = 9;
 /// `ROW` layout from them, so no JS file counts columns).
 pub const ROW_COLUMNS: [&str; ROW_LEN] =
     ["t", "xI", "yI", "hI", "xD", "yD", "hD", "goal", "belief"];
-
-fn case(llp_json: &str, goal: u32) -> Result<Case, JsError> {
-    let llp = RuleBaseFile::parse(llp_json).map_err(js_error)?;
-    let goal = Goal::from_number(goal).map_err(js_error)?;
-    Ok(Case::from_rule_base(&llp, goal))
-}
 
 /// The invader of the page's `input` convention: 0 non-deceptive, 1–3 an HLP over that
 /// input set with `genes` packed as in `feint-front`.
@@ -62,9 +58,14 @@ struct WatchDto {
 /// `feint-front`). Returns `{outcome, steps, goalChanges, terminalDistance, objectives,
 /// trajectory}`.
 #[wasm_bindgen(js_name = watchGame)]
-pub fn watch_game(llp_json: &str, goal: u32, input: u32, genes: &str) -> Result<JsValue, JsError> {
+pub fn watch_game(
+    llp: &WebRuleBase,
+    goal: u32,
+    input: u32,
+    genes: &str,
+) -> Result<JsValue, JsError> {
     install_panic_hook();
-    let case = case(llp_json, goal)?;
+    let case = llp.case(goal)?;
     let hlp = invader_hlp(input, genes)?;
     let r = play(&case, &hlp, true);
     to_js(&WatchDto {
@@ -77,93 +78,46 @@ pub fn watch_game(llp_json: &str, goal: u32, input: u32, genes: &str) -> Result<
     })
 }
 
-#[derive(Serialize)]
-#[serde(rename_all = "camelCase")]
-struct RuleBaseDto {
-    speeds: &'static str,
-    seed: u64,
-    epochs: u32,
-    wi: f64,
-    wd: f64,
-    code_version: String,
+/// The two kinds of case a [`PlayGame`] steps: the trained LLPs, or the greedy baselines.
+enum Cars {
+    Trained(Box<Case>),
+    Greedy(Case<Greedy>),
 }
 
-/// Parse and check a `feint-llp` rule-base file with the core's loader (an imported
-/// policy): `{speeds, seed, epochs, wi, wd, codeVersion}`, or an error saying what is
-/// wrong.
-#[wasm_bindgen(js_name = checkRuleBase)]
-pub fn check_rule_base(json: &str) -> Result<JsValue, JsError> {
-    install_panic_hook();
-    let f = RuleBaseFile::parse(json).map_err(js_error)?;
-    to_js(&RuleBaseDto {
-        speeds: f.speeds.name(),
-        seed: f.seed,
-        epochs: f.epochs,
-        wi: f.facl.weights.wi,
-        wd: f.facl.weights.wd,
-        code_version: f.code_version,
-    })
-}
-
-#[derive(Serialize)]
-#[serde(rename_all = "camelCase")]
-struct FrontDto {
-    speeds: &'static str,
-    goal: u8,
-    input: u8,
-    objectives: Vec<[f64; 2]>,
-    genes: Vec<String>,
-}
-
-/// Parse and check a `feint-front` file with the core's parser: `{speeds, goal, input,
-/// objectives, genes}`, or an error saying what is wrong.
-#[wasm_bindgen(js_name = parseFront)]
-pub fn parse_front(json: &str) -> Result<JsValue, JsError> {
-    install_panic_hook();
-    let f = FrontFile::parse(json).map_err(js_error)?;
-    to_js(&FrontDto {
-        speeds: f.settings.speeds.name(),
-        goal: f.settings.goal.number(),
-        input: f.settings.input,
-        objectives: f.members.iter().map(|m| m.objectives).collect(),
-        genes: f.members.iter().map(|m| m.genes.clone()).collect(),
-    })
-}
-
-/// The paper's Table 3 selection ([`crate::experiment::select::select_members`]) over the
-/// three fronts of one (speeds, goal) case, given as `feint-front` texts for input sets
-/// 1, 2, 3: the selected member index of each.
-#[wasm_bindgen(js_name = selectMembers)]
-pub fn select_members(front1: &str, front2: &str, front3: &str) -> Result<Vec<u32>, JsError> {
-    install_panic_hook();
-    let fronts: Vec<Vec<Member>> = [front1, front2, front3]
-        .iter()
-        .map(|t| FrontFile::parse(t).map(|f| f.members))
-        .collect::<Result<_, _>>()
-        .map_err(js_error)?;
-    let refs: Vec<&[Member]> = fronts.iter().map(Vec::as_slice).collect();
-    Ok(crate::experiment::select::select_members(&refs)
-        .into_iter()
-        .map(|k| k as u32)
-        .collect())
-}
-
-/// A game the visitor plays as the invader against the learned defender (with its belief).
+/// A deception game stepped from the page, one step per call, against the defender with
+/// its belief: the visitor's game in the play modes and the page's own field.
 #[wasm_bindgen]
 pub struct PlayGame {
-    case: Box<Case>,
+    cars: Cars,
     dg: DeceptionGame,
 }
 
 #[wasm_bindgen]
 impl PlayGame {
-    /// `llp_json` is the scenario's `feint-llp` file, `goal` the (secret) true goal 1–3.
+    /// A game of the trained LLPs of `llp`, with the (secret) true goal `goal`, 1–3.
     #[wasm_bindgen(constructor)]
-    pub fn new(llp_json: &str, goal: u32) -> Result<PlayGame, JsError> {
+    pub fn new(llp: &WebRuleBase, goal: u32) -> Result<PlayGame, JsError> {
         install_panic_hook();
-        let case = Box::new(case(llp_json, goal)?);
+        let case = Box::new(llp.case(goal)?);
+        let dg = DeceptionGame::new(&*case);
+        Ok(PlayGame {
+            cars: Cars::Trained(case),
+            dg,
+        })
+    }
+
+    /// A game of the greedy baselines (`speeds` `equal`, `superior-invader` or
+    /// `superior-defender`; `goal` 1–3): what the page plays without a rule base.
+    pub fn baseline(speeds: &str, goal: u32) -> Result<PlayGame, JsError> {
+        install_panic_hook();
+        let speeds = Speeds::parse(speeds).map_err(js_error)?;
+        let goal = Goal::from_number(goal).map_err(js_error)?;
+        let case = Case::greedy(speeds, goal);
         let dg = DeceptionGame::new(&case);
-        Ok(PlayGame { case, dg })
+        Ok(PlayGame {
+            cars: Cars::Greedy(case),
+            dg,
+        })
     }
 
     /// The current row ([`ROW_LEN`] values, as in [`watch_game`]).
@@ -176,7 +130,10 @@ impl PlayGame {
     #[wasm_bindgen(js_name = stepGoal)]
     pub fn step_goal(&mut self, goal: u32) -> Vec<f64> {
         let choice = goal.clamp(1, 3) as usize - 1;
-        self.dg.step_goal(&self.case, choice);
+        match &self.cars {
+            Cars::Trained(case) => self.dg.step_goal(&**case, choice),
+            Cars::Greedy(case) => self.dg.step_goal(case, choice),
+        };
         self.row()
     }
 
@@ -184,7 +141,10 @@ impl PlayGame {
     #[wasm_bindgen(js_name = stepSteer)]
     pub fn step_steer(&mut self, steer: f64) -> Vec<f64> {
         let steer = if steer.is_finite() { steer } else { 0.0 };
-        self.dg.step_steer(&self.case, steer);
+        match &self.cars {
+            Cars::Trained(case) => self.dg.step_steer(&**case, steer),
+            Cars::Greedy(case) => self.dg.step_steer(case, steer),
+        };
         self.row()
     }
 
@@ -288,9 +248,9 @@ impl RuleView {
     /// `input` 0 is the non-deceptive invader (genes ignored), 1–3 an HLP over that input
     /// set with `genes` packed as in `feint-front`.
     #[wasm_bindgen(constructor)]
-    pub fn new(llp_json: &str, goal: u32, input: u32, genes: &str) -> Result<RuleView, JsError> {
+    pub fn new(llp: &WebRuleBase, goal: u32, input: u32, genes: &str) -> Result<RuleView, JsError> {
         install_panic_hook();
-        let case = Box::new(case(llp_json, goal)?);
+        let case = Box::new(llp.case(goal)?);
         let hlp = invader_hlp(input, genes)?;
         Ok(RuleView { case, hlp })
     }

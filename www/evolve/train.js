@@ -15,7 +15,7 @@
 
 import { drawLines, drawHeatmap, drawColorBar, grouped } from './charts.js';
 import { PALETTE } from '../lib/palette.js';
-import { checkRuleBase } from '../pkg/feint.js';
+import { WebRuleBase } from '../pkg/feint.js';
 import { $, errorText, showError as say, reportError, download } from '../lib/dom.js';
 
 // The LLP inputs, in the order of src/web/train.rs (INPUT_RANGES) and eq. 11: distances
@@ -287,7 +287,7 @@ export function startTrainPanel(info) {
   for (const sel of [el.agent, el.x, el.y]) sel.addEventListener('change', askSurface);
 
   // Importing a feint-llp file (from `feint train-llp` or an earlier export): the core's
-  // loader checks it (checkRuleBase, src/web/play.rs); a good one is offered to Play and
+  // loader checks it (WebRuleBase, src/web/files.rs); a good one is offered to Play and
   // Evolve like a trained one, a bad one's message is shown and nothing changes.
   const importError = $('tr-import-error');
   const importStatus = $('tr-import-status');
@@ -300,7 +300,9 @@ export function startTrainPanel(info) {
     importSays('', '');
     delete data.importError;
     try {
-      const f = checkRuleBase(text);
+      const rb = new WebRuleBase(text);
+      const f = rb.info();
+      rb.free();
       const label = `imported from ${source}: ${f.epochs} epochs, seed ${f.seed}, W_I ${f.wi}, W_D ${f.wd}`;
       window.dispatchEvent(new CustomEvent('feint:llp', { detail: { speeds: f.speeds, json: text, label } }));
       const said = `The ${f.speeds} rule base (${label}) is now used in Play and Evolve.`;

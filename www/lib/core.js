@@ -1,9 +1,11 @@
 // The page's wasm core (www/pkg/feint*, src/web/), loaded once for every panel of the
 // main thread, and what the page reads from it before anything else: the game's
 // constants and layouts (`fieldInfo()`, src/web/mod.rs), the trajectory row layout, and
-// the scenario selects of index.html, which are filled from them rather than repeated.
+// the scenario selects of index.html, which are filled from them rather than repeated;
+// and the shipped rule bases, parsed once into handles (WebRuleBase, src/web/files.rs).
 
-import init, { fieldInfo } from '../pkg/feint.js';
+import init, { fieldInfo, WebRuleBase } from '../pkg/feint.js';
+import { shippedLlp } from './assets.js';
 
 let loading = null;
 
@@ -60,4 +62,24 @@ export function fillScenarioSelects(info) {
 /** A select's value, or before it is filled, the value it will start with. */
 export function initialValue(select) {
   return select.value || select.dataset.selected || '';
+}
+
+const ruleBases = new Map(); // speeds -> Promise<WebRuleBase>
+
+/**
+ * The shipped rule base of a speed scenario, parsed once by the core (a handle shared by
+ * the page's field and the watch/play panel); rejects with a sentence saying why it
+ * cannot be used. A failure is not kept, so the next call tries again.
+ */
+export function shippedRuleBase(speeds) {
+  if (!ruleBases.has(speeds)) {
+    const p = Promise.all([shippedLlp(speeds), loadCore()]).then(([text]) => {
+      const rb = new WebRuleBase(text);
+      if (rb.speeds !== speeds) throw new Error(`the rule-base file for ${speeds} speeds was trained for ${rb.speeds} speeds`);
+      return rb;
+    });
+    p.catch(() => ruleBases.delete(speeds));
+    ruleBases.set(speeds, p);
+  }
+  return ruleBases.get(speeds);
 }

@@ -4,8 +4,9 @@
 // one), and the source that shows it (www/play/source.js): the whole game computed by the
 // core (watchGame, what `feint play --json` computes), or a PlayGame the visitor steps.
 
-import { watchGame, parseFront, selectMembers, PlayGame } from '../pkg/feint.js';
+import { watchGame, PlayGame, WebRuleBase, WebFronts } from '../pkg/feint.js';
 import { shippedLlp, shippedFront } from '../lib/assets.js';
+import { shippedRuleBase } from '../lib/core.js';
 import { errorText } from '../lib/dom.js';
 import { recordedSource, liveSource } from './source.js';
 
@@ -16,20 +17,27 @@ import { recordedSource, liveSource } from './source.js';
  */
 export function createLoader(el, state, deps) {
   const data = el.panel.dataset;
-  const llpOverride = new Map(); // speeds -> {json, label} from 'feint:llp'
+  const llpOverride = new Map(); // speeds -> {rb: WebRuleBase, label} from 'feint:llp'
+  const casesLoaded = new Map(); // "speeds-goal" -> Promise<WebFronts>
   let request = 0;
 
-  const llpText = (speeds) => (llpOverride.has(speeds) ? Promise.resolve(llpOverride.get(speeds).json) : shippedLlp(speeds));
+  // The scenario's rule base, parsed once: one from Train, or the shipped one.
+  const ruleBase = (speeds) => (llpOverride.has(speeds) ? Promise.resolve(llpOverride.get(speeds).rb) : shippedRuleBase(speeds));
 
-  /** The case's three fronts and the Table 3 selection in each. */
-  async function fronts(speeds, goal) {
-    const texts = await Promise.all([1, 2, 3].map((i) => shippedFront(speeds, goal, i)));
-    return { fronts: texts.map((t) => parseFront(t)), selected: selectMembers(texts[0], texts[1], texts[2]) };
+  /** The case's three shipped fronts, parsed once (with their Table 3 selection). */
+  function fronts(speeds, goal) {
+    const key = `${speeds}-${goal}`;
+    if (!casesLoaded.has(key)) {
+      const p = Promise.all([1, 2, 3].map((i) => shippedFront(speeds, goal, i))).then((t) => new WebFronts(t[0], t[1], t[2]));
+      p.catch(() => casesLoaded.delete(key));
+      casesLoaded.set(key, p);
+    }
+    return casesLoaded.get(key);
   }
 
-  function fillMembers(front, selected) {
+  function fillMembers(objectives, selected) {
     const label = ([m, d], k) => (m >= 1000 ? `#${k}: no invasion` : `#${k}: m = ${m}, 1/d = ${d.toFixed(4)}${k === selected ? ' (Table 3)' : ''}`);
-    el.member.replaceChildren(...front.objectives.map((o, k) => new Option(label(o, k), String(k))));
+    el.member.replaceChildren(...objectives.map((o, k) => new Option(label(o, k), String(k))));
   }
 
   // Which LLPs drive the cars: the shipped ones, or one from Train (trained or imported).
@@ -40,7 +48,7 @@ export function createLoader(el, state, deps) {
   }
 
   /** Watch mode: the member to replay and its whole game. */
-  async function watch(mine, llp, speeds, goal, input, casesP) {
+  async function watch(mine, rb, speeds, goal, input, casesP) {
     let genes = '';
     let label;
     const custom = state.custom;
@@ -51,19 +59,19 @@ export function createLoader(el, state, deps) {
       label = custom.label;
       el.member.replaceChildren(new Option(custom.label || 'from Evolve', 'custom'));
     } else if (input > 0) {
-      const { fronts: all, selected: sel } = await casesP;
+      const all = await casesP;
       if (mine !== request) return null;
-      const front = all[input - 1];
-      const selected = sel[input - 1];
-      fillMembers(front, selected);
-      if (state.explicitMember !== null && state.explicitMember >= front.genes.length) {
-        deps.notify([`Link: member ${state.explicitMember} is out of range (this front has ${front.genes.length}); showing the Table 3 selection.`]);
+      const objectives = all.objectives(input);
+      const selected = all.selected(input);
+      fillMembers(objectives, selected);
+      if (state.explicitMember !== null && state.explicitMember >= objectives.length) {
+        deps.notify([`Link: member ${state.explicitMember} is out of range (this front has ${objectives.length}); showing the Table 3 selection.`]);
         state.explicitMember = null;
       }
       const k = state.explicitMember === null ? selected : state.explicitMember;
       el.member.value = String(k);
-      genes = front.genes[k];
-      const [m, d] = front.objectives[k];
+      genes = all.genes(input, k);
+      const [m, d] = objectives[k];
       label = `${speeds}, G${goal}, input set ${input}, member #${k}${k === selected ? ' (Table 3 selection)' : ''}: ${m >= 1000 ? 'evolved without invading' : `m = ${m}, 1/d = ${d.toFixed(4)}`}`;
       data.member = String(k);
     } else {
@@ -72,17 +80,17 @@ export function createLoader(el, state, deps) {
       delete data.member;
     }
     const t0 = performance.now();
-    const r = watchGame(llp, goal, input, genes);
+    const r = watchGame(rb, goal, input, genes);
     data.computeMs = (performance.now() - t0).toFixed(2);
-    deps.overlays.setGame({ llp, goal, input, genes, steer: false });
+    deps.overlays.setGame({ rb, goal, input, genes, steer: false });
     el.info.textContent = `${label}. ${r.steps} steps, m = ${r.goalChanges} goal changes, terminal distance ${r.terminalDistance.toFixed(3)}.${llpNote(speeds, input > 0 && !custom)}`;
     return { source: recordedSource(state.info, r), goal, input };
   }
 
   /** The play modes: a live game against the learned defender. */
-  function play(mine, llp, speeds, goal, mode) {
-    const game = new PlayGame(llp, goal);
-    deps.overlays.setGame({ llp, goal, input: 0, genes: '', steer: mode === 'steer' });
+  function play(mine, rb, speeds, goal, mode) {
+    const game = new PlayGame(rb, goal);
+    deps.overlays.setGame({ rb, goal, input: 0, genes: '', steer: mode === 'steer' });
     deps.input.pretend = goal;
     const next = mode === 'hlp' ? (g) => g.stepGoal(deps.input.pretend) : (g, src) => g.stepSteer(deps.input.steer(src.row(src.count - 1)));
     el.info.textContent = `You are the invader (vermillion). Your true goal is G${goal}; the defender does not know it.${llpNote(speeds, false)}`;
@@ -90,7 +98,7 @@ export function createLoader(el, state, deps) {
     // The fronts the visitor's game is drawn on at its end.
     fronts(speeds, goal)
       .then((x) => {
-        if (mine === request) state.fronts = x.fronts.map((f) => f.objectives);
+        if (mine === request) state.fronts = [1, 2, 3].map((i) => x.objectives(i));
       })
       .catch(() => {});
     return { source: liveSource(state.info, game, next), goal, input: 0 };
@@ -104,12 +112,12 @@ export function createLoader(el, state, deps) {
     const goal = el.goal.value === 'random' ? 1 + (state.seed % 3) : Number(el.goal.value);
     const input = Number(el.input.value);
     try {
-      // The LLP file and (watching a shipped front) the case's three fronts load together.
+      // The rule base and (watching a shipped front) the case's three fronts load together.
       const casesP = mode === 'watch' && !state.custom && input > 0 ? fronts(speeds, goal) : null;
       if (casesP) casesP.catch(() => {}); // awaited in watch(); a failure is reported there
-      const llp = await llpText(speeds);
+      const rb = await ruleBase(speeds);
       if (mine !== request) return;
-      const next = mode === 'watch' ? await watch(mine, llp, speeds, goal, input, casesP) : play(mine, llp, speeds, goal, mode);
+      const next = mode === 'watch' ? await watch(mine, rb, speeds, goal, input, casesP) : play(mine, rb, speeds, goal, mode);
       if (!next || mine !== request) {
         if (next) next.source.free();
         return;
@@ -132,9 +140,15 @@ export function createLoader(el, state, deps) {
     }
   }
 
-  /** A rule base from Train replaces the shipped one of its scenario. */
+  /** A rule base from Train replaces the shipped one of its scenario (parsed here, once). */
   function useLlp(speeds, json, label) {
-    llpOverride.set(speeds, { json, label });
+    const rb = new WebRuleBase(json);
+    if (rb.speeds !== speeds) {
+      rb.free();
+      throw new Error(`the rule base is for ${rb.speeds} speeds, not ${speeds}`);
+    }
+    // An older one is not freed: a game still loading may hold it.
+    llpOverride.set(speeds, { rb, label });
   }
 
   return { load, useLlp };

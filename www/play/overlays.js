@@ -15,7 +15,7 @@ export function createOverlays(el, state, { showError, changed }) {
   const rulesBox = document.getElementById('pl-rules');
   const rulesFig = document.getElementById('pl-rules-fig');
   const rulesDrawer = rulesFig ? createRulesDrawer(document.getElementById('pl-rules-map')) : null;
-  let spec = null; // what RuleView explains: {llp, goal, input, genes, steer}
+  let spec = null; // what RuleView explains: {rb, goal, input, genes, steer}
   let view = null; // the RuleView of spec, made when first drawn
   let tables = null;
   let last = null; // RuleView.at's flat array of the instant drawn (window.__feintRules)
@@ -54,7 +54,7 @@ export function createOverlays(el, state, { showError, changed }) {
     }
     try {
       if (!view) {
-        view = new RuleView(spec.llp, spec.goal, spec.input, spec.genes);
+        view = new RuleView(spec.rb, spec.goal, spec.input, spec.genes);
         tables = [0, 1, 2].map((w) => view.table(w));
       }
       last = view.at(row);

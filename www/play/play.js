@@ -151,7 +151,7 @@ function start(info) {
       info,
       goals: info.goals,
       trueGoal: state.trueGoal,
-      frame: row.subarray(1),
+      row,
       trails: src.trail,
       time: src.at(k, 't'),
       outcome: end ? src.outcome : undefined,
@@ -282,7 +282,12 @@ function start(info) {
   window.addEventListener('feint:llp', (e) => {
     const d = e.detail || {};
     if (typeof d.json !== 'string' || typeof d.speeds !== 'string') return;
-    loader.useLlp(d.speeds, d.json, d.label);
+    try {
+      loader.useLlp(d.speeds, d.json, d.label);
+    } catch (e) {
+      showError(`The rule base sent to the panel is not usable: ${errorText(e)}`);
+      return;
+    }
     if (d.speeds === el.speeds.value) restart();
   });
 
