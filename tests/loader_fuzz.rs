@@ -9,6 +9,7 @@
 //! The generator is seeded, so a failure reproduces; proptest shrinks it to a small case.
 
 use feint::deception::front::FrontFile;
+use feint::deception::problem::DeceptionProblem;
 use feint::deception::settings::EvolveSettings;
 use feint::deception::InputSet;
 use feint::experiment::evolve::{llp_provenance, EvolveState};
@@ -21,13 +22,16 @@ use serde_json::{json, Value};
 /// Cases per loader (three loaders).
 const CASES: u32 = 1000;
 
+/// Starts a `load` error that is a failure of the property, not a refusal.
+const BUG: &str = "BUG:";
+
 fn read(rel: &str) -> String {
     let p = format!("{}/{rel}", env!("CARGO_MANIFEST_DIR"));
     std::fs::read_to_string(&p).unwrap_or_else(|e| panic!("{p}: {e}"))
 }
 
-/// A small run's checkpoint after two of its four generations.
-fn checkpoint() -> String {
+/// A small run's checkpoint after two of its four generations, and its problem.
+fn checkpoint() -> (String, DeceptionProblem) {
     let llp = RuleBaseFile::parse(&read("www/policies/llp-equal.json")).expect("llp");
     let settings = EvolveSettings {
         pop: 8,
@@ -45,7 +49,7 @@ fn checkpoint() -> String {
     for _ in 0..2 {
         st.step(&problem).expect("generation");
     }
-    st.to_checkpoint().expect("checkpoint")
+    (st.to_checkpoint().expect("checkpoint"), problem)
 }
 
 /// One mutation; positions and choices are fractions of what is there, so any value
@@ -256,6 +260,7 @@ fn fuzz(seed: u8, original: &str, load: impl Fn(&str) -> Result<String, String>)
             Err(e) => {
                 counts.set((ok, refused + 1));
                 prop_assert!(!e.trim().is_empty(), "an empty message");
+                prop_assert!(!e.starts_with(BUG), "{e}");
                 prop_assert!(!e.contains('\n'), "a one-line message: {e}");
             }
         }
@@ -289,11 +294,18 @@ fn mutated_front_files_never_panic() {
 
 #[test]
 fn mutated_checkpoints_never_panic() {
-    let original = checkpoint();
+    let (original, problem) = checkpoint();
     let (ok, refused) = fuzz(3, &original, |t| {
-        let st = EvolveState::from_checkpoint(t)?;
-        // What a resumed run uses of it: whether it is done, and its front.
-        std::hint::black_box((st.is_done(), st.front_file().to_json()));
+        let mut st = EvolveState::from_checkpoint(t)?;
+        // What a resumed run does with it: one more generation, then its front, which the
+        // front loader must accept.
+        if !st.is_done() {
+            st.step(&problem)
+                .map_err(|e| format!("{BUG} a step of an accepted state failed: {e}"))?;
+        }
+        let front = st.front_file().to_json();
+        FrontFile::parse(&front)
+            .map_err(|e| format!("{BUG} the front of an accepted state is refused: {e}"))?;
         st.to_checkpoint()
     });
     assert_eq!(ok + refused, CASES);

@@ -26,6 +26,7 @@ pub fn llp_provenance(llp: &RuleBaseFile) -> String {
 
 /// A resumable run: everything a checkpoint needs.
 #[derive(Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct EvolveState {
     pub settings: EvolveSettings,
     pub nsga: Nsga2<u8>,
@@ -113,17 +114,133 @@ impl EvolveState {
         serde_json::to_string(self).map_err(|e| format!("checkpoint: {e}"))
     }
 
-    /// Read a checkpoint written by [`EvolveState::to_checkpoint`]; never panics, and says
-    /// what is wrong with a damaged one.
+    /// Read a checkpoint written by [`EvolveState::to_checkpoint`] and hold every value
+    /// to its settings ([`EvolveState::validate`]); never panics, and says what is wrong
+    /// with a damaged one.
     pub fn from_checkpoint(text: &str) -> Result<Self, String> {
         crate::format::check_size(text.len(), "checkpoint")?;
-        serde_json::from_str(text).map_err(|e| {
+        let st: EvolveState = serde_json::from_str(text).map_err(|e| {
             if e.is_eof() {
                 format!("checkpoint: the text ends too early, the file looks truncated ({e})")
             } else {
                 format!("checkpoint: {e}")
             }
-        })
+        })?;
+        st.validate().map_err(|e| format!("checkpoint: {e}"))?;
+        Ok(st)
+    }
+
+    /// Every value of the run against its settings, as [`FrontFile::validate`] holds a
+    /// front: the optimiser is the one the settings make (configuration, seed, decision
+    /// space), at most the budget of generations is complete, the history has one
+    /// hypervolume per generation and the last is the population's, the evaluations are
+    /// those of that many generations, the population is whole with objectives in
+    /// [0, 1000] and the ranks of its non-dominated fronts, and the wall time is a time.
+    /// So a run resumed from any state this accepts writes only files their loaders accept.
+    pub fn validate(&self) -> Result<(), String> {
+        let s = &self.settings;
+        s.validate()?;
+        let n = &self.nsga;
+        if *n.config() != s.nsga_config() {
+            return Err("the optimiser's configuration is not the one its settings make".into());
+        }
+        if n.seed() != s.seed {
+            return Err(format!(
+                "the optimiser's seed {} is not the settings' seed {}",
+                n.seed(),
+                s.seed
+            ));
+        }
+        if *n.space() != crate::deception::problem::hlp_space()? || n.n_obj() != 2 {
+            return Err(
+                "the optimiser does not search the HLP's 2401 genes in {1, 2, 3} for two objectives"
+                    .into(),
+            );
+        }
+        let g = n.generation();
+        if g > s.gens as usize {
+            return Err(format!(
+                "generation {g} is past the budget of {} generations",
+                s.gens
+            ));
+        }
+        if self.hypervolume.len() != g {
+            return Err(format!(
+                "the hypervolume history holds {} values, but generation {g} is complete",
+                self.hypervolume.len()
+            ));
+        }
+        if let Some((k, h)) = self
+            .hypervolume
+            .iter()
+            .enumerate()
+            .find(|(_, h)| !(h.is_finite() && (0.0..=1.0).contains(*h)))
+        {
+            return Err(format!(
+                "hypervolume {k} of the history is {h}, not in [0, 1]"
+            ));
+        }
+        let c = n.config();
+        let evaluations = match g as u64 {
+            0 => 0,
+            g => c.population as u64 + c.offspring as u64 * (g - 1),
+        };
+        if n.evaluations() != evaluations {
+            return Err(format!(
+                "{} evaluations, but {g} generations of population {} make {evaluations}",
+                n.evaluations(),
+                s.pop
+            ));
+        }
+        let pop = n.population();
+        let size = if g == 0 { 0 } else { c.population };
+        if pop.len() != size {
+            return Err(format!(
+                "the population holds {} individuals, expected {size} after generation {g}",
+                pop.len()
+            ));
+        }
+        if let Some((k, x)) = pop
+            .objectives_flat()
+            .iter()
+            .enumerate()
+            .find(|(_, x)| !(x.is_finite() && (0.0..=PENALTY).contains(*x)))
+        {
+            return Err(format!(
+                "objective {} of individual {} is {x}, not in [0, 1000]",
+                k % 2,
+                k / 2
+            ));
+        }
+        if let Some(i) = pop.crowding().iter().position(|d| d.is_nan() || *d < 0.0) {
+            return Err(format!(
+                "the crowding distance of individual {i} is {}, not a distance",
+                pop.crowding()[i]
+            ));
+        }
+        let fronts = crate::moo::sort::non_dominated_sort(pop.objectives_flat(), 2);
+        if let Some(i) = (0..pop.len()).find(|&i| pop.ranks()[i] != fronts.ranks()[i]) {
+            return Err(format!(
+                "individual {i} has rank {}, but its objectives put it in front {}",
+                pop.ranks()[i],
+                fronts.ranks()[i]
+            ));
+        }
+        if let Some(&last) = self.hypervolume.last() {
+            let h = front_hypervolume(pop);
+            if last != h {
+                return Err(format!(
+                    "the last hypervolume of the history is {last}, the population's is {h}"
+                ));
+            }
+        }
+        if !(self.wall_s.is_finite() && self.wall_s >= 0.0) {
+            return Err(format!(
+                "wall_s must be a finite number of seconds >= 0, got {}",
+                self.wall_s
+            ));
+        }
+        Ok(())
     }
 
     pub fn front_file(&self) -> FrontFile {

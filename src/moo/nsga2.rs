@@ -55,6 +55,7 @@ pub const MAX_EVALUATIONS: u128 = 1 << 53;
 
 /// The settings of a run.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct Nsga2Config {
     /// Population size (mu).
     pub population: usize,
@@ -220,6 +221,7 @@ enum Loc {
 /// The serialisable state of a run.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(bound = "G: Gene")]
+#[serde(deny_unknown_fields)]
 struct State<G> {
     config: Nsga2Config,
     space: Space<G>,

@@ -11,6 +11,7 @@ use crate::moo::problem::Gene;
 /// An evaluated, ranked population.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(bound = "G: Gene")]
+#[serde(deny_unknown_fields)]
 pub struct Population<G> {
     pub(crate) n_var: usize,
     pub(crate) n_obj: usize,

@@ -64,6 +64,7 @@ pub trait Gene:
 /// other small integers (`u8` below 64) are one character each; everything else is a plain
 /// array. Strings are what JSON writes and reads without parsing a number per gene.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub enum PackedGenes {
     /// `u8` genes in `min..=min + 2`, `len` of them, packed by [`super::base3::encode`].
     Base3 { min: u8, len: u64, data: String },
@@ -292,6 +293,7 @@ impl Gene for f64 {
 /// The decision space: inclusive lower and upper bounds per variable.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(bound = "G: Gene")]
+#[serde(deny_unknown_fields)]
 pub struct Space<G> {
     lower: Vec<G>,
     upper: Vec<G>,

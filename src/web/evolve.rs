@@ -367,19 +367,16 @@ fn encode_checkpoint(state: &EvolveState) -> Result<String, String> {
 }
 
 fn decode_checkpoint(text: &str) -> Result<EvolveState, String> {
-    let v = crate::format::parse_versioned(text, "saved run", CHECKPOINT_FORMAT, CHECKPOINT_VERSION)
-        .map_err(|e| {
+    let c: Checkpoint<EvolveState> =
+        crate::format::parse_versioned(text, "saved run", CHECKPOINT_FORMAT, CHECKPOINT_VERSION)
+            .map_err(|e| {
             if e.contains("version 1 is not supported") {
                 "saved run: it was saved by an earlier version of this page and cannot be resumed; discard it and start again".to_string()
             } else {
                 e
             }
         })?;
-    let c: Checkpoint<EvolveState> =
-        serde_json::from_value(v).map_err(|e| format!("saved run: {e}"))?;
-    c.state
-        .settings
-        .validate()
-        .map_err(|e| format!("saved run: {e}"))?;
+    // Every value against its settings, as `feint evolve --resume` holds a checkpoint.
+    c.state.validate().map_err(|e| format!("saved run: {e}"))?;
     Ok(c.state)
 }

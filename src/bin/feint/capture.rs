@@ -163,7 +163,7 @@ pub fn sweep(a: SweepArgs) -> Result<(), String> {
         }
     }
     if let (Some(path), Some(best)) = (a.out_best, results.first()) {
-        write_atomic(&path, best.4.to_json().as_bytes())?;
+        write_atomic(&path, crate::train::llp_text(&best.4)?.as_bytes())?;
         eprintln!(
             "best: W_I {} W_D {} seed {} (worst error {:.3}) written to {}",
             best.0,

@@ -5,13 +5,14 @@ use std::time::Instant;
 
 use indicatif::{ProgressBar, ProgressStyle};
 
+use feint::deception::front::FrontFile;
 use feint::deception::settings::{EvolveSettings, Preset};
 use feint::experiment::evolve::{llp_provenance, EvolveState, Termination};
 use feint::game::{Goal, Speeds};
 use feint::learn::file::RuleBaseFile;
 use feint::moo::Parallel;
 
-use crate::io::{read_text, write_atomic};
+use crate::io::{read_text, remove_stale_temporaries, write_atomic};
 use crate::policies::{load_llp, DEFAULT_POLICIES};
 
 #[derive(clap::Args)]
@@ -45,9 +46,15 @@ pub struct Args {
     /// folders on the path are created.
     #[arg(long)]
     pub out: PathBuf,
-    /// Continue from <out>.ckpt.
+    /// Continue from <out>.ckpt (its settings must be these). Without a checkpoint the run
+    /// starts fresh and says so; if <out> already holds the finished front of these
+    /// settings there is nothing to do.
     #[arg(long)]
     pub resume: bool,
+    /// Replace an existing <out>.ckpt of other settings (or one that cannot be read)
+    /// instead of refusing to start.
+    #[arg(long)]
+    pub force: bool,
     /// Do not write <out>.ckpt every generation (a killed run then cannot be resumed).
     #[arg(long)]
     pub no_checkpoint: bool,
@@ -87,25 +94,78 @@ pub fn settings(a: &Args, llp: &RuleBaseFile) -> EvolveSettings {
     }
 }
 
+/// The settings in a few words, for messages.
+fn describe(s: &EvolveSettings) -> String {
+    format!(
+        "{} G{} input {}, population {}, {} generations, crossover {}, mutation {}, seed {}",
+        s.speeds, s.goal, s.input, s.pop, s.gens, s.crossover, s.mutation, s.seed
+    )
+}
+
+/// Where a run starts: its checkpoint with `--resume`, else a fresh state. A checkpoint
+/// that would be overwritten is never replaced silently: one of these settings is
+/// replaced with a notice, any other (or one that cannot be read) only with `--force`.
+fn starting_state(a: &Args, ckpt: &Path, wanted: EvolveSettings) -> Result<EvolveState, String> {
+    let existing = ckpt
+        .symlink_metadata()
+        .is_ok()
+        .then(|| read_text(ckpt).and_then(|t| EvolveState::from_checkpoint(&t)));
+    let c = ckpt.display();
+    match existing {
+        None => {
+            if a.resume {
+                eprintln!("no checkpoint; starting fresh ({c} does not exist)");
+            }
+            EvolveState::new(wanted)
+        }
+        Some(Ok(st)) if a.resume => {
+            if st.settings != wanted {
+                return Err(format!(
+                    "{c} holds a run of other settings ({}), not {}; run with those settings to continue it, or without --resume and with --force to replace it",
+                    describe(&st.settings),
+                    describe(&wanted)
+                ));
+            }
+            Ok(st)
+        }
+        Some(Err(e)) if a.resume => Err(format!(
+            "{c} is not a valid checkpoint ({e}); run without --resume and with --force to start over"
+        )),
+        Some(Ok(st)) if st.settings == wanted => {
+            eprintln!(
+                "starting fresh: replacing {c}, an earlier run of these settings at generation {} (--resume continues it)",
+                st.generation()
+            );
+            EvolveState::new(wanted)
+        }
+        Some(_) if a.force => {
+            eprintln!("starting fresh: --force replaces {c}");
+            EvolveState::new(wanted)
+        }
+        Some(Ok(st)) => Err(format!(
+            "{c} holds a run of other settings ({}) at generation {}; --force replaces it",
+            describe(&st.settings),
+            st.generation()
+        )),
+        Some(Err(e)) => Err(format!(
+            "{c} exists but is not a valid checkpoint ({e}); --force replaces it"
+        )),
+    }
+}
+
+/// The front at `out` if it is the finished front of `wanted` (what `--resume` after the
+/// end of a run finds: the checkpoint is removed once the front is written).
+fn finished_front(out: &Path, wanted: &EvolveSettings) -> Option<FrontFile> {
+    let f = FrontFile::parse(&read_text(out).ok()?).ok()?;
+    (f.settings == *wanted && f.hypervolume.len() == wanted.gens as usize).then_some(f)
+}
+
 /// Run (or continue) one case; returns the final state.
 pub fn evolve(a: &Args, llp: &RuleBaseFile, pb: &ProgressBar) -> Result<EvolveState, String> {
     let ckpt = checkpoint_path(&a.out);
     let wanted = settings(a, llp);
     wanted.validate()?;
-    let mut st = if a.resume && ckpt.exists() {
-        let st = EvolveState::from_checkpoint(&read_text(&ckpt)?)
-            .map_err(|e| format!("{}: not a valid checkpoint ({e})", ckpt.display()))?;
-        if st.settings != wanted {
-            return Err(format!(
-                "{}: was made with other settings ({:?}); run without --resume to start over",
-                ckpt.display(),
-                st.settings
-            ));
-        }
-        st
-    } else {
-        EvolveState::new(wanted)?
-    };
+    let mut st = starting_state(a, &ckpt, wanted)?;
     let problem = st.problem(llp)?;
     let eval = Parallel(&problem);
     pb.set_length(a.gens as u64);
@@ -119,6 +179,9 @@ pub fn evolve(a: &Args, llp: &RuleBaseFile, pb: &ProgressBar) -> Result<EvolveSt
         let dt = t.elapsed().as_secs_f64();
         st.add_wall_s(dt);
         if !a.no_checkpoint {
+            // A checkpoint its own loader would refuse is never written.
+            st.validate()
+                .map_err(|e| format!("this run's state does not pass the checkpoint's checks, so it is not written: {e}"))?;
             write_atomic(&ckpt, st.to_checkpoint()?.as_bytes())?;
         }
         let front = st.nsga.population().front_objectives().len();
@@ -134,9 +197,42 @@ pub fn evolve(a: &Args, llp: &RuleBaseFile, pb: &ProgressBar) -> Result<EvolveSt
     Ok(st)
 }
 
+/// The front file of a finished run as text, checked by the front loader first: a run
+/// never writes a file its own loader refuses.
+pub fn front_text(st: &EvolveState) -> Result<String, String> {
+    let text = st.front_file().to_json();
+    FrontFile::parse(&text).map_err(|e| {
+        format!("this run's front does not pass the front loader, so it is not written: {e}")
+    })?;
+    Ok(text)
+}
+
 pub fn run(a: Args) -> Result<(), String> {
     crate::io::check_out_file(&a.out)?;
     let llp = load_llp(&a.policies, a.speeds)?;
+    let wanted = settings(&a, &llp);
+    wanted.validate()?;
+    let ckpt = checkpoint_path(&a.out);
+    for p in [&a.out, &ckpt] {
+        let n = remove_stale_temporaries(p);
+        if n > 0 {
+            eprintln!(
+                "removed {n} temporary file(s) of {} left by a killed run",
+                p.display()
+            );
+        }
+    }
+    if a.resume && ckpt.symlink_metadata().is_err() {
+        if let Some(f) = finished_front(&a.out, &wanted) {
+            eprintln!(
+                "{} already finished: it holds the front of these settings after {} generations ({} members); nothing to do",
+                a.out.display(),
+                f.hypervolume.len(),
+                f.members.len()
+            );
+            return Ok(());
+        }
+    }
     let pb = if a.quiet {
         ProgressBar::hidden()
     } else {
@@ -157,7 +253,7 @@ pub fn run(a: Args) -> Result<(), String> {
         return Ok(());
     }
     let f = st.front_file();
-    write_atomic(&a.out, f.to_json().as_bytes())?;
+    write_atomic(&a.out, front_text(&st)?.as_bytes())?;
     std::fs::remove_file(checkpoint_path(&a.out)).ok();
     eprintln!(
         "{} evaluations in {:.1} s; front of {} members, normalised hypervolume {:.4}; wrote {}",

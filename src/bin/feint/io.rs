@@ -37,6 +37,52 @@ pub fn write_atomic(path: &Path, contents: &[u8]) -> Result<(), String> {
     result
 }
 
+/// Remove the temporary files killed writers of `path` left beside it
+/// (`.NAME.PID.tmp`, see [`write_atomic`]) whose process is gone; returns how many. A
+/// writer that is still running keeps its file.
+pub fn remove_stale_temporaries(path: &Path) -> usize {
+    let (Some(dir), Some(name)) = (
+        path.parent().map(|p| {
+            if p.as_os_str().is_empty() {
+                Path::new(".")
+            } else {
+                p
+            }
+        }),
+        path.file_name(),
+    ) else {
+        return 0;
+    };
+    let prefix = format!(".{}.", name.to_string_lossy());
+    let Ok(entries) = std::fs::read_dir(dir) else {
+        return 0;
+    };
+    let proc_fs = Path::new("/proc/self").exists();
+    let mut removed = 0;
+    for e in entries.flatten() {
+        let file = e.file_name();
+        let file = file.to_string_lossy();
+        let Some(pid) = file
+            .strip_prefix(prefix.as_str())
+            .and_then(|rest| rest.strip_suffix(".tmp"))
+        else {
+            continue;
+        };
+        let Ok(pid) = pid.parse::<u32>() else {
+            continue;
+        };
+        let alive = pid == std::process::id()
+            || (proc_fs && Path::new("/proc").join(pid.to_string()).exists());
+        if !alive
+            && e.file_type().is_ok_and(|t| t.is_file())
+            && std::fs::remove_file(e.path()).is_ok()
+        {
+            removed += 1;
+        }
+    }
+    removed
+}
+
 /// Create `dir` and its missing parents, saying which part of the path is in the way when
 /// one is a file.
 fn create_folders(dir: &Path) -> Result<(), String> {

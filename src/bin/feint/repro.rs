@@ -127,13 +127,14 @@ pub fn run(a: Args) -> Result<(), String> {
                         policies: a.policies.clone(),
                         out: out.clone(),
                         resume: false,
+                        force: true,
                         no_checkpoint: true,
                         stop_after: None,
                         quiet: true,
                     };
                     let st = evolve(&ea, f, &pb)?;
                     let ff = st.front_file();
-                    write_atomic(&out, ff.to_json().as_bytes())?;
+                    write_atomic(&out, crate::evolve::front_text(&st)?.as_bytes())?;
                     std::fs::remove_file(crate::evolve::checkpoint_path(&out)).ok();
                     eprintln!(
                         "{} G{goal} input {input}: HV {:.4}, {} members, {:.1} s",

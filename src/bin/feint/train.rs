@@ -6,6 +6,7 @@ use std::time::Instant;
 use indicatif::{ProgressBar, ProgressStyle};
 
 use feint::game::{Outcome, RewardWeights, Speeds};
+use feint::learn::file::RuleBaseFile;
 use feint::learn::{FaclConfig, Trainer};
 
 use crate::io::write_atomic;
@@ -40,6 +41,16 @@ pub fn config(epochs: u32, wi: f64, wd: f64) -> FaclConfig {
         weights: RewardWeights { wi, wd },
         ..FaclConfig::paper()
     }
+}
+
+/// A rule-base file as text, checked by its loader first: a run never writes a file its
+/// own loader refuses.
+pub fn llp_text(f: &RuleBaseFile) -> Result<String, String> {
+    let text = f.to_json();
+    RuleBaseFile::parse(&text).map_err(|e| {
+        format!("the trained rule base does not pass its loader, so it is not written: {e}")
+    })?;
+    Ok(text)
 }
 
 pub fn run(a: Args) -> Result<(), String> {
@@ -81,7 +92,7 @@ pub fn run(a: Args) -> Result<(), String> {
     }
     pb.finish();
     let wall = t0.elapsed().as_secs_f64();
-    write_atomic(&a.out, t.to_file().to_json().as_bytes())?;
+    write_atomic(&a.out, llp_text(&t.to_file())?.as_bytes())?;
     eprintln!(
         "trained {} epochs ({} steps) in {:.2} s ({:.0} steps/s); wrote {}",
         t.epoch,

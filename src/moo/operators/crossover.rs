@@ -12,6 +12,7 @@ use rand::Rng as _;
 /// the two children with probability `swap_prob` (0.5 is the classic operator). Works for
 /// every gene type.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct UniformCrossover {
     /// Probability that a mating recombines at all (otherwise the children are copies).
     pub prob: f64,
@@ -64,6 +65,7 @@ impl UniformCrossover {
 /// - K. Deb, R. B. Agrawal, "Simulated binary crossover for continuous search space",
 ///   Complex Systems 9, 1995.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct Sbx {
     /// Probability that a mating recombines at all.
     pub prob: f64,

@@ -39,6 +39,7 @@ fn for_each_picked(rng: &mut Rng, n: usize, p: f64, mut f: impl FnMut(&mut Rng, 
 /// and put back at another position; the genes between shift by one. The multiset of
 /// genes is unchanged, so bounds that are the same for every variable stay satisfied.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct InsertionMutation {
     /// Probability that a child is mutated.
     pub prob: f64,
@@ -73,6 +74,7 @@ impl InsertionMutation {
 /// Random resetting: with probability `prob` per child, each gene is redrawn uniformly
 /// within its bounds with probability `var_prob` (`None`: `1 / n_var`).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct RandomResetting {
     /// Probability that a child is mutated.
     pub prob: f64,
@@ -111,6 +113,7 @@ impl RandomResetting {
 /// - K. Deb, M. Goyal, "A combined genetic adaptive search (GeneAS) for engineering
 ///   design", Computer Science and Informatics 26(4), 1996.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct PolynomialMutation {
     /// Probability that a child is mutated (1 in NSGA-II).
     pub prob: f64,
