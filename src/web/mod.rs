@@ -22,7 +22,7 @@ use std::sync::Once;
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
-use crate::belief::{Belief, DistanceDecrease};
+use crate::belief::{Belief, Defender, DistanceDecrease, Scene};
 use crate::deception::{Case, DeceptionGame};
 use crate::game::{
     Game, Goal, Speeds, Start, CAPTURE_RADIUS, DT, FIELD, GOAL_RADIUS, MAX_STEER, MAX_STEPS,
@@ -71,7 +71,10 @@ enum Driver {
     },
     /// Trained LLPs through the core's step-wise deception game, so that a game here is
     /// the native `feint play` game bit for bit.
-    Trained { case: Box<Case>, dg: DeceptionGame },
+    Trained {
+        case: Box<Case>,
+        dg: Box<DeceptionGame>,
+    },
 }
 
 /// What the page says about the policies in use (`#policy-note`).
@@ -143,9 +146,13 @@ impl WebGame {
                 believed,
             } => {
                 game.reset(&self.start, self.start.true_goal, 0);
-                *believed = belief.reset(&game.invader.pos, &game.goals);
+                *believed = belief.reset(&Scene::new(
+                    game.invader.pos,
+                    game.defender.pos,
+                    &game.goals,
+                ));
             }
-            Driver::Trained { case, dg } => *dg = DeceptionGame::new(case),
+            Driver::Trained { case, dg } => **dg = DeceptionGame::new(case),
         }
     }
 
@@ -234,9 +241,10 @@ impl WebGame {
             true_goal: self.start.true_goal,
             invader_llp,
             defender_llp,
+            defender: Defender::default(),
         });
         self.driver = Driver::Trained {
-            dg: DeceptionGame::new(&case),
+            dg: Box::new(DeceptionGame::new(&case)),
             case,
         };
         let source = format!(
@@ -283,7 +291,11 @@ impl WebGame {
                 let ui = GreedyInvader.steer(&obs.invader);
                 let ud = GreedyDefender { toward_goal: false }.steer(&obs.defender);
                 if game.advance(ui, ud).is_none() {
-                    *believed = belief.update(&game.invader.pos, &game.goals);
+                    *believed = belief.update(&Scene::new(
+                        game.invader.pos,
+                        game.defender.pos,
+                        &game.goals,
+                    ));
                 }
             }
             Driver::Trained { case, dg } => {
@@ -333,6 +345,9 @@ struct FieldDto {
     row: [&'static str; play::ROW_LEN],
     /// Genes per HLP chromosome (its rule count): the rows the evolve workers slice.
     genes: usize,
+    /// Triangles per input of an LLP and of the HLP (their rule grids are K^4).
+    llp_k: u32,
+    hlp_k: u32,
     /// The test goals, `[[x, y], ...]`.
     goals: Vec<[f64; 2]>,
     speed_scenarios: Vec<SpeedsDto>,
@@ -356,6 +371,8 @@ pub fn field_info() -> Result<JsValue, JsError> {
         frame_len: FRAME_LEN,
         row: play::ROW_COLUMNS,
         genes: crate::deception::HLP_RULES,
+        llp_k: crate::policy::LLP_K,
+        hlp_k: crate::deception::HLP_K,
         goals: crate::game::TEST_GOALS
             .iter()
             .map(|&(x, y)| [x, y])

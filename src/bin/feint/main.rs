@@ -7,12 +7,14 @@ use clap::{CommandFactory, FromArgMatches, Parser, Subcommand};
 
 mod bench;
 mod capture;
+mod deceivability;
 mod evolve;
 mod io;
 mod moo_bench;
 mod play;
 mod policies;
 mod repro;
+mod study;
 mod train;
 
 #[derive(Parser)]
@@ -48,6 +50,8 @@ enum Command {
     Repro(repro::Args),
     /// NSGA-II on a standard test problem (ZDT1-3, DTLZ2): hypervolume of the final front.
     MooBench(moo_bench::Args),
+    /// Studies: `deceivability` and `calibrate` (LLP settings), `transfer` (other defenders).
+    Study(study::Args),
 }
 
 /// The command line with every option that takes a value accepting a negative number
@@ -88,6 +92,7 @@ fn main() {
         Command::Explain(a) => play::explain_cmd(a),
         Command::Repro(a) => repro::run(a),
         Command::MooBench(a) => moo_bench::run(a),
+        Command::Study(a) => study::run(a),
     };
     if let Err(e) = result {
         eprintln!("feint: {e}");

@@ -5,18 +5,21 @@ use std::time::Instant;
 
 use indicatif::ProgressBar;
 
+use feint::belief::Defender;
 use feint::deception::front::{FrontFile, Member};
 use feint::deception::settings::Preset;
 use feint::deception::{play, Case, InputSet, InvaderHlp, PENALTY};
 use feint::experiment::capture::{capture_cases, CaptureCase, CAPTURE_TOLERANCE};
+use feint::experiment::deceivability::{self, Story, StudyFile};
 use feint::experiment::llp::play_single_goal;
+use feint::experiment::narrated;
 use feint::experiment::report;
 use feint::experiment::select::select_members;
 use feint::game::{Goal, Outcome, Speeds};
 
 use crate::evolve::{evolve, Args as EvolveArgs};
 use crate::io::write_atomic;
-use crate::policies::{front_path, load_front, load_llp, DEFAULT_POLICIES};
+use crate::policies::{front_path_for, load_front_for, load_llp, DEFAULT_POLICIES};
 
 #[derive(clap::Args)]
 pub struct Args {
@@ -41,7 +44,61 @@ pub struct Args {
     gens: Option<u32>,
     #[arg(long, default_value_t = 1)]
     seed: u64,
+    /// The deceivability study to report on (`feint study deceivability`); its section
+    /// says how to make it when the file is missing. Calibration files
+    /// (`feint study calibrate`) beside it are reported too.
+    #[arg(long, default_value = DEFAULT_STUDY)]
+    study: PathBuf,
+    /// The defender every game is played against and every front evolved against,
+    /// NAME[:k=v,...]; its fronts are <policies>/fronts/<defender>/ with
+    /// --use-shipped-fronts, and are written to <out>/fronts/<defender>/.
+    #[arg(long, value_parser = Defender::parse, default_value = "distance-decrease")]
+    defender: Defender,
 }
+
+/// The transfer matrix of the shipped fronts (`feint study transfer`), with the budget of
+/// the runs against each defender, read from their files.
+fn transfer_section(
+    md: &mut String,
+    policies: &std::path::Path,
+    figs: &std::path::Path,
+) -> Result<(), String> {
+    let defenders = Defender::all_default();
+    let cells = crate::study::transfer_matrix(policies, &defenders)?;
+    md.push_str(
+        "\n## Transfer: deception evolved against one defender, played against another\n\n",
+    );
+    md.push_str("Rows: the defender the invader's fronts were evolved against; columns: the defender they play (docs/MODEL.md, Defenders). Each cell: the cases, of the 18 with equal and superior-invader speeds (3 goals x 3 input sets), in which some front member invades, and the mean normalised hypervolume of the replayed fronts. `feint study transfer` prints it.\n\n");
+    md.push_str(&feint::experiment::transfer::matrix_md(&defenders, &cells));
+    write_atomic(
+        &figs.join("transfer-matrix.svg"),
+        feint::experiment::transfer::heatmap_svg(&defenders, &cells).as_bytes(),
+    )?;
+    md.push_str("\nBudgets of the fronts (and the wall time of their 18 evolve runs, summed):");
+    for d in defenders {
+        let mut wall_s = 0.0;
+        let mut budget = (0, 0);
+        for s in feint::experiment::transfer::TRANSFER_SPEEDS {
+            for goal in 1..=3u8 {
+                for input in 1..=3u8 {
+                    let f = load_front_for(policies, d, s, goal, input)?;
+                    wall_s += f.wall_s;
+                    budget = (f.settings.pop, f.settings.gens);
+                }
+            }
+        }
+        md.push_str(&format!(
+            " `{d}` population {}, {} generations ({wall_s:.0} s);",
+            budget.0, budget.1
+        ));
+    }
+    md.pop();
+    md.push_str(".\n\n![Transfer matrix](figures/transfer-matrix.svg)\n");
+    Ok(())
+}
+
+/// Where the shipped study lives, beside the report.
+const DEFAULT_STUDY: &str = "docs/repro/deceivability.json";
 
 fn idx(s: Speeds) -> usize {
     Speeds::ALL.iter().position(|&x| x == s).unwrap_or(0)
@@ -90,7 +147,7 @@ pub fn run(a: Args) -> Result<(), String> {
     for f in &llps {
         let games: Vec<_> = (1..=3u8)
             .map(|g| {
-                let c = Case::from_rule_base(f, Goal::try_from(g)?);
+                let c = Case::from_rule_base(f, Goal::try_from(g)?).with_defender(a.defender);
                 Ok::<_, String>((g, play(&c, &InvaderHlp::NonDeceptive, true)))
             })
             .collect::<Result<_, _>>()?;
@@ -112,9 +169,9 @@ pub fn run(a: Args) -> Result<(), String> {
             let mut per_input = Vec::new();
             for input in 1..=3u8 {
                 let front = if a.use_shipped_fronts {
-                    load_front(&a.policies, f.speeds, goal, input)?
+                    load_front_for(&a.policies, a.defender, f.speeds, goal, input)?
                 } else {
-                    let out = front_path(&a.out, f.speeds, goal, input);
+                    let out = front_path_for(&a.out, a.defender, f.speeds, goal, input);
                     let ea = EvolveArgs {
                         speeds: f.speeds,
                         goal: Goal::try_from(goal)?,
@@ -131,6 +188,7 @@ pub fn run(a: Args) -> Result<(), String> {
                         no_checkpoint: true,
                         stop_after: None,
                         quiet: true,
+                        defender: a.defender,
                     };
                     let st = evolve(&ea, f, &pb)?;
                     let ff = st.front_file();
@@ -186,7 +244,11 @@ pub fn run(a: Args) -> Result<(), String> {
                 games.push((
                     goal,
                     k,
-                    play(&Case::from_rule_base(f, Goal::try_from(goal)?), &hlp, true),
+                    play(
+                        &Case::from_rule_base(f, Goal::try_from(goal)?).with_defender(a.defender),
+                        &hlp,
+                        true,
+                    ),
                 ));
             }
             let refs: Vec<(u8, &_)> = games.iter().map(|(g, _, r)| (*g, r)).collect();
@@ -225,6 +287,12 @@ pub fn run(a: Args) -> Result<(), String> {
         wall_s,
         a.policies.display()
     ));
+    if !a.defender.is_distance_decrease() {
+        md.push_str(&format!(
+            "Defender: `{}` (docs/MODEL.md, Defenders); fronts evolved and games played against it.\n\n",
+            a.defender
+        ));
+    }
     md.push_str("## Fig. 4: capture test of the LLPs\n\n![Fig. 4](figures/fig4-capture-test.svg)\n\n| scenario | goal | outcome | capture point | optimal | error |\n|---|---|---|---|---|---|\n");
     for c in &capture {
         let pt =
@@ -272,7 +340,7 @@ pub fn run(a: Args) -> Result<(), String> {
         ));
     }
     md.push_str("\n## Table 3: selected members (f1 = goal changes, f2 = 1/terminal distance)\n\n");
-    md.push_str("Selection rule (`experiment::select`): m* = the largest of the three fronts' smallest m; each front gives its member with the smallest f2 among m ≤ m*.\n\n");
+    md.push_str("Selection rule (`experiment::select`, a knee rule): each front's knee is its invading member farthest from the line through its two extremes, objectives scaled to [0, 1] over the front (fewest changes with one or two invaders); then the knee m that the most of the three fronts have a member at (then the one closest to the knees, then the smaller) is taken on every front that has it, the others keep their knee.\n\n");
     md.push_str(&report::table3_md(&sel));
     md.push_str("\n## Figs 8–13: the selected deceptive members\n\n| scenario | input | G1 | G2 | G3 |\n|---|---|---|---|---|\n");
     let mut invasions = 0;
@@ -299,6 +367,47 @@ pub fn run(a: Args) -> Result<(), String> {
             "\n![{s} input {input}](figures/fig8-13-deceptive-{}-input{input}.svg)\n",
             s.name()
         ));
+    }
+    md.push_str("\n## Figs 8–13: the paper's narrated games and ours\n\n");
+    md.push_str("The paper tells one game of each deception figure in words. Beside it, the shipped member of the same case whose game tells the same story: the same sequence of pretended goals, ending within 15 % of the paper's end time (at least 85 % of its last narrated time where it states no end); where no member does, the closest one (fewest edits to the goal sequence, then the closest end). Times in seconds; the belief is the defender's (eq. 13).\n\n");
+    let papers = narrated::paper_stories();
+    let mut ours = Vec::new();
+    for p in &papers {
+        let si = idx(p.speeds);
+        let front = &fronts[si][(p.goal - 1) as usize][(p.input - 1) as usize];
+        let case = Case::from_rule_base(&llps[si], Goal::try_from(p.goal)?);
+        let mut games = Vec::new();
+        for k in 0..front.members.len() {
+            let hlp = InvaderHlp::fuzzy(InputSet::from_number(p.input)?, front.genes(k)?)?;
+            let r = play(&case, &hlp, true);
+            games.push(Story::of(&r.trajectory, r.outcome));
+        }
+        ours.push(games);
+    }
+    md.push_str(&narrated::table_md(&papers, &ours));
+
+    md.push_str("\n## How deceivable is the defender\n\n");
+    if a.study.exists() {
+        let text = std::fs::read_to_string(&a.study)
+            .map_err(|e| format!("cannot read {}: {e}", a.study.display()))?;
+        let study = StudyFile::parse(&text).map_err(|e| format!("{}: {e}", a.study.display()))?;
+        write_atomic(
+            &figs.join("deceivability.svg"),
+            deceivability::figure(&study).as_bytes(),
+        )?;
+        md.push_str(&deceivability::study_md(
+            &study,
+            "figures/deceivability.svg",
+        ));
+        md.push_str(&calibration_md(&a.study)?);
+    } else {
+        md.push_str(&format!(
+            "No study file at `{}`: `feint study deceivability --speeds equal,superior-invader --out docs/repro` makes it.\n",
+            a.study.display()
+        ));
+    }
+    if a.use_shipped_fronts && a.defender.is_distance_decrease() {
+        transfer_section(&mut md, &a.policies, &figs)?;
     }
     write_atomic(&a.out.join("REPORT.md"), md.as_bytes())?;
 
@@ -333,4 +442,65 @@ pub fn run(a: Args) -> Result<(), String> {
         t0.elapsed().as_secs_f64()
     );
     Ok(())
+}
+
+/// The calibration files (`feint study calibrate`) beside the study, as the report's
+/// paragraph on the paper-calibrated LLPs.
+fn calibration_md(study: &std::path::Path) -> Result<String, String> {
+    let dir = study.parent().unwrap_or(std::path::Path::new("."));
+    let mut s = String::new();
+    for sp in [Speeds::Equal, Speeds::SuperiorInvader] {
+        let p = dir.join(format!("calibration-{}.json", sp.name()));
+        if !p.exists() {
+            continue;
+        }
+        let text =
+            std::fs::read_to_string(&p).map_err(|e| format!("cannot read {}: {e}", p.display()))?;
+        let v: serde_json::Value = serde_json::from_str(&text)
+            .map_err(|e| format!("{}: not a calibration file ({e})", p.display()))?;
+        let shipped = v["shipped"]["shortfall"].as_f64().unwrap_or(f64::NAN);
+        let cands = v["candidates"].as_array().cloned().unwrap_or_default();
+        let best = cands.iter().min_by(|a, b| {
+            a["shortfall"]
+                .as_f64()
+                .unwrap_or(f64::INFINITY)
+                .total_cmp(&b["shortfall"].as_f64().unwrap_or(f64::INFINITY))
+        });
+        s.push_str(&format!(
+            "\n**Paper-calibrated LLPs, {sp}** (`feint study calibrate`): of {} passing settings, the {} with the least study shortfall were re-evolved in all 9 cases at population {} × {} generations. Total Table 2 shortfall: shipped LLPs {shipped:.3}",
+            v["passing_settings"], v["re_evolved"], v["budget"]["pop"], v["budget"]["gens"]
+        ));
+        if let Some(b) = best {
+            let bs = b["shortfall"].as_f64().unwrap_or(f64::INFINITY);
+            s.push_str(&format!(
+                "; best calibrated W_I {:.2}, W_D {:.2}, seed {}: {bs:.3} (G1–G3 × inputs 1–3: {}). {}\n",
+                b["wi"].as_f64().unwrap_or(0.0),
+                b["wd"].as_f64().unwrap_or(0.0),
+                b["seed"],
+                b["hypervolume"]
+                    .as_array()
+                    .map(|rows| rows
+                        .iter()
+                        .map(|r| r
+                            .as_array()
+                            .map(|c| c
+                                .iter()
+                                .map(|x| format!("{:.3}", x.as_f64().unwrap_or(0.0)))
+                                .collect::<Vec<_>>()
+                                .join(", "))
+                            .unwrap_or_default())
+                        .collect::<Vec<_>>()
+                        .join("; "))
+                    .unwrap_or_default(),
+                if bs < shipped {
+                    "It is closer to the paper than the shipped LLPs."
+                } else {
+                    "The shipped LLPs are at least as close, so they stay."
+                }
+            ));
+        } else {
+            s.push_str(".\n");
+        }
+    }
+    Ok(s)
 }
