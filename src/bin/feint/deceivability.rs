@@ -487,6 +487,7 @@ pub fn calibrate(a: CalibrateArgs) -> Result<(), String> {
                     policies: dir.clone(),
                     out: out.clone(),
                     resume: false,
+                    force: true,
                     no_checkpoint: true,
                     stop_after: None,
                     quiet: true,
