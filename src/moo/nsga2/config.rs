@@ -20,6 +20,7 @@ pub const MAX_EVALUATIONS: u128 = 1 << 53;
 
 /// The settings of a run.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct Nsga2Config {
     /// Population size (mu).
     pub population: usize,

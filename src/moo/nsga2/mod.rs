@@ -48,6 +48,7 @@ use survival::Survival;
 /// The serialisable state of a run.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(bound = "G: Gene")]
+#[serde(deny_unknown_fields)]
 struct State<G> {
     config: Nsga2Config,
     space: Space<G>,
