@@ -16,6 +16,8 @@ pub mod train;
 // The watch and play panel (www/play/).
 pub mod play;
 mod rules;
+// The saved evolve run's record, checked before the page uses it (www/evolve/saved.js).
+mod saved;
 
 use std::sync::Once;
 

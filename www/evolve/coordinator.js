@@ -15,8 +15,8 @@
 //   {type: 'status', status: 'running' | 'paused' | 'stopped', evaluations}
 //   {type: 'checkpoint', text, generation, gens, settings, ms}
 //   {type: 'done', json, wallS, generation, evaluations}
-//   {type: 'exported', json} {type: 'imported', front, restored} {type: 'import-error', message}
-//   {type: 'error', message}
+//   {type: 'exported', json} {type: 'imported', front, restored} {type: 'import-error', message, restored}
+//   {type: 'error', message, user, saved} (saved: the saved run could not be resumed)
 
 import init, { WebEvolve, checkFront, fieldInfo } from '../pkg/feint_lab.js';
 import { Pool } from './pool.js';
@@ -165,7 +165,8 @@ const handlers = {
     try {
       ev = WebEvolve.fromCheckpoint(m.checkpoint, m.llp);
     } catch (e) {
-      post({ type: 'error', message: `Cannot resume the saved run: ${errorMessage(e)}`, user: true });
+      // The saved run is damaged (the core held it to its settings): the page discards it.
+      post({ type: 'error', message: errorMessage(e), user: true, saved: true });
       return;
     }
     begin(ev, m.llp, m.workers, true);
@@ -209,7 +210,7 @@ const handlers = {
       lastFront = front.json;
       post({ type: 'imported', front, restored: !!m.restored });
     } catch (e) {
-      post({ type: 'import-error', message: errorMessage(e) });
+      post({ type: 'import-error', message: errorMessage(e), restored: !!m.restored });
     }
   },
 };

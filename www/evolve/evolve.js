@@ -29,7 +29,7 @@
 import { drawFront, drawLines, hit, grouped } from './charts.js';
 import { PALETTE } from '../lib/palette.js';
 import { startTrainPanel } from './train.js';
-import { runRules } from '../pkg/feint.js';
+import { runRules, checkSavedMeta } from '../pkg/feint.js';
 import { $, errorText, showError as say, reportError } from '../lib/dom.js';
 import { shippedLlp } from '../lib/assets.js';
 import { loadCore, fillScenarioSelects } from '../lib/core.js';
@@ -166,11 +166,11 @@ function start() {
       el.progress.max = view.settings.gens;
       el.progress.value = view.generation;
       el.stats.textContent =
-        status === 'running' || status === 'paused'
+        (status === 'running' || status === 'paused'
           ? `${grouped(view.evalsPerS)} games/s on ${view.workers} workers · ${view.wallS.toFixed(1)} s of evaluation`
           : view.wallS
             ? `${view.wallS.toFixed(1)} s of evaluation`
-            : '';
+            : '') + (saveBroken ? ' · this run is not saved: the browser’s storage refused it' : '');
       setData('generation', view.generation);
       setData('gens', view.settings.gens);
       setData('evaluations', view.evaluations);
@@ -229,24 +229,52 @@ function start() {
 
   // --- the saved run -----------------------------------------------------------------
 
+  // The saved run's record, checked by the core (checkSavedMeta, src/web/saved.rs), or
+  // null when there is none. A damaged or incomplete saved run is discarded with a
+  // notice, so the panel starts whatever localStorage holds.
   function readMeta() {
     const ls = storage();
     if (!ls) return null;
+    let text = null;
+    let parts = 0;
     try {
-      const meta = JSON.parse(ls.getItem(KEYS.meta) || 'null');
-      if (meta && meta.v === 1 && ls.getItem(KEYS.checkpoint) !== null && ls.getItem(KEYS.llp) !== null) return meta;
+      text = ls.getItem(KEYS.meta);
+      parts = [KEYS.meta, KEYS.checkpoint, KEYS.llp].filter((k) => ls.getItem(k) !== null).length;
     } catch {
-      /* a damaged entry is no saved run */
+      return null; // storage that cannot be read holds no saved run
     }
-    return null;
+    if (parts === 0) return null;
+    try {
+      if (parts < 3) throw new Error('part of it is missing');
+      return checkSavedMeta(text);
+    } catch (e) {
+      discardSaved(e);
+      return null;
+    }
+  }
+
+  function discardSaved(e, key) {
+    if (key) {
+      try {
+        storage().removeItem(key);
+      } catch {
+        /* nothing more to do */
+      }
+    } else forgetSaved();
+    setData('savedDiscarded', errorText(e));
+    showError(`A saved run could not be read and was discarded: ${errorText(e)}`);
   }
 
   function forgetSaved() {
     const ls = storage();
     if (!ls) return;
-    ls.removeItem(KEYS.checkpoint);
-    ls.removeItem(KEYS.llp);
-    ls.removeItem(KEYS.meta);
+    try {
+      ls.removeItem(KEYS.checkpoint);
+      ls.removeItem(KEYS.llp);
+      ls.removeItem(KEYS.meta);
+    } catch {
+      /* storage that refuses even this holds nothing we can use */
+    }
     delete data.savedGeneration;
   }
 
@@ -264,6 +292,7 @@ function start() {
       setData('savedGeneration', m.generation);
     } catch (e) {
       saveBroken = true;
+      setData('saveRefused', errorText(e));
       forgetSaved();
       el.stats.textContent = `This run is not saved: the browser's storage refused it (${errorText(e)}).`;
     }
@@ -396,10 +425,14 @@ function start() {
         break;
       }
       case 'import-error':
-        showError(`Import failed: ${m.message}`);
+        if (m.restored) discardSaved(m.message, KEYS.front);
+        else showError(`Import failed: ${m.message}`);
         break;
       case 'error':
-        if (m.user) {
+        if (m.saved) {
+          discardSaved(m.message);
+          setStatus(view ? 'stopped' : 'idle');
+        } else if (m.user) {
           showError(m.message);
           setStatus(view ? 'stopped' : 'idle');
         } else fatal(m.message);

@@ -645,8 +645,15 @@ function start(info) {
 
   // --- URL state (src/viewstate.rs parses and writes it) ---------------------------------
 
+  // A link with thousands of bad keys gets the first few notices and a count, not a
+  // paragraph each.
+  const MAX_NOTICES = 5;
+
   function notify(lines) {
-    if (lines.length) say(el.notice, lines);
+    if (!lines.length) return;
+    const shown = lines.slice(0, MAX_NOTICES);
+    if (lines.length > MAX_NOTICES) shown.push(`… and ${lines.length - MAX_NOTICES} more problems with the link.`);
+    say(el.notice, shown);
   }
 
   function viewState() {
@@ -940,6 +947,22 @@ function start(info) {
   } catch (e) {
     showError(`Could not read the link: ${msg(e)}`);
   }
+  // An edited link (or back and forward) is a new view state. writeHash uses
+  // replaceState, which fires no hashchange, so this only hears the user.
+  window.addEventListener('hashchange', () => {
+    if (!location.hash || location.hash === '#' || location.hash === data.hash) return;
+    endTour();
+    custom = null;
+    say(el.notice, []);
+    try {
+      readHash();
+    } catch (e) {
+      showError(`Could not read the link: ${msg(e)}`);
+    }
+    data.hashChanges = String(Number(data.hashChanges || 0) + 1);
+    updateHelp();
+    restart();
+  });
   markViewApplied();
   if ((!location.hash || location.hash === '#') && !tourDone()) startTour();
   updateHelp();

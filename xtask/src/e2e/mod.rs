@@ -27,6 +27,7 @@ macro_rules! tests {
 mod embed_tests;
 mod evolve_tests;
 mod play_tests;
+mod reliability_tests;
 mod tests;
 
 use std::cell::RefCell;
@@ -53,6 +54,7 @@ pub fn all_tests() -> impl Iterator<Item = &'static Test> {
         .chain(evolve_tests::TESTS)
         .chain(play_tests::TESTS)
         .chain(embed_tests::TESTS)
+        .chain(reliability_tests::TESTS)
 }
 
 /// The URL prefix the page is served under in the tests: not `/`, so any absolute path
