@@ -8,6 +8,7 @@ use serde::{Deserialize, Serialize};
 use wasm_bindgen::prelude::*;
 
 use super::{install_panic_hook, js_error, to_js};
+use crate::belief::Defender;
 use crate::deception::settings::EvolveSettings;
 use crate::game::{Goal, Speeds};
 
@@ -25,6 +26,9 @@ struct PageSettings {
     mutation: f64,
     seed: String,
     llp: String,
+    /// Absent for the paper's defender, as in the settings themselves.
+    #[serde(default, skip_serializing_if = "Defender::is_distance_decrease")]
+    defender: Defender,
 }
 
 /// `feint.evolve.v1.meta`: what the resume offer says about the saved run.
@@ -63,6 +67,7 @@ fn check(text: &str) -> Result<SavedMeta, String> {
         mutation: s.mutation,
         seed,
         llp: s.llp.clone(),
+        defender: s.defender,
     };
     settings.validate().map_err(|e| format!("saved run: {e}"))?;
     if m.gens != s.gens || m.generation > m.gens {

@@ -116,8 +116,8 @@ async fn saved_run_damage_is_discarded(h: &Harness) -> Result<()> {
     h.set_viewport(1440, 1000).await?;
     // A real saved run to damage: a tiny run paused part-way.
     load_with(h, &[]).await?;
-    start_tiny(h, 40).await?;
-    h.wait_for(&format!("Number({EVOLVE}.savedGeneration) >= 2"), RUN)
+    start_tiny(h, 400).await?;
+    h.wait_for(&format!("Number({EVOLVE}.savedGeneration) >= 1"), RUN)
         .await?;
     h.click("#ev-pause").await?;
     h.wait_for(&format!("{EVOLVE}.status === 'paused'"), LOAD)
