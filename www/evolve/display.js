@@ -16,7 +16,7 @@ function memberLabel(m, k) {
   return m.f1 >= 1000 ? `#${k + 1}: no invasion (penalty)` : `#${k + 1}: m = ${m.f1}, 1/d = ${m.f2.toFixed(4)} (d = ${(1 / m.f2).toFixed(2)})`;
 }
 
-export function createDisplay(el, data, ui) {
+export function createDisplay(el, data, ui, unsaved = () => false) {
   let hits = [];
   let chartFrames = 0;
 
@@ -53,11 +53,11 @@ export function createDisplay(el, data, ui) {
     el.progress.max = view.settings.gens;
     el.progress.value = view.generation;
     el.stats.textContent =
-      ui.status === 'running' || ui.status === 'paused'
+      (ui.status === 'running' || ui.status === 'paused'
         ? `${grouped(view.evalsPerS)} games/s on ${view.workers} workers · ${view.wallS.toFixed(1)} s of evaluation`
         : view.wallS
           ? `${view.wallS.toFixed(1)} s of evaluation`
-          : '';
+          : '') + (unsaved() ? ' · this run is not saved: the browser’s storage refused it' : '');
     Object.assign(data, {
       generation: String(view.generation),
       gens: String(view.settings.gens),

@@ -30,7 +30,7 @@ import { hit } from './charts.js';
 import { startTrainPanel } from './train.js';
 import { createDisplay, caseLabel } from './display.js';
 import { formRules, readForm, fillForm, fillPaper, createLlpChoice } from './form.js';
-import { createSaved } from './saved.js';
+import { createSaved, KEYS } from './saved.js';
 import './bench.js';
 import { $, errorText, showError as say, reportError, download } from '../lib/dom.js';
 import { loadCore, fillScenarioSelects } from '../lib/core.js';
@@ -61,8 +61,8 @@ function start() {
   let watchCount = 0;
 
   const showError = (text) => say(el.error, text);
-  const display = createDisplay(el, data, ui);
-  const saved = createSaved(el, data);
+  const saved = createSaved(el, data, showError);
+  const display = createDisplay(el, data, ui, saved.isBroken);
   // The paper's preset and the bounds of a run, from the core (runRules, src/web/rules.rs).
   const rules = formRules(el);
   // A trained rule base (train.js, or any other mode) becomes the run's LLP option.
@@ -207,10 +207,14 @@ function start() {
         break;
       }
       case 'import-error':
-        showError(`Import failed: ${m.message}`);
+        if (m.restored) saved.discard(m.message, KEYS.front);
+        else showError(`Import failed: ${m.message}`);
         break;
       case 'error':
-        if (m.user) {
+        if (m.saved) {
+          saved.discard(m.message);
+          setStatus(ui.view ? 'stopped' : 'idle');
+        } else if (m.user) {
           showError(m.message);
           setStatus(ui.view ? 'stopped' : 'idle');
         } else fatal(m.message);

@@ -4,6 +4,7 @@
 // last finished run's front (shown again on the next visit).
 
 import { errorText } from '../lib/dom.js';
+import { checkSavedMeta } from '../pkg/feint.js';
 import { caseLabel } from './display.js';
 
 export const KEYS = {
@@ -21,29 +22,62 @@ function storage() {
   }
 }
 
-/** `el` holds the panel's offer and stats elements; `data` is the panel's dataset. */
-export function createSaved(el, data) {
+/**
+ * `el` holds the panel's offer and stats elements; `data` is the panel's dataset;
+ * `notice(text)` shows a sentence in the panel's error box.
+ */
+export function createSaved(el, data, notice) {
   let broken = false; // the storage refused a checkpoint: this run is not saved
 
-  /** The saved run's meta record, or null when there is no complete saved run. */
+  /**
+   * The saved run's meta record, checked by the core (checkSavedMeta, src/web/saved.rs),
+   * or null when there is none. A damaged or incomplete saved run is discarded with a
+   * notice, so the panel starts whatever localStorage holds.
+   */
   function meta() {
     const ls = storage();
     if (!ls) return null;
+    let text = null;
+    let parts = 0;
     try {
-      const m = JSON.parse(ls.getItem(KEYS.meta) || 'null');
-      if (m && m.v === 1 && ls.getItem(KEYS.checkpoint) !== null && ls.getItem(KEYS.llp) !== null) return m;
+      text = ls.getItem(KEYS.meta);
+      parts = [KEYS.meta, KEYS.checkpoint, KEYS.llp].filter((k) => ls.getItem(k) !== null).length;
     } catch {
-      /* a damaged entry is no saved run */
+      return null; // storage that cannot be read holds no saved run
     }
-    return null;
+    if (parts === 0) return null;
+    try {
+      if (parts < 3) throw new Error('part of it is missing');
+      return checkSavedMeta(text);
+    } catch (e) {
+      discard(e);
+      return null;
+    }
+  }
+
+  /** Drop a damaged saved run (or only `key`), saying so. */
+  function discard(e, key) {
+    if (key) {
+      try {
+        storage().removeItem(key);
+      } catch {
+        /* nothing more to do */
+      }
+    } else forget();
+    data.savedDiscarded = errorText(e);
+    notice(`A saved run could not be read and was discarded: ${errorText(e)}`);
   }
 
   function forget() {
     const ls = storage();
     if (!ls) return;
-    ls.removeItem(KEYS.checkpoint);
-    ls.removeItem(KEYS.llp);
-    ls.removeItem(KEYS.meta);
+    try {
+      ls.removeItem(KEYS.checkpoint);
+      ls.removeItem(KEYS.llp);
+      ls.removeItem(KEYS.meta);
+    } catch {
+      /* storage that refuses even this holds nothing we can use */
+    }
     delete data.savedGeneration;
   }
 
@@ -67,6 +101,7 @@ export function createSaved(el, data) {
       data.savedGeneration = String(m.generation);
     } catch (e) {
       broken = true;
+      data.saveRefused = errorText(e);
       forget();
       el.stats.textContent = `This run is not saved: the browser's storage refused it (${errorText(e)}).`;
     }
@@ -102,5 +137,8 @@ export function createSaved(el, data) {
     return ls && !meta() ? ls.getItem(KEYS.front) : null;
   }
 
-  return { forget, begin, save, offer, resumable, keepFront, keptFront };
+  /** Whether the storage refused this run's checkpoints (the run goes on, unsaved). */
+  const isBroken = () => broken;
+
+  return { forget, discard, begin, save, offer, resumable, keepFront, keptFront, isBroken };
 }

@@ -67,8 +67,14 @@ function start(info) {
   const perf = { frames: 0, drawMs: 0, rafN: 0, rafSum: 0, lastNow: 0 };
 
   const showError = (text) => say(el.error, text);
+  // A link with thousands of bad keys gets the first few notices and a count, not a
+  // paragraph each.
+  const MAX_NOTICES = 5;
   const notify = (lines) => {
-    if (lines.length) say(el.notice, lines);
+    if (!lines.length) return;
+    const shown = lines.slice(0, MAX_NOTICES);
+    if (lines.length > MAX_NOTICES) shown.push(`… and ${lines.length - MAX_NOTICES} more problems with the link.`);
+    say(el.notice, shown);
   };
   const redraw = () => {
     share.write();
@@ -303,6 +309,22 @@ function start(info) {
   } catch (e) {
     showError(`Could not read the link: ${errorText(e)}`);
   }
+  // An edited link (or back and forward) is a new view state. share.write uses
+  // replaceState, which fires no hashchange, so this only hears the visitor.
+  window.addEventListener('hashchange', () => {
+    if (!location.hash || location.hash === '#' || location.hash === data.hash) return;
+    tour.end();
+    state.custom = null;
+    say(el.notice, []);
+    try {
+      share.read();
+    } catch (e) {
+      showError(`Could not read the link: ${errorText(e)}`);
+    }
+    data.hashChanges = String(Number(data.hashChanges || 0) + 1);
+    updateHelp();
+    restart();
+  });
   markViewApplied();
   if (!linked) tour.maybeStart();
   updateHelp();
