@@ -6,7 +6,9 @@
 
 import { PALETTE } from './lib/palette.js';
 
-// Room around the field for the axis labels, CSS px; toField() inverts the mapping.
+// Room around the field for the axis labels, CSS px; toField() inverts the mapping. It
+// stays here rather than in the core's fieldInfo(): it is a fact of this drawing, not of
+// the model, and this file is the one place that maps field units to pixels and back.
 const MARGIN_CSS = 22;
 
 // Trails fade over this many seconds of game time, down to TRAIL_MIN_ALPHA.
