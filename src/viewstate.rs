@@ -1,5 +1,5 @@
 //! The playground's view state in the URL hash, version 1:
-//! `#v=1&mode=watch&speeds=equal&goal=2&input=1&member=K&tier=4&seed=S&hide=controls,legend&show=optimal,rules`.
+//! `#v=1&mode=watch&speeds=equal&goal=2&input=1&member=K&tier=4&seed=S&defender=bayes:kappa=1&hide=controls,legend&show=optimal,rules`.
 //!
 //! [`parse`] is total: any string gives a valid [`ViewState`] and a list of notices, one
 //! sentence per value it could not use (which then keeps its default). [`ViewState::to_hash`]
@@ -7,6 +7,7 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::belief::Defender;
 use crate::game::Speeds;
 
 /// The only version this build reads and writes.
@@ -37,6 +38,9 @@ pub struct ViewState {
     pub tier: String,
     /// Seed of the random goal.
     pub seed: u64,
+    /// The defender's belief model, in [`Defender`]'s canonical form (`bayes:kappa=1`).
+    #[serde(default = "default_defender")]
+    pub defender: String,
     /// A subset of [`HIDE`], in that order, without repeats.
     pub hide: Vec<String>,
     /// A subset of [`SHOW`], in that order, without repeats.
@@ -54,10 +58,15 @@ impl Default for ViewState {
             member: None,
             tier: "4".into(),
             seed: 1,
+            defender: default_defender(),
             hide: Vec::new(),
             show: Vec::new(),
         }
     }
+}
+
+fn default_defender() -> String {
+    Defender::default().to_string()
 }
 
 /// Parsed state and the notices for the visitor.
@@ -166,6 +175,14 @@ pub fn parse(hash: &str) -> Parsed {
                 Ok(s) if !v.starts_with('+') => st.seed = s,
                 _ => notices.push(bad("seed")),
             },
+            "defender" => match Defender::parse(&v) {
+                Ok(d) => st.defender = d.to_string(),
+                Err(e) => notices.push(format!(
+                    "Link: defender {} is not valid ({e}); using the default, {}.",
+                    quote(&v),
+                    default_defender()
+                )),
+            },
             "hide" => {
                 st.hide = subset(
                     &v,
@@ -245,6 +262,7 @@ impl ViewState {
                 .member
                 .is_none_or(|m| m <= MAX_MEMBER && self.input > 0)
             && TIERS.contains(&self.tier.as_str())
+            && Defender::parse(&self.defender).is_ok_and(|d| d.to_string() == self.defender)
             && is_ordered_subset(&self.hide, &HIDE)
             && is_ordered_subset(&self.show, &SHOW)
     }
@@ -264,6 +282,11 @@ impl ViewState {
             s.push_str(&format!("&member={m}"));
         }
         s.push_str(&format!("&tier={}&seed={}", self.tier, self.seed));
+        // The paper's defender is the default, and links from before there were others
+        // do not name it.
+        if self.defender != default_defender() {
+            s.push_str(&format!("&defender={}", self.defender));
+        }
         if !self.hide.is_empty() {
             s.push_str(&format!("&hide={}", self.hide.join(",")));
         }
@@ -289,6 +312,41 @@ mod tests {
         assert_eq!(p.state, ViewState::default());
         assert!(parse("").notices.is_empty());
         assert_eq!(unescape("a%2Cb+c%zz%"), "a,b c%zz%");
+    }
+
+    #[test]
+    fn defender_in_the_link() {
+        let p = parse("#v=1&defender=bayes");
+        assert!(p.notices.is_empty(), "{:?}", p.notices);
+        assert_eq!(p.state.defender, "bayes:kappa=1");
+        assert!(p
+            .state
+            .to_hash()
+            .ends_with("&seed=1&defender=bayes:kappa=1"));
+        assert_eq!(parse(&p.state.to_hash()).state, p.state);
+        let p = parse("#v=1&defender=smoothed%3Atau%3D2");
+        assert_eq!(p.state.defender, "smoothed:tau=2");
+        assert_eq!(parse(&p.state.to_hash()).state, p.state);
+        assert!(!ViewState::default().to_hash().contains("defender"));
+        for bad in [
+            "sherlock",
+            "bayes:tau=1",
+            "guard:kappa=1",
+            "bayes:kappa=-1",
+            "",
+        ] {
+            let p = parse(&format!("#v=1&defender={bad}"));
+            assert_eq!(p.state.defender, "distance-decrease", "{bad}");
+            assert_eq!(p.notices.len(), 1, "{bad}: {:?}", p.notices);
+            assert!(
+                p.notices[0].starts_with("Link: defender"),
+                "{:?}",
+                p.notices
+            );
+        }
+        let mut st = ViewState::default();
+        st.defender = "bayes".into(); // valid, but not the canonical form
+        assert!(!st.is_valid());
     }
 
     #[test]

@@ -61,6 +61,32 @@ fn play_and_explain_take_the_defender() {
             .iter()
             .all(|r| (1.0..=3.0).contains(&r[8].as_f64().expect("belief"))));
         differs |= v["trajectory"] != base["trajectory"];
+        // A posterior row per trajectory row, summing to 1, for bayes only; its argmax
+        // is the belief after the first step.
+        match v["posterior"].as_array() {
+            Some(post) => {
+                assert!(canon.starts_with("bayes"), "{canon} has a posterior");
+                assert_eq!(post.len(), rows.len());
+                for (k, (p, r)) in post.iter().zip(rows).enumerate() {
+                    let p: Vec<f64> = p
+                        .as_array()
+                        .expect("posterior row")
+                        .iter()
+                        .map(|x| x.as_f64().expect("probability"))
+                        .collect();
+                    assert_eq!(p.len(), 3);
+                    assert!((p.iter().sum::<f64>() - 1.0).abs() < 1e-12, "{p:?}");
+                    if k > 0 {
+                        let best = (0..3).fold(0, |b, j| if p[j] > p[b] { j } else { b });
+                        assert_eq!(r[8].as_f64(), Some((best + 1) as f64), "row {k}");
+                    }
+                }
+            }
+            None => {
+                assert!(v["posterior"].is_null(), "{canon}: {}", v["posterior"]);
+                assert!(!canon.starts_with("bayes"), "{canon} has no posterior");
+            }
+        }
         let e = json(&[
             "explain",
             "--speeds",

@@ -15,9 +15,10 @@ fn state() -> impl Strategy<Value = ViewState> {
         any::<u64>(),
         prop::sample::subsequence(HIDE.to_vec(), 0..=HIDE.len()),
         prop::sample::subsequence(SHOW.to_vec(), 0..=SHOW.len()),
+        defender(),
     )
         .prop_map(
-            |(mode, speeds, goal, input, member, tier, seed, hide, show)| {
+            |(mode, speeds, goal, input, member, tier, seed, hide, show, defender)| {
                 let goal = if mode == "watch" && goal == 0 {
                     1
                 } else {
@@ -31,11 +32,27 @@ fn state() -> impl Strategy<Value = ViewState> {
                     member: if input == 0 { None } else { member },
                     tier: tier.into(),
                     seed,
+                    defender,
                     hide: hide.into_iter().map(String::from).collect(),
                     show: show.into_iter().map(String::from).collect(),
                 }
             },
         )
+}
+
+/// A defender in its canonical form, default parameters or any.
+fn defender() -> impl Strategy<Value = String> {
+    prop_oneof![
+        prop::sample::select(vec![
+            "distance-decrease",
+            "smoothed:tau=0.5",
+            "bayes:kappa=1",
+            "guard"
+        ])
+        .prop_map(String::from),
+        (0.0..=1e6f64).prop_map(|k| format!("bayes:kappa={k}")),
+        (0.0..=1e6f64).prop_map(|t| format!("smoothed:tau={t}")),
+    ]
 }
 
 proptest! {
@@ -49,7 +66,7 @@ proptest! {
 
     #[test]
     fn hash_like_strings_give_a_valid_state(
-        s in "#?(v|mode|speeds|goal|input|member|tier|seed|hide|show|x)=[a-z0-9,%+.-]{0,12}(&(v|mode|speeds|goal|input|member|tier|seed|hide|show|x)=[a-z0-9,%+.-]{0,12}){0,8}"
+        s in "#?(v|mode|speeds|goal|input|member|tier|seed|defender|hide|show|x)=[a-z0-9,%+.:=-]{0,12}(&(v|mode|speeds|goal|input|member|tier|seed|defender|hide|show|x)=[a-z0-9,%+.:=-]{0,12}){0,8}"
     ) {
         let p = parse(&s);
         prop_assert!(p.state.is_valid(), "{:?} -> {:?}", s, p.state);

@@ -244,6 +244,10 @@ pub struct DeceptionResult {
     pub objectives: [f64; 2],
     /// Filled when recording was asked for; the last row is the terminal state.
     pub trajectory: Vec<TrajectoryRow>,
+    /// The defender's posterior over the goals at each row of `trajectory`, when it is
+    /// recorded and the belief model keeps one ([`crate::belief::Model::posterior`]);
+    /// empty otherwise.
+    pub posterior: Vec<Vec<f64>>,
 }
 
 /// The objectives of a finished game (docs/MODEL.md, "Evolving the HLP").
@@ -421,10 +425,12 @@ pub fn play_with<S: Steer>(
 ) -> DeceptionResult {
     let mut dg = DeceptionGame::new(case);
     let mut trajectory = Vec::new();
+    let mut posterior = Vec::new();
     let outcome = loop {
         let choice = choose(&dg.game);
         if record {
             trajectory.push(row(&dg.game, choice, dg.belief_goal));
+            posterior.extend(dg.belief.posterior().map(<[f64]>::to_vec));
         }
         if let Some(o) = dg.step_goal(case, choice) {
             break o;
@@ -433,6 +439,7 @@ pub fn play_with<S: Steer>(
     if record {
         // The terminal state, with the goals in force during the last step.
         trajectory.push(dg.row());
+        posterior.extend(dg.belief.posterior().map(<[f64]>::to_vec));
     }
     let d = dg.game.d_id();
     DeceptionResult {
@@ -442,6 +449,7 @@ pub fn play_with<S: Steer>(
         terminal_distance: d,
         objectives: objectives(outcome, dg.goal_changes, d),
         trajectory,
+        posterior,
     }
 }
 

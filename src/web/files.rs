@@ -7,6 +7,7 @@ use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
 use super::{install_panic_hook, js_error, to_js};
+use crate::belief::Defender;
 use crate::deception::front::{FrontFile, Member};
 use crate::deception::Case;
 use crate::game::Goal;
@@ -66,6 +67,20 @@ impl WebRuleBase {
     pub(crate) fn case(&self, goal: u32) -> Result<Case, JsError> {
         let goal = Goal::from_number(goal).map_err(js_error)?;
         Ok(Case::from_rule_base(&self.file, goal))
+    }
+
+    /// [`Self::case`] against `defender` (`NAME[:k=v,...]`, parsed by
+    /// [`Defender::parse`]), or the paper's defender when there is none.
+    pub(crate) fn case_against(
+        &self,
+        goal: u32,
+        defender: Option<String>,
+    ) -> Result<Case, JsError> {
+        let defender = match defender {
+            Some(text) => Defender::parse(&text).map_err(js_error)?,
+            None => Defender::default(),
+        };
+        Ok(self.case(goal)?.with_defender(defender))
     }
 }
 

@@ -27,6 +27,7 @@ use std::sync::Once;
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
+use crate::belief::Defender;
 use crate::game::{
     Speeds, CAPTURE_RADIUS, DT, FIELD, GOAL_RADIUS, MAX_STEER, MAX_STEPS, WHEELBASE,
 };
@@ -67,6 +68,20 @@ struct SpeedsDto {
 
 #[derive(Serialize)]
 #[serde(rename_all = "camelCase")]
+struct DefenderDto {
+    /// The canonical form (`bayes:kappa=1`), the value of the link's `defender=`.
+    spec: String,
+    name: &'static str,
+    /// The model in a few words, for the page's select.
+    label: &'static str,
+    /// Its directory-safe form, the folder of the fronts evolved against it.
+    slug: String,
+    /// Whether it keeps a posterior over the goals (the page draws it).
+    posterior: bool,
+}
+
+#[derive(Serialize)]
+#[serde(rename_all = "camelCase")]
 struct FieldDto {
     size: f64,
     dt: f64,
@@ -85,6 +100,8 @@ struct FieldDto {
     /// The test goals, `[[x, y], ...]`.
     goals: Vec<[f64; 2]>,
     speed_scenarios: Vec<SpeedsDto>,
+    /// Each belief model with its default parameters, the paper's first.
+    defenders: Vec<DefenderDto>,
     version: &'static str,
 }
 
@@ -124,6 +141,21 @@ pub fn field_info() -> Result<JsValue, JsError> {
                     invader,
                     defender,
                 }
+            })
+            .collect(),
+        defenders: Defender::all_default()
+            .iter()
+            .map(|d| DefenderDto {
+                spec: d.to_string(),
+                name: d.name(),
+                label: match d {
+                    Defender::DistanceDecrease => "Paper (eq. 13)",
+                    Defender::Smoothed { .. } => "Smoothed",
+                    Defender::Bayes { .. } => "Bayesian",
+                    Defender::Guard => "Guard (closest race)",
+                },
+                slug: d.slug(),
+                posterior: d.model(Speeds::Equal).posterior().is_some(),
             })
             .collect(),
         version: env!("CARGO_PKG_VERSION"),

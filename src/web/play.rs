@@ -51,21 +51,28 @@ struct WatchDto {
     objectives: [f64; 2],
     /// Flat rows of [`ROW_LEN`] values; the last row is the terminal state.
     trajectory: Vec<f64>,
+    /// The defender in its canonical form.
+    defender: String,
+    /// The defender's posterior at each row, flat (one value per goal and row), for a
+    /// belief model that keeps one; else empty.
+    posterior: Vec<f64>,
 }
 
 /// Play one whole game from the test start: `input` 0 is the non-deceptive invader,
 /// 1–3 an evolved HLP over that input set with `genes` (a member's packed string of
-/// `feint-front`). Returns `{outcome, steps, goalChanges, terminalDistance, objectives,
-/// trajectory}`.
+/// `feint-front`), against `defender` (`NAME[:k=v,...]`; the paper's when absent).
+/// Returns `{outcome, steps, goalChanges, terminalDistance, objectives, trajectory,
+/// defender, posterior}`: what `feint play --defender … --json` prints.
 #[wasm_bindgen(js_name = watchGame)]
 pub fn watch_game(
     llp: &WebRuleBase,
     goal: u32,
     input: u32,
     genes: &str,
+    defender: Option<String>,
 ) -> Result<JsValue, JsError> {
     install_panic_hook();
-    let case = llp.case(goal)?;
+    let case = llp.case_against(goal, defender)?;
     let hlp = invader_hlp(input, genes)?;
     let r = play(&case, &hlp, true);
     to_js(&WatchDto {
@@ -75,6 +82,8 @@ pub fn watch_game(
         terminal_distance: r.terminal_distance,
         objectives: r.objectives,
         trajectory: r.trajectory.iter().flatten().copied().collect(),
+        defender: case.defender.to_string(),
+        posterior: r.posterior.iter().flatten().copied().collect(),
     })
 }
 
@@ -94,11 +103,16 @@ pub struct PlayGame {
 
 #[wasm_bindgen]
 impl PlayGame {
-    /// A game of the trained LLPs of `llp`, with the (secret) true goal `goal`, 1–3.
+    /// A game of the trained LLPs of `llp`, with the (secret) true goal `goal`, 1–3,
+    /// against `defender` (`NAME[:k=v,...]`; the paper's when absent).
     #[wasm_bindgen(constructor)]
-    pub fn new(llp: &WebRuleBase, goal: u32) -> Result<PlayGame, JsError> {
+    pub fn new(
+        llp: &WebRuleBase,
+        goal: u32,
+        defender: Option<String>,
+    ) -> Result<PlayGame, JsError> {
         install_panic_hook();
-        let case = Box::new(llp.case(goal)?);
+        let case = Box::new(llp.case_against(goal, defender)?);
         let dg = DeceptionGame::new(&*case);
         Ok(PlayGame {
             cars: Cars::Trained(case),
@@ -123,6 +137,16 @@ impl PlayGame {
     /// The current row ([`ROW_LEN`] values, as in [`watch_game`]).
     pub fn row(&self) -> Vec<f64> {
         self.dg.row().to_vec()
+    }
+
+    /// The defender's posterior over the goals now, for a belief model that keeps one
+    /// (`bayes`); else empty.
+    pub fn posterior(&self) -> Vec<f64> {
+        self.dg
+            .belief()
+            .posterior()
+            .map(<[f64]>::to_vec)
+            .unwrap_or_default()
     }
 
     /// One step heading for goal `goal` (1–3) with the invader's LLP: being the HLP.
@@ -173,14 +197,16 @@ impl PlayGame {
 }
 
 /// Parse the URL hash into the panel's view (`crate::viewstate::parse`, total):
-/// `{state: {mode, speeds, goal, input, member, tier, seed, hide}, notices: [sentence]}`.
+/// `{state: {mode, speeds, goal, input, member, tier, seed, defender, hide, show},
+/// notices: [sentence]}`.
 #[wasm_bindgen(js_name = parseViewState)]
 pub fn parse_view_state(hash: &str) -> Result<JsValue, JsError> {
     install_panic_hook();
     to_js(&crate::viewstate::parse(hash))
 }
 
-/// The hash of a view (`{mode, speeds, goal, input, member, tier, seed, hide}`), as
+/// The hash of a view (`{mode, speeds, goal, input, member, tier, seed, defender, hide,
+/// show}`), as
 /// `crate::viewstate::ViewState::to_hash` writes it; an invalid view is an error.
 #[wasm_bindgen(js_name = viewStateHash)]
 pub fn view_state_hash(state: JsValue) -> Result<String, JsError> {

@@ -27,8 +27,17 @@ export function shippedText(path) {
 
 /** The shipped `feint-llp` rule base of a speed scenario. */
 export const llpPath = (speeds) => `policies/llp-${speeds}.json`;
-/** The shipped `feint-front` of one case (goal and input set 1–3). */
-export const frontPath = (speeds, goal, input) => `policies/fronts/front-${speeds}-g${goal}-i${input}.json`;
+/**
+ * The shipped `feint-front` of one case (goal and input set 1–3), evolved against the
+ * paper's defender, or with `against` (a defender's slug) against that one.
+ */
+export const frontPath = (speeds, goal, input, against = '') =>
+  `policies/fronts/${against ? `${against}/` : ''}front-${speeds}-g${goal}-i${input}.json`;
+/**
+ * The speed scenarios whose fronts are shipped evolved against every other defender too
+ * (policies/fronts/<slug>/, one folder per defender of fieldInfo().defenders).
+ */
+export const DEFENDER_FRONT_SPEEDS = Object.freeze(['equal', 'superior-invader']);
 
 export const shippedLlp = (speeds) => shippedText(llpPath(speeds));
-export const shippedFront = (speeds, goal, input) => shippedText(frontPath(speeds, goal, input));
+export const shippedFront = (speeds, goal, input, against = '') => shippedText(frontPath(speeds, goal, input, against));

@@ -1,6 +1,7 @@
 // Loading the game the watch/play controls describe: the scenario's rule base (shipped,
-// or one from Train through 'feint:llp'), in watch mode the case's three shipped fronts
-// and the member to replay (the Table 3 selection unless the visitor or the link chose
+// or one from Train through 'feint:llp'), the defender (www/play/defender.js), in watch
+// mode the case's three shipped fronts evolved against that defender and the member to
+// replay (the Table 3 selection unless the visitor or the link chose
 // one), and the source that shows it (www/play/source.js): the whole game computed by the
 // core (watchGame, what `feint play --json` computes), or a PlayGame the visitor steps.
 
@@ -11,24 +12,27 @@ import { errorText } from '../lib/dom.js';
 import { recordedSource, liveSource } from './source.js';
 
 /**
- * `deps`: the panel's other parts the loader tells about a new game: `overlays`,
- * `front`, `share`, `input`, and `showError`, `notify`, `started()` (the new game is on
- * state.source).
+ * `deps`: the panel's other parts the loader tells about a new game: `defender`,
+ * `overlays`, `front`, `share`, `input`, and `showError`, `notify`, `started()` (the new
+ * game is on state.source).
  */
 export function createLoader(el, state, deps) {
   const data = el.panel.dataset;
   const llpOverride = new Map(); // speeds -> {rb: WebRuleBase, label} from 'feint:llp'
-  const casesLoaded = new Map(); // "speeds-goal" -> Promise<WebFronts>
+  const casesLoaded = new Map(); // "against/speeds-goal" -> Promise<WebFronts>
   let request = 0;
 
   // The scenario's rule base, parsed once: one from Train, or the shipped one.
   const ruleBase = (speeds) => (llpOverride.has(speeds) ? Promise.resolve(llpOverride.get(speeds).rb) : shippedRuleBase(speeds));
 
-  /** The case's three shipped fronts, parsed once (with their Table 3 selection). */
-  function fronts(speeds, goal) {
-    const key = `${speeds}-${goal}`;
+  /**
+   * The case's three shipped fronts, evolved against the defender of folder `against`
+   * ('' the paper's), parsed once (with their Table 3 selection).
+   */
+  function fronts(speeds, goal, against) {
+    const key = `${against}/${speeds}-${goal}`;
     if (!casesLoaded.has(key)) {
-      const p = Promise.all([1, 2, 3].map((i) => shippedFront(speeds, goal, i))).then((t) => new WebFronts(t[0], t[1], t[2]));
+      const p = Promise.all([1, 2, 3].map((i) => shippedFront(speeds, goal, i, against))).then((t) => new WebFronts(t[0], t[1], t[2]));
       p.catch(() => casesLoaded.delete(key));
       casesLoaded.set(key, p);
     }
@@ -48,9 +52,10 @@ export function createLoader(el, state, deps) {
   }
 
   /** Watch mode: the member to replay and its whole game. */
-  async function watch(mine, rb, speeds, goal, input, casesP) {
+  async function watch(mine, rb, speeds, goal, input, casesP, spec, against) {
     let genes = '';
     let label;
+    let note = '';
     const custom = state.custom;
     if (custom) {
       goal = custom.goal;
@@ -72,31 +77,35 @@ export function createLoader(el, state, deps) {
       el.member.value = String(k);
       genes = all.genes(input, k);
       const [m, d] = objectives[k];
-      label = `${speeds}, G${goal}, input set ${input}, member #${k}${k === selected ? ' (Table 3 selection)' : ''}: ${m >= 1000 ? 'evolved without invading' : `m = ${m}, 1/d = ${d.toFixed(4)}`}`;
+      label = `${speeds}, G${goal}, input set ${input}, member #${k}${k === selected ? ' (Table 3 selection)' : ''} of the front evolved against ${against.spec}: ${m >= 1000 ? 'evolved without invading' : `m = ${m}, 1/d = ${d.toFixed(4)}`}`;
+      note = against.note;
       data.member = String(k);
+      data.evolvedAgainst = against.spec;
     } else {
       el.member.replaceChildren(new Option('—', ''));
       label = `${speeds}, G${goal}: non-deceptive invader`;
       delete data.member;
     }
+    if (custom || input === 0) delete data.evolvedAgainst;
     const t0 = performance.now();
-    const r = watchGame(rb, goal, input, genes);
+    const r = watchGame(rb, goal, input, genes, spec);
     data.computeMs = (performance.now() - t0).toFixed(2);
     deps.overlays.setGame({ rb, goal, input, genes, steer: false });
-    el.info.textContent = `${label}. ${r.steps} steps, m = ${r.goalChanges} goal changes, terminal distance ${r.terminalDistance.toFixed(3)}.${llpNote(speeds, input > 0 && !custom)}`;
+    el.info.textContent = `${label}. Defender: ${r.defender}. ${r.steps} steps, m = ${r.goalChanges} goal changes, terminal distance ${r.terminalDistance.toFixed(3)}.${note}${llpNote(speeds, input > 0 && !custom)}`;
     return { source: recordedSource(state.info, r), goal, input };
   }
 
   /** The play modes: a live game against the learned defender. */
-  function play(mine, rb, speeds, goal, mode) {
-    const game = new PlayGame(rb, goal);
+  function play(mine, rb, speeds, goal, mode, spec, against) {
+    const game = new PlayGame(rb, goal, spec);
     deps.overlays.setGame({ rb, goal, input: 0, genes: '', steer: mode === 'steer' });
     deps.input.pretend = goal;
     const next = mode === 'hlp' ? (g) => g.stepGoal(deps.input.pretend) : (g, src) => g.stepSteer(deps.input.steer(src.row(src.count - 1)));
-    el.info.textContent = `You are the invader (vermillion). Your true goal is G${goal}; the defender does not know it.${llpNote(speeds, false)}`;
+    el.info.textContent = `You are the invader (vermillion). Your true goal is G${goal}; the defender (${spec}) does not know it.${llpNote(speeds, false)}`;
     data.member = '';
+    delete data.evolvedAgainst;
     // The fronts the visitor's game is drawn on at its end.
-    fronts(speeds, goal)
+    fronts(speeds, goal, against.slug)
       .then((x) => {
         if (mine === request) state.fronts = [1, 2, 3].map((i) => x.objectives(i));
       })
@@ -111,13 +120,15 @@ export function createLoader(el, state, deps) {
     const speeds = el.speeds.value;
     const goal = el.goal.value === 'random' ? 1 + (state.seed % 3) : Number(el.goal.value);
     const input = Number(el.input.value);
+    const spec = deps.defender.value();
+    const against = deps.defender.frontsFor(speeds);
     try {
       // The rule base and (watching a shipped front) the case's three fronts load together.
-      const casesP = mode === 'watch' && !state.custom && input > 0 ? fronts(speeds, goal) : null;
+      const casesP = mode === 'watch' && !state.custom && input > 0 ? fronts(speeds, goal, against.slug) : null;
       if (casesP) casesP.catch(() => {}); // awaited in watch(); a failure is reported there
       const rb = await ruleBase(speeds);
       if (mine !== request) return;
-      const next = mode === 'watch' ? await watch(mine, rb, speeds, goal, input, casesP) : play(mine, rb, speeds, goal, mode);
+      const next = mode === 'watch' ? await watch(mine, rb, speeds, goal, input, casesP, spec, against) : play(mine, rb, speeds, goal, mode, spec, against);
       if (!next || mine !== request) {
         if (next) next.source.free();
         return;
@@ -129,7 +140,7 @@ export function createLoader(el, state, deps) {
       state.games++;
       deps.front.hide();
       const llpFrom = llpOverride.has(speeds) ? 'custom' : 'shipped';
-      Object.assign(data, { mode, speeds, goal: String(next.goal), input: String(next.input), games: String(state.games), llp: llpFrom });
+      Object.assign(data, { mode, speeds, defender: spec, goal: String(next.goal), input: String(next.input), games: String(state.games), llp: llpFrom });
       delete data.outcome;
       deps.started();
     } catch (e) {

@@ -9,9 +9,13 @@
 //   share.js     the view in the URL hash; copy link and embed code
 //   tour.js      the guided first visit
 //   input.js     keys and pointer in the play modes
+//   defender.js  the defender's belief model, and so the fronts watched
+//   posterior.js the Bayesian defender's posterior: bars beside the field, timeline band
 //
 // Contract with the e2e tests (xtask/src/e2e/play_tests.rs), on #play-panel's dataset:
 //   ready 'true' once a first frame is drawn; mode; speeds; goal; input; member
+//   defender (canonical, as the core writes it); evolvedAgainst (the watched front's
+//   defender, watching an evolved invader); posterior (at the row on screen, 4 decimals)
 //   step / steps (current row, rows in the watched game); games (games started)
 //   outcome 'capture' | 'invasion' | 'timeout' once the frame on screen is the end
 //   firstFrameMs (since navigation), frameMs (mean rAF interval while playing), drawMs
@@ -20,6 +24,7 @@
 //   llp: 'shipped' | 'custom' (a rule base from Train, trained or imported, drives the cars)
 //   window.__feintTrajectory() -> the watched game's rows, flat numbers (9 per row)
 //   window.__feintRules() -> the rules overlay's data at the instant drawn (RuleView.at)
+//   window.__feintPosterior() -> the game's posteriors so far, flat (3 per row; [] if none)
 // Events: listens for 'feint:watch' {speeds, goal, input, genes, label} (www/evolve/) and
 // 'feint:llp' {speeds, json, label} (the trained LLP replaces the shipped one).
 
@@ -34,6 +39,8 @@ import { createOverlays } from './overlays.js';
 import { createShare } from './share.js';
 import { createTour } from './tour.js';
 import { createInput } from './input.js';
+import { createDefender } from './defender.js';
+import { createPosteriorBars } from './posterior.js';
 
 // Settles once the link's view (hide=, …) is applied to the page, or the panel failed to
 // start: main.js waits for it before drawing its own field, which a link may hide.
@@ -44,13 +51,13 @@ export const viewApplied = new Promise((resolve) => {
 
 const HELP = {
   watch:
-    'Watch: the invader (vermillion) pretends to head for the goal at the end of its dashed line; the defender (blue) defends the goal ringed in purple, the one the invader has most recently approached fastest. Drag the timeline to scrub.',
+    'Watch: the invader (vermillion) pretends to head for the goal at the end of its dashed line; the defender (blue) defends the goal ringed in purple, the one it believes in (the paper's defender: the goal the invader has most recently approached fastest). Drag the timeline to scrub.',
   steer: 'Steer the invader: ← → or A / D, or hold the pointer (or a finger) on the field to steer toward it. Reach your true goal without being caught. Space pauses.',
   hlp: 'Be the higher-level policy: press 1, 2 or 3 (or tap a goal) to choose the goal you pretend to head for; the learned controller drives there. Space pauses.',
 };
 
 function start(info) {
-  const ids = ['field', 'timeline', 'outcome', 'mode', 'speeds', 'goal', 'input', 'member', 'play', 'step', 'tier', 'replay', 'info', 'help', 'error', 'notice', 'tour'];
+  const ids = ['field', 'timeline', 'outcome', 'mode', 'speeds', 'goal', 'defender', 'input', 'member', 'play', 'step', 'tier', 'replay', 'info', 'help', 'error', 'notice', 'tour'];
   const el = Object.fromEntries(ids.map((id) => [id, $(`pl-${id}`)]));
   Object.assign(el, {
     panel: $('play-panel'),
@@ -81,7 +88,9 @@ function start(info) {
     if (data.ready === 'true') render();
   };
 
-  const share = createShare(el, state, { notify, showError });
+  const defender = createDefender(el.defender, info);
+  const posterior = createPosteriorBars($('pl-posterior'), data);
+  const share = createShare(el, state, { notify, showError, defender });
   const overlays = createOverlays(el, state, { showError, changed: redraw });
   const front = createFrontFigure(el.frontFig, el.front);
   const input = createInput(el, state, renderer, () => setPlaying(!state.playing));
@@ -91,6 +100,7 @@ function start(info) {
     state.dirty = true;
   });
   const loader = createLoader(el, state, {
+    defender,
     overlays,
     front,
     input,
@@ -165,6 +175,7 @@ function start(info) {
       optimal: overlays.optimal(row),
     });
     timeline.update(k);
+    posterior.update(src, k);
     overlays.rules(row);
     data.step = String(k);
     data.steps = String(src.count);
@@ -232,7 +243,7 @@ function start(info) {
     updateHelp();
     fresh();
   });
-  for (const c of [el.speeds, el.goal, el.input]) c.addEventListener('change', fresh);
+  for (const c of [el.speeds, el.goal, el.defender, el.input]) c.addEventListener('change', fresh);
   el.member.addEventListener('change', () => {
     if (el.member.value === 'custom') return;
     state.custom = null;
@@ -301,6 +312,7 @@ function start(info) {
     const src = state.source;
     return src ? Array.from(src.rows.subarray(0, src.count * info.ROW.LEN)) : [];
   };
+  window.__feintPosterior = () => (state.source ? Array.from(state.source.posteriors()) : []);
 
   // A link's view, or (without one) a first visit's guided tour.
   const linked = !!location.hash && location.hash !== '#';

@@ -11,9 +11,10 @@ const PANEL_PARTS = ['controls', 'legend', 'timeline', 'info'];
 
 /**
  * `el` holds the panel's controls, `state` the panel's state (www/play/state.js);
- * `notify(lines)` shows notices, `showError(text)` an error.
+ * `notify(lines)` shows notices, `showError(text)` an error; `defender` is the panel's
+ * defender select (www/play/defender.js).
  */
-export function createShare(el, state, { notify, showError }) {
+export function createShare(el, state, { notify, showError, defender }) {
   const data = el.panel.dataset;
   const overlayBox = (name) => document.getElementById(`pl-${name}`);
 
@@ -27,6 +28,7 @@ export function createShare(el, state, { notify, showError }) {
       member: el.mode.value === 'watch' && Number(el.input.value) > 0 ? state.explicitMember : null,
       tier: el.tier.value,
       seed: state.seed,
+      defender: defender.value(),
       hide: state.hidden,
       show: OVERLAYS.filter((n) => {
         const b = overlayBox(n);
@@ -62,6 +64,7 @@ export function createShare(el, state, { notify, showError }) {
     el.goal.value = v.goal === 0 ? 'random' : String(v.goal);
     el.input.value = String(v.input);
     el.tier.value = v.tier;
+    defender.set(v.defender);
     state.seed = v.seed;
     state.explicitMember = v.member === undefined ? null : v.member;
     applyHide(v.hide);

@@ -13,6 +13,9 @@ function rowsOf(info) {
   const R = info.ROW;
   const rows = new Float64Array(R.LEN * maxRows);
   const trail = { invader: new Float64Array(2 * maxRows), defender: new Float64Array(2 * maxRows), count: 0 };
+  const nGoals = info.goals.length;
+  // The defender's posterior per row (nGoals values), for a belief model that keeps one.
+  let post = null;
   const src = {
     rows,
     count: 0,
@@ -29,9 +32,24 @@ function rowsOf(info) {
     at(k, name) {
       return rows[k * R.LEN + R[name]];
     },
-    /** Append one row (LEN values) and its trail points. */
-    push(row) {
+    /** The defender's posterior at row k (nGoals values), or null when it keeps none. */
+    posteriorAt(k) {
+      return post && k < src.count ? post.subarray(k * nGoals, (k + 1) * nGoals) : null;
+    },
+    /** The posteriors of all rows so far, flat (empty when the defender keeps none). */
+    posteriors() {
+      return post ? post.subarray(0, src.count * nGoals) : new Float64Array(0);
+    },
+    /**
+     * Append one row (LEN values), its trail points, and the posterior at it (nGoals
+     * values; empty or absent when the defender keeps none).
+     */
+    push(row, posterior) {
       const k = src.count;
+      if (posterior && posterior.length === nGoals) {
+        if (!post) post = new Float64Array(nGoals * maxRows);
+        post.set(posterior, k * nGoals);
+      }
       rows.set(row, k * R.LEN);
       trail.invader[2 * k] = row[R.xI];
       trail.invader[2 * k + 1] = row[R.yI];
@@ -51,7 +69,10 @@ export function recordedSource(info, result) {
   const src = rowsOf(info);
   const L = info.ROW.LEN;
   const flat = result.trajectory;
-  for (let k = 0; k + L <= flat.length; k += L) src.push(flat.subarray ? flat.subarray(k, k + L) : flat.slice(k, k + L));
+  const post = result.posterior || [];
+  const n = info.goals.length;
+  const slice = (a, from, to) => (a.subarray ? a.subarray(from, to) : a.slice(from, to));
+  for (let k = 0, j = 0; k + L <= flat.length; k += L, j += n) src.push(slice(flat, k, k + L), post.length ? slice(post, j, j + n) : null);
   return Object.assign(src, {
     live: false,
     outcome: result.outcome,
@@ -73,7 +94,7 @@ export function recordedSource(info, result) {
  */
 export function liveSource(info, game, next) {
   const src = rowsOf(info);
-  src.push(game.row());
+  src.push(game.row(), game.posterior());
   function finish() {
     src.outcome = game.outcome;
     const o = game.objectives();
@@ -85,7 +106,7 @@ export function liveSource(info, game, next) {
     /** One step; false once the game is over. */
     step() {
       if (src.outcome || game.outcome) return false;
-      src.push(next(game, src));
+      src.push(next(game, src), game.posterior());
       if (game.outcome) finish();
       return true;
     },

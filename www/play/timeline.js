@@ -1,9 +1,12 @@
 // The timeline under the watch/play field (paper Figs 8–13): goal 1–3 on the vertical
 // axis over time, the invader's pretended goal (vermillion) and the defender's belief
-// (purple, dashed), the outcome marked, a cursor at the row on screen. Dragging it (or
-// ← → on it) scrubs: `seek(k)` is asked to show row k.
+// (purple, dashed), the outcome marked, a cursor at the row on screen; for a defender that
+// keeps a posterior, a band around each goal's line as thick as its probability
+// (www/play/posterior.js). Dragging it (or ← → on it) scrubs: `seek(k)` is asked to show
+// row k.
 
 import { PALETTE } from '../lib/palette.js';
+import { drawPosteriorBand } from './posterior.js';
 
 const OUTCOME_WORDS = {
   capture: 'Captured',
@@ -66,6 +69,7 @@ export function createTimeline(canvas, state, seek) {
       tl.lineTo(right, Y(g));
       tl.stroke();
     }
+    drawPosteriorBand(tl, src, { X, Y, reach: 0.45 * (Y(2) - Y(1)) });
     // A step line of one goal column over time, offset a little so the two stay apart.
     const series = (column, off, colour, dash) => {
       tl.save();

@@ -107,6 +107,8 @@ pub fn play_cmd(a: PlayArgs) -> Result<(), String> {
             "terminal_distance": r.terminal_distance,
             "objectives": r.objectives,
             "trajectory": r.trajectory,
+            // One row per trajectory row for a defender that keeps a posterior (bayes).
+            "posterior": (!r.posterior.is_empty()).then_some(&r.posterior),
         });
         println!("{v}");
     } else {

@@ -24,6 +24,7 @@ macro_rules! tests {
     };
 }
 
+mod defender_tests;
 mod embed_tests;
 mod evolve_tests;
 mod play_tests;
@@ -53,6 +54,7 @@ pub fn all_tests() -> impl Iterator<Item = &'static Test> {
         .iter()
         .chain(evolve_tests::TESTS)
         .chain(play_tests::TESTS)
+        .chain(defender_tests::TESTS)
         .chain(embed_tests::TESTS)
         .chain(reliability_tests::TESTS)
 }

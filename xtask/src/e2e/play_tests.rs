@@ -15,10 +15,10 @@ use serde_json::{json, Value};
 
 use super::{Harness, Test, TestFuture};
 
-const LOAD: Duration = Duration::from_secs(30);
-const PANEL: &str = "document.querySelector('#play-panel').dataset";
+pub(super) const LOAD: Duration = Duration::from_secs(30);
+pub(super) const PANEL: &str = "document.querySelector('#play-panel').dataset";
 
-async fn open_panel(h: &Harness) -> Result<()> {
+pub(super) async fn open_panel(h: &Harness) -> Result<()> {
     h.goto(&h.url("")).await?;
     h.wait_for(&format!("{PANEL}.ready === 'true'"), LOAD)
         .await?;
@@ -28,7 +28,7 @@ async fn open_panel(h: &Harness) -> Result<()> {
 }
 
 /// Set the panel's selectors (id suffix -> value) and wait for the new game.
-async fn choose(h: &Harness, pairs: &[(&str, &str)]) -> Result<()> {
+pub(super) async fn choose(h: &Harness, pairs: &[(&str, &str)]) -> Result<()> {
     let games = h.js(&format!("return Number({PANEL}.games);")).await?;
     let games = games.as_u64().unwrap_or(0);
     let mut script = String::new();
@@ -175,7 +175,7 @@ fn workspace_root() -> PathBuf {
 
 /// The native trajectory of `feint play --json` as f64 bit patterns (hex).
 /// `feint <args> --json` natively (building the binary if needed), parsed.
-fn native_json(args: &[&str]) -> Result<Value> {
+pub(super) fn native_json(args: &[&str]) -> Result<Value> {
     let root = workspace_root();
     let bin = crate::wasm::target_dir(&root).join("release/feint");
     if !bin.is_file() {
@@ -218,7 +218,7 @@ fn native_bits(args: &[&str]) -> Result<Vec<String>> {
     Ok(bits)
 }
 
-const PAGE_BITS: &str =
+pub(super) const PAGE_BITS: &str =
     "const a = window.__feintTrajectory(); const dv = new DataView(new ArrayBuffer(8));
   return a.map((x) => { dv.setFloat64(0, x); return dv.getBigUint64(0).toString(16); });";
 
