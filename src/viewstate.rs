@@ -344,8 +344,10 @@ mod tests {
                 p.notices
             );
         }
-        let mut st = ViewState::default();
-        st.defender = "bayes".into(); // valid, but not the canonical form
+        let st = ViewState {
+            defender: "bayes".into(), // valid, but not the canonical form
+            ..ViewState::default()
+        };
         assert!(!st.is_valid());
     }
 

@@ -42,7 +42,7 @@ fn same(
     per_row: usize,
 ) -> Result<()> {
     ensure!(
-        !native.is_empty() && native.len() % per_row == 0,
+        !native.is_empty() && native.len().is_multiple_of(per_row),
         "native {what} of {argv:?} has {} values",
         native.len()
     );
