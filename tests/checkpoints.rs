@@ -5,28 +5,17 @@
 //! at once, and a killed run's temporary files are cleared by the next run of the same
 //! output.
 
+mod common;
+
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::process::Output;
 
 use feint::deception::front::FrontFile;
 use feint::experiment::evolve::EvolveState;
 use feint::learn::file::RuleBaseFile;
 use serde_json::{json, Value};
 
-fn feint() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_feint"))
-}
-
-fn policies() -> String {
-    format!("{}/www/policies", env!("CARGO_MANIFEST_DIR"))
-}
-
-fn dir(name: &str) -> PathBuf {
-    let d = Path::new(env!("CARGO_TARGET_TMPDIR")).join(name);
-    std::fs::remove_dir_all(&d).ok();
-    std::fs::create_dir_all(&d).expect("tmp dir");
-    d
-}
+use common::{dir, failed_with, feint, policies, stderr};
 
 /// `feint evolve` on a small case (population 8, `gens` generations) writing `out`.
 fn evolve(out: &Path, gens: u32, extra: &[&str]) -> Output {
@@ -43,10 +32,6 @@ fn evolve(out: &Path, gens: u32, extra: &[&str]) -> Output {
         .args(extra)
         .output()
         .expect("run feint")
-}
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
 }
 
 fn ckpt(out: &Path) -> PathBuf {
@@ -147,9 +132,7 @@ fn damaged_checkpoints_are_refused_with_a_sentence() {
         assert!(e.contains(word) && !e.contains('\n'), "{what}: {e}");
         // And through the command line: refused, and no front is written.
         std::fs::write(ckpt(&out), v.to_string()).expect("write");
-        let o = evolve(&out, 4, &["--resume"]);
-        assert!(!o.status.success(), "{what}: --resume exited 0");
-        assert!(stderr(&o).contains(word), "{what}: {}", stderr(&o));
+        failed_with(&evolve(&out, 4, &["--resume"]), what, word);
         assert!(!out.exists(), "{what}: a front was written");
     }
 }
@@ -247,8 +230,7 @@ fn a_checkpoint_of_other_settings_is_kept_without_force() {
         .arg(&out)
         .output()
         .expect("run");
-    assert!(!o.status.success());
-    assert!(stderr(&o).contains("--force"), "{}", stderr(&o));
+    failed_with(&o, "another population without --force", "--force");
     assert_eq!(std::fs::read_to_string(ckpt(&out)).expect("ckpt"), text);
     assert!(!out.exists());
     // With --force it starts over.

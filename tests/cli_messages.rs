@@ -3,24 +3,13 @@
 //! named as such, and a policy path that is not a regular file (a link to an endless
 //! device, a FIFO) is refused at once instead of reading forever or blocking.
 
-use std::path::{Path, PathBuf};
+mod common;
+
+use std::path::Path;
 use std::process::{Command, Output, Stdio};
 use std::time::{Duration, Instant};
 
-fn feint() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_feint"))
-}
-
-fn policies() -> String {
-    format!("{}/www/policies", env!("CARGO_MANIFEST_DIR"))
-}
-
-fn dir(name: &str) -> PathBuf {
-    let d = Path::new(env!("CARGO_TARGET_TMPDIR")).join(name);
-    std::fs::remove_dir_all(&d).ok();
-    std::fs::create_dir_all(&d).expect("tmp dir");
-    d
-}
+use common::{dir, failed_with, feint, policies, stderr};
 
 /// Run `cmd` to its end, killing it if it takes longer than `limit` (a blocked read).
 fn run_within(mut cmd: Command, limit: Duration) -> Output {
@@ -42,10 +31,6 @@ fn run_within(mut cmd: Command, limit: Duration) -> Output {
         }
         std::thread::sleep(Duration::from_millis(20));
     }
-}
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
 }
 
 fn evolve(extra: &[&str]) -> Command {
@@ -78,13 +63,9 @@ fn negative_numbers_reach_the_range_check() {
         let mut c = evolve(&[flag, "-0.1", "--out"]);
         c.arg(&out);
         let o = run_within(c, Duration::from_secs(60));
-        let e = stderr(&o);
-        assert!(!o.status.success(), "{flag} -0.1 must be refused");
+        // The message names the value.
+        let e = failed_with(&o, &format!("{flag} -0.1"), "-0.1");
         assert!(!e.contains("unexpected argument"), "{flag}: {e}");
-        assert!(
-            e.contains("-0.1"),
-            "{flag}: the message names the value: {e}"
-        );
         assert!(!out.exists());
     }
     let mut c = feint();
@@ -99,13 +80,8 @@ fn negative_numbers_reach_the_range_check() {
         "--out",
     ])
     .arg(d.join("llp.json"));
-    let o = run_within(c, Duration::from_secs(60));
-    let e = stderr(&o);
-    assert!(!o.status.success());
-    assert!(
-        !e.contains("unexpected argument") && e.contains("W_I"),
-        "{e}"
-    );
+    let e = failed_with(&run_within(c, Duration::from_secs(60)), "--wi -0.5", "W_I");
+    assert!(!e.contains("unexpected argument"), "{e}");
 }
 
 #[test]
@@ -125,12 +101,9 @@ fn member_with_non_deceptive_is_refused() {
         ])
         .arg(policies());
         let o = run_within(c, Duration::from_secs(60));
-        assert!(!o.status.success(), "{cmd}: --member with --non-deceptive");
-        let e = stderr(&o);
-        assert!(
-            e.contains("--member") && e.contains("--non-deceptive"),
-            "{e}"
-        );
+        let what = format!("{cmd}: --member with --non-deceptive");
+        let e = failed_with(&o, &what, "--member");
+        assert!(e.contains("--non-deceptive"), "{e}");
     }
 }
 
@@ -143,22 +116,13 @@ fn out_under_a_file_says_so_before_any_work() {
     let mut c = evolve(&["--out"]);
     c.arg(&out);
     let o = run_within(c, Duration::from_secs(60));
-    let e = stderr(&o);
-    assert!(!o.status.success());
-    assert!(
-        e.contains("is a file, not a folder") && !e.contains("File exists"),
-        "{e}"
-    );
+    let e = failed_with(&o, "evolve --out under a file", "is a file, not a folder");
+    assert!(!e.contains("File exists"), "{e}");
     let mut c = feint();
     c.args(["repro", "--quick", "--out"])
         .arg(file.join("report"));
     let o = run_within(c, Duration::from_secs(60));
-    assert!(!o.status.success());
-    assert!(
-        stderr(&o).contains("is a file, not a folder"),
-        "{}",
-        stderr(&o)
-    );
+    failed_with(&o, "repro --out under a file", "is a file, not a folder");
     // A missing folder is created.
     let made = d.join("new").join("deeper").join("f.json");
     let mut c = evolve(&["--out"]);
@@ -191,8 +155,7 @@ fn a_link_to_an_endless_device_is_refused() {
     let o = with_special_llp("cli-dev-zero", |p| {
         std::os::unix::fs::symlink("/dev/zero", p).expect("symlink")
     });
-    assert!(!o.status.success());
-    assert!(stderr(&o).contains("not a regular file"), "{}", stderr(&o));
+    failed_with(&o, "a link to /dev/zero", "not a regular file");
 }
 
 #[test]
@@ -201,17 +164,11 @@ fn a_fifo_is_refused_without_blocking() {
         let st = Command::new("mkfifo").arg(p).status().expect("mkfifo");
         assert!(st.success());
     });
-    assert!(!o.status.success());
-    assert!(stderr(&o).contains("not a regular file"), "{}", stderr(&o));
+    failed_with(&o, "a FIFO", "not a regular file");
 }
 
 #[test]
 fn a_folder_in_place_of_a_file_is_refused() {
     let o = with_special_llp("cli-folder", |p| std::fs::create_dir(p).expect("mkdir"));
-    assert!(!o.status.success());
-    assert!(
-        stderr(&o).contains("is a folder, not a file"),
-        "{}",
-        stderr(&o)
-    );
+    failed_with(&o, "a folder", "is a folder, not a file");
 }

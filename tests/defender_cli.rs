@@ -1,41 +1,18 @@
 //! `--defender NAME[:k=v,...]` on the command line: the games it plays, the files it
 //! writes, its errors, and the transfer matrix's shape.
 
+mod common;
+
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
 
 use feint::deception::front::FrontFile;
 
-fn feint(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_feint"))
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .args(args)
-        .output()
-        .expect("run feint")
-}
+use common::{dir, fails_with, policies, run, stderr};
 
 fn json(args: &[&str]) -> serde_json::Value {
-    let o = feint(args);
-    assert!(
-        o.status.success(),
-        "feint {args:?}: {}",
-        String::from_utf8_lossy(&o.stderr)
-    );
+    let o = run(args);
+    assert!(o.status.success(), "feint {args:?}: {}", stderr(&o));
     serde_json::from_slice(&o.stdout).expect("JSON on stdout")
-}
-
-fn fails_with(args: &[&str], part: &str) {
-    let o = feint(args);
-    assert!(!o.status.success(), "feint {args:?} succeeded");
-    let e = String::from_utf8_lossy(&o.stderr);
-    assert!(e.contains(part), "feint {args:?}: {e}");
-}
-
-fn dir(name: &str) -> PathBuf {
-    let d = Path::new(env!("CARGO_TARGET_TMPDIR")).join(name);
-    std::fs::remove_dir_all(&d).ok();
-    std::fs::create_dir_all(&d).expect("tmp dir");
-    d
 }
 
 const GAME: [&str; 7] = ["--speeds", "equal", "--goal", "1", "--input", "1", "--json"];
@@ -141,7 +118,7 @@ fn capture_test_plays_through_the_defender() {
 }
 
 fn evolve(policies: &Path, out: &Path, speeds: &str, goal: u8, input: u8, defender: &str) {
-    let o = feint(&[
+    let o = run(&[
         "evolve",
         "--speeds",
         speeds,
@@ -162,16 +139,16 @@ fn evolve(policies: &Path, out: &Path, speeds: &str, goal: u8, input: u8, defend
         "--out",
         out.to_str().expect("utf-8"),
     ]);
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(o.status.success(), "{}", stderr(&o));
 }
 
 #[test]
 fn fronts_record_the_defender_and_the_default_writes_no_key() {
     let d = dir("defender-fronts");
-    let policies = Path::new(env!("CARGO_MANIFEST_DIR")).join("www/policies");
+    let shipped = PathBuf::from(policies());
     let (plain, guard) = (d.join("plain.json"), d.join("guard.json"));
-    evolve(&policies, &plain, "equal", 2, 3, "distance-decrease");
-    evolve(&policies, &guard, "equal", 2, 3, "guard");
+    evolve(&shipped, &plain, "equal", 2, 3, "distance-decrease");
+    evolve(&shipped, &guard, "equal", 2, 3, "guard");
     let text = std::fs::read_to_string(&plain).expect("front");
     assert!(!text.contains("\"defender\""), "{text}");
     let f = FrontFile::parse(&std::fs::read_to_string(&guard).expect("front")).expect("parses");
@@ -183,11 +160,11 @@ fn fronts_record_the_defender_and_the_default_writes_no_key() {
 
 #[test]
 fn transfer_matrix_has_a_cell_per_pair() {
-    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let shipped = PathBuf::from(policies());
     let p = dir("transfer-policies");
     for s in ["equal", "superior-invader"] {
         let llp = format!("llp-{s}.json");
-        std::fs::copy(root.join("www/policies").join(&llp), p.join(&llp)).expect("copy llp");
+        std::fs::copy(shipped.join(&llp), p.join(&llp)).expect("copy llp");
     }
     for (defender, sub) in [("distance-decrease", ""), ("guard", "guard")] {
         let fronts = p.join("fronts").join(sub);

@@ -1,31 +1,19 @@
 //! `feint evolve`: a run killed mid-way and continued with `--resume` ends with the same
 //! front as an uninterrupted run; output files are never half-written.
 
-use std::path::{Path, PathBuf};
-use std::process::Command;
+mod common;
+
+use std::path::Path;
 use std::time::{Duration, Instant};
 
 use feint::deception::front::FrontFile;
 
-fn feint() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_feint"))
-}
-
-fn dir(name: &str) -> PathBuf {
-    let d = Path::new(env!("CARGO_TARGET_TMPDIR")).join(name);
-    std::fs::remove_dir_all(&d).ok();
-    std::fs::create_dir_all(&d).expect("tmp dir");
-    d
-}
+use common::{dir, failed_with, fails_with, feint, policies};
 
 const ARGS: [&str; 12] = [
     "evolve", "--speeds", "equal", "--goal", "3", "--input", "2", "--pop", "40", "--gens", "25",
     "--quiet",
 ];
-
-fn policies() -> String {
-    format!("{}/www/policies", env!("CARGO_MANIFEST_DIR"))
-}
 
 fn run_to_end(out: &Path, extra: &[&str]) -> FrontFile {
     let st = feint()
@@ -99,37 +87,21 @@ fn killed_run_resumes_to_the_same_front() {
 
 #[test]
 fn bad_flags_and_files_give_clear_errors() {
-    let o = feint()
-        .args([
+    let game = |speeds: &'static str, goal: &'static str| {
+        [
             "evolve",
             "--speeds",
-            "fast",
+            speeds,
             "--goal",
-            "1",
+            goal,
             "--input",
             "1",
             "--out",
             "/tmp/x.json",
-        ])
-        .output()
-        .expect("run");
-    assert!(!o.status.success());
-    assert!(String::from_utf8_lossy(&o.stderr).contains("unknown speed scenario \"fast\""));
-    let o = feint()
-        .args([
-            "evolve",
-            "--speeds",
-            "equal",
-            "--goal",
-            "4",
-            "--input",
-            "1",
-            "--out",
-            "/tmp/x.json",
-        ])
-        .output()
-        .expect("run");
-    assert!(!o.status.success());
+        ]
+    };
+    fails_with(&game("fast", "1"), "unknown speed scenario \"fast\"");
+    fails_with(&game("equal", "4"), "goal must be 1, 2 or 3, got 4");
     let d = dir("evolve-bad");
     std::fs::write(
         d.join("llp-equal.json"),
@@ -145,12 +117,7 @@ fn bad_flags_and_files_give_clear_errors() {
         .arg(&d)
         .output()
         .expect("run");
-    assert!(!o.status.success());
-    assert!(
-        String::from_utf8_lossy(&o.stderr).contains("version 9 is not supported"),
-        "{}",
-        String::from_utf8_lossy(&o.stderr)
-    );
+    failed_with(&o, "an LLP file of version 9", "version 9 is not supported");
     assert!(!d.join("f.json").exists());
 }
 

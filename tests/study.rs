@@ -2,7 +2,7 @@
 //! refusing another budget; and the report's narrated-games table is what the shipped
 //! fronts play now.
 
-use std::process::Command;
+mod common;
 
 use feint::deception::front::FrontFile;
 use feint::deception::{play, Case, InputSet, InvaderHlp};
@@ -10,17 +10,7 @@ use feint::experiment::deceivability::Story;
 use feint::experiment::narrated::{paper_stories, table_md};
 use feint::learn::file::RuleBaseFile;
 
-fn root() -> &'static str {
-    env!("CARGO_MANIFEST_DIR")
-}
-
-fn feint(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_feint"))
-        .current_dir(root())
-        .args(args)
-        .output()
-        .expect("run feint")
-}
+use common::{failed_with, root, run, stderr};
 
 fn read_json(path: &str) -> serde_json::Value {
     serde_json::from_str(&std::fs::read_to_string(path).expect("read")).expect("json")
@@ -37,7 +27,7 @@ fn study(out: &str, extra: &[&str]) -> std::process::Output {
     args.extend(TINY);
     args.extend(["--out", out, "--quiet"]);
     args.extend(extra);
-    feint(&args)
+    run(&args)
 }
 
 #[test]
@@ -48,7 +38,7 @@ fn study_json_has_the_documented_keys_and_resumes() {
 
     // A study stopped after one setting keeps it in the file.
     let o = study(&out, &["--stop-after", "1"]);
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(o.status.success(), "{}", stderr(&o));
     let first = read_json(&file);
     assert_eq!(first["format"], "feint-deceivability");
     assert_eq!(first["settings"].as_array().expect("settings").len(), 1);
@@ -56,7 +46,7 @@ fn study_json_has_the_documented_keys_and_resumes() {
 
     // Run again: only the missing setting runs, the first is kept as it was.
     let o = study(&out, &["--json"]);
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(o.status.success(), "{}", stderr(&o));
     assert!(String::from_utf8_lossy(&o.stderr).contains("1 already in"));
     let v = read_json(&file);
     let settings = v["settings"].as_array().expect("settings");
@@ -110,9 +100,7 @@ fn study_json_has_the_documented_keys_and_resumes() {
     let mut args = vec!["study", "deceivability"];
     args.extend(&TINY[..TINY.len() - 1]);
     args.extend(["3", "--out", &out, "--quiet"]);
-    let o = feint(&args);
-    assert!(!o.status.success());
-    assert!(String::from_utf8_lossy(&o.stderr).contains("another budget"));
+    failed_with(&run(&args), "a study of another budget", "another budget");
     assert_eq!(read_json(&file)["settings"], after["settings"]);
 }
 
@@ -130,10 +118,7 @@ fn bad_study_input_is_one_sentence() {
     ] {
         let mut a = vec!["study", "deceivability", "--out", &out];
         a.extend(args);
-        let o = feint(&a);
-        assert!(!o.status.success());
-        let e = String::from_utf8_lossy(&o.stderr);
-        assert!(e.contains(needle), "{e}");
+        failed_with(&run(&a), &format!("{a:?}"), needle);
     }
     assert!(!std::path::Path::new(&out)
         .join("deceivability.json")
