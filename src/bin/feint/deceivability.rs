@@ -514,6 +514,8 @@ pub fn calibrate(a: CalibrateArgs) -> Result<(), String> {
             c.wi, c.wd, c.seed, c.shortfall, shipped_shortfall, c.wall_s
         );
         done.push(c);
+        // Written after every candidate, so a stopped calibration resumes from here; a
+        // run with nothing left to evolve leaves the file as it is.
         write_log(
             &log,
             &a,
@@ -524,15 +526,6 @@ pub fn calibrate(a: CalibrateArgs) -> Result<(), String> {
             &done,
         )?;
     }
-    write_log(
-        &log,
-        &a,
-        passing.len(),
-        n,
-        &shipped,
-        shipped_shortfall,
-        &done,
-    )?;
     let best = done
         .iter()
         .min_by(|x, y| x.shortfall.total_cmp(&y.shortfall))
