@@ -171,32 +171,32 @@ mod tests {
     #[test]
     fn the_paper_preset_is_valid_and_the_bounds_are_enforced() {
         assert_eq!(settings().validate(), Ok(()));
-        let bad = |f: fn(&mut EvolveSettings)| {
+        type Edit = fn(&mut EvolveSettings);
+        let cases: [(Edit, &str); 6] = [
+            (|s| s.pop = 3, "population must be from 4 to 20000, got 3"),
+            (
+                |s| s.pop = 100_000_000,
+                "population must be from 4 to 20000, got 100000000",
+            ),
+            (
+                |s| s.gens = 0,
+                "generations must be from 1 to 100000, got 0",
+            ),
+            (
+                |s| s.crossover = 1.5,
+                "crossover probability must be from 0 to 1, got 1.5",
+            ),
+            (
+                |s| s.mutation = f64::NAN,
+                "mutation probability must be a number, got NaN",
+            ),
+            (|s| s.input = 4, "input set must be 1, 2 or 3, got 4"),
+        ];
+        for (edit, message) in cases {
             let mut s = settings();
-            f(&mut s);
-            s.validate().unwrap_err()
-        };
-        assert_eq!(
-            bad(|s| s.pop = 3),
-            "population must be from 4 to 20000, got 3"
-        );
-        assert_eq!(
-            bad(|s| s.pop = 100_000_000),
-            "population must be from 4 to 20000, got 100000000"
-        );
-        assert_eq!(
-            bad(|s| s.gens = 0),
-            "generations must be from 1 to 100000, got 0"
-        );
-        assert_eq!(
-            bad(|s| s.crossover = 1.5),
-            "crossover probability must be from 0 to 1, got 1.5"
-        );
-        assert_eq!(
-            bad(|s| s.mutation = f64::NAN),
-            "mutation probability must be a number, got NaN"
-        );
-        assert_eq!(bad(|s| s.input = 4), "input set must be 1, 2 or 3, got 4");
+            edit(&mut s);
+            assert_eq!(s.validate().unwrap_err(), message);
+        }
     }
 
     #[test]
