@@ -8,7 +8,8 @@ fn defender() -> impl Strategy<Value = Defender> {
     prop_oneof![
         Just(Defender::DistanceDecrease),
         (0.0f64..20.0).prop_map(|tau| Defender::Smoothed { tau }),
-        (0.0f64..50.0).prop_map(|kappa| Defender::Bayes { kappa }),
+        ((0.0f64..50.0), (0.0f64..=1.0))
+            .prop_map(|(kappa, forget)| Defender::Bayes { kappa, forget }),
         Just(Defender::Guard),
     ]
 }

@@ -358,11 +358,12 @@ fn repro_quick_writes_the_report() {
     assert_eq!(v["capture_test"].as_array().expect("rows").len(), 9);
     // The deceivability study's figure comes with the shipped study file.
     let study = std::path::Path::new(root()).join("docs/repro/deceivability.json");
+    let race = std::path::Path::new(root()).join("docs/repro/arms-race.json");
     assert_eq!(
         std::fs::read_dir(format!("{out}/figures"))
             .expect("figures")
             .count(),
-        16 + usize::from(study.exists())
+        16 + usize::from(study.exists()) + usize::from(race.exists())
     );
     assert_eq!(
         std::fs::read_dir(format!("{out}/fronts"))

@@ -7,7 +7,7 @@ use crate::game::Point;
 /// uniform prior `p_j(0) = 1/n`, each step multiplies goal `j`'s weight by a likelihood
 /// and normalises:
 ///
-/// `p_j(t) = p_j(t-1) exp(kappa cos theta_j) / sum_k p_k(t-1) exp(kappa cos theta_k)`,
+/// `p_j(t) = p_j(t-1)^(1 - forget) exp(kappa cos theta_j) / sum_k (same for k)`,
 ///
 /// where `theta_j` is the angle between the invader's velocity over the last step (its
 /// displacement) and the bearing from its new position to goal `j`, and `kappa >= 0` is
@@ -16,11 +16,18 @@ use crate::game::Point;
 /// prior, is the nearest goal (eq. 13's first step). An invader that did not move, or
 /// stands on a goal, gives `cos theta = 0` for that goal: no evidence.
 ///
+/// `forget` in `[0, 1]` is how much of the old evidence each step drops: with `forget = 0`
+/// (the default) evidence accumulates for the whole game, so after a long feint the
+/// posterior takes about as long to come back; with `forget = 1` only the last step
+/// counts. In log weights it is `ln w_j(t) = (1 - forget) ln w_j(t-1) + kappa cos theta_j`.
+///
 /// The weights are kept as logarithms (`ln p_j` up to a constant, shifted so the largest
 /// is 0), which is the same product without underflow in a long game.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Bayes {
     kappa: f64,
+    /// `1 - forget`, the weight of the old evidence.
+    keep: f64,
     n: usize,
     log_w: [f64; MAX_GOALS],
     posterior: [f64; MAX_GOALS],
@@ -29,11 +36,17 @@ pub struct Bayes {
 }
 
 impl Bayes {
-    /// The model with concentration `kappa` (finite, `>= 0`; checked by
-    /// [`super::Defender::parse`]).
+    /// The model with concentration `kappa` (finite, `>= 0`) that never forgets.
     pub fn new(kappa: f64) -> Bayes {
+        Bayes::forgetting(kappa, 0.0)
+    }
+
+    /// The model with concentration `kappa` (finite, `>= 0`) and forgetting rate `forget`
+    /// (in `[0, 1]`; both checked by [`super::Defender::parse`]).
+    pub fn forgetting(kappa: f64, forget: f64) -> Bayes {
         Bayes {
             kappa,
+            keep: 1.0 - forget,
             n: 0,
             log_w: [0.0; MAX_GOALS],
             posterior: [0.0; MAX_GOALS],
@@ -91,7 +104,8 @@ impl Belief for Bayes {
         for j in 0..self.n {
             let g = s.goals[j];
             let to_goal = Point::new(g.x - s.invader.x, g.y - s.invader.y);
-            self.log_w[j] += self.kappa * cos_between(v, to_goal);
+            // `keep` is exactly 1 when nothing is forgotten, so that is the plain sum.
+            self.log_w[j] = self.keep * self.log_w[j] + self.kappa * cos_between(v, to_goal);
         }
         self.normalise();
         let mut best = 0;
@@ -171,6 +185,46 @@ mod tests {
         assert_eq!(b.current(), 0);
         let s: f64 = b.posterior().iter().sum();
         assert!((s - 1.0).abs() < 1e-15);
+    }
+
+    #[test]
+    fn forgetting_by_hand() {
+        // Two goals, left-up and right-up; the invader steps right twice, then left once.
+        let goals = [Point::new(-10.0, 10.0), Point::new(10.0, 10.0)];
+        let def = Point::new(0.0, 30.0);
+        let (kappa, forget) = (1.0, 0.5);
+        let mut b = Bayes::forgetting(kappa, forget);
+        let mut p = Point::new(0.0, 0.0);
+        b.reset(&Scene::new(p, def, &goals));
+        // ln w after each step, by hand: shift = max, so the larger weight is 0.
+        let cos =
+            |p: Point, g: Point, v: Point| super::cos_between(v, Point::new(g.x - p.x, g.y - p.y));
+        let mut lw = [0.0f64; 2];
+        for (dx, want) in [(1.0, 1), (1.0, 1), (-1.0, 0)] {
+            p.x += dx;
+            let v = Point::new(dx, 0.0);
+            for j in 0..2 {
+                lw[j] = (1.0 - forget) * lw[j] + kappa * cos(p, goals[j], v);
+            }
+            let m = lw[0].max(lw[1]);
+            lw = [lw[0] - m, lw[1] - m];
+            assert_eq!(b.update(&Scene::new(p, def, &goals)), want, "step {dx}");
+            let z = libm::exp(lw[0]) + libm::exp(lw[1]);
+            for j in 0..2 {
+                assert!((b.posterior()[j] - libm::exp(lw[j]) / z).abs() < 1e-12);
+            }
+        }
+        // Without forgetting, two steps of evidence for goal 1 outweigh one against it.
+        let mut n = Bayes::new(kappa);
+        let mut p = Point::new(0.0, 0.0);
+        n.reset(&Scene::new(p, def, &goals));
+        for dx in [1.0, 1.0, -1.0] {
+            p.x += dx;
+            n.update(&Scene::new(p, def, &goals));
+        }
+        assert_eq!(n.current(), 1);
+        // forget = 0 is the plain accumulation, bit for bit.
+        assert_eq!(Bayes::forgetting(kappa, 0.0), Bayes::new(kappa));
     }
 
     #[test]

@@ -17,8 +17,9 @@ pub enum Defender {
     DistanceDecrease,
     /// Eq. 13 on distance changes smoothed with time constant `tau` seconds.
     Smoothed { tau: f64 },
-    /// Inverse planning with concentration `kappa`.
-    Bayes { kappa: f64 },
+    /// Inverse planning with concentration `kappa`, dropping the share `forget` of the
+    /// old evidence at each step (0: none, the default).
+    Bayes { kappa: f64, forget: f64 },
     /// The goal with the smallest race margin.
     Guard,
 }
@@ -43,6 +44,7 @@ impl Defender {
             },
             Defender::Bayes {
                 kappa: Self::DEFAULT_KAPPA,
+                forget: 0.0,
             },
             Defender::Guard,
         ]
@@ -69,7 +71,7 @@ impl Defender {
         match *self {
             Defender::DistanceDecrease => Model::DistanceDecrease(DistanceDecrease::default()),
             Defender::Smoothed { tau } => Model::Smoothed(Smoothed::new(tau)),
-            Defender::Bayes { kappa } => Model::Bayes(Bayes::new(kappa)),
+            Defender::Bayes { kappa, forget } => Model::Bayes(Bayes::forgetting(kappa, forget)),
             Defender::Guard => {
                 let (vi, vd) = speeds.values();
                 Model::Guard(Guard::new(vi, vd))
@@ -87,7 +89,7 @@ impl Defender {
         let keys: &[&str] = match name {
             "distance-decrease" | "guard" => &[],
             "smoothed" => &["tau"],
-            "bayes" => &["kappa"],
+            "bayes" => &["kappa", "forget"],
             _ => {
                 return Err(format!(
                     "unknown defender '{name}': expected one of {}",
@@ -95,11 +97,12 @@ impl Defender {
                 ))
             }
         };
-        let mut value = match name {
-            "smoothed" => Self::DEFAULT_TAU,
-            _ => Self::DEFAULT_KAPPA,
+        // The values in the order of `keys`, each with its default and its largest value.
+        let mut values = match name {
+            "smoothed" => [Some(Self::DEFAULT_TAU), None],
+            _ => [Some(Self::DEFAULT_KAPPA), Some(0.0)],
         };
-        let mut seen = false;
+        let mut seen = [false; 2];
         for item in params.into_iter().flat_map(|p| p.split(',')) {
             let item = item.trim();
             let Some((k, v)) = item.split_once('=') else {
@@ -109,7 +112,7 @@ impl Defender {
                 ));
             };
             let (k, v) = (k.trim(), v.trim());
-            if !keys.contains(&k) {
+            let Some(i) = keys.iter().position(|&x| x == k) else {
                 return Err(if keys.is_empty() {
                     format!("defender {name} takes no parameters, got '{k}'")
                 } else {
@@ -118,25 +121,30 @@ impl Defender {
                         keys.join(", ")
                     )
                 });
-            }
-            if seen {
+            };
+            if seen[i] {
                 return Err(format!("defender {name}: '{k}' is given twice"));
             }
-            seen = true;
-            value = match v.parse::<f64>() {
-                Ok(x) if x.is_finite() && (0.0..=MAX_PARAM).contains(&x) => x,
+            seen[i] = true;
+            let max = if k == "forget" { 1.0 } else { MAX_PARAM };
+            values[i] = match v.parse::<f64>() {
+                Ok(x) if x.is_finite() && (0.0..=max).contains(&x) => Some(x),
                 _ => {
                     return Err(format!(
-                        "defender {name}: {k} must be a number from 0 to {MAX_PARAM:e}, got '{v}'"
+                        "defender {name}: {k} must be a number from 0 to {max:e}, got '{v}'"
                     ))
                 }
             };
         }
+        let [a, b] = values.map(|v| v.unwrap_or(0.0));
         Ok(match name {
             "distance-decrease" => Defender::DistanceDecrease,
             "guard" => Defender::Guard,
-            "smoothed" => Defender::Smoothed { tau: value },
-            _ => Defender::Bayes { kappa: value },
+            "smoothed" => Defender::Smoothed { tau: a },
+            _ => Defender::Bayes {
+                kappa: a,
+                forget: b,
+            },
         })
     }
 
@@ -167,7 +175,9 @@ impl fmt::Display for Defender {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             Defender::Smoothed { tau } => write!(f, "smoothed:tau={tau}"),
-            Defender::Bayes { kappa } => write!(f, "bayes:kappa={kappa}"),
+            // Without forgetting the form is the one files recorded before `forget` existed.
+            Defender::Bayes { kappa, forget } if *forget == 0.0 => write!(f, "bayes:kappa={kappa}"),
+            Defender::Bayes { kappa, forget } => write!(f, "bayes:kappa={kappa},forget={forget}"),
             d => f.write_str(d.name()),
         }
     }
@@ -216,11 +226,29 @@ mod tests {
                 Defender::Smoothed { tau: 2.0 },
                 "smoothed:tau=2",
             ),
-            ("bayes", Defender::Bayes { kappa: 1.0 }, "bayes:kappa=1"),
+            (
+                "bayes",
+                Defender::Bayes {
+                    kappa: 1.0,
+                    forget: 0.0,
+                },
+                "bayes:kappa=1",
+            ),
             (
                 " bayes: kappa = 0.25 ",
-                Defender::Bayes { kappa: 0.25 },
+                Defender::Bayes {
+                    kappa: 0.25,
+                    forget: 0.0,
+                },
                 "bayes:kappa=0.25",
+            ),
+            (
+                "bayes:forget=0.5,kappa=3",
+                Defender::Bayes {
+                    kappa: 3.0,
+                    forget: 0.5,
+                },
+                "bayes:kappa=3,forget=0.5",
             ),
         ] {
             let d = Defender::parse(text).expect(text);
@@ -229,7 +257,9 @@ mod tests {
             assert_eq!(Defender::parse(canon).expect(canon), d);
         }
         assert_eq!(Defender::default().to_string(), "distance-decrease");
-        assert_eq!(Defender::Bayes { kappa: 2.0 }.slug(), "bayes-kappa-2");
+        let b = |kappa, forget| Defender::Bayes { kappa, forget };
+        assert_eq!(b(2.0, 0.0).slug(), "bayes-kappa-2");
+        assert_eq!(b(2.0, 0.25).slug(), "bayes-kappa-2-forget-0.25");
         assert_eq!(Defender::Smoothed { tau: 0.5 }.slug(), "smoothed-tau-0.5");
     }
 
@@ -237,7 +267,11 @@ mod tests {
     fn errors_say_what_is_wrong() {
         for (text, part) in [
             ("sherlock", "unknown defender 'sherlock'"),
-            ("bayes:tau=1", "has no parameter 'tau': it takes kappa"),
+            (
+                "bayes:tau=1",
+                "has no parameter 'tau': it takes kappa, forget",
+            ),
+            ("bayes:forget=1.5", "forget must be a number from 0 to 1"),
             ("guard:kappa=1", "takes no parameters"),
             ("bayes:kappa", "needs a value"),
             ("bayes:kappa=x", "kappa must be a number"),
@@ -254,7 +288,10 @@ mod tests {
 
     #[test]
     fn serde_is_the_canonical_string() {
-        let d = Defender::Bayes { kappa: 2.0 };
+        let d = Defender::Bayes {
+            kappa: 2.0,
+            forget: 0.0,
+        };
         let j = serde_json::to_string(&d).expect("json");
         assert_eq!(j, "\"bayes:kappa=2\"");
         assert_eq!(serde_json::from_str::<Defender>(&j).expect("back"), d);

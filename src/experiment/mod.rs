@@ -1,5 +1,6 @@
 //! The paper's runs, tables and workloads, shared by the CLI and the page.
 
+pub mod arms_race;
 pub mod bench;
 pub mod capture;
 pub mod deceivability;

@@ -5,6 +5,7 @@
 
 use clap::{CommandFactory, FromArgMatches, Parser, Subcommand};
 
+mod arms_race;
 mod bench;
 mod capture;
 mod deceivability;
@@ -50,7 +51,7 @@ enum Command {
     Repro(repro::Args),
     /// NSGA-II on a standard test problem (ZDT1-3, DTLZ2): hypervolume of the final front.
     MooBench(moo_bench::Args),
-    /// Studies: `deceivability` and `calibrate` (LLP settings), `transfer` (other defenders).
+    /// Studies: `deceivability` and `calibrate` (LLP settings), `transfer` (other defenders), `arms-race`.
     Study(study::Args),
 }
 

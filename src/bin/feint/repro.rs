@@ -54,6 +54,10 @@ pub struct Args {
     /// --use-shipped-fronts, and are written to <out>/fronts/<defender>/.
     #[arg(long, value_parser = Defender::parse, default_value = "distance-decrease")]
     defender: Defender,
+    /// The arms race to report on (`feint study arms-race`); its section says how to make
+    /// it when the file is missing.
+    #[arg(long, default_value = DEFAULT_ARMS_RACE)]
+    arms_race: PathBuf,
 }
 
 /// The transfer matrix of the shipped fronts (`feint study transfer`), with the budget of
@@ -99,6 +103,30 @@ fn transfer_section(
 
 /// Where the shipped study lives, beside the report.
 const DEFAULT_STUDY: &str = "docs/repro/deceivability.json";
+/// Where the shipped arms race lives, beside the report.
+const DEFAULT_ARMS_RACE: &str = "docs/repro/arms-race.json";
+
+/// The arms race's section, from its file (`feint study arms-race`), and its figure.
+fn arms_race_section(
+    md: &mut String,
+    path: &std::path::Path,
+    figs: &std::path::Path,
+) -> Result<(), String> {
+    use feint::experiment::arms_race::ArmsRaceFile;
+    md.push_str("\n## The arms race: the invader evolves, the defender is tuned\n\n");
+    if !path.exists() {
+        md.push_str(&format!(
+            "No arms-race file at `{}`: `feint study arms-race --out docs/repro` makes it.\n",
+            path.display()
+        ));
+        return Ok(());
+    }
+    let f = ArmsRaceFile::parse(&crate::io::read_text(path)?)
+        .map_err(|e| format!("{}: {e}", path.display()))?;
+    write_atomic(&figs.join("arms-race.svg"), f.figure().as_bytes())?;
+    md.push_str(&f.section_md("figures/arms-race.svg"));
+    Ok(())
+}
 
 fn idx(s: Speeds) -> usize {
     Speeds::ALL.iter().position(|&x| x == s).unwrap_or(0)
@@ -409,6 +437,7 @@ pub fn run(a: Args) -> Result<(), String> {
     if a.use_shipped_fronts && a.defender.is_distance_decrease() {
         transfer_section(&mut md, &a.policies, &figs)?;
     }
+    arms_race_section(&mut md, &a.arms_race, &figs)?;
     write_atomic(&a.out.join("REPORT.md"), md.as_bytes())?;
 
     let results = serde_json::json!({

@@ -29,6 +29,9 @@ enum Command {
     /// Invasions and hypervolume of fronts evolved against one defender when they play
     /// another: rows = the defender evolved against, columns = the defender played.
     Transfer(TransferArgs),
+    /// Rounds of invader evolution against the defender, then defender tuning against the
+    /// fronts: DIR/arms-race.json (resumed from) and DIR/arms-race.svg.
+    ArmsRace(crate::arms_race::Args),
 }
 
 #[derive(clap::Args)]
@@ -47,6 +50,7 @@ pub struct TransferArgs {
 pub fn run(a: Args) -> Result<(), String> {
     match a.command {
         Command::Transfer(t) => transfer_cmd(t),
+        Command::ArmsRace(r) => crate::arms_race::run(r),
         Command::Deceivability(d) => crate::deceivability::deceivability(d),
         Command::Calibrate(c) => crate::deceivability::calibrate(c),
     }
