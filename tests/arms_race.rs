@@ -2,20 +2,12 @@
 //! and from runs stopped and continued (by a smaller `--rounds`, by a lost last round, by a
 //! kill), refusing other settings.
 
-use std::process::{Command, Stdio};
+mod common;
+
+use std::process::Stdio;
 use std::time::{Duration, Instant};
 
-fn root() -> &'static str {
-    env!("CARGO_MANIFEST_DIR")
-}
-
-fn feint(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_feint"))
-        .current_dir(root())
-        .args(args)
-        .output()
-        .expect("run feint")
-}
+use common::{fails_with, run as feint};
 
 /// One input set, tiny evolve and tuning budgets.
 const TINY: [&str; 12] = [
@@ -42,10 +34,11 @@ fn race(out: &str, rounds: u32, extra: &[&str]) -> std::process::Output {
     feint(&args)
 }
 
+/// A fresh scratch folder for one run.
 fn dir(name: &str) -> String {
-    let d = format!("{}/arms-race-{name}", env!("CARGO_TARGET_TMPDIR"));
-    std::fs::remove_dir_all(&d).ok();
-    d
+    common::dir(&format!("arms-race-{name}"))
+        .display()
+        .to_string()
 }
 
 fn read(out: &str) -> serde_json::Value {
@@ -149,7 +142,6 @@ fn a_stopped_run_continues_to_the_same_file() {
 
     // A run killed during round 3 left the file of two rounds.
     let killed = dir("lost-round");
-    std::fs::create_dir_all(&killed).expect("dir");
     let mut two = read(&whole);
     two["rounds"].as_array_mut().expect("rounds").pop();
     std::fs::write(
@@ -202,8 +194,7 @@ fn a_killed_run_resumes() {
         &rounds,
     ];
     args.extend(TINY);
-    let mut child = Command::new(env!("CARGO_BIN_EXE_feint"))
-        .current_dir(root())
+    let mut child = common::feint()
         .args(&args)
         .stdout(Stdio::null())
         .stderr(Stdio::null())
@@ -232,10 +223,7 @@ fn bad_input_is_refused_in_one_sentence() {
     let mut args = vec!["study", "arms-race", "--out", &out, "--rounds", "2"];
     args.extend(TINY);
     args.extend(["--first-defender", "guard"]);
-    let o = feint(&args);
-    assert!(!o.status.success());
-    let e = String::from_utf8_lossy(&o.stderr);
-    assert!(e.contains("made with other settings"), "{e}");
+    fails_with(&args, "made with other settings");
     for (extra, part) in [
         (vec!["--rounds", "0"], "--rounds must be at least 1"),
         (vec!["--inputs", "4"], "input set"),
@@ -245,10 +233,7 @@ fn bad_input_is_refused_in_one_sentence() {
         // Refused before any work, so the default budget costs nothing.
         let mut args = vec!["study", "arms-race", "--out", &d];
         args.extend(extra);
-        let o = feint(&args);
-        assert!(!o.status.success());
-        let e = String::from_utf8_lossy(&o.stderr);
-        assert!(e.contains(part), "{e}");
+        let e = fails_with(&args, part);
         assert_eq!(e.trim().lines().count(), 1, "{e}");
         assert!(!std::path::Path::new(&format!("{d}/arms-race.json")).exists());
     }
