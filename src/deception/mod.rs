@@ -12,6 +12,7 @@ pub mod front;
 pub mod lanes;
 pub mod problem;
 pub mod settings;
+pub mod starts;
 
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
@@ -261,6 +262,17 @@ pub fn play<S: Steer>(case: &Case<S>, hlp: &InvaderHlp, record: bool) -> Decepti
     play_with(case, |g| hlp.choose(g), record)
 }
 
+/// [`play`] from any start (docs/MODEL.md, "Starts"); `start`'s true goal should be the
+/// case's.
+pub fn play_from<S: Steer>(
+    case: &Case<S>,
+    start: &Start,
+    hlp: &InvaderHlp,
+    record: bool,
+) -> DeceptionResult {
+    play_from_with(case, start, |g| hlp.choose(g), record)
+}
+
 /// The HLP of `genes` over `grid` (the grid of `input`), borrowed: the allocation-free
 /// form the optimiser evaluates with.
 #[inline]
@@ -416,10 +428,20 @@ impl DeceptionGame {
 /// [`play`] with any goal-choosing function of the game state.
 pub fn play_with<S: Steer>(
     case: &Case<S>,
+    choose: impl FnMut(&Game) -> usize,
+    record: bool,
+) -> DeceptionResult {
+    play_from_with(case, &Start::test(case.true_goal), choose, record)
+}
+
+/// [`play_with`] from any start.
+pub fn play_from_with<S: Steer>(
+    case: &Case<S>,
+    start: &Start,
     mut choose: impl FnMut(&Game) -> usize,
     record: bool,
 ) -> DeceptionResult {
-    let mut dg = DeceptionGame::new(case);
+    let mut dg = DeceptionGame::from_start(case, start);
     let mut trajectory = Vec::new();
     let outcome = loop {
         let choice = choose(&dg.game);

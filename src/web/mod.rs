@@ -19,6 +19,8 @@ pub mod files;
 // The games of the page's field and of the watch and play panel (www/play/).
 pub mod play;
 mod rules;
+// Start distributions and the `start=` forms.
+pub mod starts;
 // The saved evolve run's record, checked before the page uses it (www/evolve/saved.js).
 mod saved;
 

@@ -14,9 +14,11 @@ use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
 use super::files::WebRuleBase;
+use super::starts::poses_of;
 use super::{install_panic_hook, js_error, to_js};
 use crate::deception::front::unpack_genes;
-use crate::deception::{play, Case, DeceptionGame, Greedy, InputSet, InvaderHlp};
+use crate::deception::starts::Poses;
+use crate::deception::{play_from, Case, DeceptionGame, Greedy, InputSet, InvaderHlp};
 use crate::game::{Goal, Speeds};
 
 /// Values per trajectory row: `[t, xI, yI, headingI, xD, yD, headingD, invaderGoal,
@@ -64,10 +66,24 @@ pub fn watch_game(
     input: u32,
     genes: &str,
 ) -> Result<JsValue, JsError> {
+    watch_game_from(llp, goal, input, genes, &Poses::paper().to_array())
+}
+
+/// [`watch_game`] from the start `start`, `[xI, yI, hI, xD, yD, hD]`
+/// (`drawStart`, `resolveStart`): the game `feint play --start xI,yI,hI,xD,yD,hD` plays.
+#[wasm_bindgen(js_name = watchGameFrom)]
+pub fn watch_game_from(
+    llp: &WebRuleBase,
+    goal: u32,
+    input: u32,
+    genes: &str,
+    start: &[f64],
+) -> Result<JsValue, JsError> {
     install_panic_hook();
     let case = llp.case(goal)?;
     let hlp = invader_hlp(input, genes)?;
-    let r = play(&case, &hlp, true);
+    let start = poses_of(start)?.start(case.true_goal);
+    let r = play_from(&case, &start, &hlp, true);
     to_js(&WatchDto {
         outcome: r.outcome.name(),
         steps: r.steps,
@@ -100,6 +116,19 @@ impl PlayGame {
         install_panic_hook();
         let case = Box::new(llp.case(goal)?);
         let dg = DeceptionGame::new(&*case);
+        Ok(PlayGame {
+            cars: Cars::Trained(case),
+            dg,
+        })
+    }
+
+    /// [`PlayGame::new`] from the start `start`, `[xI, yI, hI, xD, yD, hD]`.
+    #[wasm_bindgen(js_name = fromStart)]
+    pub fn from_start(llp: &WebRuleBase, goal: u32, start: &[f64]) -> Result<PlayGame, JsError> {
+        install_panic_hook();
+        let case = Box::new(llp.case(goal)?);
+        let start = poses_of(start)?.start(case.true_goal);
+        let dg = DeceptionGame::from_start(&*case, &start);
         Ok(PlayGame {
             cars: Cars::Trained(case),
             dg,

@@ -5,9 +5,10 @@ use std::path::PathBuf;
 use feint::belief::Defender;
 use feint::deception::explain::{explain, ControllerFiring};
 use feint::deception::front::FrontFile;
-use feint::deception::{play, Case, InputSet, InvaderHlp};
+use feint::deception::starts::StartText;
+use feint::deception::{play_from, Case, InputSet, InvaderHlp};
 use feint::experiment::select::select_members;
-use feint::game::{Goal, Speeds};
+use feint::game::{Goal, Speeds, Start};
 
 use crate::policies::{load_front, load_front_for, load_llp, DEFAULT_POLICIES};
 
@@ -36,11 +37,24 @@ pub struct GameArgs {
     /// (<policies>/fronts/<defender>/); default: the paper's defender's, <policies>/fronts.
     #[arg(long, value_parser = Defender::parse, default_value = "distance-decrease", requires = "input")]
     evolved_against: Defender,
+    /// Where the game starts: drawn, DIST:SEED (box:7, field:7, hard-box:7: the first
+    /// start `feint evolve --start-dist DIST --start-seed SEED` trains on) or `paper`, or
+    /// explicit, xI,yI,hI,xD,yD,hD (headings in radians); default: the paper's test start.
+    #[arg(long, value_parser = StartText::parse, allow_hyphen_values = true)]
+    start: Option<StartText>,
     #[arg(long, default_value = DEFAULT_POLICIES)]
     policies: PathBuf,
 }
 
 impl GameArgs {
+    /// The start of this game in `case`.
+    fn start(&self, case: &Case) -> Result<Start, String> {
+        match self.start {
+            None => Ok(Start::test(case.true_goal)),
+            Some(t) => Ok(t.poses(case)?.start(case.true_goal)),
+        }
+    }
+
     fn case_and_hlp(&self) -> Result<(Case, InvaderHlp), String> {
         let llp = load_llp(&self.policies, self.speeds)?;
         let case = Case::from_rule_base(&llp, self.goal).with_defender(self.defender);
@@ -97,10 +111,12 @@ pub fn selected_member_for(
 
 pub fn play_cmd(a: PlayArgs) -> Result<(), String> {
     let (case, hlp) = a.game.case_and_hlp()?;
-    let r = play(&case, &hlp, true);
+    let start = a.game.start(&case)?;
+    let r = play_from(&case, &start, &hlp, true);
     if a.json {
         let v = serde_json::json!({
             "defender": case.defender.to_string(),
+            "start": start_array(&start),
             "outcome": r.outcome.name(),
             "time_s": r.steps as f64 * feint::game::DT,
             "goal_changes": r.goal_changes,
@@ -121,6 +137,12 @@ pub fn play_cmd(a: PlayArgs) -> Result<(), String> {
         );
     }
     Ok(())
+}
+
+/// `[xI, yI, hI, xD, yD, hD]` of a start.
+fn start_array(s: &Start) -> [f64; 6] {
+    let (i, d) = (&s.invader, &s.defender);
+    [i.pos.x, i.pos.y, i.heading, d.pos.x, d.pos.y, d.heading]
 }
 
 #[derive(clap::Args)]
@@ -184,7 +206,8 @@ pub struct ExplainArgs {
 /// playground's rules overlay, natively): `deception::explain` at a trajectory row.
 pub fn explain_cmd(a: ExplainArgs) -> Result<(), String> {
     let (case, hlp) = a.game.case_and_hlp()?;
-    let r = play(&case, &hlp, true);
+    let start = a.game.start(&case)?;
+    let r = play_from(&case, &start, &hlp, true);
     let last = r.trajectory.len() - 1;
     let end = last as f64 * feint::game::DT;
     if !(a.t.is_finite() && a.t >= 0.0 && a.t <= end + 1e-9) {
