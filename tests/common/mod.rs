@@ -54,3 +54,17 @@ pub fn failed_with(o: &Output, what: &str, part: &str) -> String {
 pub fn fails_with(args: &[&str], part: &str) -> String {
     failed_with(&run(args), &format!("feint {args:?}"), part)
 }
+
+/// The JSON `feint ARGS` prints; it must succeed.
+pub fn json(args: &[&str]) -> serde_json::Value {
+    let o = run(args);
+    assert!(o.status.success(), "feint {args:?}: {}", stderr(&o));
+    serde_json::from_slice(&o.stdout).expect("JSON on stdout")
+}
+
+/// The shipped rule base of a scenario.
+pub fn llp(speeds: &str) -> feint::learn::file::RuleBaseFile {
+    let p = Path::new(root()).join(format!("www/policies/llp-{speeds}.json"));
+    let text = std::fs::read_to_string(&p).expect("shipped rule base");
+    feint::learn::file::RuleBaseFile::parse(&text).expect("parse rule base")
+}
