@@ -1,5 +1,5 @@
 //! The playground's view state in the URL hash, version 1:
-//! `#v=1&mode=watch&speeds=equal&goal=2&input=1&member=K&tier=4&seed=S&defender=bayes:kappa=1&hide=controls,legend&show=optimal,rules`.
+//! `#v=1&mode=watch&speeds=equal&goal=2&input=1&member=K&tier=4&seed=S&defender=bayes:kappa=1&start=box:7&hide=controls,legend&show=optimal,rules`.
 //!
 //! [`parse`] is total: any string gives a valid [`ViewState`] and a list of notices, one
 //! sentence per value it could not use (which then keeps its default). [`ViewState::to_hash`]
@@ -8,6 +8,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::belief::Defender;
+use crate::deception::starts::StartText;
 use crate::game::Speeds;
 
 /// The only version this build reads and writes.
@@ -41,6 +42,10 @@ pub struct ViewState {
     /// The defender's belief model, in [`Defender`]'s canonical form (`bayes:kappa=1`).
     #[serde(default = "default_defender")]
     pub defender: String,
+    /// Where the game starts, a text form of [`StartText`] other than `paper`
+    /// (`box:7`, `xI,yI,hI,xD,yD,hD`); `None` is the paper's test start.
+    #[serde(default)]
+    pub start: Option<String>,
     /// A subset of [`HIDE`], in that order, without repeats.
     pub hide: Vec<String>,
     /// A subset of [`SHOW`], in that order, without repeats.
@@ -59,6 +64,7 @@ impl Default for ViewState {
             tier: "4".into(),
             seed: 1,
             defender: default_defender(),
+            start: None,
             hide: Vec::new(),
             show: Vec::new(),
         }
@@ -183,6 +189,14 @@ pub fn parse(hash: &str) -> Parsed {
                     default_defender()
                 )),
             },
+            "start" => match StartText::parse(&v) {
+                Ok(_) if v.trim() == "paper" => st.start = None,
+                Ok(_) => st.start = Some(v.trim().to_string()),
+                Err(e) => notices.push(format!(
+                    "Link: start {} is not valid ({e}); using the paper's start.",
+                    quote(&v)
+                )),
+            },
             "hide" => {
                 st.hide = subset(
                     &v,
@@ -263,6 +277,9 @@ impl ViewState {
                 .is_none_or(|m| m <= MAX_MEMBER && self.input > 0)
             && TIERS.contains(&self.tier.as_str())
             && Defender::parse(&self.defender).is_ok_and(|d| d.to_string() == self.defender)
+            && self.start.as_deref().is_none_or(|s| {
+                s != "paper" && s.trim() == s && !s.contains('&') && StartText::parse(s).is_ok()
+            })
             && is_ordered_subset(&self.hide, &HIDE)
             && is_ordered_subset(&self.show, &SHOW)
     }
@@ -286,6 +303,9 @@ impl ViewState {
         // do not name it.
         if self.defender != default_defender() {
             s.push_str(&format!("&defender={}", self.defender));
+        }
+        if let Some(start) = &self.start {
+            s.push_str(&format!("&start={start}"));
         }
         if !self.hide.is_empty() {
             s.push_str(&format!("&hide={}", self.hide.join(",")));
@@ -349,6 +369,33 @@ mod tests {
             ..ViewState::default()
         };
         assert!(!st.is_valid());
+    }
+
+    #[test]
+    fn start_in_the_link() {
+        let p = parse("#v=1&start=box:7");
+        assert!(p.notices.is_empty(), "{:?}", p.notices);
+        assert_eq!(p.state.start.as_deref(), Some("box:7"));
+        assert!(p.state.to_hash().ends_with("&seed=1&start=box:7"));
+        assert_eq!(parse(&p.state.to_hash()).state, p.state);
+        let p = parse("#v=1&start=12.5,3,0.5,30,31,-1");
+        assert_eq!(p.state.start.as_deref(), Some("12.5,3,0.5,30,31,-1"));
+        assert_eq!(parse(&p.state.to_hash()).state, p.state);
+        assert_eq!(parse("#v=1&start=paper").state.start, None);
+        for bad in [
+            "box",
+            "box:x",
+            "moon:1",
+            "1,2,3",
+            "5,5,0,5.5,5,0",
+            "60,5,0,30,30,0",
+            "",
+        ] {
+            let p = parse(&format!("#v=1&start={bad}"));
+            assert_eq!(p.state.start, None, "{bad}");
+            assert_eq!(p.notices.len(), 1, "{bad}: {:?}", p.notices);
+            assert!(p.notices[0].starts_with("Link: start"), "{:?}", p.notices);
+        }
     }
 
     #[test]

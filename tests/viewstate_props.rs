@@ -16,9 +16,10 @@ fn state() -> impl Strategy<Value = ViewState> {
         prop::sample::subsequence(HIDE.to_vec(), 0..=HIDE.len()),
         prop::sample::subsequence(SHOW.to_vec(), 0..=SHOW.len()),
         defender(),
+        start(),
     )
         .prop_map(
-            |(mode, speeds, goal, input, member, tier, seed, hide, show, defender)| {
+            |(mode, speeds, goal, input, member, tier, seed, hide, show, defender, start)| {
                 let goal = if mode == "watch" && goal == 0 {
                     1
                 } else {
@@ -33,6 +34,7 @@ fn state() -> impl Strategy<Value = ViewState> {
                     tier: tier.into(),
                     seed,
                     defender,
+                    start,
                     hide: hide.into_iter().map(String::from).collect(),
                     show: show.into_iter().map(String::from).collect(),
                 }
@@ -55,6 +57,27 @@ fn defender() -> impl Strategy<Value = String> {
     ]
 }
 
+/// No start (the paper's), a drawn one, or explicit poses inside the field.
+fn start() -> impl Strategy<Value = Option<String>> {
+    prop_oneof![
+        Just(None),
+        (
+            prop::sample::select(vec!["box", "field", "hard-box"]),
+            any::<u64>()
+        )
+            .prop_map(|(d, s)| Some(format!("{d}:{s}"))),
+        (
+            0.0..15.0f64,
+            0.0..15.0f64,
+            -3.0..3.0f64,
+            25.0..35.0f64,
+            25.0..35.0f64,
+            -3.0..3.0f64
+        )
+            .prop_map(|(a, b, c, d, e, f)| Some(format!("{a},{b},{c},{d},{e},{f}"))),
+    ]
+}
+
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(2000))]
 
@@ -66,7 +89,7 @@ proptest! {
 
     #[test]
     fn hash_like_strings_give_a_valid_state(
-        s in "#?(v|mode|speeds|goal|input|member|tier|seed|defender|hide|show|x)=[a-z0-9,%+.:=-]{0,12}(&(v|mode|speeds|goal|input|member|tier|seed|defender|hide|show|x)=[a-z0-9,%+.:=-]{0,12}){0,8}"
+        s in "#?(v|mode|speeds|goal|input|member|tier|seed|defender|start|hide|show|x)=[a-z0-9,%+.:=-]{0,12}(&(v|mode|speeds|goal|input|member|tier|seed|defender|start|hide|show|x)=[a-z0-9,%+.:=-]{0,12}){0,8}"
     ) {
         let p = parse(&s);
         prop_assert!(p.state.is_valid(), "{:?} -> {:?}", s, p.state);

@@ -39,13 +39,19 @@ pub fn draw_start(dist: &str, seed: f64) -> Result<Vec<f64>, JsError> {
 }
 
 /// Any text form of a start (`paper`, `box:SEED`, `field:SEED`, `hard-box:SEED`,
-/// `xI,yI,hI,xD,yD,hD`) in the case of true goal `goal` (1–3) with the rule base `llp`,
+/// `xI,yI,hI,xD,yD,hD`) in the case of true goal `goal` (1–3) with the rule base `llp`
+/// against `defender` (a `hard-` filter plays the honest invader against it),
 /// as `[xI, yI, hI, xD, yD, hD]`; a bad form is an error naming what is wrong.
 #[wasm_bindgen(js_name = resolveStart)]
-pub fn resolve_start(text: &str, llp: &WebRuleBase, goal: u32) -> Result<Vec<f64>, JsError> {
+pub fn resolve_start(
+    text: &str,
+    llp: &WebRuleBase,
+    goal: u32,
+    defender: Option<String>,
+) -> Result<Vec<f64>, JsError> {
     install_panic_hook();
     let t = StartText::parse(text).map_err(js_error)?;
-    let case = llp.case(goal)?;
+    let case = llp.case_against(goal, defender)?;
     Ok(t.poses(&case).map_err(js_error)?.to_array().to_vec())
 }
 

@@ -5,14 +5,14 @@
 // one), and the source that shows it (www/play/source.js): the whole game computed by the
 // core (watchGame, what `feint play --json` computes), or a PlayGame the visitor steps.
 
-import { watchGame, PlayGame, WebRuleBase, WebFronts } from '../pkg/feint.js';
+import { watchGame, watchGameFrom, PlayGame, WebRuleBase, WebFronts } from '../pkg/feint.js';
 import { shippedLlp, shippedFront } from '../lib/assets.js';
 import { shippedRuleBase } from '../lib/core.js';
 import { errorText } from '../lib/dom.js';
 import { recordedSource, liveSource } from './source.js';
 
 /**
- * `deps`: the panel's other parts the loader tells about a new game: `defender`,
+ * `deps`: the panel's other parts the loader tells about a new game: `start`, `defender`,
  * `overlays`, `front`, `share`, `input`, and `showError`, `notify`, `started()` (the new
  * game is on state.source).
  */
@@ -52,7 +52,7 @@ export function createLoader(el, state, deps) {
   }
 
   /** Watch mode: the member to replay and its whole game. */
-  async function watch(mine, rb, speeds, goal, input, casesP, spec, against) {
+  async function watch(mine, rb, speeds, goal, input, casesP, spec, against, poses) {
     let genes = '';
     let label;
     let note = '';
@@ -88,20 +88,20 @@ export function createLoader(el, state, deps) {
     }
     if (custom || input === 0) delete data.evolvedAgainst;
     const t0 = performance.now();
-    const r = watchGame(rb, goal, input, genes, spec);
+    const r = poses ? watchGameFrom(rb, goal, input, genes, poses, spec) : watchGame(rb, goal, input, genes, spec);
     data.computeMs = (performance.now() - t0).toFixed(2);
     deps.overlays.setGame({ rb, goal, input, genes, steer: false });
-    el.info.textContent = `${label}. Defender: ${r.defender}. ${r.steps} steps, m = ${r.goalChanges} goal changes, terminal distance ${r.terminalDistance.toFixed(3)}.${note}${llpNote(speeds, input > 0 && !custom)}`;
+    el.info.textContent = `${label}. Defender: ${r.defender}. ${r.steps} steps, m = ${r.goalChanges} goal changes, terminal distance ${r.terminalDistance.toFixed(3)}. ${deps.start.label(poses)}${note}${llpNote(speeds, input > 0 && !custom)}`;
     return { source: recordedSource(state.info, r), goal, input };
   }
 
   /** The play modes: a live game against the learned defender. */
-  function play(mine, rb, speeds, goal, mode, spec, against) {
-    const game = new PlayGame(rb, goal, spec);
+  function play(mine, rb, speeds, goal, mode, spec, against, poses) {
+    const game = poses ? PlayGame.fromStart(rb, goal, poses, spec) : new PlayGame(rb, goal, spec);
     deps.overlays.setGame({ rb, goal, input: 0, genes: '', steer: mode === 'steer' });
     deps.input.pretend = goal;
     const next = mode === 'hlp' ? (g) => g.stepGoal(deps.input.pretend) : (g, src) => g.stepSteer(deps.input.steer(src.row(src.count - 1)));
-    el.info.textContent = `You are the invader (vermillion). Your true goal is G${goal}; the defender (${spec}) does not know it.${llpNote(speeds, false)}`;
+    el.info.textContent = `You are the invader (vermillion). Your true goal is G${goal}; the defender (${spec}) does not know it. ${deps.start.label(poses)}${llpNote(speeds, false)}`;
     data.member = '';
     delete data.evolvedAgainst;
     // The fronts the visitor's game is drawn on at its end.
@@ -128,7 +128,8 @@ export function createLoader(el, state, deps) {
       if (casesP) casesP.catch(() => {}); // awaited in watch(); a failure is reported there
       const rb = await ruleBase(speeds);
       if (mine !== request) return;
-      const next = mode === 'watch' ? await watch(mine, rb, speeds, goal, input, casesP, spec, against) : play(mine, rb, speeds, goal, mode, spec, against);
+      const poses = deps.start.poses(rb, goal, spec);
+      const next = mode === 'watch' ? await watch(mine, rb, speeds, goal, input, casesP, spec, against, poses) : play(mine, rb, speeds, goal, mode, spec, against, poses);
       if (!next || mine !== request) {
         if (next) next.source.free();
         return;

@@ -11,11 +11,14 @@
 //   input.js     keys and pointer in the play modes
 //   defender.js  the defender's belief model, and so the fronts watched
 //   posterior.js the Bayesian defender's posterior: bars beside the field, timeline band
+//   start.js     where the game starts (the paper's, New start, a link's, a dragged car)
+//   drag.js      dragging a car while paused, which sets the start
 //
 // Contract with the e2e tests (xtask/src/e2e/play_tests.rs), on #play-panel's dataset:
 //   ready 'true' once a first frame is drawn; mode; speeds; goal; input; member
 //   defender (canonical, as the core writes it); evolvedAgainst (the watched front's
 //   defender, watching an evolved invader); posterior (at the row on screen, 4 decimals)
+//   start: the game's start as `feint play --start` reads it ('paper' for the test start)
 //   step / steps (current row, rows in the watched game); games (games started)
 //   outcome 'capture' | 'invasion' | 'timeout' once the frame on screen is the end
 //   firstFrameMs (since navigation), frameMs (mean rAF interval while playing), drawMs
@@ -41,6 +44,8 @@ import { createTour } from './tour.js';
 import { createInput } from './input.js';
 import { createDefender } from './defender.js';
 import { createPosteriorBars } from './posterior.js';
+import { createStart } from './start.js';
+import { createDrag } from './drag.js';
 
 // Settles once the link's view (hide=, …) is applied to the page, or the panel failed to
 // start: main.js waits for it before drawing its own field, which a link may hide.
@@ -65,6 +70,8 @@ function start(info) {
     front: $('pl-front'),
     copyLink: $('pl-copy-link'),
     copyEmbed: $('pl-copy-embed'),
+    newStart: $('pl-new-start'),
+    paperStart: $('pl-paper-start'),
     shareText: $('pl-share-text'),
   });
   const data = el.panel.dataset;
@@ -99,7 +106,35 @@ function start(info) {
     setPlaying(false);
     state.dirty = true;
   });
+  const loaderStart = { restart: () => {} };
+  const start = createStart(el, state, { restart: () => loaderStart.restart(), notify });
+  const R = info.ROW;
+  const poseOf = (row) => ({ xI: row[R.xI], yI: row[R.yI], xD: row[R.xD], yD: row[R.yD] });
+  // The row drawn: the game's, with the cars where the visitor is dragging them.
+  const posed = (row) => {
+    if (!state.pose) return row;
+    const r = Float64Array.from(row);
+    Object.entries(state.pose).forEach(([k, v]) => {
+      r[R[k]] = v;
+    });
+    return r;
+  };
+  createDrag(el.field, renderer, info, {
+    enabled: () => !state.playing && !!state.source,
+    pose: () => state.pose || poseOf(state.source.row(current(state))),
+    moved(p) {
+      state.pose = p;
+      state.dirty = true;
+    },
+    // The cars where they were dropped, with their headings on screen, are the new start.
+    dropped(p) {
+      state.start = start.fromPose(state.source.row(current(state)), p, R);
+      state.holdPaused = true;
+      loaderStart.restart();
+    },
+  });
   const loader = createLoader(el, state, {
+    start,
     defender,
     overlays,
     front,
@@ -107,7 +142,10 @@ function start(info) {
     showError,
     notify,
     started() {
-      setPlaying(true);
+      // A start set by dragging a car waits, paused, for another drag or Play.
+      setPlaying(!state.holdPaused);
+      state.holdPaused = false;
+      state.pose = null;
       showError('');
       share.write();
       state.firstFrame = true;
@@ -115,6 +153,7 @@ function start(info) {
     },
   });
   const restart = () => loader.load();
+  loaderStart.restart = restart;
   const tour = createTour(el, state, restart);
 
   function updateHelp() {
@@ -146,6 +185,8 @@ function start(info) {
 
   function outcomeText(src, k) {
     const t = src.at(k, 't');
+    const p = state.pose;
+    if (p) return `Dragged: the invader to (${p.xI.toFixed(1)}, ${p.yI.toFixed(1)}), the defender to (${p.xD.toFixed(1)}, ${p.yD.toFixed(1)}); the game starts there.`;
     if (!atEnd(state)) return `t = ${t.toFixed(1)} s · pretends G${src.at(k, 'goal')} · defender believes G${src.at(k, 'belief')}${state.playing ? '' : ' · paused'}`;
     const s = src.summary;
     const what = {
@@ -160,9 +201,9 @@ function start(info) {
     const t0 = performance.now();
     const src = state.source;
     const k = current(state);
-    const row = src.row(k);
+    const row = posed(src.row(k));
     const end = atEnd(state);
-    src.trail.count = k + 1;
+    src.trail.count = state.pose ? 0 : k + 1;
     renderer.draw({
       info,
       goals: info.goals,

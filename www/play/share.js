@@ -29,6 +29,7 @@ export function createShare(el, state, { notify, showError, defender }) {
       tier: el.tier.value,
       seed: state.seed,
       defender: defender.value(),
+      start: state.start,
       hide: state.hidden,
       show: OVERLAYS.filter((n) => {
         const b = overlayBox(n);
@@ -65,6 +66,7 @@ export function createShare(el, state, { notify, showError, defender }) {
     el.input.value = String(v.input);
     el.tier.value = v.tier;
     defender.set(v.defender);
+    state.start = v.start === undefined ? null : v.start;
     state.seed = v.seed;
     state.explicitMember = v.member === undefined ? null : v.member;
     applyHide(v.hide);

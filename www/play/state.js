@@ -29,6 +29,12 @@ export function createState(info) {
     custom: null,
     /** The case's shipped fronts, objectives per input set, for the front figure. */
     fronts: null,
+    /** The game's start as `feint play --start` reads it; null: the paper's test start. */
+    start: null,
+    /** The cars where the visitor is dragging them, {xI, yI, xD, yD}; null when not. */
+    pose: null,
+    /** The next game starts paused (its start was just set by dragging a car). */
+    holdPaused: false,
     /** Games started (the e2e contract's dataset.games). */
     games: 0,
   };

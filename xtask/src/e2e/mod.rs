@@ -29,6 +29,7 @@ mod embed_tests;
 mod evolve_tests;
 mod play_tests;
 mod reliability_tests;
+mod start_tests;
 mod tests;
 
 use std::cell::RefCell;
@@ -55,6 +56,7 @@ pub fn all_tests() -> impl Iterator<Item = &'static Test> {
         .chain(evolve_tests::TESTS)
         .chain(play_tests::TESTS)
         .chain(defender_tests::TESTS)
+        .chain(start_tests::TESTS)
         .chain(embed_tests::TESTS)
         .chain(reliability_tests::TESTS)
 }
