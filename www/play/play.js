@@ -186,7 +186,7 @@ function start(info) {
   function outcomeText(src, k) {
     const t = src.at(k, 't');
     const p = state.pose;
-    if (p) return `Dragged: the invader to (${p.xI.toFixed(1)}, ${p.yI.toFixed(1)}), the defender to (${p.xD.toFixed(1)}, ${p.yD.toFixed(1)}); the game starts there.`;
+    if (p) return `Dragged: the invader at (${p.xI.toFixed(1)}, ${p.yI.toFixed(1)}), the defender at (${p.xD.toFixed(1)}, ${p.yD.toFixed(1)})`;
     if (!atEnd(state)) return `t = ${t.toFixed(1)} s · pretends G${src.at(k, 'goal')} · defender believes G${src.at(k, 'belief')}${state.playing ? '' : ' · paused'}`;
     const s = src.summary;
     const what = {

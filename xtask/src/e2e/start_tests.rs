@@ -197,7 +197,7 @@ async fn drag_a_car_sets_the_start(h: &Harness) -> Result<()> {
             .await?;
         let during = h.text("#pl-outcome").await?;
         ensure!(
-            during.starts_with("Dragged: the invader to (14.0, 12.0)"),
+            during.starts_with("Dragged: the invader at (14.0, 12.0)"),
             "while dragging the panel says {during:?}"
         );
         h.screenshot(&format!("start-dragging-{w}")).await?;
