@@ -1,5 +1,10 @@
 //! The playground's view state in the URL hash, version 1:
-//! `#v=1&mode=watch&speeds=equal&goal=2&input=1&member=K&tier=4&seed=S&hide=controls,legend&show=optimal,rules`.
+//! `#v=1&learn=N&mode=watch&speeds=equal&goal=2&input=1&member=K&tier=4&seed=S&hide=controls,legend&show=optimal,rules`.
+//!
+//! `learn=N` opens chapter N (1–[`CHAPTERS`]) of the guided explanation; without it the
+//! view is the sandbox. An empty hash is a first visit, which opens chapter 1; any other
+//! link without `learn=` shows the link's own view. A playing mode without `tier=` plays
+//! at 1×, a game a person plays in real time; watching defaults to 4×.
 //!
 //! [`parse`] is total: any string gives a valid [`ViewState`] and a list of notices, one
 //! sentence per value it could not use (which then keeps its default). [`ViewState::to_hash`]
@@ -17,6 +22,8 @@ pub const HIDE: [&str; 5] = ["controls", "legend", "timeline", "info", "page"];
 pub const SHOW: [&str; 2] = ["optimal", "rules"];
 /// Playback tiers (`tier=`), `end` meaning "to the end".
 pub const TIERS: [&str; 8] = ["0.25", "0.5", "1", "2", "4", "8", "16", "end"];
+/// The chapters of the guided explanation (`learn=1` … `learn=CHAPTERS`).
+pub const CHAPTERS: u8 = 6;
 /// Largest member index accepted (the page checks it against the front it loads).
 pub const MAX_MEMBER: u32 = 9999;
 
@@ -42,6 +49,9 @@ pub struct ViewState {
     /// A subset of [`SHOW`], in that order, without repeats.
     #[serde(default)]
     pub show: Vec<String>,
+    /// The chapter shown, 1–[`CHAPTERS`], or 0 for the sandbox.
+    #[serde(default)]
+    pub learn: u8,
 }
 
 impl Default for ViewState {
@@ -56,6 +66,7 @@ impl Default for ViewState {
             seed: 1,
             hide: Vec::new(),
             show: Vec::new(),
+            learn: 0,
         }
     }
 }
@@ -113,9 +124,11 @@ pub fn parse(hash: &str) -> Parsed {
     let mut notices = Vec::new();
     let body = hash.strip_prefix('#').unwrap_or(hash);
     if body.is_empty() {
+        st.learn = 1;
         return Parsed { state: st, notices };
     }
     let mut version_seen = false;
+    let mut tier_seen = false;
     for part in body.split('&').filter(|p| !p.is_empty()) {
         let (k, v) = part.split_once('=').unwrap_or((part, ""));
         let (k, v) = (unescape(k), unescape(v));
@@ -158,8 +171,16 @@ pub fn parse(hash: &str) -> Parsed {
                 _ if v == "table3" => st.member = None,
                 _ => notices.push(bad("member")),
             },
+            "learn" => match v.parse::<u8>() {
+                Ok(n) if n <= CHAPTERS && !v.starts_with('+') => st.learn = n,
+                _ if v == "sandbox" => st.learn = 0,
+                _ => notices.push(bad(&format!("chapter (1 to {CHAPTERS}, or sandbox)"))),
+            },
             "tier" => match TIERS.iter().find(|t| **t == v) {
-                Some(t) => st.tier = (*t).into(),
+                Some(t) => {
+                    tier_seen = true;
+                    st.tier = (*t).into()
+                }
                 None => notices.push(bad("tier")),
             },
             "seed" => match v.parse::<u64>() {
@@ -183,6 +204,9 @@ pub fn parse(hash: &str) -> Parsed {
         notices.push(format!(
             "Link: no version (v={VERSION}); values are read as v={VERSION}."
         ));
+    }
+    if !tier_seen && st.mode != "watch" {
+        st.tier = "1".into();
     }
     if st.mode == "watch" && st.goal == 0 {
         notices.push("Link: a random goal is for the play modes; watching G2.".into());
@@ -247,6 +271,7 @@ impl ViewState {
             && TIERS.contains(&self.tier.as_str())
             && is_ordered_subset(&self.hide, &HIDE)
             && is_ordered_subset(&self.show, &SHOW)
+            && self.learn <= CHAPTERS
     }
 
     /// The hash for this state, `#v=1&...`; [`parse`] of it gives the state back.
@@ -256,10 +281,14 @@ impl ViewState {
         } else {
             self.goal.to_string()
         };
-        let mut s = format!(
-            "#v={VERSION}&mode={}&speeds={}&goal={goal}&input={}",
+        let mut s = format!("#v={VERSION}");
+        if self.learn > 0 {
+            s.push_str(&format!("&learn={}", self.learn));
+        }
+        s.push_str(&format!(
+            "&mode={}&speeds={}&goal={goal}&input={}",
             self.mode, self.speeds, self.input
-        );
+        ));
         if let Some(m) = self.member {
             s.push_str(&format!("&member={m}"));
         }
@@ -288,7 +317,27 @@ mod tests {
         assert_eq!(p.notices.len(), 5, "{:?}", p.notices);
         assert_eq!(p.state, ViewState::default());
         assert!(parse("").notices.is_empty());
+        assert_eq!(parse("").state.learn, 1, "a first visit opens chapter 1");
+        assert_eq!(parse("#v=1").state.learn, 0, "a link shows its own view");
         assert_eq!(unescape("a%2Cb+c%zz%"), "a,b c%zz%");
+    }
+
+    #[test]
+    fn chapters_and_the_playing_tier() {
+        let p = parse("#v=1&learn=3");
+        assert!(p.notices.is_empty(), "{:?}", p.notices);
+        assert_eq!(p.state.learn, 3);
+        assert!(p.state.to_hash().starts_with("#v=1&learn=3&"));
+        assert_eq!(parse(&p.state.to_hash()).state, p.state);
+        assert_eq!(parse("#v=1&learn=sandbox").state.learn, 0);
+        for bad in ["7", "-1", "+2", "two"] {
+            let p = parse(&format!("#v=1&learn={bad}"));
+            assert_eq!(p.state.learn, 0);
+            assert_eq!(p.notices.len(), 1, "{bad}: {:?}", p.notices);
+        }
+        assert_eq!(parse("#v=1&mode=steer").state.tier, "1");
+        assert_eq!(parse("#v=1&mode=hlp&tier=8").state.tier, "8");
+        assert_eq!(parse("#v=1&mode=watch").state.tier, "4");
     }
 
     #[test]

@@ -1,7 +1,7 @@
 //! The URL-state parser (`feint::viewstate`): arbitrary strings never panic and always
 //! give a valid state; valid states survive `to_hash` then `parse` unchanged.
 
-use feint::viewstate::{parse, ViewState, HIDE, SHOW, TIERS};
+use feint::viewstate::{parse, ViewState, CHAPTERS, HIDE, SHOW, TIERS};
 use proptest::prelude::*;
 
 fn state() -> impl Strategy<Value = ViewState> {
@@ -15,9 +15,10 @@ fn state() -> impl Strategy<Value = ViewState> {
         any::<u64>(),
         prop::sample::subsequence(HIDE.to_vec(), 0..=HIDE.len()),
         prop::sample::subsequence(SHOW.to_vec(), 0..=SHOW.len()),
+        0u8..=CHAPTERS,
     )
         .prop_map(
-            |(mode, speeds, goal, input, member, tier, seed, hide, show)| {
+            |(mode, speeds, goal, input, member, tier, seed, hide, show, learn)| {
                 let goal = if mode == "watch" && goal == 0 {
                     1
                 } else {
@@ -33,6 +34,7 @@ fn state() -> impl Strategy<Value = ViewState> {
                     seed,
                     hide: hide.into_iter().map(String::from).collect(),
                     show: show.into_iter().map(String::from).collect(),
+                    learn,
                 }
             },
         )
@@ -49,7 +51,7 @@ proptest! {
 
     #[test]
     fn hash_like_strings_give_a_valid_state(
-        s in "#?(v|mode|speeds|goal|input|member|tier|seed|hide|show|x)=[a-z0-9,%+.-]{0,12}(&(v|mode|speeds|goal|input|member|tier|seed|hide|show|x)=[a-z0-9,%+.-]{0,12}){0,8}"
+        s in "#?(v|learn|mode|speeds|goal|input|member|tier|seed|hide|show|x)=[a-z0-9,%+.-]{0,12}(&(v|learn|mode|speeds|goal|input|member|tier|seed|hide|show|x)=[a-z0-9,%+.-]{0,12}){0,8}"
     ) {
         let p = parse(&s);
         prop_assert!(p.state.is_valid(), "{:?} -> {:?}", s, p.state);

@@ -11,6 +11,10 @@
 //                  the playground's watch mode replays that member.
 //   'feint:llp'    listened for (train.js dispatches it): detail = {speeds, json, label},
 //                  json a feint-llp file; it becomes selectable as the run's LLP.
+//   'feint:evolve' listened for (the chapter on evolution, www/learn/evolution.js):
+//                  detail = {speeds, goal, input, pop, gens, seed}: fill the form, start.
+//   'feint:front'  dispatched whenever the run's front or status changes: detail =
+//                  {status, generation, gens, settings, members: [{f1, f2, genes}]}.
 //
 // Contract with the e2e tests (xtask/src/e2e/evolve_tests.rs), on #evolve-panel's dataset:
 //   status          idle | starting | running | paused | done | stopped | imported | failed
@@ -223,6 +227,10 @@ function start() {
         break;
     }
     display.updateText();
+    if (ui.view && m.type !== 'checkpoint') {
+      const v = ui.view;
+      window.dispatchEvent(new CustomEvent('feint:front', { detail: { status: ui.status, generation: v.generation, gens: v.settings.gens, settings: v.settings, members: v.members } }));
+    }
   }
 
   function workers() {
@@ -325,6 +333,16 @@ function start() {
     if (coordinator) coordinator.postMessage({ type: 'workers', n: workers() });
   });
   el.resumeSaved.addEventListener('click', onResumeSaved);
+  window.addEventListener('feint:evolve', (e) => {
+    const d = e.detail || {};
+    if (['running', 'paused', 'starting'].includes(ui.status)) {
+      window.dispatchEvent(new CustomEvent('feint:front', { detail: { status: 'busy', generation: ui.view ? ui.view.generation : 0, gens: Number(el.gens.value), settings: ui.view ? ui.view.settings : d, members: ui.view ? ui.view.members : [] } }));
+      return;
+    }
+    const set = { speeds: d.speeds, goal: d.goal, input: d.input, pop: d.pop, gens: d.gens, seed: d.seed };
+    for (const [k, v] of Object.entries(set)) if (v !== undefined) el[k].value = String(v);
+    onStart();
+  });
   el.discardSaved.addEventListener('click', () => {
     saved.forget();
     saved.offer();

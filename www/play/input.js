@@ -1,12 +1,14 @@
 // The visitor's controls in the play modes: steering (← → or A/D, or holding the pointer
 // or a finger on the field to steer toward it) and, being the higher-level policy, the
-// goal to pretend (keys 1/2/3, or tapping a goal). Space pauses. Nothing here steps the
-// game: the live source asks `steer(row)` and reads `pretend` at each step.
+// goal to pretend (keys 1/2/3, or tapping a goal). Space pauses. A game that waits for
+// the visitor starts on the first of these (`begin()`). Nothing here steps the game: the
+// live source asks `steer(row)` and reads `pretend` at each step.
 
 /**
- * `renderer` maps a pointer to the field (www/draw.js toField); `togglePause()` is Space.
+ * `renderer` maps a pointer to the field (www/draw.js toField); `togglePause()` is Space;
+ * `begin()` starts a waiting game.
  */
-export function createInput(el, state, renderer, togglePause) {
+export function createInput(el, state, renderer, { togglePause, begin }) {
   const { info } = state;
   const R = info.ROW;
   const keys = { left: false, right: false };
@@ -37,8 +39,13 @@ export function createInput(el, state, renderer, togglePause) {
     if (k === 'ArrowLeft' || k === 'a' || k === 'A') keys.left = true;
     else if (k === 'ArrowRight' || k === 'd' || k === 'D') keys.right = true;
     else if (hlpMode() && (k === '1' || k === '2' || k === '3')) input.pretend = Number(k);
-    else if (k === ' ') togglePause();
-    else return;
+    else if (k === ' ') {
+      if (state.waiting) begin();
+      else togglePause();
+      e.preventDefault();
+      return;
+    } else return;
+    begin();
     e.preventDefault();
   });
   document.addEventListener('keyup', (e) => {
@@ -58,7 +65,9 @@ export function createInput(el, state, renderer, togglePause) {
         if (d(g) < d(info.goals[best])) best = i;
       });
       input.pretend = best + 1;
+      begin();
     } else {
+      begin();
       target = p;
       try {
         el.field.setPointerCapture(e.pointerId);

@@ -3,12 +3,27 @@
 // and the member to replay (the Table 3 selection unless the visitor or the link chose
 // one), and the source that shows it (www/play/source.js): the whole game computed by the
 // core (watchGame, what `feint play --json` computes), or a PlayGame the visitor steps.
+// Without the scenario's rule base the greedy baselines drive (PlayGame.baseline), the
+// page says why, and watching shows the non-deceptive baseline game.
 
 import { watchGame, PlayGame, WebRuleBase, WebFronts } from '../pkg/feint.js';
 import { shippedLlp, shippedFront } from '../lib/assets.js';
 import { shippedRuleBase } from '../lib/core.js';
 import { errorText } from '../lib/dom.js';
 import { recordedSource, liveSource } from './source.js';
+
+const casesLoaded = new Map(); // "speeds-goal" -> Promise<WebFronts>
+
+/** A case's three shipped fronts, parsed once (with their Table 3 selection). */
+export function caseFronts(speeds, goal) {
+  const key = `${speeds}-${goal}`;
+  if (!casesLoaded.has(key)) {
+    const p = Promise.all([1, 2, 3].map((i) => shippedFront(speeds, goal, i))).then((t) => new WebFronts(t[0], t[1], t[2]));
+    p.catch(() => casesLoaded.delete(key));
+    casesLoaded.set(key, p);
+  }
+  return casesLoaded.get(key);
+}
 
 /**
  * `deps`: the panel's other parts the loader tells about a new game: `overlays`,
@@ -18,22 +33,12 @@ import { recordedSource, liveSource } from './source.js';
 export function createLoader(el, state, deps) {
   const data = el.panel.dataset;
   const llpOverride = new Map(); // speeds -> {rb: WebRuleBase, label} from 'feint:llp'
-  const casesLoaded = new Map(); // "speeds-goal" -> Promise<WebFronts>
   let request = 0;
 
   // The scenario's rule base, parsed once: one from Train, or the shipped one.
   const ruleBase = (speeds) => (llpOverride.has(speeds) ? Promise.resolve(llpOverride.get(speeds).rb) : shippedRuleBase(speeds));
 
-  /** The case's three shipped fronts, parsed once (with their Table 3 selection). */
-  function fronts(speeds, goal) {
-    const key = `${speeds}-${goal}`;
-    if (!casesLoaded.has(key)) {
-      const p = Promise.all([1, 2, 3].map((i) => shippedFront(speeds, goal, i))).then((t) => new WebFronts(t[0], t[1], t[2]));
-      p.catch(() => casesLoaded.delete(key));
-      casesLoaded.set(key, p);
-    }
-    return casesLoaded.get(key);
-  }
+  const fronts = caseFronts;
 
   function fillMembers(objectives, selected) {
     const label = ([m, d], k) => (m >= 1000 ? `#${k}: no invasion` : `#${k}: m = ${m}, 1/d = ${d.toFixed(4)}${k === selected ? ' (Table 3)' : ''}`);
@@ -87,10 +92,10 @@ export function createLoader(el, state, deps) {
     return { source: recordedSource(state.info, r), goal, input };
   }
 
-  /** The play modes: a live game against the learned defender. */
+  /** The play modes: a live game against the learned defender (or the baseline one). */
   function play(mine, rb, speeds, goal, mode) {
-    const game = new PlayGame(rb, goal);
-    deps.overlays.setGame({ rb, goal, input: 0, genes: '', steer: mode === 'steer' });
+    const game = rb ? new PlayGame(rb, goal) : PlayGame.baseline(speeds, goal);
+    deps.overlays.setGame(rb ? { rb, goal, input: 0, genes: '', steer: mode === 'steer' } : null);
     deps.input.pretend = goal;
     const next = mode === 'hlp' ? (g) => g.stepGoal(deps.input.pretend) : (g, src) => g.stepSteer(deps.input.steer(src.row(src.count - 1)));
     el.info.textContent = `You are the invader (vermillion). Your true goal is G${goal}; the defender does not know it.${llpNote(speeds, false)}`;
@@ -104,6 +109,30 @@ export function createLoader(el, state, deps) {
     return { source: liveSource(state.info, game, next), goal, input: 0 };
   }
 
+  /** Without a rule base, watching: the non-deceptive greedy baseline, stepped live. */
+  function baselineWatch(speeds, goal) {
+    const game = PlayGame.baseline(speeds, goal);
+    deps.overlays.setGame(null);
+    el.member.replaceChildren(new Option('—', ''));
+    el.info.textContent = `${speeds}, G${goal}: the greedy baselines, not deceptive.`;
+    delete data.member;
+    const source = liveSource(state.info, game, (g) => g.stepGoal(goal));
+    source.baselineWatch = true;
+    return { source, goal, input: 0 };
+  }
+
+  // What drives the cars, for #policy-note: `info` is the rule base's info(), or null
+  // while the greedy baselines drive.
+  function policyNote(info) {
+    if (info) {
+      return (
+        `Trained policies in use: both cars are driven by FACL-trained LLPs (${info.epochs} epochs, seed ${info.seed}, W_I = ${info.wi}, W_D = ${info.wd}); ` +
+        "the defender steers by its belief (eq. 13: the goal the invader's distance shrank most toward)."
+      );
+    }
+    return 'Baseline policies in use. Invader: greedy baseline: steers straight at its goal. Defender: greedy baseline: steers straight at the invader. No trained rule base is loaded, so no learned or deceptive play is shown.';
+  }
+
   /** Start the game the controls describe; a newer call supersedes one still loading. */
   async function load() {
     const mine = ++request;
@@ -115,9 +144,15 @@ export function createLoader(el, state, deps) {
       // The rule base and (watching a shipped front) the case's three fronts load together.
       const casesP = mode === 'watch' && !state.custom && input > 0 ? fronts(speeds, goal) : null;
       if (casesP) casesP.catch(() => {}); // awaited in watch(); a failure is reported there
-      const rb = await ruleBase(speeds);
+      let rb = null;
+      let failure = null;
+      try {
+        rb = await ruleBase(speeds);
+      } catch (e) {
+        failure = errorText(e);
+      }
       if (mine !== request) return;
-      const next = mode === 'watch' ? await watch(mine, rb, speeds, goal, input, casesP) : play(mine, rb, speeds, goal, mode);
+      const next = !rb && mode === 'watch' ? baselineWatch(speeds, goal) : mode === 'watch' ? await watch(mine, rb, speeds, goal, input, casesP) : play(mine, rb, speeds, goal, mode);
       if (!next || mine !== request) {
         if (next) next.source.free();
         return;
@@ -129,9 +164,17 @@ export function createLoader(el, state, deps) {
       state.games++;
       deps.front.hide();
       const llpFrom = llpOverride.has(speeds) ? 'custom' : 'shipped';
-      Object.assign(data, { mode, speeds, goal: String(next.goal), input: String(next.input), games: String(state.games), llp: llpFrom });
+      Object.assign(data, { mode, speeds, goal: String(next.goal), input: String(next.input), games: String(state.games), llp: llpFrom, trained: String(!!rb) });
       delete data.outcome;
+      let rbInfo = null;
+      try {
+        rbInfo = rb ? rb.info() : null;
+      } catch {
+        /* no info: the note names no numbers */
+      }
+      el.policyNote.textContent = rb && !rbInfo ? 'Trained policies in use.' : policyNote(rbInfo);
       deps.started();
+      if (failure !== null) deps.showError(`Could not load the trained policies for ${speeds} speeds: ${failure}. The greedy baselines drive instead.`);
     } catch (e) {
       if (mine === request) {
         deps.showError(`Could not start the game: ${errorText(e)}`);

@@ -1,5 +1,6 @@
-// Watch and play modes: the section #play-panel of index.html. This file only wires the
-// panel's parts around its one state object (www/play/state.js):
+// The playground: the section #play-panel of index.html, the page's one field. The
+// guided chapters (www/learn/) and the sandbox's watch and play modes show their games on
+// it. This file only wires the parts around its one state object (www/play/state.js):
 //
 //   load.js      the game the controls describe, and its source (source.js): a whole game
 //                computed by the core (watch) or a PlayGame the visitor steps (play)
@@ -7,8 +8,10 @@
 //   front.js     the visitor's finished game on the case's fronts
 //   overlays.js  the optimal strategy and the fuzzy rules firing (rules.js draws them)
 //   share.js     the view in the URL hash; copy link and embed code
-//   tour.js      the guided first visit
-//   input.js     keys and pointer in the play modes
+//   input.js     keys and pointer in the play modes (a played game waits for the first)
+//   drag.js      dragging a car while paused (the chapter on who can win)
+//   endcard.js   the end card of a played game; best.js the case's best in localStorage
+//   ../learn/    the chapters: which view each shows and its "try it"
 //
 // Contract with the e2e tests (xtask/src/e2e/play_tests.rs), on #play-panel's dataset:
 //   ready 'true' once a first frame is drawn; mode; speeds; goal; input; member
@@ -18,6 +21,11 @@
 //   computeMs: the main-thread time of computing the watched game (watchGame)
 //   rules: firing-rule counts per controller ('16,16,16') while #pl-rules is checked
 //   llp: 'shipped' | 'custom' (a rule base from Train, trained or imported, drives the cars)
+//   trained: 'true' when trained LLPs drive, 'false' when the greedy baselines do
+//   waiting: 'true' while a played game waits for the visitor's first input
+//   endCard: the outcome while the end card shows; learn: the chapter (0: the sandbox)
+//   learnTry: 'success' | 'failure' once the chapter's "try it" judged what was done
+//   document.body.dataset.ready / .firstFrameMs: the same first frame, for the page
 //   window.__feintTrajectory() -> the watched game's rows, flat numbers (9 per row)
 //   window.__feintRules() -> the rules overlay's data at the instant drawn (RuleView.at)
 // Events: listens for 'feint:watch' {speeds, goal, input, genes, label} (www/evolve/) and
@@ -25,32 +33,32 @@
 
 import { createRenderer } from '../draw.js';
 import { $, errorText, showError as say } from '../lib/dom.js';
-import { loadCore, fillScenarioSelects, initialValue } from '../lib/core.js';
 import { createState, current, atEnd } from './state.js';
-import { createLoader, prefetch } from './load.js';
+import { createLoader } from './load.js';
 import { createTimeline } from './timeline.js';
 import { createFrontFigure } from './front.js';
 import { createOverlays } from './overlays.js';
 import { createShare } from './share.js';
-import { createTour } from './tour.js';
 import { createInput } from './input.js';
-
-// Settles once the link's view (hide=, …) is applied to the page, or the panel failed to
-// start: main.js waits for it before drawing its own field, which a link may hide.
-let markViewApplied;
-export const viewApplied = new Promise((resolve) => {
-  markViewApplied = resolve;
-});
+import { createDrag } from './drag.js';
+import { createEndCard } from './endcard.js';
+import { createBest } from './best.js';
+import { createLearn } from '../learn/learn.js';
 
 const HELP = {
   watch:
     'Watch: the invader (vermillion) pretends to head for the goal at the end of its dashed line; the defender (blue) defends the goal ringed in purple, the one the invader has most recently approached fastest. Drag the timeline to scrub.',
-  steer: 'Steer the invader: ← → or A / D, or hold the pointer (or a finger) on the field to steer toward it. Reach your true goal without being caught. Space pauses.',
-  hlp: 'Be the higher-level policy: press 1, 2 or 3 (or tap a goal) to choose the goal you pretend to head for; the learned controller drives there. Space pauses.',
+  steer: 'Steer the invader: ← → or A / D, or hold the pointer (or a finger) on the field to steer toward it. Reach your true goal without being caught. The game starts on your first input; Space pauses.',
+  hlp: 'Be the higher-level policy: press 1, 2 or 3 (or tap a goal) to choose the goal you pretend to head for; the learned controller drives there. The game starts on your first input; Space pauses.',
 };
 
-function start(info) {
-  const ids = ['field', 'timeline', 'outcome', 'mode', 'speeds', 'goal', 'input', 'member', 'play', 'step', 'tier', 'replay', 'info', 'help', 'error', 'notice', 'tour'];
+// The line for screen readers (#pl-live) changes at most this often while a game runs.
+const LIVE_MS = 3000;
+const reducedMotion = () => !!(window.matchMedia && window.matchMedia('(prefers-reduced-motion: reduce)').matches);
+
+
+export function startPlayground(info) {
+  const ids = ['field', 'timeline', 'outcome', 'live', 'prompt', 'mode', 'speeds', 'goal', 'input', 'member', 'play', 'step', 'tier', 'replay', 'info', 'help', 'error', 'notice'];
   const el = Object.fromEntries(ids.map((id) => [id, $(`pl-${id}`)]));
   Object.assign(el, {
     panel: $('play-panel'),
@@ -59,6 +67,7 @@ function start(info) {
     copyLink: $('pl-copy-link'),
     copyEmbed: $('pl-copy-embed'),
     shareText: $('pl-share-text'),
+    policyNote: $('policy-note'),
   });
   const data = el.panel.dataset;
   const state = createState(info);
@@ -80,11 +89,40 @@ function start(info) {
     share.write();
     if (data.ready === 'true') render();
   };
+  const best = createBest(notify);
 
   const share = createShare(el, state, { notify, showError });
   const overlays = createOverlays(el, state, { showError, changed: redraw });
   const front = createFrontFigure(el.frontFig, el.front);
-  const input = createInput(el, state, renderer, () => setPlaying(!state.playing));
+  const input = createInput(el, state, renderer, {
+    togglePause: () => setPlaying(!state.playing),
+    begin,
+  });
+  const drag = createDrag(el.field, renderer, info, {
+    enabled: () => !!learn.dragging && !state.playing,
+    pose: () => state.pose || poseOf(state.source ? state.source.row(current(state)) : null),
+    moved(p) {
+      state.pose = p;
+      state.dirty = true;
+    },
+    dropped(p) {
+      state.pose = p;
+      state.dirty = true;
+      learn.dropped(p);
+    },
+  });
+  const R = info.ROW;
+  const poseOf = (row) => (row ? { xI: row[R.xI], yI: row[R.yI], xD: row[R.xD], yD: row[R.yD] } : { xI: 0, yI: 0, xD: 0, yD: 0 });
+  // The row drawn: the game's, with the cars where the visitor dragged them.
+  function posed(row) {
+    if (!state.pose) return row;
+    const r = Float64Array.from(row);
+    r[R.xI] = state.pose.xI;
+    r[R.yI] = state.pose.yI;
+    r[R.xD] = state.pose.xD;
+    r[R.yD] = state.pose.yD;
+    return r;
+  }
   const timeline = createTimeline(el.timeline, state, (k) => {
     state.idx = k;
     setPlaying(false);
@@ -97,16 +135,70 @@ function start(info) {
     showError,
     notify,
     started() {
-      setPlaying(true);
+      const src = state.source;
+      // A game a person plays waits for the first input; a watched game plays, unless
+      // the visitor asked for less motion or the chapter wants it still.
+      state.waiting = src.live && !src.baselineWatch;
+      state.ended = false;
+      state.pose = null;
+      state.lastLive = 0;
+      endCard.hide();
+      setPlaying(!state.waiting && !reducedMotion() && !learn.still);
+      el.prompt.hidden = !state.waiting;
+      data.waiting = String(state.waiting);
+      if (state.waiting) best.check();
       showError('');
       share.write();
       state.firstFrame = true;
       state.dirty = true;
+      learn.started(src);
     },
   });
   const restart = () => loader.load();
-  const tour = createTour(el, state, restart);
+  const endCard = createEndCard(el, {
+    again: () => {
+      restart();
+      el.field.focus();
+    },
+    watch: () => {
+      learn.open(0);
+      el.mode.value = 'watch';
+      el.input.value = '1';
+      if (el.goal.value === 'random') el.goal.value = String(state.trueGoal);
+      state.explicitMember = null;
+      el.tier.value = '4';
+      updateHelp();
+      restart();
+    },
+  });
+  const learn = createLearn({
+    el,
+    state,
+    info,
+    renderer,
+    restart,
+    updateHelp,
+    setPlaying,
+    showError,
+    write: () => share.write(),
+    redraw: () => {
+      state.dirty = true;
+    },
+  });
 
+  /** The visitor's first input: a waiting game starts. */
+  function begin() {
+    if (!state.waiting) return;
+    state.waiting = false;
+    el.prompt.hidden = true;
+    data.waiting = 'false';
+    setPlaying(true);
+    state.dirty = true;
+  }
+  el.prompt.addEventListener('click', () => {
+    begin();
+    el.field.focus();
+  });
   function updateHelp() {
     el.panel.classList.toggle('pl-playing-mode', el.mode.value !== 'watch');
     el.help.textContent = HELP[el.mode.value];
@@ -128,14 +220,26 @@ function start(info) {
     // A live game keeps the fraction of a step still to come; no game goes past its end.
     state.idx = want < last + 1 ? want : last;
     state.dirty = true;
-    if (!src.live && current(state) === src.count - 1) {
-      setPlaying(false);
-      tour.gameEnded();
+    if (!src.live && current(state) === src.count - 1) setPlaying(false);
+  }
+
+  // A game the visitor played reached its end: the end card, the case's best, the
+  // chapter's verdict.
+  function ended(src) {
+    state.ended = true;
+    const k = src.count - 1;
+    const game = { outcome: src.outcome, invaded: src.outcome === 'invasion', m: src.summary.goalChanges, d: src.summary.terminalDistance, t: src.at(k, 't') };
+    if (src.live && !src.baselineWatch) {
+      const r = best.record(el.speeds.value, state.trueGoal, game);
+      endCard.show(game, r.best, r.isNew);
     }
+    learn.ended(src, game);
   }
 
   function outcomeText(src, k) {
     const t = src.at(k, 't');
+    if (state.waiting) return `t = 0.0 s · waiting for your first move · defender believes G${src.at(k, 'belief')}`;
+    if (state.pose) return `Dragged: the invader at (${state.pose.xI.toFixed(1)}, ${state.pose.yI.toFixed(1)}), the defender at (${state.pose.xD.toFixed(1)}, ${state.pose.yD.toFixed(1)})`;
     if (!atEnd(state)) return `t = ${t.toFixed(1)} s · pretends G${src.at(k, 'goal')} · defender believes G${src.at(k, 'belief')}${state.playing ? '' : ' · paused'}`;
     const s = src.summary;
     const what = {
@@ -150,9 +254,9 @@ function start(info) {
     const t0 = performance.now();
     const src = state.source;
     const k = current(state);
-    const row = src.row(k);
+    const row = posed(src.row(k));
     const end = atEnd(state);
-    src.trail.count = k + 1;
+    src.trail.count = state.pose ? 0 : k + 1;
     renderer.draw({
       info,
       goals: info.goals,
@@ -168,20 +272,32 @@ function start(info) {
     overlays.rules(row);
     data.step = String(k);
     data.steps = String(src.count);
-    el.outcome.textContent = outcomeText(src, k);
+    const line = outcomeText(src, k);
+    el.outcome.textContent = line;
+    // Screen readers hear the line when it matters (start, pause, end) and otherwise at
+    // most every LIVE_MS while the game runs.
+    const nowMs = performance.now();
+    if (!state.playing || end || nowMs - state.lastLive >= LIVE_MS) {
+      if (el.live.textContent !== line) el.live.textContent = line;
+      state.lastLive = nowMs;
+    }
     if (end) {
       data.outcome = src.outcome;
       if (src.live) {
         data.goalChanges = String(src.summary.goalChanges);
-        front.update(state.fronts, src.summary);
+        if (!src.baselineWatch) front.update(state.fronts, src.summary);
       }
+      if (!state.ended) ended(src);
     } else delete data.outcome;
+    learn.frame(src, k);
     perf.frames++;
     perf.drawMs += performance.now() - t0;
     data.drawMs = (perf.drawMs / perf.frames).toFixed(2);
     if (data.ready !== 'true') {
       data.firstFrameMs = performance.now().toFixed(0);
       data.ready = 'true';
+      document.body.dataset.firstFrameMs = data.firstFrameMs;
+      document.body.dataset.ready = 'true';
     }
   }
 
@@ -220,9 +336,9 @@ function start(info) {
 
   // --- controls ------------------------------------------------------------------------
 
-  // A new case chosen by the visitor: the tour and any member chosen before are over.
+  // A new case chosen by the visitor: the chapter and any member chosen before are over.
   const fresh = () => {
-    tour.end();
+    learn.open(0, { keep: true });
     state.custom = null;
     state.explicitMember = null;
     if (el.goal.value === 'random') state.seed = 1 + Math.floor(Math.random() * 2 ** 31);
@@ -235,12 +351,18 @@ function start(info) {
   for (const c of [el.speeds, el.goal, el.input]) c.addEventListener('change', fresh);
   el.member.addEventListener('change', () => {
     if (el.member.value === 'custom') return;
+    learn.open(0, { keep: true });
     state.custom = null;
     state.explicitMember = Number(el.member.value);
     restart();
   });
   el.play.addEventListener('click', () => {
+    if (state.waiting) {
+      begin();
+      return;
+    }
     if (state.source && !state.source.live && atEnd(state)) state.idx = 0;
+    state.pose = null;
     setPlaying(!state.playing);
     state.dirty = true;
   });
@@ -248,6 +370,11 @@ function start(info) {
     const src = state.source;
     if (!src) return;
     setPlaying(false);
+    if (state.waiting) {
+      state.waiting = false;
+      el.prompt.hidden = true;
+      data.waiting = 'false';
+    }
     if (src.live) {
       src.step();
       state.idx = src.count - 1;
@@ -275,7 +402,8 @@ function start(info) {
       showError('feint:watch: the event does not name a valid case and member.');
       return;
     }
-    tour.end();
+    // A chapter that sent it keeps its view; from the Evolve panel it is the sandbox's.
+    if (!d.chapter) learn.open(0, { keep: true });
     state.custom = { speeds: d.speeds, goal, input, genes: d.genes, label: typeof d.label === 'string' ? d.label : 'from Evolve' };
     el.mode.value = 'watch';
     el.speeds.value = d.speeds;
@@ -283,7 +411,7 @@ function start(info) {
     el.input.value = String(input);
     updateHelp();
     restart();
-    el.panel.scrollIntoView({ behavior: 'smooth', block: 'start' });
+    if (!d.chapter) el.panel.scrollIntoView({ behavior: reducedMotion() ? 'auto' : 'smooth', block: 'start' });
   });
   window.addEventListener('feint:llp', (e) => {
     const d = e.detail || {};
@@ -302,10 +430,10 @@ function start(info) {
     return src ? Array.from(src.rows.subarray(0, src.count * info.ROW.LEN)) : [];
   };
 
-  // A link's view, or (without one) a first visit's guided tour.
-  const linked = !!location.hash && location.hash !== '#';
+  // A link's view, or (without one) a first visit: chapter 1.
+  let chapter = 1;
   try {
-    share.read();
+    chapter = share.read();
   } catch (e) {
     showError(`Could not read the link: ${errorText(e)}`);
   }
@@ -313,45 +441,26 @@ function start(info) {
   // replaceState, which fires no hashchange, so this only hears the visitor.
   window.addEventListener('hashchange', () => {
     if (!location.hash || location.hash === '#' || location.hash === data.hash) return;
-    tour.end();
     state.custom = null;
     say(el.notice, []);
+    let n = 0;
     try {
-      share.read();
+      n = share.read();
     } catch (e) {
       showError(`Could not read the link: ${errorText(e)}`);
     }
     data.hashChanges = String(Number(data.hashChanges || 0) + 1);
     updateHelp();
-    restart();
+    if (n !== learn.current) learn.open(n);
+    else restart();
   });
-  markViewApplied();
-  if (!linked) tour.maybeStart();
   updateHelp();
   renderer.resize();
-  restart();
+  // The chapter sets its view and starts its game; the sandbox starts the link's.
+  if (chapter) learn.open(chapter);
+  else {
+    learn.open(0, { keep: true, quiet: true });
+    restart();
+  }
   requestAnimationFrame(tick);
 }
-
-async function main() {
-  // Without a link the first view is the form's defaults (index.html): fetch its files
-  // while the wasm loads. A link's view is known only once the core has parsed it.
-  if (!location.hash || location.hash === '#') {
-    try {
-      prefetch(initialValue($('pl-speeds')), Number(initialValue($('pl-goal'))), Number($('pl-input').value), $('pl-mode').value === 'watch');
-    } catch {
-      /* start() reports a missing element */
-    }
-  }
-  try {
-    const info = await loadCore();
-    fillScenarioSelects(info);
-    start(info);
-  } catch (e) {
-    markViewApplied();
-    const box = document.getElementById('pl-error');
-    if (box) say(box, `The watch and play panel could not start: ${errorText(e)}`);
-  }
-}
-
-main();

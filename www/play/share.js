@@ -1,7 +1,8 @@
 // The watch/play panel's view in the URL hash, and sharing it: "Copy link" and "Copy
 // embed code". The core parses and writes the hash (src/viewstate.rs through
 // parseViewState / viewStateHash): any string gives a valid view, bad values come back as
-// notices. `hide=` hides parts of the panel (and with `page` the rest of the page).
+// notices. `hide=` hides parts of the panel (and with `page` the rest of the page);
+// `learn=N` is the chapter on screen (state.learn, www/learn/learn.js).
 
 import { parseViewState, viewStateHash } from '../pkg/feint.js';
 import { errorText } from '../lib/dom.js';
@@ -32,6 +33,7 @@ export function createShare(el, state, { notify, showError }) {
         const b = overlayBox(n);
         return b && b.checked;
       }),
+      learn: state.learn,
     };
   }
 
@@ -53,9 +55,8 @@ export function createShare(el, state, { notify, showError }) {
     document.body.classList.toggle('pl-hide-page', names.includes('page'));
   }
 
-  /** The link's view onto the controls; false when there is no link. */
+  /** The link's view onto the controls; returns its chapter (0: the sandbox). */
   function read() {
-    if (!location.hash || location.hash === '#') return false;
     const { state: v, notices } = parseViewState(location.hash);
     el.mode.value = v.mode;
     el.speeds.value = v.speeds;
@@ -71,7 +72,7 @@ export function createShare(el, state, { notify, showError }) {
     }
     notify(notices);
     data.notices = String(notices.length);
-    return true;
+    return v.learn;
   }
 
   function share(text) {

@@ -1,5 +1,5 @@
-// The watch/play panel's one state object: the game on screen and how it is viewed. The
-// panel's modules (source, timeline, front figure, share, tour, input, overlays, loader)
+// The playground's one state object: the game on screen and how it is viewed. The
+// panel's modules (source, timeline, front figure, share, input, drag, overlays, loader)
 // read and write it; www/play/play.js only wires them.
 
 export function createState(info) {
@@ -12,6 +12,14 @@ export function createState(info) {
     /** The true goal of the game on screen, 1-based. */
     trueGoal: 2,
     playing: true,
+    /** A played game waiting for the visitor's first input. */
+    waiting: false,
+    /** The game on screen reached its end and the end was handled. */
+    ended: false,
+    /** The cars where the visitor dragged them, {xI, yI, xD, yD}, or null. */
+    pose: null,
+    /** When the screen readers' line last changed, ms. */
+    lastLive: 0,
     /** Whether the field is on screen (nothing advances or draws off-screen). */
     visible: true,
     /** Something changed since the last frame was drawn. */
@@ -29,6 +37,8 @@ export function createState(info) {
     custom: null,
     /** The case's shipped fronts, objectives per input set, for the front figure. */
     fronts: null,
+    /** The chapter on screen (www/learn/), 0 for the sandbox. */
+    learn: 0,
     /** Games started (the e2e contract's dataset.games). */
     games: 0,
   };

@@ -26,6 +26,7 @@ macro_rules! tests {
 
 mod embed_tests;
 mod evolve_tests;
+mod learn_tests;
 mod play_tests;
 mod reliability_tests;
 mod tests;
@@ -54,6 +55,7 @@ pub fn all_tests() -> impl Iterator<Item = &'static Test> {
         .chain(evolve_tests::TESTS)
         .chain(play_tests::TESTS)
         .chain(embed_tests::TESTS)
+        .chain(learn_tests::TESTS)
         .chain(reliability_tests::TESTS)
 }
 

@@ -18,8 +18,9 @@ use super::{Harness, Test, TestFuture};
 const LOAD: Duration = Duration::from_secs(30);
 const PANEL: &str = "document.querySelector('#play-panel').dataset";
 
+/// The sandbox's default view (a link without `learn=`).
 async fn open_panel(h: &Harness) -> Result<()> {
-    h.goto(&h.url("")).await?;
+    h.goto(&h.url("#v=1")).await?;
     h.wait_for(&format!("{PANEL}.ready === 'true'"), LOAD)
         .await?;
     h.js("document.querySelector('#play-panel').scrollIntoView({block: 'start'});")
@@ -50,7 +51,7 @@ async fn print_timing(h: &Harness) -> Result<()> {
         ))
         .await?;
     println!(
-        "    watch panel: first frame at {} ms after navigation (page's main field: {} ms), mean frame interval while playing {} ms, mean draw {} ms, the whole game computed in {} ms",
+        "    watch panel: first frame at {} ms after navigation (the page's: {} ms), mean frame interval while playing {} ms, mean draw {} ms, the whole game computed in {} ms",
         t[0].as_str().unwrap_or("?"),
         t[3].as_str().unwrap_or("?"),
         t[1].as_str().unwrap_or("?"),
@@ -503,52 +504,12 @@ async fn embed_with_hidden_controls(h: &Harness) -> Result<()> {
         "parts that are not hidden are missing: {v}"
     );
     h.wait_for(&format!("!!{PANEL}.outcome"), LOAD).await?;
-    // The page's own field is hidden with the page: it is paused, not playing unseen.
-    let paused = h
-        .js("return [document.body.dataset.onScreen, document.body.dataset.frames || '0'];")
+    // One field only: nothing else on the page plays unseen behind the embed.
+    let fields = h
+        .js("return document.querySelectorAll('canvas#field').length;")
         .await?;
-    ensure!(
-        paused[0] == "false" && paused[1] == "0",
-        "the hidden main field is still playing: onScreen, frames = {paused}"
-    );
+    ensure!(fields == 0, "a second game field is on the page: {fields}");
     h.screenshot("play-embed-hidden-controls").await?;
-    h.assert_no_console_errors().await
-}
-
-/// A first visit (no link, fresh storage) starts the guided watch: the non-deceptive
-/// invader is captured, then the deceptive one invades.
-async fn guided_first_visit(h: &Harness) -> Result<()> {
-    open_panel(h).await?;
-    h.wait_for(
-        &format!("{PANEL}.tour === '1' && {PANEL}.input === '0'"),
-        LOAD,
-    )
-    .await?;
-    h.wait_for(
-        &format!("{PANEL}.outcome === 'capture'"),
-        Duration::from_secs(60),
-    )
-    .await?;
-    h.screenshot("play-tour-1-captured").await?;
-    h.wait_for(
-        &format!("{PANEL}.tour === '2' && {PANEL}.input === '1'"),
-        LOAD,
-    )
-    .await?;
-    h.wait_for(
-        &format!("{PANEL}.outcome === 'invasion'"),
-        Duration::from_secs(60),
-    )
-    .await?;
-    h.wait_for(&format!("{PANEL}.tour === '0'"), LOAD).await?;
-    h.screenshot("play-tour-2-invaded").await?;
-    // Done once: a reload starts no tour.
-    h.goto("about:blank").await?;
-    h.goto(&h.url("")).await?;
-    h.wait_for(&format!("{PANEL}.ready === 'true'"), LOAD)
-        .await?;
-    let t = h.js(&format!("return {PANEL}.tour || '0';")).await?;
-    ensure!(t == "0", "the tour started again: {t}");
     h.assert_no_console_errors().await
 }
 
@@ -748,7 +709,6 @@ tests! {
     play_hlp_with_goal_keys: 150,
     url_state_round_trip: 150,
     embed_with_hidden_controls: 120,
-    guided_first_visit: 150,
     rules_overlay_explains_controllers: 150,
     play_steer_with_touch: 120,
 }

@@ -1,50 +1,53 @@
 //! The end-to-end tests, one `async fn` each, registered in the `tests!` table at the end.
 //!
-//! The page's side of the contract (kept in sync with `www/main.js`, which comments the
-//! same names): `document.body.dataset.ready` is `"true"` once the wasm is loaded and a
-//! first frame drawn; `dataset.frames` counts drawn frames; `dataset.time` is the game time on screen; `dataset.outcome` holds
-//! `capture` / `invasion` / `timeout` once the game has ended; `dataset.firstFrameMs` and
-//! `dataset.drawMs` time the first frame and the mean draw; `#outcome` says it in words;
-//! `#policy-note` names the policies in use; `#error` is the visible error box;
+//! The page's side of the contract (kept in sync with `www/main.js` and
+//! `www/play/play.js`, which comment the same names): `document.body.dataset.ready` is
+//! `"true"` once the wasm is loaded and the one field drawn, `firstFrameMs` when; the game
+//! on screen is on `#play-panel`'s dataset (`learn`, `mode`, `step`, `waiting`, `outcome`,
+//! `endCard`, `trained`, `drawMs`, …); `#pl-outcome` says it in words; `#policy-note`
+//! names the policies in use; `#error` and `#pl-error` are the visible error boxes;
 //! `window.__feintErrors` collects every error the page saw (`www/errors.js`).
 
 use std::time::Duration;
 
-use anyhow::{bail, ensure, Result};
+use anyhow::{bail, ensure, Context, Result};
+use fantoccini::actions::{InputSource, KeyAction, KeyActions};
 use fantoccini::key::Key;
 
 use super::{Harness, Test, TestFuture, BROKEN_SUBPATH, NO_POLICIES_SUBPATH};
 
 const LOAD: Duration = Duration::from_secs(20);
+/// The playground's dataset (`www/play/play.js` comments it).
+const PANEL: &str = "document.querySelector('#play-panel').dataset";
 
-/// First load: the wasm loads, a game is drawn and played to its end, nothing logs an error.
+/// First load: the wasm loads and the one field is drawn with chapter 1 waiting for the
+/// visitor; played by keys from the first keypress, the game runs to its end card;
+/// nothing logs an error.
 async fn first_load(h: &Harness) -> Result<()> {
     h.goto(&h.url("")).await?;
     h.wait_for("document.body.dataset.ready === 'true'", LOAD)
         .await?;
-    h.wait_for("Number(document.body.dataset.time) >= 15", LOAD)
+    let v = h
+        .js(&format!(
+            "const p = document.querySelector('#pl-prompt'); return [{PANEL}.learn, {PANEL}.mode, {PANEL}.speeds, {PANEL}.waiting, p.hidden ? '' : p.textContent, document.querySelectorAll('canvas#field').length];"
+        ))
         .await?;
-    h.screenshot("first-load-mid-game").await?;
-    h.wait_for("!!document.body.dataset.outcome", Duration::from_secs(90))
-        .await?;
-    let outcome = h.js("return document.body.dataset.outcome;").await?;
-    let outcome = outcome.as_str().unwrap_or_default().to_string();
     ensure!(
-        ["capture", "invasion", "timeout"].contains(&outcome.as_str()),
-        "unexpected outcome {outcome:?}"
+        v[0] == "1" && v[1] == "steer" && v[2] == "equal" && v[3] == "true",
+        "a first visit does not open chapter 1 waiting for the visitor: {v}"
     );
-    let text = h.text("#outcome").await?;
     ensure!(
-        text.to_lowercase().contains(&outcome),
-        "#outcome says {text:?}, the game ended in {outcome}"
+        v[4] == "Press ← →, tap or click to start",
+        "the waiting game does not say how to start: {v}"
     );
-    let note = h.text("#policy-note").await?;
+    ensure!(v[5] == 0, "a second game field is on the page: {v}");
+    // The game waits: a second later it has not moved.
+    tokio::time::sleep(Duration::from_millis(1000)).await;
+    let step = h.js(&format!("return {PANEL}.step;")).await?;
     ensure!(
-        note.starts_with("Trained policies"),
-        "#policy-note must say the shipped trained LLPs drive: {note:?}"
+        step == "0",
+        "the game started without the visitor: step {step}"
     );
-    let trained = h.js("return document.body.dataset.trained;").await?;
-    ensure!(trained == "true", "dataset.trained is {trained}");
     // Both cars, the true goal and the fake goals are on the canvas in their palette colours.
     let counts = h.js(COLOUR_COUNT).await?;
     for key in ["invader", "defender", "trueGoal", "fakeGoal"] {
@@ -54,9 +57,64 @@ async fn first_load(h: &Harness) -> Result<()> {
             "too few {key} pixels on the canvas ({n}): {counts}"
         );
     }
+    let note = h.text("#policy-note").await?;
+    ensure!(
+        note.starts_with("Trained policies"),
+        "#policy-note must say the shipped trained LLPs drive: {note:?}"
+    );
+    let trained = h.js(&format!("return {PANEL}.trained;")).await?;
+    ensure!(trained == "true", "dataset.trained is {trained}");
     h.screenshot("first-load").await?;
+    // Play: it runs at 1× (real time); the test plays it faster, keeping the chapter.
+    let tier = h
+        .js("return document.querySelector('#pl-tier').value;")
+        .await?;
+    ensure!(tier == "1", "a played game starts at {tier}×, not 1×");
+    h.js("document.querySelector('#pl-tier').value = '8'; document.querySelector('#pl-field').focus();")
+        .await?;
+    hold(h, char::from(Key::Right), 150).await?;
+    h.wait_for(
+        &format!("{PANEL}.waiting === 'false' && Number({PANEL}.step) >= 150"),
+        LOAD,
+    )
+    .await?;
+    h.screenshot("first-load-mid-game").await?;
+    h.wait_for(
+        &format!("!!{PANEL}.outcome && !!{PANEL}.endCard"),
+        Duration::from_secs(90),
+    )
+    .await?;
+    let outcome = h.js(&format!("return {PANEL}.outcome;")).await?;
+    let outcome = outcome.as_str().unwrap_or_default().to_string();
+    ensure!(
+        ["capture", "invasion", "timeout"].contains(&outcome.as_str()),
+        "unexpected outcome {outcome:?}"
+    );
+    let text = h.text("#pl-outcome").await?;
+    ensure!(
+        text.to_lowercase().contains(&outcome),
+        "#pl-outcome says {text:?}, the game ended in {outcome}"
+    );
+    let card = h.text("#pl-end").await?;
+    ensure!(
+        card.contains("m = ")
+            && card.contains("d = ")
+            && card.contains("time ")
+            && card.contains("Watch the evolved invader do it"),
+        "the end card lacks m, d, the time or the way to watch: {card:?}"
+    );
+    let verdict = h.js(&format!("return {PANEL}.learnTry;")).await?;
+    let want = if outcome == "invasion" {
+        "success"
+    } else {
+        "failure"
+    };
+    ensure!(verdict == want, "chapter 1 judged a {outcome} as {verdict}");
+    h.screenshot("first-load-end-card").await?;
     let t = h
-        .js("return [document.body.dataset.firstFrameMs, document.body.dataset.drawMs];")
+        .js(&format!(
+            "return [document.body.dataset.firstFrameMs, {PANEL}.drawMs];"
+        ))
         .await?;
     println!(
         "    time to first frame {} ms, mean draw time {} ms per frame",
@@ -77,9 +135,24 @@ async fn first_load(h: &Harness) -> Result<()> {
     h.assert_no_console_errors().await
 }
 
+/// Hold one key for `ms` (real key events).
+pub(super) async fn hold(h: &Harness, key: char, ms: u64) -> Result<()> {
+    let actions = KeyActions::new("keyboard".into())
+        .then(KeyAction::Down { value: key })
+        .then(KeyAction::Pause {
+            duration: Duration::from_millis(ms),
+        })
+        .then(KeyAction::Up { value: key });
+    h.client
+        .perform_actions(actions)
+        .await
+        .context("performing key actions")?;
+    Ok(())
+}
+
 /// Counts canvas pixels close to the palette colours of `www/draw.js` (Okabe–Ito).
 const COLOUR_COUNT: &str = r#"
-const c = document.querySelector('#field');
+const c = document.querySelector('#pl-field');
 const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
 const want = { invader: [213, 94, 0], defender: [0, 114, 178], trueGoal: [0, 158, 115], fakeGoal: [230, 159, 0] };
 const n = { invader: 0, defender: 0, trueGoal: 0, fakeGoal: 0 };
@@ -92,45 +165,50 @@ for (let i = 0; i < d.length; i += 4) {
 return n;
 "#;
 
-/// Restart and the selectors start a new game with the chosen scenario and goal.
+/// In the sandbox, Replay and the selectors start a new game with the chosen scenario
+/// and goal, by pointer and by keyboard.
 async fn restart_with_selectors(h: &Harness) -> Result<()> {
-    h.goto(&h.url("")).await?;
-    h.wait_for("document.body.dataset.ready === 'true'", LOAD)
+    h.goto(&h.url("#v=1&mode=watch&speeds=equal&goal=1&input=0&tier=16"))
+        .await?;
+    h.wait_for(&format!("{PANEL}.ready === 'true'"), LOAD)
         .await?;
     h.js(
-        "const s = document.querySelector('#speeds'); s.value = 'superior-invader'; s.dispatchEvent(new Event('change'));
-         const g = document.querySelector('#goal'); g.value = '3'; g.dispatchEvent(new Event('change'));",
+        "const s = document.querySelector('#pl-speeds'); s.value = 'superior-invader'; s.dispatchEvent(new Event('change'));
+         const g = document.querySelector('#pl-goal'); g.value = '3'; g.dispatchEvent(new Event('change'));",
     )
     .await?;
     h.wait_for(
-        "document.body.dataset.speeds === 'superior-invader' && document.body.dataset.goal === '3'",
+        &format!("{PANEL}.speeds === 'superior-invader' && {PANEL}.goal === '3'"),
         LOAD,
     )
     .await?;
-    h.wait_for("!!document.body.dataset.outcome", Duration::from_secs(90))
+    h.wait_for(&format!("!!{PANEL}.outcome"), Duration::from_secs(90))
         .await?;
     let games = h
-        .js("return Number(document.body.dataset.games);")
+        .js(&format!("return Number({PANEL}.games);"))
         .await?
         .as_u64()
         .unwrap_or(0);
-    h.click("#restart").await?;
+    // Replay of a watched game replays it; in a played mode it starts a new game.
+    h.js("const m = document.querySelector('#pl-mode'); m.value = 'steer'; m.dispatchEvent(new Event('change'));")
+        .await?;
+    h.wait_for(&format!("Number({PANEL}.games) === {}", games + 1), LOAD)
+        .await?;
+    h.click("#pl-replay").await?;
     h.wait_for(
         &format!(
-            "Number(document.body.dataset.games) === {} && !document.body.dataset.outcome",
-            games + 1
+            "Number({PANEL}.games) === {} && !{PANEL}.outcome",
+            games + 2
         ),
         LOAD,
     )
     .await?;
-    // The keyboard works too: Enter on the focused Restart button starts another game.
-    h.js("document.querySelector('#restart').focus();").await?;
+    // The keyboard works too: Enter on the focused Replay button starts another game.
+    h.js("document.querySelector('#pl-replay').focus();")
+        .await?;
     h.keys(&char::from(Key::Enter).to_string()).await?;
-    h.wait_for(
-        &format!("Number(document.body.dataset.games) === {}", games + 2),
-        LOAD,
-    )
-    .await?;
+    h.wait_for(&format!("Number({PANEL}.games) === {}", games + 3), LOAD)
+        .await?;
     h.assert_no_console_errors().await
 }
 
@@ -140,9 +218,7 @@ async fn narrow_viewport(h: &Harness) -> Result<()> {
     h.goto(&h.url("")).await?;
     h.wait_for("document.body.dataset.ready === 'true'", LOAD)
         .await?;
-    h.wait_for("Number(document.body.dataset.frames) > 20", LOAD)
-        .await?;
-    let v = h.js("return [document.documentElement.scrollWidth, window.innerWidth, document.querySelector('#field').getBoundingClientRect().width];").await?;
+    let v = h.js("return [document.documentElement.scrollWidth, window.innerWidth, document.querySelector('#pl-field').getBoundingClientRect().width];").await?;
     let (scroll, inner, canvas) = (
         v[0].as_f64().unwrap_or(f64::MAX),
         v[1].as_f64().unwrap_or(0.0),
@@ -192,19 +268,22 @@ async fn missing_policies_fall_back_to_baseline(h: &Harness) -> Result<()> {
     h.goto(&h.url_at(NO_POLICIES_SUBPATH)).await?;
     h.wait_for_allowing_errors("document.body.dataset.ready === 'true'", LOAD)
         .await?;
-    let trained = h.js("return document.body.dataset.trained;").await?;
+    let trained = h.js(&format!("return {PANEL}.trained;")).await?;
     ensure!(trained == "false", "dataset.trained is {trained}");
     let note = h.text("#policy-note").await?;
     ensure!(
         note.starts_with("Baseline policies"),
         "#policy-note must say baseline policies are in use: {note:?}"
     );
-    let error = h.text("#error").await?;
+    let error = h.text("#pl-error").await?;
     ensure!(
         error.contains("trained policies") && error.contains("baselines drive instead"),
         "the error box does not explain the fallback: {error:?}"
     );
-    h.wait_for_allowing_errors("Number(document.body.dataset.time) >= 5", LOAD)
+    // Chapter 1 plays with the baselines: the first key starts it.
+    h.js("document.querySelector('#pl-field').focus();").await?;
+    hold(h, char::from(Key::Left), 100).await?;
+    h.wait_for_allowing_errors(&format!("Number({PANEL}.step) >= 50"), LOAD)
         .await?;
     h.screenshot("baseline-fallback").await?;
     Ok(())
