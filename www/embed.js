@@ -26,7 +26,7 @@
 // holds anything the playground's code should not reach.
 
 /** The view-state keys an embed may set (the page's URL hash keys). */
-export const KEYS = ['mode', 'speeds', 'goal', 'input', 'member', 'tier', 'seed'];
+export const KEYS = ['learn', 'mode', 'speeds', 'goal', 'input', 'member', 'tier', 'seed'];
 
 /** The schemes a `base` may have. */
 const SAFE_SCHEMES = ['http:', 'https:'];

@@ -1,8 +1,9 @@
 //! Installing what the tasks need when it is missing: the wasm32 target, rustfmt and
 //! clippy, the wasm-bindgen CLI at the version `Cargo.lock` pins, Node.js for the wasm
-//! tests, Chromium and chromedriver for the end-to-end tests.
+//! tests, Chromium and chromedriver for the end-to-end tests, and axe-core (from npm, at
+//! a pinned version) for their accessibility checks.
 
-use std::path::Path;
+use std::path::{Path, PathBuf};
 use std::process::Command;
 
 use anyhow::{bail, Context, Result};
@@ -13,6 +14,9 @@ pub const WASM_TARGET: &str = "wasm32-unknown-unknown";
 /// Where Debian's packages put the browser and its driver (the e2e harness uses them).
 pub const CHROMIUM: &str = "/usr/bin/chromium";
 pub const CHROMEDRIVER: &str = "/usr/bin/chromedriver";
+/// The axe-core release the e2e stage checks the page with: a newer one may add rules,
+/// so a version change is a deliberate edit here.
+pub const AXE_CORE: &str = "4.10.2";
 
 pub fn ensure_wasm_target() -> Result<()> {
     if let Some(list) = sh::probe(Command::new("rustup").args(["target", "list", "--installed"])) {
@@ -150,4 +154,39 @@ pub fn ensure_chromium() -> Result<()> {
         bail!("installed chromium and chromium-driver, but {CHROMIUM} or {CHROMEDRIVER} is still missing");
     }
     Ok(())
+}
+
+/// axe-core's browser bundle at [`AXE_CORE`], installed with npm under `dir` when it is
+/// missing or another version (npm itself from Debian's packages if need be).
+pub fn ensure_axe(dir: &Path) -> Result<PathBuf> {
+    let pkg = dir.join("node_modules/axe-core");
+    let bundle = pkg.join("axe.min.js");
+    let version = || -> Option<String> {
+        let text = std::fs::read_to_string(pkg.join("package.json")).ok()?;
+        let v: serde_json::Value = serde_json::from_str(&text).ok()?;
+        v["version"].as_str().map(str::to_string)
+    };
+    if bundle.is_file() && version().as_deref() == Some(AXE_CORE) {
+        return Ok(bundle);
+    }
+    if !sh::have("npm") {
+        apt_install(&["npm"], "the accessibility checks of the end-to-end tests")?;
+    }
+    std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
+    sh::run(
+        Command::new("npm")
+            .arg("install")
+            .arg("--prefix")
+            .arg(dir)
+            .args(["--no-save", "--no-audit", "--no-fund", "--no-package-lock"])
+            .arg(format!("axe-core@{AXE_CORE}")),
+    )?;
+    let have = version();
+    if !bundle.is_file() || have.as_deref() != Some(AXE_CORE) {
+        bail!(
+            "installed axe-core@{AXE_CORE} under {}, but found version {have:?}",
+            dir.display()
+        );
+    }
+    Ok(bundle)
 }

@@ -410,9 +410,45 @@ async fn learn_screenshots(h: &Harness) -> Result<()> {
     h.assert_no_console_errors().await
 }
 
+/// axe-core on every chapter and on the sandbox, wide and narrow: no serious or
+/// critical violation.
+async fn learn_axe(h: &Harness) -> Result<()> {
+    let mut found = Vec::new();
+    for (w, hh) in [(1440u32, 900u32), (390, 844)] {
+        h.set_viewport(w, hh).await?;
+        for n in 0..=6u8 {
+            let link = if n == 0 {
+                "#v=1".to_string()
+            } else {
+                format!("#v=1&learn={n}")
+            };
+            h.goto("about:blank").await?;
+            h.goto(&h.url(&link)).await?;
+            h.wait_for(&format!("{PANEL}.ready === 'true'"), LOAD)
+                .await?;
+            if n == 6 {
+                h.wait_for("[...document.querySelectorAll('.learn-scenarios figcaption')].every((c) => !!c.dataset.outcome)", LOAD).await?;
+            }
+            let (v, passed, minor) = h.axe().await?;
+            println!(
+                "    axe, {link} at {w} px: {} serious or critical, {minor} lesser, {passed} rules passed",
+                v.len()
+            );
+            ensure!(
+                passed > 10,
+                "axe-core checked almost nothing on {link}: {passed} rules passed"
+            );
+            found.extend(v.into_iter().map(|x| format!("{link} at {w} px: {x}")));
+        }
+    }
+    ensure!(found.is_empty(), "axe-core found:\n{}", found.join("\n"));
+    h.assert_no_console_errors().await
+}
+
 tests! {
     learn_chapters: 480,
     learn_keyboard_walk: 120,
     learn_best_corrupted: 120,
     learn_screenshots: 240,
+    learn_axe: 240,
 }

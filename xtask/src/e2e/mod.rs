@@ -67,6 +67,9 @@ pub const BROKEN_SUBPATH: &str = "/broken/";
 /// The same site without `www/policies/`, to test the fallback to the baseline policies.
 pub const NO_POLICIES_SUBPATH: &str = "/no-policies/";
 
+/// The tests that run axe-core ([`Harness::axe`]) start with this.
+pub const AXE_TESTS: &str = "learn_axe";
+
 pub type TestFuture<'a> = Pin<Box<dyn Future<Output = Result<()>> + 'a>>;
 
 /// One end-to-end test.
@@ -85,6 +88,8 @@ pub struct Harness {
     shots: PathBuf,
     /// Browser-log entries already drained from chromedriver (reading them clears them).
     browser_log: RefCell<Vec<String>>,
+    /// axe-core's bundle, when a selected test checks accessibility.
+    axe: Option<PathBuf>,
 }
 
 /// chromedriver's browser log (Chromium's console and network errors), enabled by the
@@ -235,6 +240,31 @@ impl Harness {
             .context("finding the focused element")?;
         e.send_keys(text).await.context("sending keys")?;
         Ok(())
+    }
+
+    /// axe-core on the page as it is: its serious and critical violations, one line each
+    /// (rule, help, up to three elements), and how many rules passed and how many found a
+    /// lesser problem (so that a run that checked nothing shows).
+    pub async fn axe(&self) -> Result<(Vec<String>, u64, u64)> {
+        let path = self
+            .axe
+            .as_ref()
+            .ok_or_else(|| anyhow!("axe-core is installed only for tests named {AXE_TESTS}*"))?;
+        let src =
+            std::fs::read_to_string(path).with_context(|| format!("reading {}", path.display()))?;
+        let v = self
+            .js(&format!(
+                "{src}\n;return axe.run(document).then((r) => [r.violations
+                   .filter((v) => v.impact === 'serious' || v.impact === 'critical')
+                   .map((v) => `${{v.impact}} ${{v.id}}: ${{v.help}} (${{v.nodes.slice(0, 3).map((n) => n.target.join(' ')).join('; ')}})`),
+                   r.passes.length, r.violations.filter((v) => v.impact !== 'serious' && v.impact !== 'critical').length]);"
+            ))
+            .await?;
+        Ok((
+            serde_json::from_value(v[0].clone())?,
+            v[1].as_u64().unwrap_or(0),
+            v[2].as_u64().unwrap_or(0),
+        ))
     }
 
     /// Save a PNG of the viewport as `target/e2e/NAME.png`.
@@ -455,6 +485,12 @@ pub fn run_selected(root: &Path, selected: &[&Test]) -> Result<()> {
         }
         mounts.push(Mount::new(prefix, &site, None)?);
     }
+    // The accessibility checks' axe-core, installed before the browser starts.
+    let axe = if selected.iter().any(|t| t.name.starts_with(AXE_TESTS)) {
+        Some(crate::tools::ensure_axe(&out.join("npm"))?)
+    } else {
+        None
+    };
     let addr = serve::spawn(serve::bind(0)?, mounts, false)?;
     let driver = Chromedriver::start(&out.join("chromedriver.log"))?;
     let rt = tokio::runtime::Builder::new_current_thread()
@@ -464,7 +500,7 @@ pub fn run_selected(root: &Path, selected: &[&Test]) -> Result<()> {
     let result = rt.block_on(async {
         let mut term = tokio::signal::unix::signal(tokio::signal::unix::SignalKind::terminate())?;
         tokio::select! {
-            r = run_tests(selected, driver.port, &origin, &out) => r,
+            r = run_tests(selected, driver.port, &origin, &out, &axe) => r,
             _ = tokio::signal::ctrl_c() => Err(anyhow!("interrupted")),
             _ = term.recv() => Err(anyhow!("terminated")),
         }
@@ -474,7 +510,13 @@ pub fn run_selected(root: &Path, selected: &[&Test]) -> Result<()> {
     result
 }
 
-async fn run_tests(tests: &[&Test], port: u16, origin: &str, out: &Path) -> Result<()> {
+async fn run_tests(
+    tests: &[&Test],
+    port: u16,
+    origin: &str,
+    out: &Path,
+    axe: &Option<PathBuf>,
+) -> Result<()> {
     let (mut passed, mut failed) = (0, Vec::new());
     for test in tests {
         println!("e2e test {} ...", test.name);
@@ -489,6 +531,7 @@ async fn run_tests(tests: &[&Test], port: u16, origin: &str, out: &Path) -> Resu
             client,
             origin: origin.to_string(),
             shots: out.to_path_buf(),
+            axe: axe.clone(),
             browser_log: RefCell::new(Vec::new()),
         };
         let r = match tokio::time::timeout(test.timeout, (test.run)(&h)).await {
