@@ -61,8 +61,10 @@ const LONGER: Run = Run {
     workers: 2,
 };
 
+/// The page with the playground in the sandbox's default view (a link without `learn=`:
+/// watching the faster invader), whose game a rule base imported here restarts.
 async fn open(h: &Harness) -> Result<()> {
-    h.goto(&h.url("")).await?;
+    h.goto(&h.url("#v=1")).await?;
     h.wait_for("document.body.dataset.ready === 'true'", LOAD)
         .await?;
     // The playground's watch panel (www/play/) starts too: its first game is computed
