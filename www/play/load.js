@@ -1,6 +1,7 @@
 // Loading the game the watch/play controls describe: the scenario's rule base (shipped,
-// or one from Train through 'feint:llp'), in watch mode the case's three shipped fronts
-// and the member to replay (the Table 3 selection unless the visitor or the link chose
+// or one from Train through 'feint:llp'), the defender (www/play/defender.js), in watch
+// mode the case's three shipped fronts evolved against that defender and the member to
+// replay (the Table 3 selection unless the visitor or the link chose
 // one), and the source that shows it (www/play/source.js): the whole game computed by the
 // core (watchGame, what `feint play --json` computes), or a PlayGame the visitor steps.
 // Without the scenario's rule base the greedy baselines drive (PlayGame.baseline), the
@@ -12,13 +13,16 @@ import { shippedRuleBase } from '../lib/core.js';
 import { errorText } from '../lib/dom.js';
 import { recordedSource, liveSource } from './source.js';
 
-const casesLoaded = new Map(); // "speeds-goal" -> Promise<WebFronts>
+const casesLoaded = new Map(); // "against/speeds-goal" -> Promise<WebFronts>
 
-/** A case's three shipped fronts, parsed once (with their Table 3 selection). */
-export function caseFronts(speeds, goal) {
-  const key = `${speeds}-${goal}`;
+/**
+ * A case's three shipped fronts, evolved against the defender of folder `against` ('' the
+ * paper's), parsed once (with their Table 3 selection).
+ */
+export function caseFronts(speeds, goal, against = '') {
+  const key = `${against}/${speeds}-${goal}`;
   if (!casesLoaded.has(key)) {
-    const p = Promise.all([1, 2, 3].map((i) => shippedFront(speeds, goal, i))).then((t) => new WebFronts(t[0], t[1], t[2]));
+    const p = Promise.all([1, 2, 3].map((i) => shippedFront(speeds, goal, i, against))).then((t) => new WebFronts(t[0], t[1], t[2]));
     p.catch(() => casesLoaded.delete(key));
     casesLoaded.set(key, p);
   }
@@ -26,9 +30,9 @@ export function caseFronts(speeds, goal) {
 }
 
 /**
- * `deps`: the panel's other parts the loader tells about a new game: `overlays`,
- * `front`, `share`, `input`, and `showError`, `notify`, `started()` (the new game is on
- * state.source).
+ * `deps`: the panel's other parts the loader tells about a new game: `defender`,
+ * `overlays`, `front`, `share`, `input`, and `showError`, `notify`, `started()` (the new
+ * game is on state.source).
  */
 export function createLoader(el, state, deps) {
   const data = el.panel.dataset;
@@ -53,9 +57,10 @@ export function createLoader(el, state, deps) {
   }
 
   /** Watch mode: the member to replay and its whole game. */
-  async function watch(mine, rb, speeds, goal, input, casesP) {
+  async function watch(mine, rb, speeds, goal, input, casesP, spec, against) {
     let genes = '';
     let label;
+    let note = '';
     const custom = state.custom;
     if (custom) {
       goal = custom.goal;
@@ -77,31 +82,35 @@ export function createLoader(el, state, deps) {
       el.member.value = String(k);
       genes = all.genes(input, k);
       const [m, d] = objectives[k];
-      label = `${speeds}, G${goal}, input set ${input}, member #${k}${k === selected ? ' (Table 3 selection)' : ''}: ${m >= 1000 ? 'evolved without invading' : `m = ${m}, 1/d = ${d.toFixed(4)}`}`;
+      label = `${speeds}, G${goal}, input set ${input}, member #${k}${k === selected ? ' (Table 3 selection)' : ''} of the front evolved against ${against.spec}: ${m >= 1000 ? 'evolved without invading' : `m = ${m}, 1/d = ${d.toFixed(4)}`}`;
+      note = against.note;
       data.member = String(k);
+      data.evolvedAgainst = against.spec;
     } else {
       el.member.replaceChildren(new Option('—', ''));
       label = `${speeds}, G${goal}: non-deceptive invader`;
       delete data.member;
     }
+    if (custom || input === 0) delete data.evolvedAgainst;
     const t0 = performance.now();
-    const r = watchGame(rb, goal, input, genes);
+    const r = watchGame(rb, goal, input, genes, spec);
     data.computeMs = (performance.now() - t0).toFixed(2);
     deps.overlays.setGame({ rb, goal, input, genes, steer: false });
-    el.info.textContent = `${label}. ${r.steps} steps, m = ${r.goalChanges} goal changes, terminal distance ${r.terminalDistance.toFixed(3)}.${llpNote(speeds, input > 0 && !custom)}`;
+    el.info.textContent = `${label}. Defender: ${r.defender}. ${r.steps} steps, m = ${r.goalChanges} goal changes, terminal distance ${r.terminalDistance.toFixed(3)}.${note}${llpNote(speeds, input > 0 && !custom)}`;
     return { source: recordedSource(state.info, r), goal, input };
   }
 
   /** The play modes: a live game against the learned defender (or the baseline one). */
-  function play(mine, rb, speeds, goal, mode) {
-    const game = rb ? new PlayGame(rb, goal) : PlayGame.baseline(speeds, goal);
+  function play(mine, rb, speeds, goal, mode, spec, against) {
+    const game = rb ? new PlayGame(rb, goal, spec) : PlayGame.baseline(speeds, goal);
     deps.overlays.setGame(rb ? { rb, goal, input: 0, genes: '', steer: mode === 'steer' } : null);
     deps.input.pretend = goal;
     const next = mode === 'hlp' ? (g) => g.stepGoal(deps.input.pretend) : (g, src) => g.stepSteer(deps.input.steer(src.row(src.count - 1)));
-    el.info.textContent = `You are the invader (vermillion). Your true goal is G${goal}; the defender does not know it.${llpNote(speeds, false)}`;
+    el.info.textContent = `You are the invader (vermillion). Your true goal is G${goal}; the defender (${spec}) does not know it.${llpNote(speeds, false)}`;
     data.member = '';
+    delete data.evolvedAgainst;
     // The fronts the visitor's game is drawn on at its end.
-    fronts(speeds, goal)
+    fronts(speeds, goal, against.slug)
       .then((x) => {
         if (mine === request) state.fronts = [1, 2, 3].map((i) => x.objectives(i));
       })
@@ -116,6 +125,7 @@ export function createLoader(el, state, deps) {
     el.member.replaceChildren(new Option('—', ''));
     el.info.textContent = `${speeds}, G${goal}: the greedy baselines, not deceptive.`;
     delete data.member;
+    delete data.evolvedAgainst;
     const source = liveSource(state.info, game, (g) => g.stepGoal(goal));
     source.baselineWatch = true;
     return { source, goal, input: 0 };
@@ -127,7 +137,7 @@ export function createLoader(el, state, deps) {
     if (info) {
       return (
         `Trained policies in use: both cars are driven by FACL-trained LLPs (${info.epochs} epochs, seed ${info.seed}, W_I = ${info.wi}, W_D = ${info.wd}); ` +
-        "the defender steers by its belief (eq. 13: the goal the invader's distance shrank most toward)."
+        'the defender steers to defend the goal it believes in.'
       );
     }
     return 'Baseline policies in use. Invader: greedy baseline: steers straight at its goal. Defender: greedy baseline: steers straight at the invader. No trained rule base is loaded, so no learned or deceptive play is shown.';
@@ -140,9 +150,11 @@ export function createLoader(el, state, deps) {
     const speeds = el.speeds.value;
     const goal = el.goal.value === 'random' ? 1 + (state.seed % 3) : Number(el.goal.value);
     const input = Number(el.input.value);
+    const spec = deps.defender.value();
+    const against = deps.defender.frontsFor(speeds);
     try {
       // The rule base and (watching a shipped front) the case's three fronts load together.
-      const casesP = mode === 'watch' && !state.custom && input > 0 ? fronts(speeds, goal) : null;
+      const casesP = mode === 'watch' && !state.custom && input > 0 ? fronts(speeds, goal, against.slug) : null;
       if (casesP) casesP.catch(() => {}); // awaited in watch(); a failure is reported there
       let rb = null;
       let failure = null;
@@ -152,7 +164,12 @@ export function createLoader(el, state, deps) {
         failure = errorText(e);
       }
       if (mine !== request) return;
-      const next = !rb && mode === 'watch' ? baselineWatch(speeds, goal) : mode === 'watch' ? await watch(mine, rb, speeds, goal, input, casesP) : play(mine, rb, speeds, goal, mode);
+      const next =
+        !rb && mode === 'watch'
+          ? baselineWatch(speeds, goal)
+          : mode === 'watch'
+            ? await watch(mine, rb, speeds, goal, input, casesP, spec, against)
+            : play(mine, rb, speeds, goal, mode, spec, against);
       if (!next || mine !== request) {
         if (next) next.source.free();
         return;
@@ -164,7 +181,7 @@ export function createLoader(el, state, deps) {
       state.games++;
       deps.front.hide();
       const llpFrom = llpOverride.has(speeds) ? 'custom' : 'shipped';
-      Object.assign(data, { mode, speeds, goal: String(next.goal), input: String(next.input), games: String(state.games), llp: llpFrom, trained: String(!!rb) });
+      Object.assign(data, { mode, speeds, defender: spec, goal: String(next.goal), input: String(next.input), games: String(state.games), llp: llpFrom, trained: String(!!rb) });
       delete data.outcome;
       let rbInfo = null;
       try {

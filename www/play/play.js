@@ -12,9 +12,13 @@
 //   drag.js      dragging a car while paused (the chapter on who can win)
 //   endcard.js   the end card of a played game; best.js the case's best in localStorage
 //   ../learn/    the chapters: which view each shows and its "try it"
+//   defender.js  the defender's belief model, and so the fronts watched
+//   posterior.js the Bayesian defender's posterior: bars beside the field, timeline band
 //
 // Contract with the e2e tests (xtask/src/e2e/play_tests.rs), on #play-panel's dataset:
 //   ready 'true' once a first frame is drawn; mode; speeds; goal; input; member
+//   defender (canonical, as the core writes it); evolvedAgainst (the watched front's
+//   defender, watching an evolved invader); posterior (at the row on screen, 4 decimals)
 //   step / steps (current row, rows in the watched game); games (games started)
 //   outcome 'capture' | 'invasion' | 'timeout' once the frame on screen is the end
 //   firstFrameMs (since navigation), frameMs (mean rAF interval while playing), drawMs
@@ -28,6 +32,7 @@
 //   document.body.dataset.ready / .firstFrameMs: the same first frame, for the page
 //   window.__feintTrajectory() -> the watched game's rows, flat numbers (9 per row)
 //   window.__feintRules() -> the rules overlay's data at the instant drawn (RuleView.at)
+//   window.__feintPosterior() -> the game's posteriors so far, flat (3 per row; [] if none)
 // Events: listens for 'feint:watch' {speeds, goal, input, genes, label} (www/evolve/) and
 // 'feint:llp' {speeds, json, label} (the trained LLP replaces the shipped one).
 
@@ -44,10 +49,12 @@ import { createDrag } from './drag.js';
 import { createEndCard } from './endcard.js';
 import { createBest } from './best.js';
 import { createLearn } from '../learn/learn.js';
+import { createDefender } from './defender.js';
+import { createPosteriorBars } from './posterior.js';
 
 const HELP = {
   watch:
-    'Watch: the invader (vermillion) pretends to head for the goal at the end of its dashed line; the defender (blue) defends the goal ringed in purple, the one the invader has most recently approached fastest. Drag the timeline to scrub.',
+    'Watch: the invader (vermillion) pretends to head for the goal at the end of its dashed line; the defender (blue) defends the goal ringed in purple, the one it believes in (the paper's defender: the goal the invader has most recently approached fastest). Drag the timeline to scrub.',
   steer: 'Steer the invader: ← → or A / D, or hold the pointer (or a finger) on the field to steer toward it. Reach your true goal without being caught. The game starts on your first input; Space pauses.',
   hlp: 'Be the higher-level policy: press 1, 2 or 3 (or tap a goal) to choose the goal you pretend to head for; the learned controller drives there. The game starts on your first input; Space pauses.',
 };
@@ -58,7 +65,7 @@ const reducedMotion = () => !!(window.matchMedia && window.matchMedia('(prefers-
 
 
 export function startPlayground(info) {
-  const ids = ['field', 'timeline', 'outcome', 'live', 'prompt', 'mode', 'speeds', 'goal', 'input', 'member', 'play', 'step', 'tier', 'replay', 'info', 'help', 'error', 'notice'];
+  const ids = ['field', 'timeline', 'outcome', 'live', 'prompt', 'mode', 'speeds', 'goal', 'defender', 'input', 'member', 'play', 'step', 'tier', 'replay', 'info', 'help', 'error', 'notice'];
   const el = Object.fromEntries(ids.map((id) => [id, $(`pl-${id}`)]));
   Object.assign(el, {
     panel: $('play-panel'),
@@ -91,7 +98,9 @@ export function startPlayground(info) {
   };
   const best = createBest(notify);
 
-  const share = createShare(el, state, { notify, showError });
+  const defender = createDefender(el.defender, info);
+  const posterior = createPosteriorBars($('pl-posterior'), data);
+  const share = createShare(el, state, { notify, showError, defender });
   const overlays = createOverlays(el, state, { showError, changed: redraw });
   const front = createFrontFigure(el.frontFig, el.front);
   const input = createInput(el, state, renderer, {
@@ -129,6 +138,7 @@ export function startPlayground(info) {
     state.dirty = true;
   });
   const loader = createLoader(el, state, {
+    defender,
     overlays,
     front,
     input,
@@ -269,6 +279,7 @@ export function startPlayground(info) {
       optimal: overlays.optimal(row),
     });
     timeline.update(k);
+    posterior.update(src, k);
     overlays.rules(row);
     data.step = String(k);
     data.steps = String(src.count);
@@ -348,7 +359,7 @@ export function startPlayground(info) {
     updateHelp();
     fresh();
   });
-  for (const c of [el.speeds, el.goal, el.input]) c.addEventListener('change', fresh);
+  for (const c of [el.speeds, el.goal, el.defender, el.input]) c.addEventListener('change', fresh);
   el.member.addEventListener('change', () => {
     if (el.member.value === 'custom') return;
     learn.open(0, { keep: true });
@@ -429,6 +440,7 @@ export function startPlayground(info) {
     const src = state.source;
     return src ? Array.from(src.rows.subarray(0, src.count * info.ROW.LEN)) : [];
   };
+  window.__feintPosterior = () => (state.source ? Array.from(state.source.posteriors()) : []);
 
   // A link's view, or (without one) a first visit: chapter 1.
   let chapter = 1;
