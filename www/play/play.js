@@ -54,7 +54,7 @@ import { createPosteriorBars } from './posterior.js';
 
 const HELP = {
   watch:
-    'Watch: the invader (vermillion) pretends to head for the goal at the end of its dashed line; the defender (blue) defends the goal ringed in purple, the one it believes in (the paper's defender: the goal the invader has most recently approached fastest). Drag the timeline to scrub.',
+    "Watch: the invader (vermillion) pretends to head for the goal at the end of its dashed line; the defender (blue) defends the goal ringed in purple, the one it believes in (the paper's defender: the goal the invader has most recently approached fastest). Drag the timeline to scrub.",
   steer: 'Steer the invader: ← → or A / D, or hold the pointer (or a finger) on the field to steer toward it. Reach your true goal without being caught. The game starts on your first input; Space pauses.',
   hlp: 'Be the higher-level policy: press 1, 2 or 3 (or tap a goal) to choose the goal you pretend to head for; the learned controller drives there. The game starts on your first input; Space pauses.',
 };
