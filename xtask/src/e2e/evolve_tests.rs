@@ -64,6 +64,8 @@ const LONGER: Run = Run {
 /// The page with the playground in the sandbox's default view (a link without `learn=`:
 /// watching the faster invader), whose game a rule base imported here restarts.
 async fn open(h: &Harness) -> Result<()> {
+    // From a blank page, so that opening the same link again reloads the page.
+    h.goto("about:blank").await?;
     h.goto(&h.url("#v=1")).await?;
     h.wait_for("document.body.dataset.ready === 'true'", LOAD)
         .await?;
