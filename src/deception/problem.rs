@@ -69,9 +69,9 @@ impl Problem for DeceptionProblem {
     }
 
     /// [`super::lanes`]: several games per vector instruction where the CPU has AVX-512
-    /// or AVX2, the same objectives bit for bit; one game at a time elsewhere, including
-    /// wasm32 (without wide vectors the lanes cost more than they save; `feint bench` times
-    /// both).
+    /// or AVX2, or in wasm32 built with `simd128` (the page's workers), the same
+    /// objectives bit for bit; one game at a time elsewhere (without vectors the lanes
+    /// cost more than they save; `feint bench` and `cargo xtask bench-web` time both).
     fn evaluate_rows(
         &self,
         genomes: &[u8],

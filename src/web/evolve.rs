@@ -25,6 +25,7 @@ use crate::experiment::bench::{bench_workload, BenchWorkload};
 use crate::experiment::evolve::{front_members, llp_provenance, EvolveState};
 use crate::game::{Goal, Speeds};
 use crate::learn::file::RuleBaseFile;
+use crate::moo::Evaluator;
 
 /// Genes per genome (the HLP's rule count); `www/evolve/pool.js` (`GENES`) slices by it.
 pub const GENES: usize = HLP_RULES;
@@ -82,28 +83,46 @@ impl WebEvaluator {
     }
 
     /// Objectives of genomes given row-major ([`GENES`] genes in `{1, 2, 3}` each):
-    /// [`OBJECTIVES`] values per genome, in the same order.
+    /// [`OBJECTIVES`] values per genome, in the same order. The games run in the lanes
+    /// engine's SIMD build, several at once; the objectives are those of one game at a
+    /// time bit for bit.
     pub fn evaluate(&self, genes: &[u8]) -> Result<Vec<f64>, JsError> {
-        if genes.len() % GENES != 0 {
-            return Err(js_error(format!(
-                "WebEvaluator: genes must come in whole genomes of {GENES}, got {}",
-                genes.len()
-            )));
-        }
-        if let Some(i) = genes.iter().position(|g| !(1..=3).contains(g)) {
-            return Err(js_error(format!(
-                "WebEvaluator: gene {} of genome {} is {}, genes must be 1, 2 or 3",
-                i % GENES,
-                i / GENES,
-                genes[i]
-            )));
-        }
+        check_genes(genes)?;
+        let mut out = vec![0.0; genes.len() / GENES * OBJECTIVES];
+        self.problem.evaluate_batch(genes, GENES, &mut out);
+        Ok(out)
+    }
+
+    /// [`WebEvaluator::evaluate`] one game at a time, the engine the page used before
+    /// the lanes: what `cargo xtask bench-web` times the lanes against.
+    #[wasm_bindgen(js_name = evaluateOneAtATime)]
+    pub fn evaluate_one_at_a_time(&self, genes: &[u8]) -> Result<Vec<f64>, JsError> {
+        check_genes(genes)?;
         let mut out = Vec::with_capacity(genes.len() / GENES * OBJECTIVES);
         for g in genes.chunks_exact(GENES) {
             out.extend_from_slice(&self.problem.objectives(g));
         }
         Ok(out)
     }
+}
+
+/// Whole genomes of genes in `{1, 2, 3}`, or a sentence saying which gene is not.
+fn check_genes(genes: &[u8]) -> Result<(), JsError> {
+    if genes.len() % GENES != 0 {
+        return Err(js_error(format!(
+            "WebEvaluator: genes must come in whole genomes of {GENES}, got {}",
+            genes.len()
+        )));
+    }
+    if let Some(i) = genes.iter().position(|g| !(1..=3).contains(g)) {
+        return Err(js_error(format!(
+            "WebEvaluator: gene {} of genome {} is {}, genes must be 1, 2 or 3",
+            i % GENES,
+            i / GENES,
+            genes[i]
+        )));
+    }
+    Ok(())
 }
 
 /// A member of a front for JS: objectives and packed genes (the `feint-front` form).

@@ -5,9 +5,10 @@
 // Messages in:  {type: 'configure', version, llp, goal, input}
 //               {type: 'eval', start, genes: Uint8Array}            (GENES bytes per genome)
 //               {type: 'bench', llp, steps, repeats}
+//               {type: 'bench-evaluate', llp, genomes, repeats}
 // Messages out: {type: 'ready'} once the wasm is loaded, before any work;
 //               {type: 'configured', version}; {type: 'result', start, objectives: Float64Array};
-//               {type: 'bench', ...}; {type: 'error', message}.
+//               {type: 'bench', ...}; {type: 'bench-evaluate', ...}; {type: 'error', message}.
 
 import init, { WebEvaluator, WebBench } from '../pkg/feint_lab.js';
 import { errorText as message } from '../lib/dom.js';
@@ -59,6 +60,43 @@ function bench(m) {
   }
 }
 
+// The page's evaluation both ways for `cargo xtask bench-web`: `genomes` seeded random
+// genomes of the equal-speed G1 case, input set 1, evaluated by the lanes (`evaluate`)
+// and one game at a time (`evaluateOneAtATime`), alternating, `repeats` times each; the
+// medians, and whether the two gave the same objectives bit for bit.
+function benchEvaluate(m) {
+  const ev = new WebEvaluator(m.llp, 1, 1);
+  try {
+    const genes = new Uint8Array(m.genomes * m.genes);
+    let x = 0x2545f491;
+    for (let i = 0; i < genes.length; i++) {
+      x = (Math.imul(x, 1103515245) + 12345) >>> 0;
+      genes[i] = 1 + ((x >>> 16) % 3);
+    }
+    const time = (f) => {
+      const t = performance.now();
+      const out = f(genes);
+      return [(performance.now() - t) / 1000, out];
+    };
+    const lanes = [];
+    const one = [];
+    let identical = true;
+    for (let k = 0; k < Math.max(1, m.repeats); k++) {
+      const [a, outA] = time((g) => ev.evaluate(g));
+      const [b, outB] = time((g) => ev.evaluateOneAtATime(g));
+      lanes.push(a);
+      one.push(b);
+      const bitsA = new Uint32Array(outA.buffer);
+      const bitsB = new Uint32Array(outB.buffer);
+      identical &&= bitsA.length === bitsB.length && bitsA.every((v, i) => v === bitsB[i]);
+    }
+    const median = (v) => v.sort((p, q) => p - q)[Math.floor(v.length / 2)];
+    return { type: 'bench-evaluate', genomes: m.genomes, repeats: lanes.length, lanes_s: median(lanes), one_at_a_time_s: median(one), identical };
+  } finally {
+    ev.free();
+  }
+}
+
 self.onmessage = async (e) => {
   const m = e.data;
   if (!(await loaded)) return;
@@ -78,6 +116,9 @@ self.onmessage = async (e) => {
       }
       case 'bench':
         self.postMessage(bench(m));
+        break;
+      case 'bench-evaluate':
+        self.postMessage(benchEvaluate(m));
         break;
       default:
         throw new Error(`unknown message ${JSON.stringify(m.type)}`);

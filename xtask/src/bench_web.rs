@@ -8,6 +8,12 @@
 //! `feint::experiment::bench` in one pool worker (`www/evolve/worker.js`, `WebBench` in
 //! `src/web/evolve.rs`) with the same warm-up, repeats and median as `feint bench`.
 //!
+//! The page's evolve engine is timed both ways in the same run:
+//! `window.feintBenchEvaluate` (`www/evolve/bench.js`) evaluates 1000 seeded random
+//! genomes in one worker with the lanes engine's `simd128` build (`WebEvaluator::evaluate`)
+//! and one game at a time (`evaluateOneAtATime`), and checks that both give the same
+//! objectives bit for bit.
+//!
 //! With `--json` the last line is
 //! `{"native_steps_per_s": …, "browser_steps_per_s": …, "ratio": …, …}`.
 
@@ -25,11 +31,13 @@ use crate::{sh, tools, wasm};
 /// What the browser tests measured (a test is a plain `fn`, so results travel here).
 struct Measured {
     bench: Option<Value>,
+    evaluate: Option<Value>,
     evolve: Option<Value>,
 }
 
 static MEASURED: Mutex<Measured> = Mutex::new(Measured {
     bench: None,
+    evaluate: None,
     evolve: None,
 });
 
@@ -130,7 +138,7 @@ pub fn run(root: &Path, args: Vec<String>) -> Result<()> {
     if let Ok(mut s) = SIZE.lock() {
         *s = (o.steps, o.repeats);
     }
-    let mut tests: Vec<&Test> = vec![&BROWSER_BENCH];
+    let mut tests: Vec<&Test> = vec![&BROWSER_BENCH, &BROWSER_EVALUATE];
     if o.evolve {
         tests.push(&PAPER_EVOLVE);
     }
@@ -147,6 +155,15 @@ pub fn run(root: &Path, args: Vec<String>) -> Result<()> {
         .context("the browser bench: no game_steps_per_s")?;
     let ratio = browser_rate / native_rate;
     let evolve = m.evolve.clone().unwrap_or(Value::Null);
+    let evaluate = m
+        .evaluate
+        .clone()
+        .context("the browser evaluation bench reported nothing")?;
+    let (lanes_s, one_s) = (
+        evaluate["lanes_s"].as_f64().unwrap_or(f64::NAN),
+        evaluate["one_at_a_time_s"].as_f64().unwrap_or(f64::NAN),
+    );
+    let speedup = one_s / lanes_s;
 
     println!();
     println!(
@@ -174,6 +191,10 @@ pub fn run(root: &Path, args: Vec<String>) -> Result<()> {
         lab.0,
         lab.1.unwrap_or(0)
     );
+    println!(
+        "page evolve engine       {} genomes in one worker: lanes (simd128) {:.3} s, one game at a time {:.3} s: {speedup:.2}x (median of {}); objectives identical: {}",
+        evaluate["genomes"], lanes_s, one_s, evaluate["repeats"], evaluate["identical"]
+    );
     if o.evolve {
         println!(
             "paper-scale evolve       {:.1} s in the browser from Start to the front ({:.1} s of generations) on {} workers; {} games; front identical to the shipped native run: {}",
@@ -190,14 +211,18 @@ pub fn run(root: &Path, args: Vec<String>) -> Result<()> {
     }
     if o.json {
         println!(
-            "{{\"native_steps_per_s\": {native_rate}, \"native_lanes_steps_per_s\": {native_lanes}, \"browser_steps_per_s\": {browser_rate}, \"ratio\": {ratio}, \"paper_evolve_browser_s\": {}, \"paper_evolve_generations_s\": {}, \"paper_evolve_workers\": {}, \"paper_front_matches_native\": {}, \"wasm_page_gz_bytes\": {}, \"wasm_lab_gz_bytes\": {}}}",
+            "{{\"native_steps_per_s\": {native_rate}, \"native_lanes_steps_per_s\": {native_lanes}, \"browser_steps_per_s\": {browser_rate}, \"ratio\": {ratio}, \"paper_evolve_browser_s\": {}, \"paper_evolve_generations_s\": {}, \"paper_evolve_workers\": {}, \"paper_front_matches_native\": {}, \"wasm_page_gz_bytes\": {}, \"wasm_lab_gz_bytes\": {}, \"evaluate_lanes_s\": {lanes_s}, \"evaluate_one_at_a_time_s\": {one_s}, \"evaluate_speedup\": {speedup}, \"evaluate_identical\": {}}}",
             evolve["total_s"],
             evolve["generations_s"],
             evolve["workers"],
             evolve["matches_native"],
             page.1.map_or(Value::Null, Value::from),
             lab.1.map_or(Value::Null, Value::from),
+            evaluate["identical"],
         );
+    }
+    if evaluate["identical"] != Value::Bool(true) {
+        bail!("the page's lanes and one-game-at-a-time evaluation gave different objectives");
     }
     if bench["workload"] != native["workload"] {
         bail!(
@@ -213,6 +238,12 @@ const BROWSER_BENCH: Test = Test {
     name: "bench_web_workload",
     run: |h| -> TestFuture<'_> { Box::pin(browser_bench(h)) },
     timeout: Duration::from_secs(900),
+};
+
+const BROWSER_EVALUATE: Test = Test {
+    name: "bench_web_evaluate",
+    run: |h| -> TestFuture<'_> { Box::pin(browser_evaluate(h)) },
+    timeout: Duration::from_secs(600),
 };
 
 const PAPER_EVOLVE: Test = Test {
@@ -253,6 +284,27 @@ async fn browser_bench(h: &Harness) -> Result<()> {
     );
     if let Ok(mut m) = MEASURED.lock() {
         m.bench = Some(r);
+    }
+    Ok(())
+}
+
+async fn browser_evaluate(h: &Harness) -> Result<()> {
+    open(h).await?;
+    h.js(
+        "window.__evaluate = null;
+         window.feintBenchEvaluate({ genomes: 1000, repeats: 5 })
+           .then((r) => { window.__evaluate = r; }, (e) => { window.__evaluate = { error: String(e && e.message || e) }; });",
+    )
+    .await?;
+    h.wait_for("window.__evaluate !== null", Duration::from_secs(580))
+        .await?;
+    let r = h.js("return window.__evaluate;").await?;
+    if let Some(e) = r.get("error") {
+        bail!("the browser evaluation bench failed: {e}");
+    }
+    println!("    browser evaluation: {r}");
+    if let Ok(mut m) = MEASURED.lock() {
+        m.evaluate = Some(r);
     }
     Ok(())
 }

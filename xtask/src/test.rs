@@ -215,6 +215,8 @@ fn run_stage(root: &Path, stage: Stage, opts: &Options) -> Result<()> {
                 "CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUNNER",
                 "wasm-bindgen-test-runner",
             );
+            // The workers' module's flags: the tests check its lanes build.
+            c.env(wasm::SIMD_RUSTFLAGS.0, wasm::SIMD_RUSTFLAGS.1);
             // Without the default `cli` feature cargo does not try to build the native CLI for wasm32.
             c.args([
                 "test",

@@ -22,16 +22,45 @@ pub fn target_dir(root: &Path) -> PathBuf {
 ///
 /// The page's module is built with the `wasm-page` profile (opt-level "s": about 8 %
 /// smaller gzipped than opt-level 3), the workers' with `release` (their games are the
-/// hot path of an evolve run).
+/// hot path of an evolve run) and WebAssembly's 128-bit SIMD ([`SIMD_RUSTFLAGS`]).
 pub fn build(root: &Path) -> Result<PathBuf> {
-    let out = build_module(root, "feint", "wasm-page", &["--no-default-features"])?;
-    build_module(root, "feint_lab", "release", &[])?;
+    let out = build_module(
+        root,
+        "feint",
+        "wasm-page",
+        &["--no-default-features"],
+        false,
+    )?;
+    build_module(root, "feint_lab", "release", &[], true)?;
     Ok(out)
 }
 
-fn build_module(root: &Path, name: &str, profile: &str, features: &[&str]) -> Result<PathBuf> {
+/// The environment variable and flags that build a wasm32 module with `simd128`, so the
+/// optimiser's lanes engine runs its SIMD build (src/deception/lanes/simd128.rs). Target
+/// features apply to a whole module and a module cannot test for instructions at run
+/// time, so only the workers' module, which evaluates, and the wasm tests, which check
+/// that build, get them: the page's module stays as small as it was. Every current
+/// browser runs simd128.
+pub const SIMD_RUSTFLAGS: (&str, &str) = (
+    "CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUSTFLAGS",
+    "-C target-feature=+simd128",
+);
+
+fn build_module(
+    root: &Path,
+    name: &str,
+    profile: &str,
+    features: &[&str],
+    simd: bool,
+) -> Result<PathBuf> {
+    let mut cargo = sh::cargo();
+    if simd {
+        cargo.env(SIMD_RUSTFLAGS.0, SIMD_RUSTFLAGS.1);
+    } else {
+        cargo.env_remove(SIMD_RUSTFLAGS.0);
+    }
     sh::run(
-        sh::cargo()
+        cargo
             .current_dir(root)
             .args([
                 "build",

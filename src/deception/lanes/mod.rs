@@ -5,9 +5,9 @@
 //! most of a core's vector units idle. Here `LANES` games from the test start advance in
 //! step, their state held lane by lane (structure of arrays), so each operation of the
 //! step runs on all lanes in one loop the compiler vectorises (AVX-512 or AVX2 when the
-//! CPU has them, chosen at run time). Elsewhere, wasm32 included, the optimiser plays one
-//! game at a time: without wide vectors the lane bookkeeping costs more than it saves
-//! (`feint bench` times every build). A lane whose game ends is refilled with the next chromosome, so the
+//! CPU has them, chosen at run time; in wasm32, `simd128`, which the module is built
+//! with: [`simd128`]). Elsewhere the optimiser plays one game at a time: without vectors
+//! the lane bookkeeping costs more than it saves (`feint bench` times every build). A lane whose game ends is refilled with the next chromosome, so the
 //! lanes stay busy.
 //!
 //! This is a second implementation of [`DeceptionGame::step_goal`] with the HLP's choice
@@ -20,6 +20,7 @@
 //! what `play` would.
 
 pub mod math;
+mod simd128;
 
 use std::f64::consts::PI;
 
@@ -133,6 +134,8 @@ pub enum Build {
     Avx512,
     /// AVX2: 8 lanes in two registers.
     Avx2,
+    /// WebAssembly's 128-bit SIMD (`simd128`, [`simd128`]): 8 lanes in four registers.
+    Simd128,
     /// No target features (SSE2 on x86-64; every other target).
     Plain,
 }
@@ -142,6 +145,7 @@ impl Build {
         match self {
             Build::Avx512 => "avx512",
             Build::Avx2 => "avx2",
+            Build::Simd128 => "simd128",
             Build::Plain => "plain",
         }
     }
@@ -159,13 +163,14 @@ impl Build {
             Build::Avx2 => std::is_x86_feature_detected!("avx2"),
             #[cfg(not(target_arch = "x86_64"))]
             Build::Avx512 | Build::Avx2 => false,
+            Build::Simd128 => simd128::AVAILABLE,
             Build::Plain => true,
         }
     }
 
     /// The builds this CPU can run, fastest first.
     pub fn all_available() -> Vec<Build> {
-        [Build::Avx512, Build::Avx2, Build::Plain]
+        [Build::Avx512, Build::Avx2, Build::Simd128, Build::Plain]
             .into_iter()
             .filter(|b| b.available())
             .collect()
@@ -173,14 +178,14 @@ impl Build {
 
     /// The vector build the optimiser uses here, if any.
     pub fn best() -> Option<Build> {
-        [Build::Avx512, Build::Avx2]
+        [Build::Avx512, Build::Avx2, Build::Simd128]
             .into_iter()
             .find(|b| b.available())
     }
 }
 
-/// Which build [`play_rows`] uses on this machine: "avx512", "avx2", or "baseline" (no
-/// vector build: one game at a time).
+/// Which build [`play_rows`] uses on this machine: "avx512", "avx2", "simd128" (wasm32),
+/// or "baseline" (no vector build: one game at a time).
 pub fn vector_isa() -> &'static str {
     Build::best().map_or("baseline", Build::name)
 }
