@@ -67,8 +67,8 @@ fn bad_arguments_are_errors() {
     assert!(WebRuleBase::new("{}").is_err());
     assert!(WebRuleBase::new("not json").is_err());
     let rb = WebRuleBase::new(LLPS[0].1).expect("the shipped file loads");
-    assert!(PlayGame::new(&rb, 0).is_err());
-    assert!(PlayGame::new(&rb, 4).is_err());
+    assert!(PlayGame::new(&rb, 0, None).is_err());
+    assert!(PlayGame::new(&rb, 4, None).is_err());
 }
 
 const FRONTS: [&str; 3] = [
@@ -118,7 +118,7 @@ fn trained_game_equals_the_core_deception_game() {
             let case = Case::from_rule_base(&file, goal);
             let core = play(&case, &InvaderHlp::NonDeceptive, true);
             let n = u32::from(goal.number());
-            let mut g = PlayGame::new(&rb, n).expect("valid game");
+            let mut g = PlayGame::new(&rb, n, None).expect("valid game");
             let rows = rows_to_the_end(&mut g, n);
             assert_eq!(rows.len(), core.trajectory.len(), "{speeds} G{goal}: steps");
             for (k, (r, want)) in rows.iter().zip(&core.trajectory).enumerate() {
