@@ -234,7 +234,8 @@ fn run_stage(root: &Path, stage: Stage, opts: &Options) -> Result<()> {
             tools::ensure_wasm_target()?;
             tools::ensure_wasm_bindgen(root)?;
             tools::ensure_chromium()?;
-            wasm::build(root)?;
+            let page = wasm::build(root)?;
+            wasm::check_page_budget(&page)?;
             e2e::run(root, &opts.e2e_filter)
         }
     }

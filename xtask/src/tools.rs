@@ -1,8 +1,9 @@
 //! Installing what the tasks need when it is missing: the wasm32 target, rustfmt and
 //! clippy, the wasm-bindgen CLI at the version `Cargo.lock` pins, Node.js for the wasm
-//! tests, Chromium and chromedriver for the end-to-end tests.
+//! tests, Chromium and chromedriver for the end-to-end tests, and binaryen's `wasm-opt`
+//! (from npm) for the page's wasm.
 
-use std::path::Path;
+use std::path::{Path, PathBuf};
 use std::process::Command;
 
 use anyhow::{bail, Context, Result};
@@ -150,4 +151,58 @@ pub fn ensure_chromium() -> Result<()> {
         bail!("installed chromium and chromium-driver, but {CHROMIUM} or {CHROMEDRIVER} is still missing");
     }
     Ok(())
+}
+
+/// The binaryen release whose `wasm-opt` shrinks the page's wasm. Debian's binaryen is
+/// older (version 108) and its output breaks wasm-bindgen pages, so the xtask installs
+/// this one from npm instead of asking apt.
+pub const BINARYEN: &str = "132.0.0";
+
+/// `wasm-opt` from binaryen [`BINARYEN`], installed with npm under `dir` when it is missing
+/// or another version (npm itself from Debian's packages if need be).
+pub fn ensure_wasm_opt(dir: &Path) -> Result<PathBuf> {
+    let pkg = npm_package(dir, "binaryen", BINARYEN, "shrinking the page's wasm")?;
+    let bin = pkg.join("bin/wasm-opt");
+    if !bin.is_file() {
+        bail!(
+            "binaryen@{BINARYEN} is installed under {}, but {} is missing",
+            dir.display(),
+            bin.display()
+        );
+    }
+    Ok(bin)
+}
+
+/// The folder of npm package `name` at exactly `version` under `dir/node_modules`,
+/// installing it there first when it is missing or another version.
+pub fn npm_package(dir: &Path, name: &str, version: &str, why: &str) -> Result<PathBuf> {
+    let pkg = dir.join("node_modules").join(name);
+    let installed = || -> Option<String> {
+        let text = std::fs::read_to_string(pkg.join("package.json")).ok()?;
+        let v: serde_json::Value = serde_json::from_str(&text).ok()?;
+        v["version"].as_str().map(str::to_string)
+    };
+    if installed().as_deref() == Some(version) {
+        return Ok(pkg);
+    }
+    if !sh::have("npm") {
+        apt_install(&["npm"], why)?;
+    }
+    std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
+    sh::run(
+        Command::new("npm")
+            .arg("install")
+            .arg("--prefix")
+            .arg(dir)
+            .args(["--no-save", "--no-audit", "--no-fund", "--no-package-lock"])
+            .arg(format!("{name}@{version}")),
+    )?;
+    let have = installed();
+    if have.as_deref() != Some(version) {
+        bail!(
+            "installed {name}@{version} under {}, but found version {have:?}",
+            dir.display()
+        );
+    }
+    Ok(pkg)
 }

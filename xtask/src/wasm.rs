@@ -23,13 +23,60 @@ pub fn target_dir(root: &Path) -> PathBuf {
 /// The page's module is built with the `wasm-page` profile (opt-level "s": about 8 %
 /// smaller gzipped than opt-level 3), the workers' with `release` (their games are the
 /// hot path of an evolve run).
+///
+/// The page's module then goes through binaryen's `wasm-opt -Oz`, because the page loads it
+/// before the first frame and it is the one download a visitor waits for. The workers' module
+/// is left as rustc wrote it.
 pub fn build(root: &Path) -> Result<PathBuf> {
-    let out = build_module(root, "feint", "wasm-page", &["--no-default-features"])?;
-    build_module(root, "feint_lab", "release", &[])?;
+    let wasm_opt = tools::ensure_wasm_opt(&target_dir(root).join("npm"))?;
+    let out = build_module(
+        root,
+        "feint",
+        "wasm-page",
+        &["--no-default-features"],
+        Some(&wasm_opt),
+    )?;
+    build_module(root, "feint_lab", "release", &[], None)?;
     Ok(out)
 }
 
-fn build_module(root: &Path, name: &str, profile: &str, features: &[&str]) -> Result<PathBuf> {
+/// The most the page's wasm may weigh gzipped (`gzip -9`): 150 KiB.
+pub const PAGE_BUDGET_GZ: u64 = 150 * 1024;
+
+/// Fail when the page's wasm is over [`PAGE_BUDGET_GZ`], saying by how much.
+pub fn check_page_budget(page: &Path) -> Result<()> {
+    let (_, gz) = sizes(page)?;
+    let Some(gz) = gz else {
+        bail!("cannot check the page's wasm size budget: `gzip` is not installed");
+    };
+    if gz > PAGE_BUDGET_GZ {
+        bail!(
+            "the page's wasm is {gz} bytes gzipped, {} over its budget of {PAGE_BUDGET_GZ} bytes",
+            gz - PAGE_BUDGET_GZ
+        );
+    }
+    Ok(())
+}
+
+/// The wasm features rustc's wasm32 target emits by default; `wasm-opt` must be told, or it
+/// refuses the module.
+const WASM_FEATURES: &[&str] = &[
+    "--enable-bulk-memory",
+    "--enable-mutable-globals",
+    "--enable-nontrapping-float-to-int",
+    "--enable-sign-ext",
+    "--enable-reference-types",
+    "--enable-multivalue",
+    "--enable-simd",
+];
+
+fn build_module(
+    root: &Path,
+    name: &str,
+    profile: &str,
+    features: &[&str],
+    wasm_opt: Option<&Path>,
+) -> Result<PathBuf> {
     sh::run(
         sh::cargo()
             .current_dir(root)
@@ -68,6 +115,19 @@ fn build_module(root: &Path, name: &str, profile: &str, features: &[&str]) -> Re
             .arg(&wasm),
     )?;
     let out = pkg.join(format!("{name}_bg.wasm"));
+    if let Some(wasm_opt) = wasm_opt {
+        // Written beside and renamed over, so that a failed run leaves no half-written module.
+        let tmp = pkg.join(format!("{name}_bg.opt.wasm"));
+        sh::run(
+            Command::new(wasm_opt)
+                .arg("-Oz")
+                .args(WASM_FEATURES)
+                .arg(&out)
+                .arg("-o")
+                .arg(&tmp),
+        )?;
+        std::fs::rename(&tmp, &out).with_context(|| format!("replacing {}", out.display()))?;
+    }
     let (raw, gz) = sizes(&out)?;
     eprintln!(
         "wasm: {} ({} bytes raw, {} bytes gzipped)",
