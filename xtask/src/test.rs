@@ -215,6 +215,8 @@ fn run_stage(root: &Path, stage: Stage, opts: &Options) -> Result<()> {
                 "CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUNNER",
                 "wasm-bindgen-test-runner",
             );
+            // The workers' module's flags: the tests check its lanes build.
+            c.env(wasm::SIMD_RUSTFLAGS.0, wasm::SIMD_RUSTFLAGS.1);
             // Without the default `cli` feature cargo does not try to build the native CLI for wasm32.
             c.args([
                 "test",
@@ -234,7 +236,8 @@ fn run_stage(root: &Path, stage: Stage, opts: &Options) -> Result<()> {
             tools::ensure_wasm_target()?;
             tools::ensure_wasm_bindgen(root)?;
             tools::ensure_chromium()?;
-            wasm::build(root)?;
+            let page = wasm::build(root)?;
+            wasm::check_page_budget(&page)?;
             e2e::run(root, &opts.e2e_filter)
         }
     }
