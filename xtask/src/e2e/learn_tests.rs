@@ -6,7 +6,7 @@
 
 use std::time::Duration;
 
-use anyhow::{ensure, Result};
+use anyhow::{ensure, Context, Result};
 use fantoccini::key::Key;
 use serde_json::Value;
 
@@ -103,11 +103,10 @@ async fn learn_chapters(h: &Harness) -> Result<()> {
         verdict(h, LOAD).await? == "failure",
         "a drag that leaves the defender winning is not judged a failure"
     );
-    let after = h.js(&format!("return {PANEL}.optimal;")).await?;
-    ensure!(
-        before != after,
-        "dragging did not move the optimal capture point: {before} then {after}"
-    );
+    // The next frame draws the overlay from the dragged cars.
+    h.wait_for(&format!("{PANEL}.optimal !== {before}"), LOAD)
+        .await
+        .context("dragging did not move the optimal capture point")?;
     h.js(&format!("delete {PANEL}.learnTry;")).await?;
     // Drag the invader next to G1: it wins.
     h.js(&format!(
