@@ -591,6 +591,46 @@ pub fn study_md(file: &StudyFile, figure: &str) -> String {
             )
             .ok();
         }
+        // A goal that no passing setting lets invade: how near to passing the settings
+        // that do let it invade come.
+        for g in 0..3 {
+            if passing.iter().any(|r| r.cases[g].invades) {
+                continue;
+            }
+            let invading: Vec<&SettingResult> = file
+                .settings
+                .iter()
+                .filter(|r| r.speeds == sp && r.cases[g].invades)
+                .collect();
+            let nearest = invading
+                .iter()
+                .min_by(|x, y| x.worst_capture_error().total_cmp(&y.worst_capture_error()));
+            let Some(t) = nearest else {
+                writeln!(
+                    s,
+                    "\nG{} invades with none of the {all} {sp} settings.",
+                    g + 1
+                )
+                .ok();
+                continue;
+            };
+            let e = t.worst_capture_error();
+            let miss = if e.is_finite() {
+                format!("misses the optimal capture point by {e:.2}")
+            } else {
+                "lets a goal through".into()
+            };
+            writeln!(
+                s,
+                "\nG{} invades with no passing {sp} setting. It invades with {} of the {all}; the nearest of them to passing {miss} (W_I {:.2}, W_D {:.2}, seed {}), against the threshold of {CAPTURE_TOLERANCE:.1}.",
+                g + 1,
+                invading.len(),
+                t.wi,
+                t.wd,
+                t.seed
+            )
+            .ok();
+        }
         s.push('\n');
         if best.is_empty() {
             parts.push(format!(
@@ -617,6 +657,22 @@ pub fn study_md(file: &StudyFile, figure: &str) -> String {
             range(best.iter().map(|b| b.0).collect()),
             passing.len()
         ));
+    }
+    let mut lags: Vec<f64> = file
+        .settings
+        .iter()
+        .flat_map(|r| r.cases.iter().filter_map(|c| c.belief_lag_s))
+        .collect();
+    if !lags.is_empty() {
+        lags.sort_by(f64::total_cmp);
+        let n = lags.len();
+        let median = (lags[(n - 1) / 2] + lags[n / 2]) / 2.0;
+        writeln!(
+            s,
+            "The belief lag of the Table 3 members' games (from the invader's last switch to its true goal to the belief's): median {median:.1} s over the {n} games that end with both on the true goal, over 2 s in {} of them.\n",
+            lags.iter().filter(|&&l| l > 2.0).count()
+        )
+        .ok();
     }
     if !parts.is_empty() {
         writeln!(

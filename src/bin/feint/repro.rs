@@ -501,6 +501,27 @@ fn calibration_md(study: &std::path::Path) -> Result<String, String> {
         } else {
             s.push_str(".\n");
         }
+        // The best any re-evolved passing setting reaches in each cell, beside the paper.
+        if let (false, Some(t)) = (cands.is_empty(), feint::experiment::paper::table2(sp)) {
+            let cell = |g: usize, i: usize| {
+                cands
+                    .iter()
+                    .filter_map(|c| c["hypervolume"][g][i].as_f64())
+                    .fold(f64::NEG_INFINITY, f64::max)
+            };
+            let cells: Vec<String> = (0..3)
+                .map(|g| {
+                    (0..3)
+                        .map(|i| format!("{:.3} ({:.3})", cell(g, i), t[g][i]))
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                })
+                .collect();
+            s.push_str(&format!(
+                "The best any of them reaches per cell, paper in brackets (G1–G3 × inputs 1–3): {}.\n",
+                cells.join("; ")
+            ));
+        }
     }
     Ok(s)
 }
