@@ -67,9 +67,11 @@ export function createLearn(api) {
     tryLine.className = `learn-try ${ok ? 'learn-ok' : 'learn-no'}`;
   }
 
-  /** Set the field's view: {mode, speeds, goal, input, member, tier, show, custom}. */
+  /** Set the field's view: {mode, speeds, goal, input, member, tier, show, custom,
+   * defender} (without `defender`, the paper's: the first the core lists). */
   function setView(v) {
     el.mode.value = v.mode;
+    if (el.defender && el.defender.options.length) el.defender.value = v.defender ?? el.defender.options[0].value;
     el.speeds.value = v.speeds;
     el.goal.value = String(v.goal);
     el.input.value = String(v.input ?? 0);

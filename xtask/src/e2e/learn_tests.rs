@@ -247,29 +247,41 @@ async fn learn_chapters(h: &Harness) -> Result<()> {
     .await?;
     h.screenshot("learn-5-evolved").await?;
 
-    // 6. Beyond the paper: a scenario whose game invades is a right answer, others wrong.
+    // 6. Beyond the paper: the paper's feint against each defender; a defender it does
+    // not fool is a right answer, one it fools a wrong one; Watch plays it on the field.
     chapter(h, 6).await?;
-    h.wait_for("[...document.querySelectorAll('.learn-scenarios figcaption')].every((c) => !!c.dataset.outcome)", LOAD)
-        .await?;
+    h.wait_for(
+        "[...document.querySelectorAll('.learn-defenders li')].every((c) => !!c.dataset.outcome)",
+        LOAD,
+    )
+    .await?;
     let outcomes: Value = h
-        .js("return [...document.querySelectorAll('.learn-scenarios figcaption')].map((c) => c.dataset.outcome);")
+        .js("return [...document.querySelectorAll('.learn-defenders li')].map((c) => c.dataset.outcome);")
         .await?;
     let outcomes: Vec<String> = serde_json::from_value(outcomes)?;
+    println!("    chapter 6, the paper's feint against each defender: {outcomes:?}");
     for (k, o) in outcomes.iter().enumerate() {
         h.js(&format!("delete {PANEL}.learnTry; document.querySelectorAll('.learn-choices button')[{k}].click();"))
             .await?;
         let v = verdict(h, LOAD).await?;
         let want = if o == "invasion" {
-            "success"
-        } else {
             "failure"
+        } else {
+            "success"
         };
         ensure!(v == want, "answer {k} ({o}) judged {v}");
     }
     ensure!(
         outcomes.iter().any(|o| o == "invasion") && outcomes.iter().any(|o| o != "invasion"),
-        "the three games ({outcomes:?}) leave no right or no wrong answer to check"
+        "the games ({outcomes:?}) leave no right or no wrong answer to check"
     );
+    let last = outcomes.len() - 1;
+    h.js(&format!(
+        "document.querySelectorAll('.learn-defenders li button')[{last}].click();"
+    ))
+    .await?;
+    h.wait_for(&format!("{PANEL}.learn === '6' && {PANEL}.defender !== document.querySelector('#pl-defender').options[0].value && {PANEL}.outcome === {:?}", outcomes[last]), LOAD)
+        .await?;
     h.assert_no_console_errors().await
 }
 
@@ -389,7 +401,7 @@ async fn learn_screenshots(h: &Harness) -> Result<()> {
             h.wait_for(&format!("{PANEL}.ready === 'true'"), LOAD)
                 .await?;
             if n == 6 {
-                h.wait_for("[...document.querySelectorAll('.learn-scenarios figcaption')].every((c) => !!c.dataset.outcome)", LOAD).await?;
+                h.wait_for("[...document.querySelectorAll('.learn-defenders li')].every((c) => !!c.dataset.outcome)", LOAD).await?;
             }
             let v = h
                 .js("return [document.documentElement.scrollWidth, window.innerWidth];")
@@ -426,7 +438,7 @@ async fn learn_axe(h: &Harness) -> Result<()> {
             h.wait_for(&format!("{PANEL}.ready === 'true'"), LOAD)
                 .await?;
             if n == 6 {
-                h.wait_for("[...document.querySelectorAll('.learn-scenarios figcaption')].every((c) => !!c.dataset.outcome)", LOAD).await?;
+                h.wait_for("[...document.querySelectorAll('.learn-defenders li')].every((c) => !!c.dataset.outcome)", LOAD).await?;
             }
             let (v, passed, minor) = h.axe().await?;
             println!(
