@@ -28,6 +28,16 @@ pub fn parse_versioned<T: DeserializeOwned>(
     format: &str,
     version: u32,
 ) -> Result<T, String> {
+    parse_versions(text, what, format, &[version])
+}
+
+/// [`parse_versioned`] for a format of which this build reads several versions.
+pub fn parse_versions<T: DeserializeOwned>(
+    text: &str,
+    what: &str,
+    format: &str,
+    versions: &[u32],
+) -> Result<T, String> {
     check_size(text.len(), what)?;
     if !text.trim_start().starts_with('{') {
         if text.trim().is_empty() {
@@ -44,11 +54,17 @@ pub fn parse_versioned<T: DeserializeOwned>(
         _ => return Err(format!("{what}: missing \"format\": {format:?}")),
     }
     match h.version.as_ref().and_then(|v| v.as_u64()) {
-        Some(n) if n == version as u64 => {}
+        Some(n) if versions.iter().any(|&v| u64::from(v) == n) => {}
         Some(n) => {
+            let list = versions
+                .iter()
+                .map(u32::to_string)
+                .collect::<Vec<_>>()
+                .join(" and ");
+            let s = if versions.len() > 1 { "s" } else { "" };
             return Err(format!(
-                "{what}: version {n} is not supported (this build reads version {version})"
-            ))
+                "{what}: version {n} is not supported (this build reads version{s} {list})"
+            ));
         }
         None => return Err(format!("{what}: missing or non-integer \"version\"")),
     }

@@ -120,7 +120,8 @@ fn shipped_members_replay_to_their_objectives() {
         for k in 0..fr.members.len() {
             let r = play(case, &member_hlp(fr, i, k), false);
             assert_eq!(
-                r.objectives, fr.members[k].objectives,
+                r.objectives,
+                fr.members[k].pair(),
                 "{s} G{g} input {i} member {k}"
             );
         }

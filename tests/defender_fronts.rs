@@ -39,7 +39,7 @@ fn shipped_fronts_of_every_defender_replay_bit_for_bit() {
                         let o = play(&case, &hlp, false).objectives;
                         assert_eq!(
                             o.map(f64::to_bits),
-                            m.objectives.map(f64::to_bits),
+                            m.pair().map(f64::to_bits),
                             "{} member {k}",
                             p.display()
                         );

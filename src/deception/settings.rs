@@ -9,6 +9,7 @@
 
 use serde::{Deserialize, Serialize};
 
+use super::starts::{StartDist, StartSpec};
 use super::InputSet;
 use crate::belief::Defender;
 use crate::game::{Goal, Speeds};
@@ -71,6 +72,9 @@ pub struct Limits {
     pub gens: Bounds<u32>,
     /// The crossover and mutation probabilities.
     pub probability: Bounds<f64>,
+    /// Starts every chromosome plays: a generation is population × starts games, and
+    /// 1024 keeps a generation of the largest population within a day of one core.
+    pub starts: Bounds<u32>,
 }
 
 /// The bounds every driver of a run holds its settings to.
@@ -84,7 +88,96 @@ pub const LIMITS: Limits = Limits {
         max: 100_000,
     },
     probability: Bounds { min: 0.0, max: 1.0 },
+    starts: Bounds { min: 1, max: 1024 },
 };
+
+/// What a run minimises (docs/MODEL.md, "Evolving over many starts").
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Objectives {
+    /// The paper's `[m, 1/d]`, averaged over the starts.
+    #[default]
+    Paper,
+    /// `[fraction of the starts not invaded, mean m over the invading games, mean 1/d
+    /// over them]`.
+    Robust,
+}
+
+impl Objectives {
+    pub fn name(self) -> &'static str {
+        match self {
+            Objectives::Paper => "paper",
+            Objectives::Robust => "robust",
+        }
+    }
+
+    pub fn parse(s: &str) -> Result<Objectives, String> {
+        match s {
+            "paper" => Ok(Objectives::Paper),
+            "robust" => Ok(Objectives::Robust),
+            _ => Err(format!(
+                "unknown objectives {s:?}: expected paper or robust"
+            )),
+        }
+    }
+
+    /// How many objectives a front of this kind has.
+    pub fn count(self) -> usize {
+        match self {
+            Objectives::Paper => 2,
+            Objectives::Robust => 3,
+        }
+    }
+}
+
+/// The starts a run trains on and how their games make the objectives (docs/MODEL.md,
+/// "Starts"): the first `n` starts of `dist`'s training stream for `seed`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct StartSettings {
+    pub dist: StartSpec,
+    pub seed: u64,
+    pub n: u32,
+    pub objectives: Objectives,
+}
+
+impl Default for StartSettings {
+    /// The paper's: its test start alone, its two objectives.
+    fn default() -> Self {
+        StartSettings {
+            dist: StartSpec::PAPER,
+            seed: 0,
+            n: 1,
+            objectives: Objectives::Paper,
+        }
+    }
+}
+
+impl StartSettings {
+    /// Whether these are the paper's settings (a run written as a version 1 front).
+    pub fn is_paper(&self) -> bool {
+        *self == StartSettings::default()
+    }
+
+    pub fn validate(&self) -> Result<(), String> {
+        LIMITS.starts.check("starts", self.n)?;
+        if let Some(size) = self.dist.dist.size() {
+            if u64::from(self.n) > size {
+                return Err(format!(
+                    "the {} start distribution holds {size} start, so starts must be 1, got {}",
+                    self.dist, self.n
+                ));
+            }
+        }
+        if self.dist.dist == StartDist::Paper && !self.dist.hard && self.seed != 0 {
+            return Err(format!(
+                "the paper start distribution takes no seed (it is the test start), got start seed {}",
+                self.seed
+            ));
+        }
+        Ok(())
+    }
+}
 
 /// The settings an evolve run used (everything needed to reproduce it).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -106,6 +199,10 @@ pub struct EvolveSettings {
     /// for the paper's defender, so files of eq. 13's runs read and write as before.
     #[serde(default, skip_serializing_if = "Defender::is_distance_decrease")]
     pub defender: Defender,
+    /// The starts the run trains on and its objectives. Absent for the paper's (its test
+    /// start, `[m, 1/d]`), so the paper's runs read and write as before.
+    #[serde(default, skip_serializing_if = "StartSettings::is_paper")]
+    pub starts: StartSettings,
 }
 
 impl EvolveSettings {
@@ -123,6 +220,7 @@ impl EvolveSettings {
             seed: 1,
             llp,
             defender: Defender::DistanceDecrease,
+            starts: StartSettings::default(),
         }
     }
 
@@ -130,6 +228,7 @@ impl EvolveSettings {
     /// bounds.
     pub fn validate(&self) -> Result<(), String> {
         self.input_set()?;
+        self.starts.validate()?;
         LIMITS.pop.check("population", self.pop)?;
         LIMITS.gens.check("generations", self.gens)?;
         for (name, p) in [("crossover", self.crossover), ("mutation", self.mutation)] {
@@ -172,7 +271,7 @@ mod tests {
     fn the_paper_preset_is_valid_and_the_bounds_are_enforced() {
         assert_eq!(settings().validate(), Ok(()));
         type Edit = fn(&mut EvolveSettings);
-        let cases: [(Edit, &str); 6] = [
+        let cases: [(Edit, &str); 9] = [
             (|s| s.pop = 3, "population must be from 4 to 20000, got 3"),
             (
                 |s| s.pop = 100_000_000,
@@ -191,12 +290,45 @@ mod tests {
                 "mutation probability must be a number, got NaN",
             ),
             (|s| s.input = 4, "input set must be 1, 2 or 3, got 4"),
+            (|s| s.starts.n = 0, "starts must be from 1 to 1024, got 0"),
+            (
+                |s| s.starts.n = 2,
+                "the paper start distribution holds 1 start, so starts must be 1, got 2",
+            ),
+            (
+                |s| s.starts.seed = 3,
+                "the paper start distribution takes no seed (it is the test start), got start seed 3",
+            ),
         ];
         for (edit, message) in cases {
             let mut s = settings();
             edit(&mut s);
             assert_eq!(s.validate().unwrap_err(), message);
         }
+    }
+
+    #[test]
+    fn start_settings_are_written_only_when_not_the_papers() {
+        let mut robust = settings();
+        robust.starts = StartSettings {
+            dist: StartSpec::parse("hard-box").expect("spec"),
+            seed: 4,
+            n: 64,
+            objectives: Objectives::Robust,
+        };
+        assert_eq!(robust.validate(), Ok(()));
+        assert!(!serde_json::to_string(&settings())
+            .expect("json")
+            .contains("starts"));
+        let json = serde_json::to_string(&robust).expect("json");
+        assert!(
+            json.contains(r#""starts":{"dist":"hard-box","seed":4,"n":64,"objectives":"robust"}"#),
+            "{json}"
+        );
+        assert_eq!(
+            serde_json::from_str::<EvolveSettings>(&json).ok(),
+            Some(robust)
+        );
     }
 
     #[test]

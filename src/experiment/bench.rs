@@ -139,6 +139,88 @@ pub fn bench_workload_build(
     r
 }
 
+/// The multi-start workload (docs/MODEL.md, "Evolving over many starts"): every
+/// chromosome of the workload from each of `n` `box` starts, through the deception
+/// problem's own row evaluation with the robust objectives, as an evolve run over many
+/// starts evaluates a generation.
+pub struct MultiStart {
+    problem: crate::deception::problem::DeceptionProblem,
+    flat: Vec<u8>,
+    /// Game steps and games of one round (every chromosome from every start).
+    round: (u64, u64),
+}
+
+impl MultiStart {
+    pub fn new(w: &BenchWorkload, n: u32) -> Self {
+        use crate::deception::settings::Objectives;
+        use crate::deception::starts::{StartDist, Stream};
+        let starts: Vec<_> = (0..u64::from(n.max(1)))
+            .map(|k| {
+                StartDist::Box
+                    .draw(Stream::Train, 1, k)
+                    .start(w.case.true_goal)
+            })
+            .collect();
+        let flat: Vec<u8> = w.chromosomes.concat();
+        // The round's steps, counted once, untimed.
+        let (mut steps, mut games) = (0, 0);
+        let jobs = w.chromosomes.len() * starts.len();
+        lanes::play_jobs_from(
+            &w.case,
+            w.input,
+            &w.grid,
+            &flat,
+            HLP_RULES,
+            &starts,
+            &mut crate::moo::in_order(jobs),
+            &mut |_, s| {
+                steps += u64::from(s.steps);
+                games += 1;
+            },
+        );
+        let problem = crate::deception::problem::DeceptionProblem::with_starts(
+            w.case.clone(),
+            w.input,
+            starts,
+            Objectives::Robust,
+        );
+        MultiStart {
+            problem,
+            flat,
+            round: (steps, games),
+        }
+    }
+
+    /// The starts each chromosome plays.
+    pub fn starts(&self) -> usize {
+        self.problem.starts().len()
+    }
+}
+
+/// Whole rounds of the multi-start workload until at least `steps` game steps were taken.
+pub fn bench_workload_starts(m: &MultiStart, steps: u64) -> BenchResult {
+    use crate::moo::Problem;
+    let rows = m.flat.len() / HLP_RULES;
+    let mut r = BenchResult {
+        steps: 0,
+        games: 0,
+        checksum: 0.0,
+    };
+    while r.steps < steps {
+        let mut round = vec![0.0; rows];
+        m.problem.evaluate_rows(
+            &m.flat,
+            HLP_RULES,
+            &mut crate::moo::in_order(rows),
+            &mut |k, f| round[k] = f.iter().sum(),
+        );
+        r.checksum += round.iter().sum::<f64>();
+        r.steps += m.round.0;
+        r.games += m.round.1;
+    }
+    r
+}
+
 /// The costly parts of one game step, each timed alone by `feint bench` over inputs
 /// recorded from the workload's own games: how the step's time divides, and whether the
 /// parts alone already exceed a per-step budget.

@@ -271,13 +271,14 @@ pub fn evolve_case(
         seed,
         llp: super::evolve::llp_provenance(llp),
         defender: crate::belief::Defender::default(),
+        starts: Default::default(),
     })?;
     let problem = st.problem(llp)?;
     while !st.is_done() {
         st.step(&problem)?;
     }
     let pop = st.nsga.population();
-    Ok((front_members(pop), front_hypervolume(pop)))
+    Ok((front_members(pop), front_hypervolume(st.objectives(), pop)))
 }
 
 /// The switch times of a game: when the invader's pretended goal and the belief change.
@@ -403,7 +404,7 @@ pub fn run_setting(s: &Setting, b: &Budget) -> Result<SettingResult, String> {
             front: front
                 .iter()
                 .filter(|m| m.objectives[0] < PENALTY)
-                .map(|m| m.objectives)
+                .map(|m| m.pair())
                 .collect(),
         });
     }

@@ -5,10 +5,11 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::deception::front::{pack_genes, FrontFile, Member, FORMAT, VERSION};
-use crate::deception::problem::deception_hypervolume;
+use crate::deception::front::{pack_genes, version_for, FrontFile, Member, FORMAT};
+use crate::deception::problem::objectives_hypervolume;
 use crate::deception::problem::DeceptionProblem;
-use crate::deception::settings::EvolveSettings;
+use crate::deception::settings::{EvolveSettings, Objectives};
+use crate::deception::starts::Stream;
 use crate::deception::{Case, PENALTY};
 use crate::learn::file::RuleBaseFile;
 use crate::moo::{Evaluator, Nsga2, Population};
@@ -44,7 +45,7 @@ impl EvolveState {
         let nsga = Nsga2::new(
             settings.nsga_config(),
             crate::deception::problem::hlp_space()?,
-            2,
+            settings.starts.objectives.count(),
             settings.seed,
         )?;
         Ok(EvolveState {
@@ -55,13 +56,33 @@ impl EvolveState {
         })
     }
 
-    /// The deception problem of this run's case, with the LLPs of `llp`.
+    /// The deception problem of this run's case, with the LLPs of `llp`, played from the
+    /// run's training starts.
     pub fn problem(&self, llp: &RuleBaseFile) -> Result<DeceptionProblem, String> {
-        let input = self.settings.input_set()?;
-        Ok(DeceptionProblem::new(
-            Case::from_rule_base(llp, self.settings.goal).with_defender(self.settings.defender),
+        let s = &self.settings;
+        let input = s.input_set()?;
+        let case = Case::from_rule_base(llp, s.goal).with_defender(s.defender);
+        if s.starts.is_paper() {
+            return Ok(DeceptionProblem::new(case, input));
+        }
+        let starts = s
+            .starts
+            .dist
+            .draw_set(&case, Stream::Train, s.starts.seed, s.starts.n)?
+            .into_iter()
+            .map(|(_, p)| p.start(case.true_goal))
+            .collect();
+        Ok(DeceptionProblem::with_starts(
+            case,
             input,
+            starts,
+            s.starts.objectives,
         ))
+    }
+
+    /// The objectives this run minimises.
+    pub fn objectives(&self) -> Objectives {
+        self.settings.starts.objectives
     }
 
     /// The genomes to evaluate next, row-major ([`crate::deception::HLP_RULES`] genes
@@ -97,7 +118,7 @@ impl EvolveState {
     /// The hypervolume of the generation just completed, and its wall time.
     fn record(&mut self, wall_s: f64) {
         self.hypervolume
-            .push(front_hypervolume(self.nsga.population()));
+            .push(front_hypervolume(self.objectives(), self.nsga.population()));
         self.add_wall_s(wall_s);
     }
 
@@ -152,11 +173,11 @@ impl EvolveState {
                 s.seed
             ));
         }
-        if *n.space() != crate::deception::problem::hlp_space()? || n.n_obj() != 2 {
-            return Err(
-                "the optimiser does not search the HLP's 2401 genes in {1, 2, 3} for two objectives"
-                    .into(),
-            );
+        let n_obj = s.starts.objectives.count();
+        if *n.space() != crate::deception::problem::hlp_space()? || n.n_obj() != n_obj {
+            return Err(format!(
+                "the optimiser does not search the HLP's 2401 genes in {{1, 2, 3}} for {n_obj} objectives"
+            ));
         }
         let g = n.generation();
         if g > s.gens as usize {
@@ -201,16 +222,19 @@ impl EvolveState {
                 pop.len()
             ));
         }
-        if let Some((k, x)) = pop
-            .objectives_flat()
-            .iter()
-            .enumerate()
-            .find(|(_, x)| !(x.is_finite() && (0.0..=PENALTY).contains(*x)))
-        {
+        if let Some((k, x)) = pop.objectives_flat().iter().enumerate().find(|(k, x)| {
+            let top = if n_obj == 3 && k % 3 == 0 {
+                1.0
+            } else {
+                PENALTY
+            };
+            !(x.is_finite() && (0.0..=top).contains(*x))
+        }) {
             return Err(format!(
-                "objective {} of individual {} is {x}, not in [0, 1000]",
-                k % 2,
-                k / 2
+                "objective {} of individual {} is {x}, not in [0, {}]",
+                k % n_obj,
+                k / n_obj,
+                if n_obj == 3 && k % 3 == 0 { 1 } else { 1000 }
             ));
         }
         if let Some(i) = pop.crowding().iter().position(|d| d.is_nan() || *d < 0.0) {
@@ -219,7 +243,7 @@ impl EvolveState {
                 pop.crowding()[i]
             ));
         }
-        let fronts = crate::moo::sort::non_dominated_sort(pop.objectives_flat(), 2);
+        let fronts = crate::moo::sort::non_dominated_sort(pop.objectives_flat(), n_obj);
         if let Some(i) = (0..pop.len()).find(|&i| pop.ranks()[i] != fronts.ranks()[i]) {
             return Err(format!(
                 "individual {i} has rank {}, but its objectives put it in front {}",
@@ -228,7 +252,7 @@ impl EvolveState {
             ));
         }
         if let Some(&last) = self.hypervolume.last() {
-            let h = front_hypervolume(pop);
+            let h = front_hypervolume(self.objectives(), pop);
             if last != h {
                 return Err(format!(
                     "the last hypervolume of the history is {last}, the population's is {h}"
@@ -247,7 +271,7 @@ impl EvolveState {
     pub fn front_file(&self) -> FrontFile {
         FrontFile {
             format: FORMAT.into(),
-            version: VERSION,
+            version: version_for(&self.settings),
             code_version: env!("CARGO_PKG_VERSION").into(),
             settings: self.settings.clone(),
             hypervolume: self.hypervolume.clone(),
@@ -279,17 +303,17 @@ impl Termination {
     }
 }
 
-/// The normalised deception hypervolume of a population's first front.
-pub fn front_hypervolume(pop: &Population<u8>) -> f64 {
-    deception_hypervolume(&pop.front_objectives()).unwrap_or(0.0)
+/// The normalised hypervolume of a population's first front for its objectives.
+pub fn front_hypervolume(objectives: Objectives, pop: &Population<u8>) -> f64 {
+    objectives_hypervolume(objectives, &pop.front_objectives()).unwrap_or(0.0)
 }
 
 /// The first front, one member per distinct objective vector (the first such member in
-/// population order), sorted by `f1` then `f2`.
+/// population order), sorted by `f1`, then `f2`, then `f3`.
 pub fn front_members(pop: &Population<u8>) -> Vec<Member> {
     let mut members: Vec<Member> = Vec::new();
     for ind in pop.pareto_front() {
-        let o = [ind.objectives[0], ind.objectives[1]];
+        let o = ind.objectives.to_vec();
         if !members.iter().any(|m| m.objectives == o) {
             members.push(Member {
                 objectives: o,
@@ -298,14 +322,17 @@ pub fn front_members(pop: &Population<u8>) -> Vec<Member> {
         }
     }
     members.sort_by(|a, b| {
-        a.objectives[0]
-            .total_cmp(&b.objectives[0])
-            .then(a.objectives[1].total_cmp(&b.objectives[1]))
+        a.objectives
+            .iter()
+            .zip(&b.objectives)
+            .map(|(x, y)| x.total_cmp(y))
+            .find(|o| o.is_ne())
+            .unwrap_or(std::cmp::Ordering::Equal)
     });
     members
 }
 
-/// Whether a member invaded (its objectives are not the penalty).
+/// Whether a member invaded ([`crate::deception::front::invaded`]).
 pub fn invaded(m: &Member) -> bool {
-    m.objectives[0] < PENALTY
+    crate::deception::front::invaded(m)
 }

@@ -8,6 +8,7 @@ pub mod llp;
 pub mod narrated;
 pub mod paper;
 pub mod report;
+pub mod robustness;
 pub mod select;
 pub mod svg;
 pub mod trace;

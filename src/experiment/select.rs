@@ -31,7 +31,7 @@ pub fn knee(front: &[Member]) -> Option<usize> {
         .iter()
         .enumerate()
         .filter(|(_, m)| invading(m))
-        .map(|(k, m)| (k, m.objectives))
+        .map(|(k, m)| (k, m.pair()))
         .collect();
     let range = |j: usize| {
         inv.iter()
@@ -95,7 +95,7 @@ mod tests {
 
     fn m(f1: f64, f2: f64) -> Member {
         Member {
-            objectives: [f1, f2],
+            objectives: vec![f1, f2],
             genes: String::new(),
         }
     }

@@ -216,7 +216,7 @@ mod tests {
                 .iter()
                 .zip(&objectives)
                 .map(|(g, o)| Member {
-                    objectives: *o,
+                    objectives: o.to_vec(),
                     genes: pack_genes(g),
                 })
                 .collect(),

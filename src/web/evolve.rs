@@ -203,6 +203,7 @@ impl WebEvolve {
             seed: parse_seed(seed)?,
             llp: llp_provenance(&llp),
             defender: crate::belief::Defender::default(),
+            starts: Default::default(),
         };
         let state = EvolveState::new(settings).map_err(js_error)?;
         Ok(WebEvolve { state })

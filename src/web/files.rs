@@ -118,7 +118,7 @@ impl WebFronts {
     /// The members' objectives of input set `input`, `[[m, 1/d], …]`.
     pub fn objectives(&self, input: u32) -> Result<JsValue, JsError> {
         let k = self.index(input)?;
-        let o: Vec<[f64; 2]> = self.fronts[k].iter().map(|m| m.objectives).collect();
+        let o: Vec<[f64; 2]> = self.fronts[k].iter().map(|m| m.pair()).collect();
         to_js(&o)
     }
 

@@ -68,6 +68,7 @@ fn check(text: &str) -> Result<SavedMeta, String> {
         seed,
         llp: s.llp.clone(),
         defender: s.defender,
+        starts: Default::default(),
     };
     settings.validate().map_err(|e| format!("saved run: {e}"))?;
     if m.gens != s.gens || m.generation > m.gens {

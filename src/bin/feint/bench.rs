@@ -11,8 +11,8 @@ use feint::deception::lanes::{vector_isa, Build, LANES};
 use feint::deception::settings::EvolveSettings;
 use feint::deception::{Case, InputSet, HLP_RULES};
 use feint::experiment::bench::{
-    bench_workload, bench_workload_build, bench_workload_lanes, BenchResult, BenchWorkload, Part,
-    StepInputs,
+    bench_workload, bench_workload_build, bench_workload_lanes, bench_workload_starts, BenchResult,
+    BenchWorkload, MultiStart, Part, StepInputs,
 };
 use feint::game::{Goal, Speeds};
 
@@ -35,6 +35,9 @@ pub struct Args {
     /// Members of the synthetic front whose loading is timed (the paper's population).
     #[arg(long, default_value_t = 1000)]
     front_members: u32,
+    /// Starts per chromosome of the multi-start line (box starts, robust objectives).
+    #[arg(long, default_value_t = 64, value_parser = clap::value_parser!(u32).range(1..=1024))]
+    multi_starts: u32,
 }
 
 /// A valid front of `n` members at population `n` (distinct genes, objectives on a
@@ -46,7 +49,7 @@ fn synthetic_front(n: u32) -> Result<String, String> {
                 .map(|i| 1 + ((i as u64 * 7 + k as u64 * 13) % 3) as u8)
                 .collect();
             Member {
-                objectives: [k as f64, 0.05 + 0.9 * (n - k) as f64 / n as f64],
+                objectives: vec![k as f64, 0.05 + 0.9 * (n - k) as f64 / n as f64],
                 genes: pack_genes(&genes),
             }
         })
@@ -166,11 +169,16 @@ pub fn run(a: Args) -> Result<(), String> {
     // repeats alternating so a noisy moment hits both alike.
     bench_workload_lanes(&w, a.steps / 4); // warm-up, once per engine
     bench_workload(&w, a.steps / 4);
-    let (mut lanes_runs, mut scalar_runs) = (Vec::new(), Vec::new());
+    let multi = MultiStart::new(&w, a.multi_starts);
+    let play_multi = |_: &BenchWorkload, n: u64| bench_workload_starts(&multi, n);
+    play_multi(&w, a.steps / 4);
+    let (mut lanes_runs, mut scalar_runs, mut multi_runs) = (Vec::new(), Vec::new(), Vec::new());
     for _ in 0..a.repeats.max(1) {
         lanes_runs.push(timed(&w, &bench_workload_lanes, a.steps));
         scalar_runs.push(timed(&w, &bench_workload, a.steps));
+        multi_runs.push(timed(&w, &play_multi, a.steps));
     }
+    let (multi_rate, multi_lo, multi_hi) = spread(multi_runs.iter().map(|r| r.0).collect());
     let steps_per_game = lanes_runs[0].1;
     let (median, lo, hi) = spread(lanes_runs.iter().map(|r| r.0).collect());
     let (scalar, scalar_lo, scalar_hi) = spread(scalar_runs.iter().map(|r| r.0).collect());
@@ -228,6 +236,11 @@ pub fn run(a: Args) -> Result<(), String> {
                 "scalar_max_steps_per_s": scalar_hi,
                 "scalar_ns_per_step": scalar_ns_per_step,
                 "lanes_speedup": median / scalar,
+                "multi_start_starts": multi.starts(),
+                "multi_start_steps_per_s": multi_rate,
+                "multi_start_min_steps_per_s": multi_lo,
+                "multi_start_max_steps_per_s": multi_hi,
+                "multi_start_ratio": multi_rate / median,
                 "lanes_builds_steps_per_s": builds
                     .iter()
                     .map(|(b, r)| (b.name().to_string(), serde_json::json!(r)))
@@ -259,6 +272,12 @@ pub fn run(a: Args) -> Result<(), String> {
             "one game at a time     {scalar:.0} (median of {}; range {scalar_lo:.0} .. {scalar_hi:.0}); the page's and feint play's engine; lanes {:.2} x",
             a.repeats,
             median / scalar
+        );
+        println!(
+            "multi-start            {multi_rate:.0} (median of {}; range {multi_lo:.0} .. {multi_hi:.0}); every chromosome from {} box starts, robust objectives; {:.2} x the single-start lanes rate",
+            a.repeats,
+            multi.starts(),
+            multi_rate / median
         );
         let list = builds
             .iter()

@@ -491,6 +491,10 @@ pub fn calibrate(a: CalibrateArgs) -> Result<(), String> {
                     no_checkpoint: true,
                     stop_after: None,
                     quiet: true,
+                    starts: 1,
+                    start_dist: feint::deception::starts::StartSpec::PAPER,
+                    start_seed: 0,
+                    objectives: feint::deception::settings::Objectives::Paper,
                     defender: Default::default(),
                 };
                 let st = evolve(&ea, &llp, &pb)?;

@@ -7,7 +7,8 @@ use indicatif::{ProgressBar, ProgressStyle};
 
 use feint::belief::Defender;
 use feint::deception::front::FrontFile;
-use feint::deception::settings::{EvolveSettings, Preset};
+use feint::deception::settings::{EvolveSettings, Objectives, Preset, StartSettings};
+use feint::deception::starts::StartSpec;
 use feint::experiment::evolve::{llp_provenance, EvolveState, Termination};
 use feint::game::{Goal, Speeds};
 use feint::learn::file::RuleBaseFile;
@@ -44,6 +45,21 @@ pub struct Args {
     /// smoothed[:tau=S], bayes[:kappa=K] or guard.
     #[arg(long, value_parser = Defender::parse, default_value = "distance-decrease")]
     pub defender: Defender,
+    /// How many starts every chromosome plays (docs/MODEL.md, "Starts"): the first N of
+    /// --start-dist's training stream for --start-seed.
+    #[arg(long = "starts", default_value_t = 1)]
+    pub starts: u32,
+    /// The start distribution: paper (the test start alone), box, field, or hard-box,
+    /// hard-field (only starts where the non-deceptive invader is captured).
+    #[arg(long, value_parser = StartSpec::parse, default_value = "paper")]
+    pub start_dist: StartSpec,
+    /// The seed of the training starts (the paper distribution takes none).
+    #[arg(long, default_value_t = 0)]
+    pub start_seed: u64,
+    /// What the run minimises: paper ([m, 1/d], averaged over the starts) or robust
+    /// ([fraction of starts not invaded, mean m, mean 1/d over the invading games]).
+    #[arg(long, value_parser = Objectives::parse, default_value = "paper")]
+    pub objectives: Objectives,
     /// Folder with the LLP files (llp-<speeds>.json).
     #[arg(long, default_value = DEFAULT_POLICIES)]
     pub policies: PathBuf,
@@ -97,14 +113,29 @@ pub fn settings(a: &Args, llp: &RuleBaseFile) -> EvolveSettings {
         seed: a.seed,
         llp: llp_provenance(llp),
         defender: a.defender,
+        starts: a.start_settings(),
+    }
+}
+
+impl Args {
+    /// The run's starts and objectives.
+    pub fn start_settings(&self) -> StartSettings {
+        StartSettings {
+            dist: self.start_dist,
+            seed: self.start_seed,
+            n: self.starts,
+            objectives: self.objectives,
+        }
     }
 }
 
 /// The settings in a few words, for messages.
 fn describe(s: &EvolveSettings) -> String {
+    let st = &s.starts;
     format!(
-        "{} G{} input {}, population {}, {} generations, crossover {}, mutation {}, seed {}",
-        s.speeds, s.goal, s.input, s.pop, s.gens, s.crossover, s.mutation, s.seed
+        "{} G{} input {}, population {}, {} generations, crossover {}, mutation {}, seed {}, {} {} start(s) of seed {}, {} objectives",
+        s.speeds, s.goal, s.input, s.pop, s.gens, s.crossover, s.mutation, s.seed,
+        st.n, st.dist, st.seed, st.objectives.name()
     )
 }
 

@@ -14,6 +14,7 @@ mod moo_bench;
 mod play;
 mod policies;
 mod repro;
+mod robustness;
 mod study;
 mod train;
 
@@ -46,6 +47,8 @@ enum Command {
     Front(play::FrontArgs),
     /// The fuzzy rules firing in each controller at one instant of a shipped game.
     Explain(play::ExplainArgs),
+    /// Judge an invader on held-out starts it never saw: invasion rate with a 95 % interval.
+    Robustness(robustness::Args),
     /// Every table and figure of the paper for all 27 cases: REPORT.md, SVG figures, results.json.
     Repro(repro::Args),
     /// NSGA-II on a standard test problem (ZDT1-3, DTLZ2): hypervolume of the final front.
@@ -91,6 +94,7 @@ fn main() {
         Command::Front(a) => play::front_cmd(a),
         Command::Explain(a) => play::explain_cmd(a),
         Command::Repro(a) => repro::run(a),
+        Command::Robustness(a) => robustness::run(a),
         Command::MooBench(a) => moo_bench::run(a),
         Command::Study(a) => study::run(a),
     };

@@ -165,7 +165,7 @@ pub fn front_cmd(a: FrontArgs) -> Result<(), String> {
     let selected = selected_member(&a.policies, a.speeds, goal, a.input)?;
     let hv = f.hypervolume.last().copied().unwrap_or(0.0);
     if a.json {
-        let objectives: Vec<[f64; 2]> = f.members.iter().map(|m| m.objectives).collect();
+        let objectives: Vec<[f64; 2]> = f.members.iter().map(|m| m.pair()).collect();
         println!(
             "{}",
             serde_json::json!({"hypervolume": hv, "objectives": objectives, "selected": selected})

@@ -40,6 +40,46 @@ pub fn front_path_for(
     fronts_dir(dir, defender).join(format!("front-{}-g{goal}-i{input}.json", speeds.name()))
 }
 
+/// The folder of the shipped robust fronts (evolved over many starts with the robust
+/// objectives against the paper's defender, docs/MODEL.md, "Evolving over many starts").
+pub fn robust_fronts_dir(dir: &Path) -> PathBuf {
+    dir.join("fronts").join("robust")
+}
+
+/// The robust front file of a case.
+pub fn robust_front_path(dir: &Path, speeds: Speeds, goal: u8, input: u8) -> PathBuf {
+    robust_fronts_dir(dir).join(format!("front-{}-g{goal}-i{input}.json", speeds.name()))
+}
+
+/// The robust front of a case, checked to hold that case and robust objectives.
+pub fn load_robust_front(
+    dir: &Path,
+    speeds: Speeds,
+    goal: u8,
+    input: u8,
+) -> Result<FrontFile, String> {
+    let p = robust_front_path(dir, speeds, goal, input);
+    let f = FrontFile::parse(&read_text(&p)?).map_err(|e| format!("{}: {e}", p.display()))?;
+    let s = &f.settings;
+    if s.speeds != speeds || s.goal.number() != goal || s.input != input {
+        return Err(format!(
+            "{}: holds case {} G{} input {}, expected {} G{goal} input {input}",
+            p.display(),
+            s.speeds,
+            s.goal,
+            s.input,
+            speeds
+        ));
+    }
+    if s.starts.objectives != feint::deception::settings::Objectives::Robust {
+        return Err(format!(
+            "{}: is not a front of the robust objectives",
+            p.display()
+        ));
+    }
+    Ok(f)
+}
+
 pub fn load_llp(dir: &Path, speeds: Speeds) -> Result<RuleBaseFile, String> {
     let p = llp_path(dir, speeds);
     let f = RuleBaseFile::parse(&read_text(&p)?).map_err(|e| format!("{}: {e}", p.display()))?;

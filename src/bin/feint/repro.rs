@@ -188,6 +188,10 @@ pub fn run(a: Args) -> Result<(), String> {
                         no_checkpoint: true,
                         stop_after: None,
                         quiet: true,
+                        starts: 1,
+                        start_dist: feint::deception::starts::StartSpec::PAPER,
+                        start_seed: 0,
+                        objectives: feint::deception::settings::Objectives::Paper,
                         defender: a.defender,
                     };
                     let st = evolve(&ea, f, &pb)?;
@@ -220,9 +224,9 @@ pub fn run(a: Args) -> Result<(), String> {
             let chosen = select_members(&refs);
             for (i, f) in per_input.iter().enumerate() {
                 hv[si][g][i] = f.hypervolume.last().copied().unwrap_or(0.0);
-                objs[g][i] = f.members.iter().map(|m| m.objectives).collect();
+                objs[g][i] = f.members.iter().map(|m| m.pair()).collect();
                 selected_idx[si][g][i] = chosen[i];
-                sel[si][g][i] = f.members.get(chosen[i]).map(|m| m.objectives);
+                sel[si][g][i] = f.members.get(chosen[i]).map(|m| m.pair());
             }
         }
         write_atomic(
@@ -421,7 +425,7 @@ pub fn run(a: Args) -> Result<(), String> {
             "speeds": Speeds::ALL[si].name(), "goal": g + 1, "input": i + 1,
             "hypervolume": f.hypervolume.last().copied().unwrap_or(0.0),
             "paper_hypervolume": feint::experiment::paper::table2(Speeds::ALL[si]).map(|t| t[g][i]),
-            "front": f.members.iter().map(|m| m.objectives).filter(|o| o[0] < PENALTY).collect::<Vec<_>>(),
+            "front": f.members.iter().map(|m| m.pair()).filter(|o| o[0] < PENALTY).collect::<Vec<_>>(),
             "evaluations": f.evaluations, "wall_s": f.wall_s,
         })))).collect::<Vec<_>>(),
         "deceptive": deceptive.iter().flat_map(|(s, input, games)| games.iter().map(move |(g, k, r)| serde_json::json!({

@@ -26,6 +26,7 @@ use std::f64::consts::PI;
 use super::{goal_from_output, objectives, Case, DeceptionGame, InputSet};
 use crate::belief::{DistanceDecrease, Model};
 use crate::fuzzy::Grid;
+use crate::game::Start;
 use crate::game::{car_step, clip_steer, terminal_rule, wrap_angle_select, Outcome, Point};
 use crate::moo::in_order;
 
@@ -191,7 +192,7 @@ pub fn vector_isa() -> &'static str {
 ///
 /// The crate's one `unsafe`: calling the vector-instruction builds, after checking that
 /// the CPU has those instructions (the only thing that call requires).
-#[allow(unsafe_code, clippy::too_many_arguments)]
+#[allow(clippy::too_many_arguments)]
 pub fn play_rows_with(
     build: Option<Build>,
     case: &Case,
@@ -202,35 +203,89 @@ pub fn play_rows_with(
     next: &mut dyn FnMut() -> Option<usize>,
     done: &mut dyn FnMut(usize, GameSummary),
 ) {
-    if n_var == 0 || genomes.len() < n_var {
+    let start = [Start::test(case.true_goal)];
+    play_jobs_with(build, case, input, grid, genomes, n_var, &start, next, done);
+}
+
+/// The games of every chromosome from each of several starts (docs/MODEL.md, "Starts"):
+/// job `k` is row `k / starts.len()` of `genomes` played from start
+/// `k % starts.len()`, `next()` hands out jobs and `done(k, summary)` gets each game.
+/// The same summaries as [`super::play_from`], bit for bit, with the best build this CPU
+/// has ([`Build::best`]).
+#[allow(clippy::too_many_arguments)]
+pub fn play_jobs_from(
+    case: &Case,
+    input: InputSet,
+    grid: &Grid,
+    genomes: &[u8],
+    n_var: usize,
+    starts: &[Start],
+    next: &mut dyn FnMut() -> Option<usize>,
+    done: &mut dyn FnMut(usize, GameSummary),
+) {
+    let build = Build::best();
+    play_jobs_with(build, case, input, grid, genomes, n_var, starts, next, done);
+}
+
+/// [`play_jobs_from`] with a given build, or one game at a time (`None`), as
+/// [`play_rows_with`].
+///
+/// The crate's one `unsafe`: calling the vector-instruction builds, after checking that
+/// the CPU has those instructions (the only thing that call requires).
+#[allow(unsafe_code, clippy::too_many_arguments)]
+pub fn play_jobs_with(
+    build: Option<Build>,
+    case: &Case,
+    input: InputSet,
+    grid: &Grid,
+    genomes: &[u8],
+    n_var: usize,
+    starts: &[Start],
+    next: &mut dyn FnMut() -> Option<usize>,
+    done: &mut dyn FnMut(usize, GameSummary),
+) {
+    if n_var == 0 || genomes.len() < n_var || starts.is_empty() {
         return;
     }
-    let dg = DeceptionGame::new(case);
+    let dgs: Vec<DeceptionGame> = starts
+        .iter()
+        .map(|s| DeceptionGame::from_start(case, s))
+        .collect();
+    let dg = &dgs[..];
     // The lanes hold eq. 13's state; other defenders play the scalar game.
     let build = build.filter(|b| {
-        b.available() && dg.game.goals.len() == NG && case.defender.is_distance_decrease()
+        b.available()
+            && dgs.iter().all(|d| {
+                d.game.goals == dgs[0].game.goals && d.game.true_goal == dgs[0].game.true_goal
+            })
+            && dgs[0].game.goals.len() == NG
+            && case.defender.is_distance_decrease()
     });
     match build {
         #[cfg(target_arch = "x86_64")]
         // SAFETY: `available` found the instructions the build is compiled for.
         Some(Build::Avx512) => unsafe {
-            run_avx512(case, input, grid, genomes, n_var, &dg, next, done)
+            run_avx512(case, input, grid, genomes, n_var, dg, next, done)
         },
         #[cfg(target_arch = "x86_64")]
         // SAFETY: as above.
-        Some(Build::Avx2) => unsafe {
-            run_avx2(case, input, grid, genomes, n_var, &dg, next, done)
-        },
-        Some(_) => run::<LANES>(case, input, grid, genomes, n_var, &dg, next, done),
+        Some(Build::Avx2) => unsafe { run_avx2(case, input, grid, genomes, n_var, dg, next, done) },
+        Some(_) => run::<LANES>(case, input, grid, genomes, n_var, dg, next, done),
         None => {
             // One game at a time (also any number of goals but the paper's three, and
             // every defender but eq. 13's).
+            let ns = starts.len();
             while let Some(k) = next() {
-                let Some(genes) = genomes.get(k * n_var..(k + 1) * n_var) else {
+                let row = k / ns;
+                let Some(genes) = genomes.get(row * n_var..(row + 1) * n_var) else {
                     break;
                 };
-                let r =
-                    super::play_with(case, |g| super::choose_fuzzy(input, grid, genes, g), false);
+                let r = super::play_from_with(
+                    case,
+                    &starts[k % ns],
+                    |g| super::choose_fuzzy(input, grid, genes, g),
+                    false,
+                );
                 done(k, summary_of(&r));
             }
         }
@@ -249,7 +304,7 @@ macro_rules! vector_build {
             grid: &Grid,
             genomes: &[u8],
             n_var: usize,
-            dg: &DeceptionGame,
+            dg: &[DeceptionGame],
             next: &mut dyn FnMut() -> Option<usize>,
             done: &mut dyn FnMut(usize, GameSummary),
         ) {
@@ -279,15 +334,16 @@ fn run<const L: usize>(
     grid: &Grid,
     genomes: &[u8],
     n_var: usize,
-    dg: &DeceptionGame,
+    dgs: &[DeceptionGame],
     next: &mut dyn FnMut() -> Option<usize>,
     done: &mut dyn FnMut(usize, GameSummary),
 ) {
-    let g = &dg.game;
+    let g = &dgs[0].game;
     let goals: [Point; NG] = [g.goals[0], g.goals[1], g.goals[2]];
     let tg = g.true_goal;
     let (v_inv, v_def) = case.speeds.values();
-    let t = Template {
+    let ns = dgs.len();
+    let template = |dg: &DeceptionGame| Template {
         inv: (g.invader.pos.x, g.invader.pos.y, g.invader.heading),
         def: (g.defender.pos.x, g.defender.pos.y, g.defender.heading),
         // `play_rows_with` runs the lanes for eq. 13's defender only.
@@ -303,6 +359,17 @@ fn run<const L: usize>(
             dg.dists.invader_goals[2],
         ],
     };
+    let ts: Vec<Template> = dgs.iter().map(template).collect();
+    // Job `k` is row `k / ns` from start `k % ns`; an idle lane (`usize::MAX`) replays
+    // the first start.
+    let start_of = |job: usize| {
+        if job == usize::MAX {
+            &ts[0]
+        } else {
+            &ts[job % ns]
+        }
+    };
+    let fits = |k: usize| (k / ns + 1) * n_var <= genomes.len();
     let mut s = Lanes::<L> {
         ix: [0.0; L],
         iy: [0.0; L],
@@ -322,9 +389,9 @@ fn run<const L: usize>(
     let mut live = 0;
     for l in 0..L {
         // Lanes with no chromosome play the first one again, unrecorded.
-        let job = next().filter(|&k| (k + 1) * n_var <= genomes.len());
-        live += job.is_some() as usize;
-        s.fill(l, &t, job.unwrap_or(usize::MAX));
+        let job = next().filter(|&k| fits(k)).unwrap_or(usize::MAX);
+        live += (job != usize::MAX) as usize;
+        s.fill(l, start_of(job), job);
     }
     // Each lane's HLP consequents as f64 (the values `Consequent for u8` reads), lane `l`
     // at `l * n_var`, converted when the lane takes a chromosome.
@@ -333,9 +400,10 @@ fn run<const L: usize>(
         if job == usize::MAX {
             return; // an idle lane keeps its consequents
         }
+        let row = job / ns;
         for (w, &g) in hlp_w[l * n_var..(l + 1) * n_var]
             .iter_mut()
-            .zip(&genomes[job * n_var..(job + 1) * n_var])
+            .zip(&genomes[row * n_var..(row + 1) * n_var])
         {
             *w = g as f64;
         }
@@ -475,10 +543,9 @@ fn run<const L: usize>(
                         );
                         live -= 1;
                     }
-                    let job = next().filter(|&k| (k + 1) * n_var <= genomes.len());
-                    live += job.is_some() as usize;
-                    let job = job.unwrap_or(usize::MAX);
-                    s.fill(l, &t, job);
+                    let job = next().filter(|&k| fits(k)).unwrap_or(usize::MAX);
+                    live += (job != usize::MAX) as usize;
+                    s.fill(l, start_of(job), job);
                     load(&mut hlp_w, l, job);
                 }
             }
