@@ -73,7 +73,14 @@ pub fn watch_game(
     genes: &str,
     defender: Option<String>,
 ) -> Result<JsValue, JsError> {
-    watch_game_from(llp, goal, input, genes, &Poses::paper().to_array())
+    watch_game_from(
+        llp,
+        goal,
+        input,
+        genes,
+        &Poses::paper().to_array(),
+        defender,
+    )
 }
 
 /// [`watch_game`] from the start `start`, `[xI, yI, hI, xD, yD, hD]`
@@ -85,6 +92,7 @@ pub fn watch_game_from(
     input: u32,
     genes: &str,
     start: &[f64],
+    defender: Option<String>,
 ) -> Result<JsValue, JsError> {
     install_panic_hook();
     let case = llp.case_against(goal, defender)?;

@@ -344,8 +344,16 @@ fn run<const L: usize>(
     let (v_inv, v_def) = case.speeds.values();
     let ns = dgs.len();
     let template = |dg: &DeceptionGame| Template {
-        inv: (g.invader.pos.x, g.invader.pos.y, g.invader.heading),
-        def: (g.defender.pos.x, g.defender.pos.y, g.defender.heading),
+        inv: (
+            dg.game.invader.pos.x,
+            dg.game.invader.pos.y,
+            dg.game.invader.heading,
+        ),
+        def: (
+            dg.game.defender.pos.x,
+            dg.game.defender.pos.y,
+            dg.game.defender.heading,
+        ),
         // `play_rows_with` runs the lanes for eq. 13's defender only.
         belief: match dg.belief() {
             Model::DistanceDecrease(b) => *b,
@@ -680,6 +688,41 @@ mod tests {
         );
         for b in builds {
             assert_eq!(play(Some(b)), scalar, "{}", b.name());
+        }
+    }
+
+    /// Jobs of chromosome × start: every game is `play_from`'s from its start, bit for
+    /// bit, for starts of the box distribution.
+    #[test]
+    fn jobs_play_each_start_bit_for_bit() {
+        use crate::deception::starts::{StartDist, Stream};
+        let w = BenchWorkload::new();
+        let input = InputSet::Three;
+        let grid = input.grid();
+        let genomes = random_genomes(5, 6);
+        let flat = genomes.concat();
+        let starts: Vec<Start> = (0..5)
+            .map(|k| {
+                StartDist::Box
+                    .draw(Stream::Train, 2, k)
+                    .start(w.case.true_goal)
+            })
+            .collect();
+        let mut got = vec![None; 30];
+        play_jobs_from(
+            &w.case,
+            input,
+            &grid,
+            &flat,
+            HLP_RULES,
+            &starts,
+            &mut in_order(30),
+            &mut |k, s| got[k] = Some(s),
+        );
+        for k in 0..30 {
+            let hlp = InvaderHlp::fuzzy(input, genomes[k / 5].clone()).expect("hlp");
+            let r = crate::deception::play_from(&w.case, &starts[k % 5], &hlp, false);
+            assert_eq!(got[k], Some(summary_of(&r)), "job {k}");
         }
     }
 
