@@ -169,10 +169,11 @@ impl Problem for DeceptionProblem {
     }
 
     /// [`super::lanes`]: several games per vector instruction where the CPU has AVX-512
-    /// or AVX2, the same objectives bit for bit; one game at a time elsewhere, including
-    /// wasm32 (without wide vectors the lanes cost more than they save; `feint bench` times
-    /// both). With several starts every row becomes one job per start, the lanes play
-    /// the jobs, and a row's objectives are combined once all its games are in.
+    /// or AVX2, or in wasm32 built with `simd128` (the page's workers), the same
+    /// objectives bit for bit; one game at a time elsewhere (without vectors the lanes
+    /// cost more than they save; `feint bench` and `cargo xtask bench-web` time both).
+    /// With several starts every row becomes one job per start, the lanes play the jobs,
+    /// and a row's objectives are combined once all its games are in.
     fn evaluate_rows(
         &self,
         genomes: &[u8],
