@@ -138,6 +138,7 @@ impl ArmsRaceSettings {
             seed,
             llp: self.llp.get(s).cloned().unwrap_or_default(),
             defender,
+            starts: Default::default(),
         })
     }
 
@@ -394,7 +395,7 @@ impl InvaderSide {
             s.cases_invaded += (inv > 0) as u32;
             s.members += f.len() as u32;
             s.members_invading += inv;
-            let o: Vec<[f64; 2]> = f.iter().map(|m| m.objectives).collect();
+            let o: Vec<[f64; 2]> = f.iter().map(|m| m.pair()).collect();
             s.mean_hypervolume += deception_hypervolume(&o)?;
         }
         if s.members > 0 {
