@@ -20,7 +20,20 @@ fn state() -> impl Strategy<Value = ViewState> {
         0u8..=CHAPTERS,
     )
         .prop_map(
-            |(mode, speeds, goal, input, member, tier, seed, hide, show, defender, start, learn)| {
+            |(
+                mode,
+                speeds,
+                goal,
+                input,
+                member,
+                tier,
+                seed,
+                hide,
+                show,
+                defender,
+                start,
+                learn,
+            )| {
                 let goal = if mode == "watch" && goal == 0 {
                     1
                 } else {
