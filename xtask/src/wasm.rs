@@ -20,8 +20,8 @@ pub fn target_dir(root: &Path) -> PathBuf {
 /// so the main thread loads little) and `feint_lab` (with it) for the evolve and train
 /// workers (`www/evolve/`). Returns the path of the page's `.wasm`.
 ///
-/// The page's module is built with the `wasm-page` profile (opt-level "s": about 8 %
-/// smaller gzipped than opt-level 3), the workers' with `release` (their games are the
+/// The page's module is built with the `wasm-page` profile (opt-level "z", for size: it is
+/// the download a first visit waits for), the workers' with `release` (their games are the
 /// hot path of an evolve run) and WebAssembly's 128-bit SIMD ([`SIMD_RUSTFLAGS`]).
 ///
 /// The page's module then goes through binaryen's `wasm-opt -Oz`, because the page loads it
