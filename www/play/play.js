@@ -16,6 +16,8 @@
 //   defender.js  the defender's belief model, and so the fronts watched
 //   posterior.js the Bayesian defender's posterior: bars beside the field, timeline band
 //   start.js     where the game starts (the paper's, New start, a link's, a dropped car)
+//   frame.js     one frame drawn: the field, timeline, posterior, status line, timing
+//   events.js    what the Evolve and Train panels send it
 //
 // Contract with the e2e tests (xtask/src/e2e/play_tests.rs), on #play-panel's dataset:
 //   ready 'true' once a first frame is drawn; mode; speeds; goal; input; member
@@ -55,6 +57,8 @@ import { createLearn } from '../learn/learn.js';
 import { createDefender } from './defender.js';
 import { createPosteriorBars } from './posterior.js';
 import { createStart } from './start.js';
+import { createFrame } from './frame.js';
+import { listenForPanels } from './events.js';
 
 const HELP = {
   watch:
@@ -63,8 +67,6 @@ const HELP = {
   hlp: 'Be the higher-level policy: press 1, 2 or 3 (or tap a goal) to choose the goal you pretend to head for; the learned controller drives there. The game starts on your first input; Space pauses.',
 };
 
-// The line for screen readers (#pl-live) changes at most this often while a game runs.
-const LIVE_MS = 3000;
 const reducedMotion = () => !!(window.matchMedia && window.matchMedia('(prefers-reduced-motion: reduce)').matches);
 
 
@@ -86,7 +88,11 @@ export function startPlayground(info) {
   const state = createState(info);
   const renderer = createRenderer(el.field);
   const stepsPerSecond = 1 / info.dt;
-  const perf = { frames: 0, drawMs: 0, rafN: 0, rafSum: 0, lastNow: 0 };
+  const perf = { rafN: 0, rafSum: 0, lastNow: 0 };
+  // The playground's parts that a frame draws, filled in below once they exist.
+  const parts = {};
+  const { render, poseOf } = createFrame(el, state, renderer, info, parts);
+  const R = info.ROW;
 
   const showError = (text) => say(el.error, text);
   // A link with thousands of bad keys gets the first few notices and a count, not a
@@ -136,18 +142,6 @@ export function startPlayground(info) {
       restart();
     },
   });
-  const R = info.ROW;
-  const poseOf = (row) => (row ? { xI: row[R.xI], yI: row[R.yI], xD: row[R.xD], yD: row[R.yD] } : { xI: 0, yI: 0, xD: 0, yD: 0 });
-  // The row drawn: the game's, with the cars where the visitor dragged them.
-  function posed(row) {
-    if (!state.pose) return row;
-    const r = Float64Array.from(row);
-    r[R.xI] = state.pose.xI;
-    r[R.yI] = state.pose.yI;
-    r[R.xD] = state.pose.xD;
-    r[R.yD] = state.pose.yD;
-    return r;
-  }
   const timeline = createTimeline(el.timeline, state, (k) => {
     state.idx = k;
     setPlaying(false);
@@ -213,6 +207,7 @@ export function startPlayground(info) {
       state.dirty = true;
     },
   });
+  Object.assign(parts, { overlays, timeline, posterior, front, learn, ended });
 
   /** The visitor's first input: a waiting game starts. */
   function begin() {
@@ -264,71 +259,6 @@ export function startPlayground(info) {
     learn.ended(src, game);
   }
 
-  function outcomeText(src, k) {
-    const t = src.at(k, 't');
-    if (state.waiting) return `t = 0.0 s · waiting for your first move · defender believes G${src.at(k, 'belief')}`;
-    if (state.pose) return `Dragged: the invader at (${state.pose.xI.toFixed(1)}, ${state.pose.yI.toFixed(1)}), the defender at (${state.pose.xD.toFixed(1)}, ${state.pose.yD.toFixed(1)})`;
-    if (!atEnd(state)) return `t = ${t.toFixed(1)} s · pretends G${src.at(k, 'goal')} · defender believes G${src.at(k, 'belief')}${state.playing ? '' : ' · paused'}`;
-    const s = src.summary;
-    const what = {
-      invasion: `Invasion: the invader reached its true goal G${state.trueGoal}`,
-      capture: 'Capture: the defender caught the invader',
-      timeout: 'Timeout: nobody won',
-    }[src.outcome];
-    return `${what} at t = ${t.toFixed(1)} s. Goal changes m = ${s.goalChanges}, terminal distance ${s.terminalDistance.toFixed(3)} (1/d = ${(1 / s.terminalDistance).toFixed(4)}).`;
-  }
-
-  function render() {
-    const t0 = performance.now();
-    const src = state.source;
-    const k = current(state);
-    const row = posed(src.row(k));
-    const end = atEnd(state);
-    src.trail.count = state.pose ? 0 : k + 1;
-    renderer.draw({
-      info,
-      goals: info.goals,
-      trueGoal: state.trueGoal,
-      row,
-      trails: src.trail,
-      time: src.at(k, 't'),
-      outcome: end ? src.outcome : undefined,
-      pretend: true,
-      optimal: overlays.optimal(row),
-    });
-    timeline.update(k);
-    posterior.update(src, k);
-    overlays.rules(row);
-    data.step = String(k);
-    data.steps = String(src.count);
-    const line = outcomeText(src, k);
-    el.outcome.textContent = line;
-    // Screen readers hear the line when it matters (start, pause, end) and otherwise at
-    // most every LIVE_MS while the game runs.
-    const nowMs = performance.now();
-    if (!state.playing || end || nowMs - state.lastLive >= LIVE_MS) {
-      if (el.live.textContent !== line) el.live.textContent = line;
-      state.lastLive = nowMs;
-    }
-    if (end) {
-      data.outcome = src.outcome;
-      if (src.live) {
-        data.goalChanges = String(src.summary.goalChanges);
-        if (!src.baselineWatch) front.update(state.fronts, src.summary);
-      }
-      if (!state.ended) ended(src);
-    } else delete data.outcome;
-    learn.frame(src, k);
-    perf.frames++;
-    perf.drawMs += performance.now() - t0;
-    data.drawMs = (perf.drawMs / perf.frames).toFixed(2);
-    if (data.ready !== 'true') {
-      data.firstFrameMs = performance.now().toFixed(0);
-      data.ready = 'true';
-      document.body.dataset.firstFrameMs = data.firstFrameMs;
-      document.body.dataset.ready = 'true';
-    }
-  }
 
   function tick(now) {
     const dt = perf.lastNow ? Math.min((now - perf.lastNow) / 1000, 0.25) : 0;
@@ -421,38 +351,7 @@ export function startPlayground(info) {
   });
   el.tier.addEventListener('change', share.write);
 
-  // From the evolve panel: watch that member.
-  const speedNames = info.speedScenarios.map((s) => s.name);
-  window.addEventListener('feint:watch', (e) => {
-    const d = e.detail || {};
-    const goal = Number(d.goal);
-    const input = Number(d.input);
-    if (!speedNames.includes(d.speeds) || ![1, 2, 3].includes(goal) || ![1, 2, 3].includes(input) || typeof d.genes !== 'string') {
-      showError('feint:watch: the event does not name a valid case and member.');
-      return;
-    }
-    // A chapter that sent it keeps its view; from the Evolve panel it is the sandbox's.
-    if (!d.chapter) learn.open(0, { keep: true });
-    state.custom = { speeds: d.speeds, goal, input, genes: d.genes, label: typeof d.label === 'string' ? d.label : 'from Evolve' };
-    el.mode.value = 'watch';
-    el.speeds.value = d.speeds;
-    el.goal.value = String(goal);
-    el.input.value = String(input);
-    updateHelp();
-    restart();
-    if (!d.chapter) el.panel.scrollIntoView({ behavior: reducedMotion() ? 'auto' : 'smooth', block: 'start' });
-  });
-  window.addEventListener('feint:llp', (e) => {
-    const d = e.detail || {};
-    if (typeof d.json !== 'string' || typeof d.speeds !== 'string') return;
-    try {
-      loader.useLlp(d.speeds, d.json, d.label);
-    } catch (e) {
-      showError(`The rule base sent to the panel is not usable: ${errorText(e)}`);
-      return;
-    }
-    if (d.speeds === el.speeds.value) restart();
-  });
+  listenForPanels(el, state, info, { learn, loader, restart, updateHelp, showError, reducedMotion });
 
   window.__feintTrajectory = () => {
     const src = state.source;
