@@ -1,5 +1,5 @@
 //! `feint study deceivability` on a tiny grid: the file's keys, resuming a stopped study,
-//! refusing another budget; and the report's narrated-games table is what the shipped
+//! refusing another budget; `feint study calibrate` refusing a log of another budget; and the report's narrated-games table is what the shipped
 //! fronts play now.
 
 mod common;
@@ -123,6 +123,52 @@ fn bad_study_input_is_one_sentence() {
     assert!(!std::path::Path::new(&out)
         .join("deceivability.json")
         .exists());
+}
+
+/// A calibration log is resumed only at the budget it was made with: another `--pop` or
+/// `--gens` is refused in one sentence naming what differs, and the log is kept.
+#[test]
+fn calibrate_refuses_a_log_of_another_budget() {
+    let out = common::dir("calibrate-budget");
+    let log = out.join("calibration-equal.json");
+    let shipped = std::fs::read(format!("{}/docs/repro/calibration-equal.json", root()))
+        .expect("the shipped calibration log");
+    std::fs::write(&log, &shipped).expect("write");
+    let from = format!("{}/docs/repro/deceivability.json", root());
+    let calibrate = |pop: &str, gens: &str| {
+        run(&[
+            "study",
+            "calibrate",
+            "--speeds",
+            "equal",
+            "--from",
+            &from,
+            "--out",
+            out.to_str().expect("utf-8 path"),
+            "--pop",
+            pop,
+            "--gens",
+            gens,
+        ])
+    };
+    for (pop, gens, said, unsaid) in [
+        ("8", "2", "--pop 1000 --gens 400, not --pop 8 --gens 2", ""),
+        ("1000", "2", "--gens 400, not --gens 2", "--pop"),
+        ("8", "400", "--pop 1000, not --pop 8", "--gens"),
+    ] {
+        let e = failed_with(
+            &calibrate(pop, gens),
+            "a calibration of another budget",
+            said,
+        );
+        assert_eq!(e.trim().lines().count(), 1, "{e}");
+        assert!(unsaid.is_empty() || !e.contains(unsaid), "{e}");
+        assert_eq!(
+            std::fs::read(&log).expect("read"),
+            shipped,
+            "the log changed"
+        );
+    }
 }
 
 /// The narrated-games table of `docs/repro/REPORT.md` is what the shipped fronts play now.

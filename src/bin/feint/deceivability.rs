@@ -392,6 +392,39 @@ struct Candidate {
     wall_s: f64,
 }
 
+/// The evolve budget a calibration log was made with (its `budget`).
+#[derive(serde::Deserialize)]
+struct LogBudget {
+    pop: u32,
+    gens: u32,
+}
+
+impl LogBudget {
+    /// Refuses to resume the log at another `--pop` or `--gens`, naming those that differ.
+    fn check(&self, pop: u32, gens: u32) -> Result<(), String> {
+        let differ: Vec<(&str, u32, u32)> = [("--pop", self.pop, pop), ("--gens", self.gens, gens)]
+            .into_iter()
+            .filter(|&(_, was, now)| was != now)
+            .collect();
+        if differ.is_empty() {
+            return Ok(());
+        }
+        let list = |f: &dyn Fn(u32, u32) -> u32| {
+            differ
+                .iter()
+                .map(|&(flag, was, now)| format!("{flag} {}", f(was, now)))
+                .collect::<Vec<_>>()
+                .join(" ")
+        };
+        Err(format!(
+            "was made with {}, not {}; run again with {} to resume it, or use another --out (or delete it) to start over",
+            list(&|was, _| was),
+            list(&|_, now| now),
+            list(&|was, _| was)
+        ))
+    }
+}
+
 pub fn calibrate(a: CalibrateArgs) -> Result<(), String> {
     let t0 = Instant::now();
     if paper::table2(a.speeds).is_none() {
@@ -425,6 +458,11 @@ pub fn calibrate(a: CalibrateArgs) -> Result<(), String> {
     let mut done: Vec<Candidate> = if log.exists() {
         let v: serde_json::Value = serde_json::from_str(&read_text(&log)?)
             .map_err(|e| format!("{}: not a calibration file ({e})", log.display()))?;
+        let made: LogBudget = serde_json::from_value(v["budget"].clone())
+            .map_err(|e| format!("{}: not a calibration file ({e})", log.display()))?;
+        // Candidates evolved at another budget are not comparable with this run's.
+        made.check(a.pop, a.gens)
+            .map_err(|e| format!("{} {e}", log.display()))?;
         serde_json::from_value(v["candidates"].clone())
             .map_err(|e| format!("{}: not a calibration file ({e})", log.display()))?
     } else {
