@@ -23,9 +23,16 @@ const TINY: [&str; 14] = [
 ];
 
 fn study(out: &str, extra: &[&str]) -> std::process::Output {
+    let mut args = vec!["--quiet"];
+    args.extend(extra);
+    study_loud(out, &args)
+}
+
+/// The study with its progress on stderr (a pipe here, not a terminal).
+fn study_loud(out: &str, extra: &[&str]) -> std::process::Output {
     let mut args = vec!["study", "deceivability"];
     args.extend(TINY);
-    args.extend(["--out", out, "--quiet"]);
+    args.extend(["--out", out]);
     args.extend(extra);
     run(&args)
 }
@@ -44,10 +51,15 @@ fn study_json_has_the_documented_keys_and_resumes() {
     assert_eq!(first["settings"].as_array().expect("settings").len(), 1);
     assert!(String::from_utf8_lossy(&o.stdout).contains("not in the file yet"));
 
-    // Run again: only the missing setting runs, the first is kept as it was.
-    let o = study(&out, &["--json"]);
+    // Run again: only the missing setting runs, the first is kept as it was; the run's
+    // CPU time is printed beside its wall time.
+    let o = study_loud(&out, &["--json"]);
     assert!(o.status.success(), "{}", stderr(&o));
-    assert!(String::from_utf8_lossy(&o.stderr).contains("1 already in"));
+    let e = stderr(&o);
+    assert!(e.contains("1 already in"), "{e}");
+    if cfg!(target_os = "linux") {
+        assert!(e.contains("s of CPU time;"), "no CPU time in {e}");
+    }
     let v = read_json(&file);
     let settings = v["settings"].as_array().expect("settings");
     assert_eq!(settings.len(), 2);
@@ -63,6 +75,10 @@ fn study_json_has_the_documented_keys_and_resumes() {
             "wall_s",
         ] {
             assert!(s.get(k).is_some(), "missing {k}: {s}");
+        }
+        if cfg!(target_os = "linux") {
+            let cpu = s["cpu_s"].as_f64().expect("cpu_s");
+            assert!(cpu >= 0.0 && cpu.is_finite(), "cpu_s {cpu}");
         }
         assert_eq!(s["speeds"], "equal");
         assert_eq!(s["captured"].as_array().expect("captured").len(), 3);
@@ -123,6 +139,32 @@ fn bad_study_input_is_one_sentence() {
     assert!(!std::path::Path::new(&out)
         .join("deceivability.json")
         .exists());
+}
+
+/// The shipped study, written before settings recorded their CPU time, still resumes: a
+/// run of its whole grid finds every setting done and keeps them as they were.
+#[test]
+fn the_shipped_study_resumes() {
+    let out = common::dir("study-shipped");
+    let shipped = read_json(&format!("{}/docs/repro/deceivability.json", root()));
+    std::fs::copy(
+        format!("{}/docs/repro/deceivability.json", root()),
+        out.join("deceivability.json"),
+    )
+    .expect("copy");
+    let o = run(&[
+        "study",
+        "deceivability",
+        "--speeds",
+        "equal,superior-invader",
+        "--out",
+        out.to_str().expect("utf-8 path"),
+        "--quiet",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(stderr(&o).contains(", 0 to run"), "{}", stderr(&o));
+    let after = read_json(out.join("deceivability.json").to_str().expect("path"));
+    assert_eq!(after["settings"], shipped["settings"]);
 }
 
 /// A calibration log is resumed only at the budget it was made with: another `--pop` or

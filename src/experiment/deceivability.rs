@@ -113,6 +113,11 @@ pub struct SettingResult {
     /// Wall time of this setting (training, capture test, three evolve runs), set by the
     /// caller, which owns the clock.
     pub wall_s: f64,
+    /// CPU time of this setting (it runs on one thread), set by the caller like `wall_s`.
+    /// Absent where the platform does not report it and in files written before it was
+    /// recorded, which read as before.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub cpu_s: Option<f64>,
 }
 
 impl SettingResult {
@@ -364,8 +369,8 @@ fn knee_case(
     })
 }
 
-/// One setting of the study: train, capture test, evolve the three goals (`wall_s` = 0;
-/// the caller times it).
+/// One setting of the study: train, capture test, evolve the three goals (`wall_s` = 0,
+/// `cpu_s` = `None`; the caller times it).
 pub fn run_setting(s: &Setting, b: &Budget) -> Result<SettingResult, String> {
     let llp = train(s, b.epochs)?;
     let capture = capture_cases(&llp);
@@ -420,6 +425,7 @@ pub fn run_setting(s: &Setting, b: &Budget) -> Result<SettingResult, String> {
         cases,
         mean_hypervolume,
         wall_s: 0.0,
+        cpu_s: None,
     })
 }
 

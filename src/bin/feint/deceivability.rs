@@ -25,6 +25,7 @@ use feint::experiment::paper;
 use feint::game::{Goal, Speeds};
 use feint::learn::file::RuleBaseFile;
 
+use crate::cpu::Reading;
 use crate::evolve::{evolve, Args as EvolveArgs};
 use crate::io::{read_text, write_atomic};
 use crate::policies::{front_path_for, load_front, load_llp, DEFAULT_POLICIES};
@@ -102,6 +103,7 @@ fn load_study(path: &Path, budget: &Budget) -> Result<StudyFile, String> {
 
 pub fn deceivability(a: Args) -> Result<(), String> {
     let t0 = Instant::now();
+    let cpu0 = Reading::process();
     let speeds: Vec<Speeds> = a
         .speeds
         .split(',')
@@ -182,8 +184,10 @@ pub fn deceivability(a: Args) -> Result<(), String> {
     let next = AtomicUsize::new(0);
     let one = |s: &Setting| -> Result<(), String> {
         let t = Instant::now();
+        let cpu = Reading::thread();
         let mut r = run_setting(s, &budget)?;
         r.wall_s = t.elapsed().as_secs_f64();
+        r.cpu_s = cpu.seconds_to(Reading::thread());
         let msg = format!(
             "last: {} W_I {} W_D {} seed {}: HV {:.3}",
             s.speeds, s.wi, s.wd, s.seed, r.mean_hypervolume
@@ -242,8 +246,11 @@ pub fn deceivability(a: Args) -> Result<(), String> {
         .collect();
     let missing = grid.len() - in_grid.len();
     print_summary(&file, &speeds, missing, a.json)?;
+    let cpu = cpu0
+        .seconds_to(Reading::process())
+        .map_or(String::new(), |s| format!(", {s:.1} s of CPU time"));
     eprintln!(
-        "this run: {} settings in {:.1} s; the file: {} settings, {:.1} s of wall time ({:.1} s of setting work); wrote {} and deceivability.svg",
+        "this run: {} settings in {:.1} s{cpu}; the file: {} settings, {:.1} s of wall time ({:.1} s of setting work); wrote {} and deceivability.svg",
         pending.len(),
         t0.elapsed().as_secs_f64(),
         file.settings.len(),

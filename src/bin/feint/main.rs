@@ -8,6 +8,7 @@ use clap::{CommandFactory, FromArgMatches, Parser, Subcommand};
 mod arms_race;
 mod bench;
 mod capture;
+mod cpu;
 mod deceivability;
 mod evolve;
 mod io;
