@@ -51,12 +51,17 @@ fn study_json_has_the_documented_keys_and_resumes() {
     assert_eq!(first["settings"].as_array().expect("settings").len(), 1);
     assert!(String::from_utf8_lossy(&o.stdout).contains("not in the file yet"));
 
-    // Run again: only the missing setting runs, the first is kept as it was; the run's
-    // CPU time is printed beside its wall time.
+    // Run again: only the missing setting runs, the first is kept as it was. Its
+    // stderr is no terminal, so the progress comes as plain lines, and the run's CPU
+    // time is printed beside its wall time.
     let o = study_loud(&out, &["--json"]);
     assert!(o.status.success(), "{}", stderr(&o));
     let e = stderr(&o);
     assert!(e.contains("1 already in"), "{e}");
+    assert!(
+        e.contains("\n1/1 settings, "),
+        "no plain progress line in {e}"
+    );
     if cfg!(target_os = "linux") {
         assert!(e.contains("s of CPU time;"), "no CPU time in {e}");
     }

@@ -13,7 +13,7 @@ use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::sync::Mutex;
 use std::time::Instant;
 
-use indicatif::{ProgressBar, ProgressStyle};
+use indicatif::ProgressBar;
 
 use feint::deception::front::FrontFile;
 use feint::deception::settings::Preset;
@@ -29,6 +29,7 @@ use crate::cpu::Reading;
 use crate::evolve::{evolve, Args as EvolveArgs};
 use crate::io::{read_text, write_atomic};
 use crate::policies::{front_path_for, load_front, load_llp, DEFAULT_POLICIES};
+use crate::progress::Progress;
 
 /// A comma-separated list of values.
 fn list<T: std::str::FromStr>(s: &str, what: &str) -> Result<Vec<T>, String> {
@@ -168,15 +169,7 @@ pub fn deceivability(a: Args) -> Result<(), String> {
         pending.len(),
         rayon::current_num_threads()
     );
-    let pb = if a.quiet {
-        ProgressBar::hidden()
-    } else {
-        ProgressBar::new(pending.len() as u64)
-    };
-    pb.set_style(
-        ProgressStyle::with_template("{bar:30} {pos}/{len} settings  {elapsed}  ETA {eta}  {msg}")
-            .map_err(|e| e.to_string())?,
-    );
+    let pb = Progress::new(pending.len() as u64, "settings", a.quiet)?;
     let shared = Mutex::new((file, t0.elapsed().as_secs_f64()));
     // Each setting is independent and seeded, and the file keeps grid order, so the
     // results do not depend on the threads. The threads take settings in order from one
@@ -201,8 +194,7 @@ pub fn deceivability(a: Args) -> Result<(), String> {
         file.elapsed_s += now - *mark;
         *mark = now;
         write_atomic(&path, file.to_json().as_bytes())?;
-        pb.inc(1);
-        pb.set_message(msg);
+        pb.inc(msg);
         Ok(())
     };
     let failed = AtomicBool::new(false);
@@ -232,7 +224,7 @@ pub fn deceivability(a: Args) -> Result<(), String> {
             })
             .collect::<Result<Vec<()>, String>>()
     })?;
-    pb.finish_and_clear();
+    pb.finish();
     let (mut file, mark) = shared
         .into_inner()
         .map_err(|_| "a study thread panicked".to_string())?;

@@ -15,6 +15,7 @@ mod io;
 mod moo_bench;
 mod play;
 mod policies;
+mod progress;
 mod repro;
 mod robustness;
 mod study;
