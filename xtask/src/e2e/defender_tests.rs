@@ -6,62 +6,9 @@
 
 use std::time::Duration;
 
-use anyhow::{anyhow, bail, ensure, Context, Result};
-use serde_json::Value;
+use anyhow::{ensure, Context, Result};
 
-use super::play_tests::{choose, native_json, open_panel, LOAD, PAGE_BITS, PANEL};
-use super::{Harness, Test, TestFuture};
-
-/// The page's posteriors (`window.__feintPosterior()`) as f64 bit patterns.
-const PAGE_POSTERIOR_BITS: &str =
-    "const a = window.__feintPosterior(); const dv = new DataView(new ArrayBuffer(8));
-  return a.map((x) => { dv.setFloat64(0, x); return dv.getBigUint64(0).toString(16); });";
-
-/// Every number of a JSON array of arrays (`trajectory`, `posterior`), as bit patterns.
-fn bits_of(v: &Value, key: &str) -> Result<Vec<String>> {
-    let rows = v[key]
-        .as_array()
-        .ok_or_else(|| anyhow!("no {key} in feint play --json"))?;
-    let mut bits = Vec::new();
-    for r in rows {
-        for x in r.as_array().into_iter().flatten() {
-            let x = x.as_f64().ok_or_else(|| anyhow!("non-number {x}"))?;
-            bits.push(format!("{:x}", x.to_bits()));
-        }
-    }
-    Ok(bits)
-}
-
-/// `what` of the page equals `what` of `feint play`, or the error names the first value
-/// that differs.
-fn same(
-    what: &str,
-    argv: &[String],
-    page: &[String],
-    native: &[String],
-    per_row: usize,
-) -> Result<()> {
-    ensure!(
-        !native.is_empty() && native.len().is_multiple_of(per_row),
-        "native {what} of {argv:?} has {} values",
-        native.len()
-    );
-    if page != native {
-        let first = page
-            .iter()
-            .zip(native)
-            .position(|(a, b)| a != b)
-            .unwrap_or(page.len().min(native.len()));
-        bail!(
-            "{argv:?}: the page's {what} ({} values) differs from feint play --json ({} values) first at value {first} (row {}, column {})",
-            page.len(),
-            native.len(),
-            first / per_row,
-            first % per_row
-        );
-    }
-    Ok(())
-}
+use super::{Harness, Test, TestFuture, LOAD, PANEL};
 
 /// The defenders the page offers: `#pl-defender`'s option values (the core's list).
 async fn offered(h: &Harness) -> Result<Vec<String>> {
@@ -82,7 +29,7 @@ async fn offered(h: &Harness) -> Result<Vec<String>> {
 /// fronts (faster defender: the paper's fronts, and the page says so) too.
 async fn watch_each_defender_matches_native(h: &Harness) -> Result<()> {
     h.set_viewport(1440, 900).await?;
-    open_panel(h).await?;
+    h.open_panel().await?;
     let defenders = offered(h).await?;
     // (speeds, goal, input (0 = non-deceptive))
     let cases: [(&str, u8, u8); 3] = [
@@ -100,17 +47,14 @@ async fn watch_each_defender_matches_native(h: &Harness) -> Result<()> {
                 input
             };
             let (g, i) = (goal.to_string(), input.to_string());
-            choose(
-                h,
-                &[
-                    ("mode", "watch"),
-                    ("tier", "end"),
-                    ("speeds", speeds),
-                    ("goal", &g),
-                    ("defender", d),
-                    ("input", &i),
-                ],
-            )
+            h.choose(&[
+                ("mode", "watch"),
+                ("tier", "end"),
+                ("speeds", speeds),
+                ("goal", &g),
+                ("defender", d),
+                ("input", &i),
+            ])
             .await?;
             h.wait_for(&format!("!!{PANEL}.outcome"), LOAD).await?;
             let shown = h
@@ -123,7 +67,7 @@ async fn watch_each_defender_matches_native(h: &Harness) -> Result<()> {
                 "the panel plays against {}, not {d}",
                 shown[0]
             );
-            let mut args: Vec<String> = ["play", "--speeds", speeds, "--goal", &g, "--defender", d]
+            let mut args: Vec<String> = ["--speeds", speeds, "--goal", &g, "--defender", d]
                 .iter()
                 .map(|s| s.to_string())
                 .collect();
@@ -152,44 +96,16 @@ async fn watch_each_defender_matches_native(h: &Harness) -> Result<()> {
                     against.into(),
                 ]);
             }
-            let native = native_json(&args.iter().map(String::as_str).collect::<Vec<_>>())?;
-            let page: Vec<String> = serde_json::from_value(h.js(PAGE_BITS).await?)?;
-            same(
-                "trajectory",
-                &args,
-                &page,
-                &bits_of(&native, "trajectory")?,
-                9,
-            )?;
-            let page_post: Vec<String> = serde_json::from_value(h.js(PAGE_POSTERIOR_BITS).await?)?;
+            let argv: Vec<&str> = args.iter().map(String::as_str).collect();
+            let native = h.same_as_native_play(&argv).await?;
             if native["posterior"].is_null() {
-                ensure!(
-                    page_post.is_empty(),
-                    "{args:?}: the page has a posterior, feint play has none"
-                );
                 let hidden = h
                     .js("return document.querySelector('#pl-posterior').hidden;")
                     .await?;
                 ensure!(hidden == true, "{d}: posterior bars without a posterior");
             } else {
-                same(
-                    "posterior",
-                    &args,
-                    &page_post,
-                    &bits_of(&native, "posterior")?,
-                    3,
-                )?;
                 posteriors += 1;
             }
-            println!(
-                "    {args:?}: {} rows{} equal bit for bit",
-                page.len() / 9,
-                if native["posterior"].is_null() {
-                    ""
-                } else {
-                    " and posteriors"
-                }
-            );
         }
     }
     ensure!(
@@ -219,8 +135,7 @@ async fn posterior_bars_and_band(h: &Harness) -> Result<()> {
         LOAD,
     )
     .await?;
-    h.js("document.querySelector('#play-panel').scrollIntoView({block: 'start'});")
-        .await?;
+    h.scroll_to("#play-panel", "start").await?;
     h.wait_for(&format!("Number({PANEL}.step) > 60"), LOAD)
         .await?;
     h.click("#pl-play").await?; // pause on one instant
@@ -264,7 +179,7 @@ async fn posterior_bars_and_band(h: &Harness) -> Result<()> {
     println!("    posterior on screen {p:?}, bar heights {bars:?} px; timeline band {band} px");
     h.screenshot("defender-bayes-watch-1440").await?;
     // The paper's defender keeps no posterior: no bars, no band.
-    choose(h, &[("defender", "distance-decrease")]).await?;
+    h.choose(&[("defender", "distance-decrease")]).await?;
     h.wait_for(
         &format!("!{PANEL}.posterior && document.querySelector('#pl-posterior').hidden"),
         LOAD,
@@ -279,7 +194,8 @@ async fn posterior_bars_and_band(h: &Harness) -> Result<()> {
     );
     // A phone: the bars go under the field, nothing scrolls sideways.
     h.set_viewport(390, 844).await?;
-    choose(h, &[("defender", "bayes:kappa=1"), ("tier", "1")]).await?;
+    h.choose(&[("defender", "bayes:kappa=1"), ("tier", "1")])
+        .await?;
     h.wait_for(
         &format!("!!{PANEL}.posterior && Number({PANEL}.step) > 40"),
         LOAD,
@@ -303,12 +219,11 @@ async fn posterior_bars_and_band(h: &Harness) -> Result<()> {
         "the field is {} px wide at 390 px",
         w[3]
     );
-    h.js("document.querySelector('#pl-field').scrollIntoView({block: 'start'});")
-        .await?;
+    h.scroll_to("#pl-field", "start").await?;
     h.screenshot("defender-bayes-watch-390").await?;
     // A live game against bayes: the posterior follows each step (a goal key starts a
     // game that waits for its player).
-    choose(h, &[("mode", "hlp"), ("tier", "4")]).await?;
+    h.choose(&[("mode", "hlp"), ("tier", "4")]).await?;
     h.js("document.querySelector('#pl-field').focus();").await?;
     h.keys("2").await?;
     h.wait_for(
@@ -354,18 +269,11 @@ async fn defender_link_round_trip(h: &Harness) -> Result<()> {
         hash.contains("&defender=guard"),
         "the page's hash is {hash:?}"
     );
-    h.goto("about:blank").await?;
-    h.goto(&h.url(&hash)).await?;
-    h.wait_for(&format!("{PANEL}.ready === 'true' && !!{PANEL}.hash"), LOAD)
-        .await?;
+    h.open(&hash).await?;
+    h.wait_for(&format!("!!{PANEL}.hash"), LOAD).await?;
     let b = h.js(VIEW).await?;
     ensure!(a == b, "the round trip changed the view: {a} then {b}");
-    h.click("#pl-copy-link").await?;
-    let shared = h.js(&format!("return {PANEL}.shared;")).await?;
-    ensure!(
-        shared.as_str().is_some_and(|s| s.ends_with(&hash)),
-        "Copy link gave {shared}, the view's hash is {hash}"
-    );
+    h.ensure_copy_link(&hash).await?;
     h.click("#pl-copy-embed").await?;
     let code = h.js(&format!("return {PANEL}.shared;")).await?;
     ensure!(
@@ -374,7 +282,7 @@ async fn defender_link_round_trip(h: &Harness) -> Result<()> {
         "the embed code lost the defender: {code}"
     );
     // Choosing another defender writes it into the link.
-    choose(h, &[("defender", "smoothed:tau=0.5")]).await?;
+    h.choose(&[("defender", "smoothed:tau=0.5")]).await?;
     let c = h.js(VIEW).await?;
     ensure!(
         c["hash"]
@@ -383,61 +291,36 @@ async fn defender_link_round_trip(h: &Harness) -> Result<()> {
         "the link does not follow the select: {c}"
     );
     // Other parameters than the shipped ones: offered, played, the paper's fronts.
-    h.goto("about:blank").await?;
-    h.goto(&h.url(
-        "#v=1&mode=watch&speeds=equal&goal=1&input=2&tier=end&seed=1&defender=bayes:kappa=2.5",
-    ))
-    .await?;
-    h.wait_for(&format!("{PANEL}.ready === 'true'"), LOAD)
+    h.open("#v=1&mode=watch&speeds=equal&goal=1&input=2&tier=end&seed=1&defender=bayes:kappa=2.5")
         .await?;
     // Off screen nothing advances: the panel is scrolled to, then the game ends.
-    h.js("document.querySelector('#play-panel').scrollIntoView({block: 'start'});")
-        .await?;
+    h.scroll_to("#play-panel", "start").await?;
     h.wait_for(&format!("!!{PANEL}.outcome"), LOAD).await?;
     let d = h.js(VIEW).await?;
     ensure!(
         d["defender"] == "bayes:kappa=2.5" && d["playing"] == "bayes:kappa=2.5",
         "bayes:kappa=2.5 from the link is not played: {d}"
     );
-    let native = native_json(&[
-        "play",
-        "--speeds",
-        "equal",
-        "--goal",
-        "1",
-        "--input",
-        "2",
-        "--defender",
-        "bayes:kappa=2.5",
-    ])?;
-    let page: Vec<String> = serde_json::from_value(h.js(PAGE_BITS).await?)?;
-    let args: Vec<String> = vec!["--defender".into(), "bayes:kappa=2.5".into()];
-    same(
-        "trajectory",
-        &args,
-        &page,
-        &bits_of(&native, "trajectory")?,
-        9,
-    )?;
-    let page_post: Vec<String> = serde_json::from_value(h.js(PAGE_POSTERIOR_BITS).await?)?;
-    same(
-        "posterior",
-        &args,
-        &page_post,
-        &bits_of(&native, "posterior")?,
-        3,
-    )?;
+    let native = h
+        .same_as_native_play(&[
+            "--speeds",
+            "equal",
+            "--goal",
+            "1",
+            "--input",
+            "2",
+            "--defender",
+            "bayes:kappa=2.5",
+        ])
+        .await?;
+    ensure!(
+        !native["posterior"].is_null(),
+        "feint play --defender bayes:kappa=2.5 kept no posterior"
+    );
     // Bad values: a visible notice, the paper's defender, no error.
     for bad in ["sherlock", "bayes:kappa=-1", "guard:kappa=2"] {
-        h.goto("about:blank").await?;
-        h.goto(&h.url(&format!("#v=1&mode=watch&defender={bad}")))
-            .await?;
-        h.wait_for(&format!("{PANEL}.ready === 'true'"), LOAD)
-            .await?;
-        let notice = h
-            .js("const n = document.querySelector('#pl-notice'); return n.hidden ? '' : n.textContent;")
-            .await?;
-        let notice = notice.as_str().unwrap_or_default();
+        h.open(&format!("#v=1&mode=watch&defender={bad}")).await?;
+        let notice = h.shown_text("#pl-notice").await?;
         ensure!(
             notice.contains("defender") && notice.contains("using the default"),
             "no visible notice for defender={bad}: {notice:?}"
@@ -453,8 +336,7 @@ async fn defender_link_round_trip(h: &Harness) -> Result<()> {
         );
         println!("    defender={bad}: {notice}");
     }
-    h.js("document.querySelector('#play-panel').scrollIntoView({block: 'start'});")
-        .await?;
+    h.scroll_to("#play-panel", "start").await?;
     h.screenshot("defender-bad-link").await?;
     h.assert_no_console_errors()
         .await

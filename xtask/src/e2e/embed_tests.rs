@@ -131,8 +131,7 @@ async fn embed_base_refuses_script_urls(h: &Harness) -> Result<()> {
         rel.starts_with(&h.url("index.html#v=1")),
         "a relative base resolves against embed.js: {v}"
     );
-    h.js("document.getElementById('xss-el').scrollIntoView({block: 'start'}); return 0;")
-        .await?;
+    h.scroll_to("#xss-el", "start").await?;
     h.screenshot("embed-base-refused").await?;
     h.set_viewport(390, 844).await?;
     h.screenshot("embed-base-refused-390").await?;
@@ -163,8 +162,7 @@ async fn optimal_overlay_draws(h: &Harness) -> Result<()> {
         xy.len() == 2 && xy.iter().all(|c| (0.0..=50.0).contains(c)),
         "optimal capture point on the page: {v}"
     );
-    h.js("document.getElementById('pl-field').scrollIntoView({block: 'start'}); return 0;")
-        .await?;
+    h.scroll_to("#pl-field", "start").await?;
     h.screenshot("play-optimal-overlay").await?;
     h.assert_no_console_errors().await
 }

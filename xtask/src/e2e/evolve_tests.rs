@@ -318,8 +318,7 @@ async fn evolve_small_run(h: &Harness) -> Result<()> {
         RUN,
     )
     .await?;
-    h.js("document.getElementById('ev-front').scrollIntoView({block: 'center'});")
-        .await?;
+    h.scroll_to("#ev-front", "center").await?;
     h.screenshot("evolve-running").await?;
     wait_done(h).await?;
     let secs = t.elapsed().as_secs_f64();
@@ -499,8 +498,7 @@ async fn evolve_reload_resumes(h: &Harness) -> Result<()> {
         offer.contains("generation") && offer.contains("seed 11"),
         "the resume offer says {offer:?}"
     );
-    h.js("document.getElementById('ev-resume-offer').scrollIntoView({block: 'center'});")
-        .await?;
+    h.scroll_to("#ev-resume-offer", "center").await?;
     h.screenshot("evolve-resume-offer").await?;
     h.click("#ev-resume-saved").await?;
     h.wait_for(
@@ -533,8 +531,7 @@ async fn evolve_export_import(h: &Harness) -> Result<()> {
         msg.contains("Import failed") && msg.contains("front file"),
         "the import error says {msg:?}"
     );
-    h.js("document.getElementById('ev-error').scrollIntoView({block: 'center'});")
-        .await?;
+    h.scroll_to("#ev-error", "center").await?;
     h.screenshot("evolve-import-error").await?;
     // Another run replaces the front on screen; importing the first brings it back.
     start_run(h, Run { seed: 4, ..SMALL }).await?;
@@ -593,8 +590,7 @@ async fn evolve_click_watches(h: &Harness) -> Result<()> {
         LOAD,
     )
     .await?;
-    h.js("document.getElementById('ev-front').scrollIntoView({block: 'center'});")
-        .await?;
+    h.scroll_to("#ev-front", "center").await?;
     h.wait_for(
         "JSON.parse(document.getElementById('ev-front').dataset.points || '[]').length > 0",
         LOAD,
@@ -730,8 +726,7 @@ async fn train_short_run(h: &Harness) -> Result<()> {
         LOAD,
     )
     .await?;
-    h.js("document.getElementById('tr-heat').scrollIntoView({block: 'center'});")
-        .await?;
+    h.scroll_to("#tr-heat", "center").await?;
     h.screenshot("train-done").await?;
     let json = h
         .js("return document.getElementById('tr-json').value;")
@@ -835,8 +830,7 @@ async fn evolve_error_is_visible(h: &Harness) -> Result<()> {
         LOAD,
     )
     .await?;
-    h.js("document.getElementById('ev-start').scrollIntoView({block: 'center'});")
-        .await?;
+    h.scroll_to("#ev-start", "center").await?;
     h.click("#ev-start").await?;
     h.wait_for_allowing_errors("!document.getElementById('ev-error').hidden", LOAD)
         .await?;
@@ -895,8 +889,7 @@ async fn train_import_rule_base(h: &Harness) -> Result<()> {
     );
     ensure!(events == 0, "a refused file was offered to Play and Evolve");
     println!("    truncated file: {error}");
-    h.js("document.getElementById('tr-import-error').scrollIntoView({block: 'center'});")
-        .await?;
+    h.scroll_to("#tr-import-error", "center").await?;
     h.screenshot("train-import-refused").await?;
     h.js("document.getElementById('tr-json').value = window.__llpText;")
         .await?;

@@ -10,21 +10,13 @@ use anyhow::{ensure, Context, Result};
 use fantoccini::key::Key;
 use serde_json::Value;
 
-use super::tests::hold;
-use super::{Harness, Test, TestFuture};
-
-const LOAD: Duration = Duration::from_secs(30);
-const PANEL: &str = "document.querySelector('#play-panel').dataset";
+use super::{Harness, Test, TestFuture, LOAD, PANEL};
 
 /// Open chapter `n` from its link in a fresh load and wait for its first frame.
 async fn chapter(h: &Harness, n: u8) -> Result<()> {
-    h.goto("about:blank").await?;
-    h.goto(&h.url(&format!("#v=1&learn={n}"))).await?;
-    h.wait_for(
-        &format!("{PANEL}.ready === 'true' && {PANEL}.learn === '{n}'"),
-        LOAD,
-    )
-    .await?;
+    h.open(&format!("#v=1&learn={n}")).await?;
+    h.wait_for(&format!("{PANEL}.learn === '{n}'"), LOAD)
+        .await?;
     let title = h.text("#learn-title").await?;
     ensure!(
         title.starts_with(&format!("{n}. ")),
@@ -71,7 +63,7 @@ async fn learn_chapters(h: &Harness) -> Result<()> {
     chapter(h, 1).await?;
     h.js("document.querySelector('#pl-tier').value = '16'; document.querySelector('#pl-field').focus();")
         .await?;
-    hold(h, char::from(Key::Right), 100).await?;
+    h.hold(char::from(Key::Right), 100).await?;
     let v = verdict(h, Duration::from_secs(60)).await?;
     let outcome = h.js(&format!("return {PANEL}.outcome;")).await?;
     ensure!(
@@ -164,7 +156,7 @@ async fn learn_chapters(h: &Harness) -> Result<()> {
     chapter(h, 4).await?;
     h.js("document.querySelector('#pl-tier').value = '16'; document.querySelector('#pl-field').focus();")
         .await?;
-    hold(h, '2', 50).await?;
+    h.hold('2', 50).await?;
     let v = verdict(h, Duration::from_secs(60)).await?;
     ensure!(
         v == "failure",
@@ -355,10 +347,7 @@ async fn learn_best_corrupted(h: &Harness) -> Result<()> {
         .await?;
     h.js("localStorage.setItem('feint-best', '{\"format\": \"feint-best\", \"version\": 1, \"cases\": {\"equal-G1\": {\"m\": -3}}');")
         .await?;
-    h.goto("about:blank").await?;
-    h.goto(&h.url("#v=1&learn=1")).await?;
-    h.wait_for(&format!("{PANEL}.ready === 'true'"), LOAD)
-        .await?;
+    h.open("#v=1&learn=1").await?;
     h.wait_for("!document.querySelector('#pl-notice').hidden", LOAD)
         .await?;
     let notice = h.text("#pl-notice").await?;
@@ -368,7 +357,7 @@ async fn learn_best_corrupted(h: &Harness) -> Result<()> {
     );
     h.js("document.querySelector('#pl-tier').value = '16'; document.querySelector('#pl-field').focus();")
         .await?;
-    hold(h, char::from(Key::Left), 100).await?;
+    h.hold(char::from(Key::Left), 100).await?;
     h.wait_for(&format!("!!{PANEL}.endCard"), Duration::from_secs(60))
         .await?;
     h.screenshot("learn-best-corrupted").await?;
@@ -385,24 +374,28 @@ async fn learn_best_corrupted(h: &Harness) -> Result<()> {
     h.assert_no_console_errors().await
 }
 
+/// Open chapter `n` (the sandbox for 0) from its link, settled: chapter 6's games
+/// played. Returns the link.
+async fn open_view(h: &Harness, n: u8) -> Result<String> {
+    let link = if n == 0 {
+        "#v=1".to_string()
+    } else {
+        format!("#v=1&learn={n}")
+    };
+    h.open(&link).await?;
+    if n == 6 {
+        h.wait_for("[...document.querySelectorAll('.learn-defenders li')].every((c) => !!c.dataset.outcome)", LOAD).await?;
+    }
+    Ok(link)
+}
+
 /// Every chapter and the sandbox at 1440, 1024 and 390 px: screenshots, no sideways
 /// scrolling.
 async fn learn_screenshots(h: &Harness) -> Result<()> {
     for (w, hh) in [(1440u32, 900u32), (1024, 768), (390, 844)] {
         h.set_viewport(w, hh).await?;
         for n in 0..=6u8 {
-            let link = if n == 0 {
-                "#v=1".to_string()
-            } else {
-                format!("#v=1&learn={n}")
-            };
-            h.goto("about:blank").await?;
-            h.goto(&h.url(&link)).await?;
-            h.wait_for(&format!("{PANEL}.ready === 'true'"), LOAD)
-                .await?;
-            if n == 6 {
-                h.wait_for("[...document.querySelectorAll('.learn-defenders li')].every((c) => !!c.dataset.outcome)", LOAD).await?;
-            }
+            open_view(h, n).await?;
             let v = h
                 .js("return [document.documentElement.scrollWidth, window.innerWidth];")
                 .await?;
@@ -428,18 +421,7 @@ async fn learn_axe(h: &Harness) -> Result<()> {
     for (w, hh) in [(1440u32, 900u32), (390, 844)] {
         h.set_viewport(w, hh).await?;
         for n in 0..=6u8 {
-            let link = if n == 0 {
-                "#v=1".to_string()
-            } else {
-                format!("#v=1&learn={n}")
-            };
-            h.goto("about:blank").await?;
-            h.goto(&h.url(&link)).await?;
-            h.wait_for(&format!("{PANEL}.ready === 'true'"), LOAD)
-                .await?;
-            if n == 6 {
-                h.wait_for("[...document.querySelectorAll('.learn-defenders li')].every((c) => !!c.dataset.outcome)", LOAD).await?;
-            }
+            let link = open_view(h, n).await?;
             let (v, passed, minor) = h.axe().await?;
             println!(
                 "    axe, {link} at {w} px: {} serious or critical, {minor} lesser, {passed} rules passed",

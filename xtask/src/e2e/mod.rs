@@ -3,8 +3,11 @@
 //! The harness ([`run`]) writes the dist folder, serves it under a subpath from a local
 //! server on a free port, starts chromedriver on a free port, and gives each test a fresh
 //! browser session ([`Harness`]) with helpers: [`Harness::goto`], [`Harness::wait_for`],
-//! [`Harness::js`], [`Harness::click`], [`Harness::keys`], [`Harness::set_viewport`],
-//! [`Harness::screenshot`], [`Harness::console_errors`]. A test is one
+//! [`Harness::js`], [`Harness::click`], [`Harness::keys`], [`Harness::hold`],
+//! [`Harness::set_viewport`], [`Harness::screenshot`], [`Harness::console_errors`]; for
+//! the playground, [`Harness::open`] (a view from its link, in a fresh load),
+//! [`Harness::open_panel`], [`Harness::choose`] and [`Harness::same_as_native_play`] (the
+//! game on screen against `feint play --json`, bit for bit). A test is one
 //! `async fn(&Harness) -> Result<()>` in [`tests`], listed in its `tests!` table.
 //!
 //! Cleanup is not optional: an orphaned Chromium hangs whoever started it. Every session
@@ -41,7 +44,8 @@ use std::pin::Pin;
 use std::process::{Child, Command, Stdio};
 use std::time::{Duration, Instant};
 
-use anyhow::{anyhow, bail, Context, Result};
+use anyhow::{anyhow, bail, ensure, Context, Result};
+use fantoccini::actions::{InputSource, KeyAction, KeyActions};
 use fantoccini::wd::WebDriverCompatibleCommand;
 use fantoccini::{Client, ClientBuilder};
 use serde_json::{json, Value};
@@ -70,6 +74,16 @@ pub const SUBPATH: &str = "/feint/";
 pub const BROKEN_SUBPATH: &str = "/broken/";
 /// The same site without `www/policies/`, to test the fallback to the baseline policies.
 pub const NO_POLICIES_SUBPATH: &str = "/no-policies/";
+
+/// How long a page load, a new game or a watched game may take.
+pub const LOAD: Duration = Duration::from_secs(30);
+/// The playground's dataset, the page's side of the contract (commented at the top of
+/// `www/play/play.js`).
+pub const PANEL: &str = "document.querySelector('#play-panel').dataset";
+/// The game on screen (`window.__feintTrajectory()`) as f64 bit patterns (hex).
+pub const PAGE_BITS: &str = "window.__feintTrajectory()";
+/// The Bayesian defender's posteriors (`window.__feintPosterior()`) as bit patterns.
+pub const PAGE_POSTERIOR_BITS: &str = "window.__feintPosterior()";
 
 /// The tests that run axe-core ([`Harness::axe`]) start with this.
 pub const AXE_TESTS: &str = "learn_axe";
@@ -246,6 +260,163 @@ impl Harness {
         Ok(())
     }
 
+    /// Hold one key for `ms` (real key events, to the focused element).
+    pub async fn hold(&self, key: char, ms: u64) -> Result<()> {
+        let actions = KeyActions::new("keyboard".into())
+            .then(KeyAction::Down { value: key })
+            .then(KeyAction::Pause {
+                duration: Duration::from_millis(ms),
+            })
+            .then(KeyAction::Up { value: key });
+        self.client
+            .perform_actions(actions)
+            .await
+            .context("performing key actions")?;
+        Ok(())
+    }
+
+    /// Open the page at `rest` (e.g. `"#v=1&learn=2"`) in a fresh load, even when only
+    /// the hash differs from the page on screen, and wait until the playground is ready.
+    pub async fn open(&self, rest: &str) -> Result<()> {
+        self.goto("about:blank").await?;
+        self.goto(&self.url(rest)).await?;
+        self.wait_for(&format!("{PANEL}.ready === 'true'"), LOAD)
+            .await
+    }
+
+    /// The sandbox's default view (a link without `learn=`), scrolled to the playground.
+    pub async fn open_panel(&self) -> Result<()> {
+        self.open("#v=1").await?;
+        self.scroll_to("#play-panel", "start").await
+    }
+
+    /// Scroll the first element matching `css` into view (`block`: start, center, end).
+    pub async fn scroll_to(&self, css: &str, block: &str) -> Result<()> {
+        self.js(&format!(
+            "const e = document.querySelector({}); if (!e) throw new Error('no element matches ' + {0}); e.scrollIntoView({{ block: {} }});",
+            json!(css),
+            json!(block)
+        ))
+        .await?;
+        Ok(())
+    }
+
+    /// The text of the first element matching `css` if it is shown, `""` if it is hidden
+    /// (e.g. `#pl-notice`).
+    pub async fn shown_text(&self, css: &str) -> Result<String> {
+        let v = self
+            .js(&format!(
+                "const e = document.querySelector({}); return e && !e.hidden ? e.textContent : '';",
+                json!(css)
+            ))
+            .await?;
+        Ok(v.as_str().unwrap_or_default().to_string())
+    }
+
+    /// The page does not scroll sideways, and the field is at least `min_field` CSS
+    /// pixels wide and no wider than the viewport; says the width it failed at.
+    pub async fn ensure_fits(&self, min_field: f64) -> Result<()> {
+        let v = self
+            .js("return [document.documentElement.scrollWidth, window.innerWidth, document.querySelector('#pl-field').getBoundingClientRect().width];")
+            .await?;
+        let (scroll, inner, field) = (
+            v[0].as_f64().unwrap_or(f64::MAX),
+            v[1].as_f64().unwrap_or(0.0),
+            v[2].as_f64().unwrap_or(0.0),
+        );
+        ensure!(
+            scroll <= inner,
+            "horizontal scrolling at {inner} px: scrollWidth {scroll} > innerWidth {inner}"
+        );
+        ensure!(
+            field >= min_field && field <= inner,
+            "the field is {field} px wide in a {inner} px viewport"
+        );
+        Ok(())
+    }
+
+    /// "Copy link" gives the link of the view on screen, whose hash is `hash`.
+    pub async fn ensure_copy_link(&self, hash: &str) -> Result<()> {
+        self.click("#pl-copy-link").await?;
+        let shared = self.js(&format!("return {PANEL}.shared;")).await?;
+        ensure!(
+            shared.as_str().is_some_and(|s| s.ends_with(hash)),
+            "Copy link gave {shared}, the view's hash is {hash}"
+        );
+        Ok(())
+    }
+
+    /// Set the playground's selectors (id suffix -> value, as a visitor choosing them
+    /// would: a change event each) and wait for the new game.
+    pub async fn choose(&self, pairs: &[(&str, &str)]) -> Result<()> {
+        let games = self.js(&format!("return Number({PANEL}.games);")).await?;
+        let games = games.as_u64().unwrap_or(0);
+        let mut script = String::new();
+        for (id, value) in pairs {
+            script.push_str(&format!(
+                "{{ const s = document.querySelector('#pl-{id}'); s.value = {v}; if (s.value !== {v}) throw new Error('no option ' + {v} + ' in #pl-{id}'); s.dispatchEvent(new Event('change')); }}\n",
+                v = json!(value)
+            ));
+        }
+        self.js(&script).await?;
+        self.wait_for(&format!("Number({PANEL}.games) > {games}"), LOAD)
+            .await
+    }
+
+    /// The numbers of the page's array expression `array` (e.g. [`PAGE_BITS`]) as f64
+    /// bit patterns (hex), to compare with [`bits_of`] of the native output.
+    pub async fn page_bits(&self, array: &str) -> Result<Vec<String>> {
+        let v = self
+            .js(&format!(
+                "const a = {array}; const dv = new DataView(new ArrayBuffer(8));
+                 return a.map((x) => {{ dv.setFloat64(0, x); return dv.getBigUint64(0).toString(16); }});"
+            ))
+            .await?;
+        serde_json::from_value(v).with_context(|| format!("{array} is not an array of numbers"))
+    }
+
+    /// The game on screen equals `feint play ARGS --json` bit for bit: every value of
+    /// its trajectory and, where the native game keeps one, of its posterior (where it
+    /// keeps none, neither may the page). Returns the native output for further checks.
+    pub async fn same_as_native_play(&self, args: &[&str]) -> Result<Value> {
+        let mut argv = vec!["play"];
+        argv.extend_from_slice(args);
+        let native = native_json(&argv)?;
+        let page = self.page_bits(PAGE_BITS).await?;
+        ensure_same(
+            "trajectory",
+            &argv,
+            &page,
+            &bits_of(&native, "trajectory")?,
+            9,
+        )?;
+        let posterior = self.page_bits(PAGE_POSTERIOR_BITS).await?;
+        if native["posterior"].is_null() {
+            ensure!(
+                posterior.is_empty(),
+                "{argv:?}: the page has a posterior, feint play has none"
+            );
+        } else {
+            ensure_same(
+                "posterior",
+                &argv,
+                &posterior,
+                &bits_of(&native, "posterior")?,
+                3,
+            )?;
+        }
+        println!(
+            "    {argv:?}: {} rows{} equal bit for bit",
+            page.len() / 9,
+            if native["posterior"].is_null() {
+                ""
+            } else {
+                " and posteriors"
+            }
+        );
+        Ok(native)
+    }
+
     /// axe-core on the page as it is: its serious and critical violations, one line each
     /// (rule, help, up to three elements), and how many rules passed and how many found a
     /// lesser problem (so that a run that checked nothing shows).
@@ -352,6 +523,89 @@ impl Harness {
         }
         Ok(())
     }
+}
+
+fn workspace_root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .parent()
+        .map(PathBuf::from)
+        .unwrap_or_default()
+}
+
+/// `feint ARGS --json` natively (building the binary if needed), parsed.
+pub fn native_json(args: &[&str]) -> Result<Value> {
+    let root = workspace_root();
+    let bin = crate::wasm::target_dir(&root).join("release/feint");
+    if !bin.is_file() {
+        let ok = Command::new(env!("CARGO"))
+            .current_dir(&root)
+            .args(["build", "--release", "--bin", "feint"])
+            .status()
+            .context("building the native feint")?
+            .success();
+        ensure!(ok, "cargo build --release --bin feint failed");
+    }
+    let out = Command::new(&bin)
+        .current_dir(&root)
+        .args(args)
+        .arg("--json")
+        .output()
+        .with_context(|| format!("running {}", bin.display()))?;
+    ensure!(
+        out.status.success(),
+        "feint {args:?} failed: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_slice(&out.stdout).with_context(|| format!("feint {args:?} --json output"))
+}
+
+/// Every number of the JSON array of arrays `v[key]` (`trajectory`, `posterior`) as f64
+/// bit patterns (hex).
+pub fn bits_of(v: &Value, key: &str) -> Result<Vec<String>> {
+    let rows = v[key]
+        .as_array()
+        .ok_or_else(|| anyhow!("no {key} in the native output"))?;
+    let mut bits = Vec::new();
+    for r in rows {
+        for x in r.as_array().into_iter().flatten() {
+            let x = x
+                .as_f64()
+                .ok_or_else(|| anyhow!("non-number {x} in {key}"))?;
+            bits.push(format!("{:x}", x.to_bits()));
+        }
+    }
+    Ok(bits)
+}
+
+/// `what` of the page equals `what` of the native `argv`, `per_row` values a row, or the
+/// error names the first value that differs.
+pub fn ensure_same<A: std::fmt::Debug + ?Sized>(
+    what: &str,
+    argv: &A,
+    page: &[String],
+    native: &[String],
+    per_row: usize,
+) -> Result<()> {
+    ensure!(
+        !native.is_empty() && native.len().is_multiple_of(per_row),
+        "native {what} of {argv:?} has {} values",
+        native.len()
+    );
+    if page != native {
+        let first = page
+            .iter()
+            .zip(native)
+            .position(|(a, b)| a != b)
+            .unwrap_or(page.len().min(native.len()));
+        bail!(
+            "{argv:?}: the page's {what} ({} values) differs from the native one ({} values) first at value {first} (row {}, column {})",
+            page.len(),
+            native.len(),
+            first / per_row,
+            first % per_row
+        );
+    }
+    Ok(())
 }
 
 fn short(s: &str) -> String {

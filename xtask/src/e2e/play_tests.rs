@@ -4,45 +4,14 @@
 //! `steps`, `games`, `outcome`, `goalChanges`, `firstFrameMs`, `frameMs`, `drawMs`) and
 //! `window.__feintTrajectory()`.
 
-use std::path::PathBuf;
-use std::process::Command;
 use std::time::Duration;
 
-use anyhow::{anyhow, bail, ensure, Context, Result};
-use fantoccini::actions::{InputSource, KeyAction, KeyActions, PointerAction, TouchActions};
+use anyhow::{ensure, Context, Result};
+use fantoccini::actions::{InputSource, PointerAction, TouchActions};
 use fantoccini::key::Key;
 use serde_json::{json, Value};
 
-use super::{Harness, Test, TestFuture};
-
-pub(super) const LOAD: Duration = Duration::from_secs(30);
-pub(super) const PANEL: &str = "document.querySelector('#play-panel').dataset";
-
-/// The sandbox's default view (a link without `learn=`).
-pub(super) async fn open_panel(h: &Harness) -> Result<()> {
-    h.goto(&h.url("#v=1")).await?;
-    h.wait_for(&format!("{PANEL}.ready === 'true'"), LOAD)
-        .await?;
-    h.js("document.querySelector('#play-panel').scrollIntoView({block: 'start'});")
-        .await?;
-    Ok(())
-}
-
-/// Set the panel's selectors (id suffix -> value) and wait for the new game.
-pub(super) async fn choose(h: &Harness, pairs: &[(&str, &str)]) -> Result<()> {
-    let games = h.js(&format!("return Number({PANEL}.games);")).await?;
-    let games = games.as_u64().unwrap_or(0);
-    let mut script = String::new();
-    for (id, value) in pairs {
-        script.push_str(&format!(
-            "{{ const s = document.querySelector('#pl-{id}'); s.value = {v}; if (s.value !== {v}) throw new Error('no option ' + {v} + ' in #pl-{id}'); s.dispatchEvent(new Event('change')); }}\n",
-            v = json!(value)
-        ));
-    }
-    h.js(&script).await?;
-    h.wait_for(&format!("Number({PANEL}.games) > {games}"), LOAD)
-        .await
-}
+use super::{native_json, Harness, Test, TestFuture, LOAD, PANEL};
 
 async fn print_timing(h: &Harness) -> Result<()> {
     let t = h
@@ -65,17 +34,14 @@ async fn print_timing(h: &Harness) -> Result<()> {
 /// invasion, read from the page; scrubbing the timeline moves the replay.
 async fn watch_deceptive_invades(h: &Harness) -> Result<()> {
     h.set_viewport(1280, 900).await?;
-    open_panel(h).await?;
-    choose(
-        h,
-        &[
-            ("mode", "watch"),
-            ("speeds", "superior-invader"),
-            ("goal", "2"),
-            ("input", "1"),
-            ("tier", "8"),
-        ],
-    )
+    h.open_panel().await?;
+    h.choose(&[
+        ("mode", "watch"),
+        ("speeds", "superior-invader"),
+        ("goal", "2"),
+        ("input", "1"),
+        ("tier", "8"),
+    ])
     .await?;
     h.wait_for(&format!("Number({PANEL}.step) > 80"), LOAD)
         .await?;
@@ -126,17 +92,14 @@ async fn watch_deceptive_invades(h: &Harness) -> Result<()> {
 /// horizontal scrolling.
 async fn watch_non_deceptive_captured_narrow(h: &Harness) -> Result<()> {
     h.set_viewport(390, 844).await?;
-    open_panel(h).await?;
-    choose(
-        h,
-        &[
-            ("mode", "watch"),
-            ("speeds", "equal"),
-            ("goal", "1"),
-            ("input", "0"),
-            ("tier", "16"),
-        ],
-    )
+    h.open_panel().await?;
+    h.choose(&[
+        ("mode", "watch"),
+        ("speeds", "equal"),
+        ("goal", "1"),
+        ("input", "0"),
+        ("tier", "16"),
+    ])
     .await?;
     h.wait_for(&format!("{PANEL}.outcome === 'capture'"), LOAD)
         .await?;
@@ -145,88 +108,16 @@ async fn watch_non_deceptive_captured_narrow(h: &Harness) -> Result<()> {
         text.starts_with("Capture"),
         "#pl-outcome does not say capture: {text:?}"
     );
-    let v = h
-        .js("return [document.documentElement.scrollWidth, window.innerWidth, document.querySelector('#pl-field').getBoundingClientRect().width];")
-        .await?;
-    let (scroll, inner, field) = (
-        v[0].as_f64().unwrap_or(f64::MAX),
-        v[1].as_f64().unwrap_or(0.0),
-        v[2].as_f64().unwrap_or(0.0),
-    );
-    ensure!(
-        scroll <= inner,
-        "horizontal scrolling at 390 px: {scroll} > {inner}"
-    );
-    ensure!(
-        field >= 280.0 && field <= inner,
-        "the field is {field} px wide"
-    );
-    h.js("document.querySelector('#pl-field').scrollIntoView({block: 'start'});")
-        .await?;
+    h.ensure_fits(280.0).await?;
+    h.scroll_to("#pl-field", "start").await?;
     h.screenshot("play-watch-captured-390x844").await?;
     h.assert_no_console_errors().await
 }
 
-fn workspace_root() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .parent()
-        .map(PathBuf::from)
-        .unwrap_or_default()
-}
-
-/// The native trajectory of `feint play --json` as f64 bit patterns (hex).
-/// `feint <args> --json` natively (building the binary if needed), parsed.
-pub(super) fn native_json(args: &[&str]) -> Result<Value> {
-    let root = workspace_root();
-    let bin = crate::wasm::target_dir(&root).join("release/feint");
-    if !bin.is_file() {
-        let ok = Command::new(env!("CARGO"))
-            .current_dir(&root)
-            .args(["build", "--release", "--bin", "feint"])
-            .status()
-            .context("building the native feint")?
-            .success();
-        ensure!(ok, "cargo build --release --bin feint failed");
-    }
-    let out = Command::new(&bin)
-        .current_dir(&root)
-        .args(args)
-        .arg("--json")
-        .output()
-        .with_context(|| format!("running {}", bin.display()))?;
-    ensure!(
-        out.status.success(),
-        "feint {args:?} failed: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    serde_json::from_slice(&out.stdout).with_context(|| format!("feint {args:?} --json output"))
-}
-
-fn native_bits(args: &[&str]) -> Result<Vec<String>> {
-    let mut full = vec!["play"];
-    full.extend_from_slice(args);
-    let v = native_json(&full)?;
-    let rows = v["trajectory"]
-        .as_array()
-        .ok_or_else(|| anyhow!("no trajectory in feint play --json"))?;
-    let mut bits = Vec::new();
-    for r in rows {
-        for x in r.as_array().into_iter().flatten() {
-            let x = x.as_f64().ok_or_else(|| anyhow!("non-number {x}"))?;
-            bits.push(format!("{:x}", x.to_bits()));
-        }
-    }
-    Ok(bits)
-}
-
-pub(super) const PAGE_BITS: &str =
-    "const a = window.__feintTrajectory(); const dv = new DataView(new ArrayBuffer(8));
-  return a.map((x) => { dv.setFloat64(0, x); return dv.getBigUint64(0).toString(16); });";
-
 /// The browser's watched trajectory equals `feint play --json` bit for bit (every value of
 /// every row) for a sample of cases: Table 3 members, other members, non-deceptive.
 async fn watch_matches_native_play(h: &Harness) -> Result<()> {
-    open_panel(h).await?;
+    h.open_panel().await?;
     // (speeds, goal, input (0 = non-deceptive), member or None for the Table 3 selection)
     let cases: [(&str, u8, u8, Option<usize>); 6] = [
         ("superior-invader", 2, 1, None),
@@ -238,16 +129,13 @@ async fn watch_matches_native_play(h: &Harness) -> Result<()> {
     ];
     for (speeds, goal, input, member) in cases {
         let (g, i) = (goal.to_string(), input.to_string());
-        choose(
-            h,
-            &[
-                ("mode", "watch"),
-                ("tier", "end"),
-                ("speeds", speeds),
-                ("goal", &g),
-                ("input", &i),
-            ],
-        )
+        h.choose(&[
+            ("mode", "watch"),
+            ("tier", "end"),
+            ("speeds", speeds),
+            ("goal", &g),
+            ("input", &i),
+        ])
         .await?;
         let mut args = vec![
             "--speeds".to_string(),
@@ -261,65 +149,27 @@ async fn watch_matches_native_play(h: &Harness) -> Result<()> {
             args.extend(["--input".into(), i.clone()]);
         }
         if let Some(k) = member {
-            choose(h, &[("member", &k.to_string())]).await?;
+            h.choose(&[("member", &k.to_string())]).await?;
             args.extend(["--member".into(), k.to_string()]);
         }
         h.wait_for(&format!("!!{PANEL}.outcome"), LOAD).await?;
-        let page: Vec<String> = serde_json::from_value(h.js(PAGE_BITS).await?)?;
         let argv: Vec<&str> = args.iter().map(String::as_str).collect();
-        let native = native_bits(&argv)?;
-        ensure!(
-            !native.is_empty() && native.len() % 9 == 0,
-            "native trajectory of {argv:?} has {} values",
-            native.len()
-        );
-        if page != native {
-            let first = page
-                .iter()
-                .zip(&native)
-                .position(|(a, b)| a != b)
-                .unwrap_or(page.len().min(native.len()));
-            bail!(
-                "{argv:?}: the page's trajectory ({} values) differs from feint play --json ({} values) first at value {first} (row {}, column {})",
-                page.len(),
-                native.len(),
-                first / 9,
-                first % 9
-            );
-        }
-        println!("    {argv:?}: {} rows equal bit for bit", native.len() / 9);
+        h.same_as_native_play(&argv).await?;
     }
     h.assert_no_console_errors().await
-}
-
-async fn hold(h: &Harness, key: char, ms: u64) -> Result<()> {
-    let actions = KeyActions::new("keyboard".into())
-        .then(KeyAction::Down { value: key })
-        .then(KeyAction::Pause {
-            duration: Duration::from_millis(ms),
-        })
-        .then(KeyAction::Up { value: key });
-    h.client
-        .perform_actions(actions)
-        .await
-        .context("performing key actions")?;
-    Ok(())
 }
 
 /// Play mode, steering with real key events (held arrow keys) until the game ends; the
 /// result is placed on the front chart.
 async fn play_steer_with_keys(h: &Harness) -> Result<()> {
     h.set_viewport(1280, 900).await?;
-    open_panel(h).await?;
-    choose(
-        h,
-        &[
-            ("mode", "steer"),
-            ("speeds", "equal"),
-            ("goal", "3"),
-            ("tier", "8"),
-        ],
-    )
+    h.open_panel().await?;
+    h.choose(&[
+        ("mode", "steer"),
+        ("speeds", "equal"),
+        ("goal", "3"),
+        ("tier", "8"),
+    ])
     .await?;
     h.js("document.querySelector('#pl-field').focus();").await?;
     let mut rounds = 0;
@@ -335,7 +185,7 @@ async fn play_steer_with_keys(h: &Harness) -> Result<()> {
         } else {
             Key::Right
         };
-        hold(h, char::from(key), 400).await?;
+        h.hold(char::from(key), 400).await?;
         rounds += 1;
         if rounds == 2 {
             h.screenshot("play-steer-mid").await?;
@@ -352,8 +202,7 @@ async fn play_steer_with_keys(h: &Harness) -> Result<()> {
         .await?;
     ensure!(fig == true, "the front chart is not shown at the end");
     println!("    steered game: {outcome} after {rounds} key holds: {text}");
-    h.js("document.querySelector('#pl-front-fig').scrollIntoView({block: 'center'});")
-        .await?;
+    h.scroll_to("#pl-front-fig", "center").await?;
     h.screenshot("play-steer-end").await?;
     h.assert_no_console_errors().await
 }
@@ -361,20 +210,17 @@ async fn play_steer_with_keys(h: &Harness) -> Result<()> {
 /// Be the HLP: goal keys change the pretended goal (m counts them) until the game ends.
 async fn play_hlp_with_goal_keys(h: &Harness) -> Result<()> {
     h.set_viewport(1280, 900).await?;
-    open_panel(h).await?;
-    choose(
-        h,
-        &[
-            ("mode", "hlp"),
-            ("speeds", "superior-invader"),
-            ("goal", "2"),
-            ("tier", "4"),
-        ],
-    )
+    h.open_panel().await?;
+    h.choose(&[
+        ("mode", "hlp"),
+        ("speeds", "superior-invader"),
+        ("goal", "2"),
+        ("tier", "4"),
+    ])
     .await?;
     h.js("document.querySelector('#pl-field').focus();").await?;
     for k in ['3', '1', '2'] {
-        hold(h, k, 50).await?;
+        h.hold(k, 50).await?;
         h.wait_for(
             &format!(
                 "(() => {{ const d = {PANEL}; return !!d.outcome || Number(d.step) > 0; }})()"
@@ -434,28 +280,15 @@ async fn url_state_round_trip(h: &Harness) -> Result<()> {
     let hash = a["hash"].as_str().unwrap_or_default().to_string();
     ensure!(hash.starts_with("#v=1&"), "the page's hash is {hash:?}");
     // Open the page's own link in a fresh load: the same view.
-    h.goto("about:blank").await?;
-    h.goto(&h.url(&hash)).await?;
-    h.wait_for(&format!("{PANEL}.ready === 'true' && !!{PANEL}.hash"), LOAD)
-        .await?;
+    h.open(&hash).await?;
+    h.wait_for(&format!("!!{PANEL}.hash"), LOAD).await?;
     let b = h.js(VIEW).await?;
     ensure!(a == b, "the round trip changed the view: {a} then {b}");
-    h.click("#pl-copy-link").await?;
-    let shared = h.js(&format!("return {PANEL}.shared;")).await?;
-    ensure!(
-        shared.as_str().is_some_and(|s| s.ends_with(&hash)),
-        "Copy link gave {shared}, the view's hash is {hash}"
-    );
+    h.ensure_copy_link(&hash).await?;
     // Bad values: a visible notice, defaults, no error.
-    h.goto("about:blank").await?;
-    h.goto(&h.url("#v=1&speeds=warp&goal=9&member=99999&bogus=%3Cb%3E"))
+    h.open("#v=1&speeds=warp&goal=9&member=99999&bogus=%3Cb%3E")
         .await?;
-    h.wait_for(&format!("{PANEL}.ready === 'true'"), LOAD)
-        .await?;
-    let notice = h
-        .js("const n = document.querySelector('#pl-notice'); return n.hidden ? '' : n.textContent;")
-        .await?;
-    let notice = notice.as_str().unwrap_or_default();
+    let notice = h.shown_text("#pl-notice").await?;
     ensure!(
         notice.contains("speeds") && notice.contains("goal") && notice.contains("unknown setting"),
         "no visible notice for the bad link: {notice:?}"
@@ -465,8 +298,7 @@ async fn url_state_round_trip(h: &Harness) -> Result<()> {
         c["speeds"] == "superior-invader" && c["goal"] == "2",
         "bad values did not fall back to the defaults: {c}"
     );
-    h.js("document.querySelector('#play-panel').scrollIntoView({block: 'start'});")
-        .await?;
+    h.scroll_to("#play-panel", "start").await?;
     h.screenshot("play-url-bad-link").await?;
     h.assert_no_console_errors().await
 }
@@ -475,7 +307,7 @@ async fn url_state_round_trip(h: &Harness) -> Result<()> {
 /// "Copy embed code" gives a lazy, sandboxed iframe.
 async fn embed_with_hidden_controls(h: &Harness) -> Result<()> {
     h.set_viewport(760, 900).await?;
-    open_panel(h).await?;
+    h.open_panel().await?;
     h.click("#pl-copy-embed").await?;
     let code = h.js(&format!("return {PANEL}.shared;")).await?;
     let code = code.as_str().unwrap_or_default().to_string();
@@ -486,10 +318,7 @@ async fn embed_with_hidden_controls(h: &Harness) -> Result<()> {
             && code.contains("hide=page"),
         "embed code: {code}"
     );
-    h.goto("about:blank").await?;
-    h.goto(&h.url("#v=1&mode=watch&speeds=equal&goal=1&input=1&tier=8&hide=controls,page"))
-        .await?;
-    h.wait_for(&format!("{PANEL}.ready === 'true'"), LOAD)
+    h.open("#v=1&mode=watch&speeds=equal&goal=1&input=1&tier=8&hide=controls,page")
         .await?;
     let v = h
         .js("const shown = (s) => { const e = document.querySelector(s); return !!e && e.getClientRects().length > 0; };
@@ -518,17 +347,14 @@ async fn embed_with_hidden_controls(h: &Harness) -> Result<()> {
 /// the replay moves, and the panel still fits a phone.
 async fn rules_overlay_explains_controllers(h: &Harness) -> Result<()> {
     h.set_viewport(1280, 900).await?;
-    open_panel(h).await?;
-    choose(
-        h,
-        &[
-            ("mode", "watch"),
-            ("speeds", "superior-invader"),
-            ("goal", "1"),
-            ("input", "1"),
-            ("tier", "4"),
-        ],
-    )
+    h.open_panel().await?;
+    h.choose(&[
+        ("mode", "watch"),
+        ("speeds", "superior-invader"),
+        ("goal", "1"),
+        ("input", "1"),
+        ("tier", "4"),
+    ])
     .await?;
     h.click("#pl-rules").await?;
     h.wait_for(&format!("{PANEL}.rules === '16,16,16'"), LOAD)
@@ -546,8 +372,7 @@ async fn rules_overlay_explains_controllers(h: &Harness) -> Result<()> {
     h.wait_for(&format!("Number({PANEL}.step) > 60"), LOAD)
         .await?;
     h.click("#pl-play").await?; // pause so the screenshot shows one instant
-    h.js("document.querySelector('#pl-rules-fig').scrollIntoView({block: 'center'});")
-        .await?;
+    h.scroll_to("#pl-rules-fig", "center").await?;
     h.screenshot("play-rules-overlay").await?;
     // What the overlay drew is the core's explanation of that instant, bit for bit the one
     // `feint explain --json` prints natively.
@@ -601,12 +426,12 @@ async fn rules_overlay_explains_controllers(h: &Harness) -> Result<()> {
         "the rules map did not change while the game moved"
     );
     // Non-deceptive: no HLP panel.
-    choose(h, &[("input", "0")]).await?;
+    h.choose(&[("input", "0")]).await?;
     h.wait_for(&format!("{PANEL}.rules === '16,16'"), LOAD)
         .await?;
     // A phone: the map stacks its panels and the page does not scroll sideways.
     h.set_viewport(390, 844).await?;
-    choose(h, &[("input", "2")]).await?;
+    h.choose(&[("input", "2")]).await?;
     h.wait_for(&format!("{PANEL}.rules === '16,16,16'"), LOAD)
         .await?;
     let w = h
@@ -616,8 +441,7 @@ async fn rules_overlay_explains_controllers(h: &Harness) -> Result<()> {
         w[0].as_f64() <= w[1].as_f64(),
         "horizontal scrolling at 390 px with the rules map: {w}"
     );
-    h.js("document.querySelector('#pl-rules-fig').scrollIntoView({block: 'start'});")
-        .await?;
+    h.scroll_to("#pl-rules-fig", "start").await?;
     h.screenshot("play-rules-overlay-narrow").await?;
     // Unchecked: the map goes away.
     h.click("#pl-rules").await?;
@@ -633,19 +457,15 @@ async fn rules_overlay_explains_controllers(h: &Harness) -> Result<()> {
 /// event) held on the field turns the invader toward the finger, and lifting it lets go.
 async fn play_steer_with_touch(h: &Harness) -> Result<()> {
     h.set_viewport(390, 844).await?;
-    open_panel(h).await?;
-    choose(
-        h,
-        &[
-            ("mode", "steer"),
-            ("speeds", "equal"),
-            ("goal", "1"),
-            ("tier", "1"),
-        ],
-    )
+    h.open_panel().await?;
+    h.choose(&[
+        ("mode", "steer"),
+        ("speeds", "equal"),
+        ("goal", "1"),
+        ("tier", "1"),
+    ])
     .await?;
-    h.js("document.querySelector('#pl-field').scrollIntoView({block: 'center'});")
-        .await?;
+    h.scroll_to("#pl-field", "center").await?;
     // The invader starts at (5, 5) heading 45°; touch the field at (45, 5), due east.
     let target = (45.0, 5.0);
     let at = h

@@ -223,12 +223,10 @@ async fn saved_run_damage_is_discarded(h: &Harness) -> Result<()> {
             .await?;
         ensure_discarded(&evolve_state(h).await?, what, &[])?;
     }
-    h.js("document.getElementById('ev-error').scrollIntoView({block: 'center'}); return 0;")
-        .await?;
+    h.scroll_to("#ev-error", "center").await?;
     h.screenshot("evolve-saved-run-discarded").await?;
     h.set_viewport(390, 844).await?;
-    h.js("document.getElementById('ev-error').scrollIntoView({block: 'center'}); return 0;")
-        .await?;
+    h.scroll_to("#ev-error", "center").await?;
     h.screenshot("evolve-saved-run-discarded-390").await?;
     // And after all that the panel runs.
     h.set_viewport(1440, 1000).await?;
@@ -298,8 +296,7 @@ async fn edited_hash_is_applied(h: &Harness) -> Result<()> {
         v["notice"].as_str().unwrap_or_default().contains("speeds") && v["goal"] == "2",
         "the bad edited hash: {v}"
     );
-    h.js("document.querySelector('#play-panel').scrollIntoView({block: 'start'}); return 0;")
-        .await?;
+    h.scroll_to("#play-panel", "start").await?;
     h.screenshot("play-hash-edited").await?;
     h.assert_no_console_errors().await
 }
@@ -328,12 +325,10 @@ async fn hash_notices_are_capped(h: &Harness) -> Result<()> {
     );
     ensure!(v["count"] == "20000", "all 20,000 were found: {v}");
     h.set_viewport(390, 844).await?;
-    h.js("document.getElementById('pl-notice').scrollIntoView({block: 'center'}); return 0;")
-        .await?;
+    h.scroll_to("#pl-notice", "center").await?;
     h.screenshot("play-hash-notices-capped-390").await?;
     h.set_viewport(1440, 900).await?;
-    h.js("document.getElementById('pl-notice').scrollIntoView({block: 'center'}); return 0;")
-        .await?;
+    h.scroll_to("#pl-notice", "center").await?;
     h.screenshot("play-hash-notices-capped").await?;
     h.assert_no_console_errors().await
 }

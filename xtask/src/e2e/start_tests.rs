@@ -5,45 +5,17 @@
 
 use std::time::Duration;
 
-use anyhow::{anyhow, bail, ensure, Result};
+use anyhow::{ensure, Result};
 use serde_json::Value;
 
-use super::play_tests::{choose, native_json, open_panel, LOAD, PAGE_BITS, PANEL};
-use super::{Harness, Test, TestFuture};
+use super::{Harness, Test, TestFuture, LOAD, PANEL};
 
-/// The page's watched trajectory equals `feint play ARGS --start START --json` bit for bit.
-async fn same_as_native(h: &Harness, args: &[&str], start: &str) -> Result<usize> {
-    let mut argv = vec!["play"];
-    argv.extend_from_slice(args);
+/// The page's watched game equals `feint play ARGS --start START --json` bit for bit.
+async fn same_as_native(h: &Harness, args: &[&str], start: &str) -> Result<()> {
+    let mut argv = args.to_vec();
     argv.extend(["--start", start]);
-    let native = native_json(&argv)?;
-    let mut want = Vec::new();
-    for r in native["trajectory"]
-        .as_array()
-        .ok_or_else(|| anyhow!("no trajectory in feint {argv:?} --json"))?
-    {
-        for x in r.as_array().into_iter().flatten() {
-            let x = x.as_f64().ok_or_else(|| anyhow!("non-number {x}"))?;
-            want.push(format!("{:x}", x.to_bits()));
-        }
-    }
-    let page: Vec<String> = serde_json::from_value(h.js(PAGE_BITS).await?)?;
-    if page != want {
-        let first = page
-            .iter()
-            .zip(&want)
-            .position(|(a, b)| a != b)
-            .unwrap_or(page.len().min(want.len()));
-        bail!(
-            "{argv:?}: the page's trajectory ({} values) differs from feint play --json ({} values) first at value {first} (row {}, column {})",
-            page.len(),
-            want.len(),
-            first / 9,
-            first % 9
-        );
-    }
-    println!("    {argv:?}: {} rows equal bit for bit", want.len() / 9);
-    Ok(want.len() / 9)
+    h.same_as_native_play(&argv).await?;
+    Ok(())
 }
 
 async fn start_now(h: &Harness) -> Result<String> {
@@ -56,17 +28,14 @@ async fn start_now(h: &Harness) -> Result<String> {
 /// defender) plays the same game as the command line.
 async fn new_start_matches_native(h: &Harness) -> Result<()> {
     h.set_viewport(1440, 900).await?;
-    open_panel(h).await?;
-    choose(
-        h,
-        &[
-            ("mode", "watch"),
-            ("speeds", "superior-invader"),
-            ("goal", "2"),
-            ("input", "1"),
-            ("tier", "end"),
-        ],
-    )
+    h.open_panel().await?;
+    h.choose(&[
+        ("mode", "watch"),
+        ("speeds", "superior-invader"),
+        ("goal", "2"),
+        ("input", "1"),
+        ("tier", "end"),
+    ])
     .await?;
     h.wait_for(&format!("!!{PANEL}.outcome"), LOAD).await?;
     ensure!(
@@ -100,19 +69,11 @@ async fn new_start_matches_native(h: &Harness) -> Result<()> {
             .is_some_and(|s| s.contains(&format!("&start={start}"))),
         "the link does not keep the start {start}: {hash}"
     );
-    h.js("document.querySelector('#play-panel').scrollIntoView({block: 'start'});")
-        .await?;
+    h.scroll_to("#play-panel", "start").await?;
     h.screenshot("start-new-1440").await?;
     // A link's start against the Bayesian defender, a non-deceptive invader.
-    h.goto("about:blank").await?;
-    h.goto(&h.url(
-        "#v=1&mode=watch&speeds=equal&goal=3&input=0&tier=end&seed=1&defender=bayes:kappa=1&start=box:12",
-    ))
-    .await?;
-    h.wait_for(&format!("{PANEL}.ready === 'true'"), LOAD)
-        .await?;
-    h.js("document.querySelector('#play-panel').scrollIntoView({block: 'start'});")
-        .await?;
+    h.open("#v=1&mode=watch&speeds=equal&goal=3&input=0&tier=end&seed=1&defender=bayes:kappa=1&start=box:12").await?;
+    h.scroll_to("#play-panel", "start").await?;
     h.wait_for(&format!("!!{PANEL}.outcome"), LOAD).await?;
     ensure!(
         start_now(h).await? == "box:12",
@@ -133,14 +94,8 @@ async fn new_start_matches_native(h: &Harness) -> Result<()> {
     )
     .await?;
     // A bad start: a notice, the paper's start.
-    h.goto("about:blank").await?;
-    h.goto(&h.url("#v=1&mode=watch&start=moon:1")).await?;
-    h.wait_for(&format!("{PANEL}.ready === 'true'"), LOAD)
-        .await?;
-    let notice = h
-        .js("const n = document.querySelector('#pl-notice'); return n.hidden ? '' : n.textContent;")
-        .await?;
-    let notice = notice.as_str().unwrap_or_default();
+    h.open("#v=1&mode=watch&start=moon:1").await?;
+    let notice = h.shown_text("#pl-notice").await?;
     ensure!(
         notice.contains("start") && notice.contains("paper's start"),
         "no visible notice for start=moon:1: {notice:?}"
@@ -162,23 +117,19 @@ const FIELD_AT: &str = "const at = (x, y) => { const r = document.querySelector(
 async fn drag_a_car_sets_the_start(h: &Harness) -> Result<()> {
     for (w, hgt) in [(1440, 900), (390, 844)] {
         h.set_viewport(w, hgt).await?;
-        open_panel(h).await?;
-        choose(
-            h,
-            &[
-                ("mode", "watch"),
-                ("speeds", "equal"),
-                ("goal", "1"),
-                ("input", "2"),
-                ("tier", "1"),
-            ],
-        )
+        h.open_panel().await?;
+        h.choose(&[
+            ("mode", "watch"),
+            ("speeds", "equal"),
+            ("goal", "1"),
+            ("input", "2"),
+            ("tier", "1"),
+        ])
         .await?;
         h.click("#pl-play").await?; // pause near the start
         h.js("document.querySelector('#pl-optimal').click();")
             .await?;
-        h.js("document.querySelector('#pl-field').scrollIntoView({block: 'center'});")
-            .await?;
+        h.scroll_to("#pl-field", "center").await?;
         h.wait_for(&format!("!!{PANEL}.optimal"), LOAD).await?;
         let before = h.js(&format!("return {PANEL}.optimal;")).await?;
         let games = h.js(&format!("return Number({PANEL}.games);")).await?;
@@ -247,8 +198,7 @@ async fn drag_a_car_sets_the_start(h: &Harness) -> Result<()> {
             .js("return document.documentElement.scrollWidth <= window.innerWidth;")
             .await?;
         ensure!(scroll == true, "horizontal scrolling at {w} px");
-        h.js("document.querySelector('#pl-field').scrollIntoView({block: 'start'});")
-            .await?;
+        h.scroll_to("#pl-field", "start").await?;
         h.screenshot(&format!("start-dropped-{w}")).await?;
         h.goto("about:blank").await?;
     }

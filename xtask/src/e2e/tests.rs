@@ -10,15 +10,10 @@
 
 use std::time::Duration;
 
-use anyhow::{bail, ensure, Context, Result};
-use fantoccini::actions::{InputSource, KeyAction, KeyActions};
+use anyhow::{bail, ensure, Result};
 use fantoccini::key::Key;
 
-use super::{Harness, Test, TestFuture, BROKEN_SUBPATH, NO_POLICIES_SUBPATH};
-
-const LOAD: Duration = Duration::from_secs(20);
-/// The playground's dataset (`www/play/play.js` comments it).
-const PANEL: &str = "document.querySelector('#play-panel').dataset";
+use super::{Harness, Test, TestFuture, BROKEN_SUBPATH, LOAD, NO_POLICIES_SUBPATH, PANEL};
 
 /// First load: the wasm loads and the one field is drawn with chapter 1 waiting for the
 /// visitor; played by keys from the first keypress, the game runs to its end card;
@@ -72,7 +67,7 @@ async fn first_load(h: &Harness) -> Result<()> {
     ensure!(tier == "1", "a played game starts at {tier}×, not 1×");
     h.js("document.querySelector('#pl-tier').value = '8'; document.querySelector('#pl-field').focus();")
         .await?;
-    hold(h, char::from(Key::Right), 150).await?;
+    h.hold(char::from(Key::Right), 150).await?;
     h.wait_for(
         &format!("{PANEL}.waiting === 'false' && Number({PANEL}.step) >= 150"),
         LOAD,
@@ -133,21 +128,6 @@ async fn first_load(h: &Harness) -> Result<()> {
         timeline.as_str().unwrap_or("?")
     );
     h.assert_no_console_errors().await
-}
-
-/// Hold one key for `ms` (real key events).
-pub(super) async fn hold(h: &Harness, key: char, ms: u64) -> Result<()> {
-    let actions = KeyActions::new("keyboard".into())
-        .then(KeyAction::Down { value: key })
-        .then(KeyAction::Pause {
-            duration: Duration::from_millis(ms),
-        })
-        .then(KeyAction::Up { value: key });
-    h.client
-        .perform_actions(actions)
-        .await
-        .context("performing key actions")?;
-    Ok(())
 }
 
 /// Counts canvas pixels close to the palette colours of `www/draw.js` (Okabe–Ito).
@@ -218,20 +198,7 @@ async fn narrow_viewport(h: &Harness) -> Result<()> {
     h.goto(&h.url("")).await?;
     h.wait_for("document.body.dataset.ready === 'true'", LOAD)
         .await?;
-    let v = h.js("return [document.documentElement.scrollWidth, window.innerWidth, document.querySelector('#pl-field').getBoundingClientRect().width];").await?;
-    let (scroll, inner, canvas) = (
-        v[0].as_f64().unwrap_or(f64::MAX),
-        v[1].as_f64().unwrap_or(0.0),
-        v[2].as_f64().unwrap_or(0.0),
-    );
-    ensure!(
-        scroll <= inner,
-        "horizontal scrolling at 390 px: scrollWidth {scroll} > innerWidth {inner}"
-    );
-    ensure!(
-        canvas >= 300.0 && canvas <= inner,
-        "the field is {canvas} px wide in a {inner} px viewport"
-    );
+    h.ensure_fits(300.0).await?;
     h.screenshot("narrow-390x844").await?;
     h.assert_no_console_errors().await
 }
@@ -282,7 +249,7 @@ async fn missing_policies_fall_back_to_baseline(h: &Harness) -> Result<()> {
     );
     // Chapter 1 plays with the baselines: the first key starts it.
     h.js("document.querySelector('#pl-field').focus();").await?;
-    hold(h, char::from(Key::Left), 100).await?;
+    h.hold(char::from(Key::Left), 100).await?;
     h.wait_for_allowing_errors(&format!("Number({PANEL}.step) >= 50"), LOAD)
         .await?;
     h.screenshot("baseline-fallback").await?;
