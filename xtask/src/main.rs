@@ -11,6 +11,9 @@
 //! [`test`] sequences the stages, [`e2e`] drives a real Chromium.
 
 mod bench_web;
+// The browser helpers still drop their cleanup results (killing Chromium, closing the
+// session, removing its profile) untyped; until they name them, the two lints stop here.
+#[allow(clippy::let_underscore_untyped, clippy::let_underscore_must_use)]
 mod e2e;
 mod serve;
 mod sh;

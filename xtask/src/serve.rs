@@ -167,13 +167,19 @@ pub fn spawn(listener: TcpListener, mounts: Vec<Mount>, log: bool) -> Result<Soc
         .spawn(move || {
             for stream in listener.incoming().flatten() {
                 let mounts = Arc::clone(&mounts);
-                let _ = std::thread::Builder::new().spawn(move || {
+                let spawned = std::thread::Builder::new().spawn(move || {
                     if let Err(e) = handle(stream, &mounts, log) {
                         if log {
                             eprintln!("serve: {e:#}");
                         }
                     }
                 });
+                // Without a thread the connection is closed unanswered; the server goes on.
+                if let Err(e) = spawned {
+                    if log {
+                        eprintln!("serve: no thread for a request: {e}");
+                    }
+                }
             }
         })?;
     Ok(addr)
@@ -297,7 +303,7 @@ mod tests {
 
     fn site(tag: &str) -> (PathBuf, Vec<Mount>) {
         let dir = std::env::temp_dir().join(format!("xtask-serve-{tag}-{}", std::process::id()));
-        let _ = std::fs::remove_dir_all(&dir);
+        std::fs::remove_dir_all(&dir).ok();
         std::fs::create_dir_all(dir.join("site/www/pkg")).expect("mkdir");
         std::fs::write(dir.join("site/index.html"), "<!doctype html>").expect("write");
         std::fs::write(dir.join("site/www/pkg/feint_bg.wasm"), b"\0asm").expect("write");
@@ -349,7 +355,7 @@ mod tests {
         }
         assert_eq!(resolve(&m, "/%zz"), Resolved::BadRequest);
         assert_eq!(resolve(&m, "http://x/"), Resolved::BadRequest);
-        let _ = std::fs::remove_dir_all(dir);
+        std::fs::remove_dir_all(dir).ok();
     }
 
     #[test]
@@ -392,6 +398,6 @@ mod tests {
             post.starts_with("HTTP/1.1 405") && post.contains("Allow: GET, HEAD"),
             "{post}"
         );
-        let _ = std::fs::remove_dir_all(dir);
+        std::fs::remove_dir_all(dir).ok();
     }
 }
