@@ -25,11 +25,19 @@ const TINY: [&str; 12] = [
     "7",
 ];
 
+/// `feint study arms-race` of `rounds` rounds into `out` at the tiny budget.
+fn race_args<'a>(out: &'a str, rounds: &'a str, quiet: bool) -> Vec<&'a str> {
+    let mut args = vec!["study", "arms-race", "--out", out, "--rounds", rounds];
+    if quiet {
+        args.push("--quiet");
+    }
+    args.extend(TINY);
+    args
+}
+
 fn race(out: &str, rounds: u32, extra: &[&str]) -> std::process::Output {
     let rounds = rounds.to_string();
-    let mut args = vec!["study", "arms-race", "--out", out, "--quiet", "--rounds"];
-    args.push(&rounds);
-    args.extend(TINY);
+    let mut args = race_args(out, &rounds, true);
     args.extend(extra);
     feint(&args)
 }
@@ -149,26 +157,7 @@ fn a_stopped_run_continues_to_the_same_file() {
         serde_json::to_string_pretty(&two).expect("json"),
     )
     .expect("write");
-    let o = feint(&[
-        "study",
-        "arms-race",
-        "--out",
-        &killed,
-        "--rounds",
-        "3",
-        "--inputs",
-        "1",
-        "--pop",
-        "8",
-        "--gens",
-        "2",
-        "--defender-pop",
-        "4",
-        "--defender-gens",
-        "2",
-        "--seed",
-        "7",
-    ]);
+    let o = feint(&race_args(&killed, "3", false));
     ok(&o);
     assert!(String::from_utf8_lossy(&o.stderr).contains("2 round(s) done, continuing"));
     assert_eq!(timeless(read(&killed)), want);
@@ -183,17 +172,7 @@ fn a_stopped_run_continues_to_the_same_file() {
 fn a_killed_run_resumes() {
     let out = dir("kill");
     let file = format!("{out}/arms-race.json");
-    let rounds = "1000".to_string();
-    let mut args = vec![
-        "study",
-        "arms-race",
-        "--out",
-        &out,
-        "--quiet",
-        "--rounds",
-        &rounds,
-    ];
-    args.extend(TINY);
+    let args = race_args(&out, "1000", true);
     let mut child = common::feint()
         .args(&args)
         .stdout(Stdio::null())
@@ -220,8 +199,7 @@ fn bad_input_is_refused_in_one_sentence() {
     let out = dir("refuse");
     ok(&race(&out, 1, &[]));
     // Other settings than the file's.
-    let mut args = vec!["study", "arms-race", "--out", &out, "--rounds", "2"];
-    args.extend(TINY);
+    let mut args = race_args(&out, "2", false);
     args.extend(["--first-defender", "guard"]);
     fails_with(&args, "made with other settings");
     for (extra, part) in [

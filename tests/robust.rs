@@ -19,7 +19,9 @@ const CASE: [&str; 6] = [
     "1",
 ];
 
-fn evolve(out: &str, extra: &[&str]) -> FrontFile {
+/// `feint evolve` of [`CASE`] at a tiny budget from `starts` box starts of seed 2, with
+/// the robust objectives, into `out`, then `extra`.
+fn evolve_args<'a>(out: &'a str, starts: &'a str, extra: &[&'a str]) -> Vec<&'a str> {
     let base = [
         "evolve",
         "--pop",
@@ -27,7 +29,7 @@ fn evolve(out: &str, extra: &[&str]) -> FrontFile {
         "--gens",
         "3",
         "--starts",
-        "5",
+        starts,
         "--start-dist",
         "box",
         "--start-seed",
@@ -38,7 +40,12 @@ fn evolve(out: &str, extra: &[&str]) -> FrontFile {
         "--out",
         out,
     ];
-    let o = run(&[&base[..], &CASE, extra].concat());
+    [&base[..], &CASE, extra].concat()
+}
+
+/// The run of [`evolve_args`] from 5 starts, which must succeed, and the front it wrote.
+fn evolve(out: &str, extra: &[&str]) -> FrontFile {
+    let o = run(&evolve_args(out, "5", extra));
     assert!(o.status.success(), "{}", common::stderr(&o));
     FrontFile::parse(&std::fs::read_to_string(out).expect("front")).expect("parse")
 }
@@ -92,56 +99,11 @@ fn resume_carries_the_start_settings() {
     let parts = d.join("parts.json");
     let a = evolve(whole.to_str().expect("path"), &["--no-checkpoint"]);
     let p = parts.to_str().expect("path");
-    let o = run(&[
-        &[
-            "evolve",
-            "--pop",
-            "8",
-            "--gens",
-            "3",
-            "--starts",
-            "5",
-            "--start-dist",
-            "box",
-            "--start-seed",
-            "2",
-            "--objectives",
-            "robust",
-            "--quiet",
-            "--out",
-            p,
-            "--stop-after",
-            "1",
-        ][..],
-        &CASE,
-    ]
-    .concat());
+    let o = run(&evolve_args(p, "5", &["--stop-after", "1"]));
     assert!(o.status.success(), "{}", common::stderr(&o));
     // Other start settings are other settings: the checkpoint is not theirs.
     fails_with(
-        &[
-            &[
-                "evolve",
-                "--pop",
-                "8",
-                "--gens",
-                "3",
-                "--starts",
-                "6",
-                "--start-dist",
-                "box",
-                "--start-seed",
-                "2",
-                "--objectives",
-                "robust",
-                "--quiet",
-                "--out",
-                p,
-                "--resume",
-            ][..],
-            &CASE,
-        ]
-        .concat(),
+        &evolve_args(p, "6", &["--resume"]),
         "6 box start(s) of seed 2",
     );
     let b = evolve(p, &["--resume"]);
