@@ -7,7 +7,12 @@ mod common;
 use std::process::Stdio;
 use std::time::{Duration, Instant};
 
-use common::{fails_with, run as feint};
+use common::{fails_with, llp, run as feint};
+use feint::belief::Defender;
+use feint::deception::starts::StartSpec;
+use feint::deception::InputSet;
+use feint::experiment::arms_race::{ArmsRaceFile, CaseKey, DefenderProblem, HonestStarts, SPEEDS};
+use feint::game::Goal;
 
 /// One input set, tiny evolve and tuning budgets.
 const TINY: [&str; 12] = [
@@ -86,10 +91,15 @@ fn the_file_has_the_documented_keys() {
         "defender_gens",
         "first_defender",
         "llp",
+        "honest_starts",
     ] {
         assert!(s.get(k).is_some(), "settings lack {k}");
     }
     assert_eq!(s["first_defender"], "distance-decrease");
+    assert_eq!(
+        s["honest_starts"],
+        serde_json::json!({"dist": "box", "seed": 1, "n": 64})
+    );
     let rounds = v["rounds"].as_array().expect("rounds");
     assert_eq!(rounds.len(), 2);
     for (k, r) in rounds.iter().enumerate() {
@@ -119,11 +129,28 @@ fn the_file_has_the_documented_keys() {
         assert!(!r["tuning_front"].as_array().expect("front").is_empty());
         assert!(r["tuning_front"].as_array().expect("front").contains(t));
         assert!(r["wall_s"].as_f64().expect("wall_s") >= 0.0);
+        let h = r["held_out_honest_stopped"].as_f64().expect("held out");
+        assert!((0.0..=1.0).contains(&h), "held-out {h}");
     }
     // Each round plays the defender the round before chose.
     assert_eq!(rounds[1]["defender"], rounds[0]["tuned"]["defender"]);
     let svg = std::fs::read_to_string(format!("{out}/arms-race.svg")).expect("svg");
     assert!(svg.starts_with("<svg") && svg.contains("Arms race"));
+
+    // A file of a run before the starts were recorded played the test start alone.
+    let mut old = v.clone();
+    old["settings"]
+        .as_object_mut()
+        .expect("settings")
+        .remove("honest_starts");
+    for r in old["rounds"].as_array_mut().expect("rounds") {
+        r.as_object_mut()
+            .expect("round")
+            .remove("held_out_honest_stopped");
+    }
+    let f = ArmsRaceFile::parse(&old.to_string()).expect("an older file loads");
+    assert_eq!(f.settings.honest_starts, HonestStarts::paper());
+    assert!(f.rounds.iter().all(|r| r.held_out_honest_stopped.is_none()));
 }
 
 #[test]
@@ -206,6 +233,14 @@ fn bad_input_is_refused_in_one_sentence() {
         (vec!["--rounds", "0"], "--rounds must be at least 1"),
         (vec!["--inputs", "4"], "input set"),
         (vec!["--inputs", "1,1"], "given twice"),
+        (
+            vec!["--honest-starts", "0"],
+            "starts must be from 1 to 1024",
+        ),
+        (
+            vec!["--honest-start-dist", "paper", "--honest-starts", "2"],
+            "holds 1 start",
+        ),
     ] {
         let d = dir("refuse-fresh");
         // Refused before any work, so the default budget costs nothing.
@@ -215,4 +250,50 @@ fn bad_input_is_refused_in_one_sentence() {
         assert_eq!(e.trim().lines().count(), 1, "{e}");
         assert!(!std::path::Path::new(&format!("{d}/arms-race.json")).exists());
     }
+}
+
+/// The non-deceptive objective separates defenders from `box` starts, where from the test
+/// start every defender of the tuned family stops every non-deceptive invader.
+#[test]
+fn box_starts_tell_defenders_apart_where_the_test_start_cannot() {
+    let llps = [llp("equal"), llp("superior-invader")];
+    let keys: Vec<CaseKey> = SPEEDS
+        .iter()
+        .flat_map(|&speeds| {
+            Goal::ALL.into_iter().map(move |goal| CaseKey {
+                speeds,
+                goal,
+                input: InputSet::One,
+            })
+        })
+        .collect();
+    let fronts = vec![Vec::new(); keys.len()];
+    let defenders: Vec<Defender> = [
+        "bayes:kappa=0.5",
+        "bayes:kappa=2",
+        "bayes:kappa=5,forget=1",
+        "bayes:kappa=10,forget=0.9",
+        "bayes:kappa=0.6,forget=0.65",
+        "bayes:kappa=8,forget=0.01",
+    ]
+    .iter()
+    .map(|d| Defender::parse(d).expect("defender"))
+    .collect();
+    let honest = |starts: &HonestStarts| -> Vec<(f64, f64)> {
+        let p = DefenderProblem::new(&llps, &keys, &fronts, starts).expect("problem");
+        assert_eq!(p.honest_games(), keys.len() * starts.n as usize);
+        defenders
+            .iter()
+            .map(|&d| (p.score(d).honest_stopped, p.held_out_honest_stopped(d)))
+            .collect()
+    };
+    let paper = honest(&HonestStarts::paper());
+    assert!(paper.iter().all(|&x| x == (1.0, 1.0)), "{paper:?}");
+    let boxed = honest(&HonestStarts {
+        dist: StartSpec::parse("box").expect("box"),
+        seed: 1,
+        n: 64,
+    });
+    assert!(boxed.iter().any(|x| x.0 != boxed[0].0), "{boxed:?}");
+    assert!(boxed.iter().any(|x| x.1 != boxed[0].1), "{boxed:?}");
 }

@@ -8,10 +8,11 @@
 //!    invaders;
 //! 2. the tuned family, `bayes:kappa=K,forget=F` ([`defender_of`]), is searched by a
 //!    real-coded NSGA-II on two minimised objectives: the fractions of the deceptive
-//!    invaders and of the non-deceptive invaders (one per speed scenario and goal of the
-//!    cases, from the test start) that the defender does *not* stop. A game is stopped
-//!    when it ends without invasion (capture or timeout);
-//! 3. [`choose`] picks one member of the tuning front; it is the next round's defender.
+//!    invaders and of the non-deceptive invaders (per speed scenario and goal of the
+//!    cases, from the training starts of [`HonestStarts`]) that the defender does *not*
+//!    stop. A game is stopped when it ends without invasion (capture or timeout);
+//! 3. [`choose`] picks one member of the tuning front; it is the next round's defender,
+//!    and is judged once more on as many non-deceptive invaders from held-out starts.
 //!
 //! Every seed is a child of the settings' seed, so a run is a function of its settings,
 //! and a run resumed from its file after any completed round is the run that was not
@@ -24,9 +25,10 @@ use super::evolve::{front_members, invaded, EvolveState};
 use crate::belief::Defender;
 use crate::deception::front::Member;
 use crate::deception::problem::deception_hypervolume;
-use crate::deception::settings::EvolveSettings;
-use crate::deception::{play, Case, InputSet, InvaderHlp};
-use crate::game::{Goal, Outcome, Speeds};
+use crate::deception::settings::{EvolveSettings, Objectives, StartSettings};
+use crate::deception::starts::{StartSpec, Stream};
+use crate::deception::{play, play_from, Case, InputSet, InvaderHlp};
+use crate::game::{Goal, Outcome, Speeds, Start};
 use crate::learn::file::RuleBaseFile;
 use crate::moo::{Nsga2, Nsga2Config, Population, Problem, Space};
 use crate::rng::child_seed;
@@ -60,6 +62,55 @@ pub struct ArmsRaceSettings {
     /// The LLP files' provenance ([`super::evolve::llp_provenance`]), per scenario of
     /// [`SPEEDS`].
     pub llp: Vec<String>,
+    /// Where the non-deceptive invaders start. Absent in files of runs that played them
+    /// from the test start alone, which read as before.
+    #[serde(default = "HonestStarts::paper")]
+    pub honest_starts: HonestStarts,
+}
+
+/// The non-deceptive invaders' starts (docs/MODEL.md, "The arms race"): per speed
+/// scenario and goal, the first `n` starts of `dist`'s training stream for `seed` in the
+/// tuning, and the first `n` of its held-out stream in the chosen defender's judgement.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct HonestStarts {
+    pub dist: StartSpec,
+    pub seed: u64,
+    pub n: u32,
+}
+
+impl HonestStarts {
+    /// The test start alone: there every defender the tuning met stopped every
+    /// non-deceptive invader, so that objective could not tell defenders apart.
+    pub fn paper() -> Self {
+        HonestStarts {
+            dist: StartSpec::PAPER,
+            seed: 0,
+            n: 1,
+        }
+    }
+
+    /// The bounds and rules of an evolve run's starts.
+    pub fn validate(&self) -> Result<(), String> {
+        StartSettings {
+            dist: self.dist,
+            seed: self.seed,
+            n: self.n,
+            objectives: Objectives::Paper,
+        }
+        .validate()
+        .map_err(|e| format!("the non-deceptive invaders' starts: {e}"))
+    }
+
+    /// The starts of `stream` in `case`.
+    fn draw(&self, case: &Case, stream: Stream) -> Result<Vec<Start>, String> {
+        Ok(self
+            .dist
+            .draw_set(case, stream, self.seed, self.n)?
+            .into_iter()
+            .map(|(_, p)| p.start(case.true_goal))
+            .collect())
+    }
 }
 
 /// One case of the race.
@@ -91,6 +142,7 @@ impl ArmsRaceSettings {
         }
         self.evolve_settings(self.cases()[0], self.first_defender, 0)?
             .validate()?;
+        self.honest_starts.validate()?;
         self.tuning_config()
             .validate(&defender_space()?)
             .map_err(|e| format!("defender tuning: {e}"))?;
@@ -186,10 +238,12 @@ pub fn evolve_front(llp: &RuleBaseFile, settings: EvolveSettings) -> Result<Vec<
 }
 
 /// The games a defender is judged on: the deceptive invaders of the round's fronts, by
-/// case, and the non-deceptive invader of each (scenario, goal).
+/// case, and the non-deceptive invader of each (scenario, goal) from its training starts;
+/// and, apart, from its held-out starts.
 pub struct DefenderProblem {
     deceptive: Vec<(Case, Vec<InvaderHlp>)>,
-    honest: Vec<Case>,
+    honest: Vec<(Case, Vec<Start>)>,
+    held_out: Vec<(Case, Vec<Start>)>,
     n_deceptive: usize,
 }
 
@@ -203,11 +257,12 @@ pub struct Score {
 
 impl DefenderProblem {
     /// The problem of the fronts `fronts` (one per case of `keys`), played with the LLPs
-    /// `llps` (one per scenario of [`SPEEDS`]).
+    /// `llps` (one per scenario of [`SPEEDS`]), the non-deceptive invaders from `starts`.
     pub fn new(
         llps: &[RuleBaseFile],
         keys: &[CaseKey],
         fronts: &[Vec<Member>],
+        starts: &HonestStarts,
     ) -> Result<Self, String> {
         let llp = |s: Speeds| {
             SPEEDS
@@ -217,7 +272,8 @@ impl DefenderProblem {
                 .ok_or_else(|| format!("no LLP for {s}"))
         };
         let mut deceptive = Vec::new();
-        let mut honest: Vec<Case> = Vec::new();
+        let mut honest: Vec<(Case, Vec<Start>)> = Vec::new();
+        let mut held_out = Vec::new();
         let mut n_deceptive = 0;
         for (key, front) in keys.iter().zip(fronts) {
             let case = Case::from_rule_base(llp(key.speeds)?, key.goal);
@@ -230,15 +286,17 @@ impl DefenderProblem {
             n_deceptive += hlps.len();
             if !honest
                 .iter()
-                .any(|c| c.speeds == case.speeds && c.true_goal == case.true_goal)
+                .any(|(c, _)| c.speeds == case.speeds && c.true_goal == case.true_goal)
             {
-                honest.push(case.clone());
+                honest.push((case.clone(), starts.draw(&case, Stream::Train)?));
+                held_out.push((case.clone(), starts.draw(&case, Stream::HeldOut)?));
             }
             deceptive.push((case, hlps));
         }
         Ok(DefenderProblem {
             deceptive,
             honest,
+            held_out,
             n_deceptive,
         })
     }
@@ -248,9 +306,10 @@ impl DefenderProblem {
         self.n_deceptive
     }
 
-    /// Non-deceptive invaders judged.
+    /// Non-deceptive invaders judged (games: one per training start of each scenario
+    /// and goal).
     pub fn honest_games(&self) -> usize {
-        self.honest.len()
+        self.honest.iter().map(|(_, s)| s.len()).sum()
     }
 
     /// What `defender` stops.
@@ -263,22 +322,40 @@ impl DefenderProblem {
             let case = case.clone().with_defender(defender);
             dec += hlps.iter().map(|h| stopped(&case, h)).sum::<u32>();
         }
-        let hon: u32 = self
-            .honest
-            .iter()
-            .map(|c| {
-                stopped(
-                    &c.clone().with_defender(defender),
-                    &InvaderHlp::NonDeceptive,
-                )
-            })
-            .sum();
-        let frac = |k: u32, n: usize| if n == 0 { 0.0 } else { k as f64 / n as f64 };
         Score {
-            deceptive_stopped: frac(dec, self.n_deceptive),
-            honest_stopped: frac(hon, self.honest.len()),
+            deceptive_stopped: fraction(dec, self.n_deceptive),
+            honest_stopped: honest_stopped(&self.honest, defender),
         }
     }
+
+    /// The fraction of the non-deceptive invaders from the held-out starts that
+    /// `defender` stops.
+    pub fn held_out_honest_stopped(&self, defender: Defender) -> f64 {
+        honest_stopped(&self.held_out, defender)
+    }
+}
+
+fn fraction(k: u32, n: usize) -> f64 {
+    if n == 0 {
+        0.0
+    } else {
+        k as f64 / n as f64
+    }
+}
+
+/// The fraction of the non-deceptive invaders of `games` that `defender` stops.
+fn honest_stopped(games: &[(Case, Vec<Start>)], defender: Defender) -> f64 {
+    let mut stopped = 0;
+    let mut n = 0;
+    for (case, starts) in games {
+        let case = case.clone().with_defender(defender);
+        for s in starts {
+            let r = play_from(&case, s, &InvaderHlp::NonDeceptive, false);
+            stopped += (r.outcome != Outcome::Invasion) as u32;
+            n += 1;
+        }
+    }
+    fraction(stopped, n)
 }
 
 impl Problem for DefenderProblem {
@@ -424,6 +501,10 @@ pub struct Round {
     pub tuning_front: Vec<Tuned>,
     /// The chosen member: the next round's defender.
     pub tuned: Tuned,
+    /// The fraction of the non-deceptive invaders from the held-out starts that the
+    /// chosen member stops. Absent in files of runs without it.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub held_out_honest_stopped: Option<f64>,
     /// Wall time of the round (s).
     pub wall_s: f64,
 }
@@ -505,11 +586,11 @@ impl ArmsRaceFile {
     /// The rounds as a Markdown table.
     pub fn table_md(&self) -> String {
         let mut md = String::from(
-            "| round | defender played | cases invaded | invader success | its stopped (deceptive / non-deceptive) | tuned defender | tuned stops (deceptive / non-deceptive) | tuning front |\n|---|---|---|---|---|---|---|---|\n",
+            "| round | defender played | cases invaded | invader success | its stopped (deceptive / non-deceptive) | tuned defender | tuned stops (deceptive / non-deceptive) | tuned stops non-deceptive, held-out starts | tuning front |\n|---|---|---|---|---|---|---|---|---|\n",
         );
         for r in &self.rounds {
             md.push_str(&format!(
-                "| {} | {} | {}/{} | {:.3} ({}/{}) | {:.3} / {:.3} | {} | {:.3} / {:.3} | {} |\n",
+                "| {} | {} | {}/{} | {:.3} ({}/{}) | {:.3} / {:.3} | {} | {:.3} / {:.3} | {} | {} |\n",
                 r.round,
                 short(&r.defender),
                 r.invader.cases_invaded,
@@ -522,6 +603,8 @@ impl ArmsRaceFile {
                 short(&r.tuned.defender),
                 r.tuned.score.deceptive_stopped,
                 r.tuned.score.honest_stopped,
+                r.held_out_honest_stopped
+                    .map_or("–".to_string(), |x| format!("{x:.3}")),
                 r.tuning_front.len()
             ));
         }
@@ -577,6 +660,12 @@ impl ArmsRaceFile {
                 fig.circle(&p, x, y, 3.0, true, colour, colour);
             }
         }
+        let held_out: Vec<(f64, f64)> = self
+            .rounds
+            .iter()
+            .filter_map(|r| Some((r.round as f64, r.held_out_honest_stopped?)))
+            .collect();
+        fig.line(&p, &held_out, GOAL, 1.5, Some("4 2"));
         // The parameters of the defender each round played, where it is the tuned family.
         let param = |f: &dyn Fn(f64, f64) -> f64| -> Vec<(f64, f64)> {
             self.rounds
@@ -592,7 +681,11 @@ impl ArmsRaceFile {
         fig.line(&p, &param(&|k, _| k / KAPPA_MAX), MUTED, 1.2, Some("1 3"));
         let items: Vec<(&str, &str)> = lines.iter().map(|(c, l, _)| (*c, *l)).collect();
         fig.legend(70.0, 380.0, &items[..2]);
-        fig.legend(70.0, 402.0, &items[2..]);
+        let mut row = items[2..].to_vec();
+        if !held_out.is_empty() {
+            row.push((GOAL, "the same from held-out starts (dashed)"));
+        }
+        fig.legend(70.0, 402.0, &row);
         fig.legend(
             70.0,
             424.0,
@@ -623,8 +716,18 @@ impl ArmsRaceFile {
         let tuned = range(&|r| r.tuned.score.deceptive_stopped);
         let honest = range(&|r| r.tuned.score.honest_stopped);
         let forget = range(&|r| r.tuned.forget);
+        let held_out = if self
+            .rounds
+            .iter()
+            .all(|r| r.held_out_honest_stopped.is_some())
+        {
+            let h = range(&|r| r.held_out_honest_stopped.unwrap_or(0.0));
+            format!(" ({:.3}–{:.3} from the held-out starts)", h.0, h.1)
+        } else {
+            String::new()
+        };
         Some(format!(
-            "Over the {} rounds: the invader invades in {:.0}–{:.0} of {} cases, with {:.3}–{:.3} of its front members; the defender each round played stops {:.3}–{:.3} of the invaders evolved against it; the tuned defender stops {:.3}–{:.3} of them and {:.3}–{:.3} of the non-deceptive invaders; the tuned `forget` ranges over {:.3}–{:.3}.",
+            "Over the {} rounds: the invader invades in {:.0}–{:.0} of {} cases, with {:.3}–{:.3} of its front members; the defender each round played stops {:.3}–{:.3} of the invaders evolved against it; the tuned defender stops {:.3}–{:.3} of them and {:.3}–{:.3} of the non-deceptive invaders{held_out}; the tuned `forget` ranges over {:.3}–{:.3}.",
             self.rounds.len(),
             cases.0,
             cases.1,
@@ -647,15 +750,28 @@ impl ArmsRaceFile {
         let s = &self.settings;
         let wall: f64 = self.rounds.iter().map(|r| r.wall_s).sum();
         let inputs: Vec<String> = s.inputs.iter().map(|i| i.to_string()).collect();
+        let pairs = s.cases().len() / s.inputs.len().max(1);
+        let h = &s.honest_starts;
+        let honest = if *h == HonestStarts::paper() {
+            format!("the {pairs} non-deceptive invaders (test start)")
+        } else {
+            format!(
+                "{} non-deceptive invaders ({} per speed scenario and goal, from the first {} `{}` starts of the training stream, seed {})",
+                pairs * h.n as usize,
+                h.n,
+                h.n,
+                h.dist,
+                h.seed
+            )
+        };
         let mut md = format!(
-            "Each round evolves the invader's HLP in {} cases (equal and superior-invader speeds, 3 goals, input sets {}; population {}, {} generations) against the round's defender, then tunes the defender `bayes:kappa=K,forget=F` (docs/MODEL.md, The arms race) with NSGA-II (population {}, {} generations) on the fractions of the round's deceptive invaders and of the {} non-deceptive invaders (test start) it stops. The defender with the most of both, summed, plays the next round. Round 1 plays `{}`. Seed {}; {} rounds in {:.0} s. `feint study arms-race --out docs/repro` makes `docs/repro/arms-race.json`; `feint repro --use-shipped-fronts --out docs/repro` puts it here.\n\n",
+            "Each round evolves the invader's HLP in {} cases (equal and superior-invader speeds, 3 goals, input sets {}; population {}, {} generations) against the round's defender, then tunes the defender `bayes:kappa=K,forget=F` (docs/MODEL.md, The arms race) with NSGA-II (population {}, {} generations) on the fractions of the round's deceptive invaders and of {honest} it stops. The defender with the most of both, summed, plays the next round; it is judged again on as many non-deceptive invaders from the held-out stream. Round 1 plays `{}`. Seed {}; {} rounds in {:.0} s. `feint study arms-race --out docs/repro` makes `docs/repro/arms-race.json`; `feint repro --use-shipped-fronts --out docs/repro` puts it here.\n\n",
             s.cases().len(),
             inputs.join(", "),
             s.pop,
             s.gens,
             s.defender_pop,
             s.defender_gens,
-            s.cases().len() / s.inputs.len().max(1),
             s.first_defender,
             s.seed,
             self.rounds.len(),

@@ -7,9 +7,10 @@ use std::time::Instant;
 use rayon::prelude::*;
 
 use feint::belief::Defender;
+use feint::deception::starts::StartSpec;
 use feint::experiment::arms_race::{
     choose, evolve_front, tuning_front, tuning_run, ArmsRaceFile, ArmsRaceSettings,
-    DefenderProblem, InvaderSide, Round, SPEEDS,
+    DefenderProblem, HonestStarts, InvaderSide, Round, SPEEDS,
 };
 use feint::experiment::evolve::llp_provenance;
 use feint::moo::Parallel;
@@ -46,6 +47,17 @@ pub struct Args {
     /// Generations of the defender's tuning run in each round.
     #[arg(long, default_value_t = 10)]
     defender_gens: u32,
+    /// Non-deceptive invaders per speed scenario and goal, each from its own start
+    /// (default 64; 1 for paper).
+    #[arg(long)]
+    honest_starts: Option<u32>,
+    /// The distribution their starts are drawn from (paper, box, field, hard-box, ...).
+    #[arg(long, value_parser = StartSpec::parse, default_value = "box")]
+    honest_start_dist: StartSpec,
+    /// The seed of their starts (default 1; paper takes none): the tuning plays its
+    /// training stream, the chosen defender is judged on its held-out stream.
+    #[arg(long)]
+    honest_start_seed: Option<u64>,
     /// The defender of round 1, NAME[:k=v,...].
     #[arg(long, value_parser = Defender::parse, default_value = "distance-decrease")]
     first_defender: Defender,
@@ -59,6 +71,16 @@ pub struct Args {
 
 fn race_path(dir: &Path) -> PathBuf {
     dir.join("arms-race.json")
+}
+
+/// The non-deceptive invaders' starts of the flags: the test start alone for `paper`.
+fn honest_starts(a: &Args) -> HonestStarts {
+    let paper = a.honest_start_dist == StartSpec::PAPER;
+    HonestStarts {
+        dist: a.honest_start_dist,
+        seed: a.honest_start_seed.unwrap_or(if paper { 0 } else { 1 }),
+        n: a.honest_starts.unwrap_or(if paper { 1 } else { 64 }),
+    }
 }
 
 pub fn run(a: Args) -> Result<(), String> {
@@ -79,6 +101,7 @@ pub fn run(a: Args) -> Result<(), String> {
         defender_gens: a.defender_gens,
         first_defender: a.first_defender,
         llp: llps.iter().map(llp_provenance).collect(),
+        honest_starts: honest_starts(&a),
     };
     settings.validate()?;
     let path = race_path(&a.out);
@@ -121,7 +144,7 @@ pub fn run(a: Args) -> Result<(), String> {
                 )
             })
             .collect::<Result<Vec<_>, _>>()?;
-        let problem = DefenderProblem::new(&llps, &keys, &fronts)?;
+        let problem = DefenderProblem::new(&llps, &keys, &fronts, &s.honest_starts)?;
         let mut nsga = tuning_run(s, round)?;
         while !nsga.is_done() {
             nsga.next_generation(&Parallel(&problem))?;
@@ -136,12 +159,13 @@ pub fn run(a: Args) -> Result<(), String> {
             invader: InvaderSide::of(&fronts)?,
             before: problem.score(defender),
             tuning_front: front,
+            held_out_honest_stopped: Some(problem.held_out_honest_stopped(tuned.defender)),
             tuned,
             wall_s: t0.elapsed().as_secs_f64(),
         };
         if !a.quiet {
             eprintln!(
-                "round {round}: against {defender} the invader invades in {}/{} cases ({}/{} members); tuned {} stops {:.3} of them and {:.3} of the non-deceptive ({:.1} s)",
+                "round {round}: against {defender} the invader invades in {}/{} cases ({}/{} members); tuned {} stops {:.3} of them and {:.3} of the non-deceptive ({:.3} from held-out starts) ({:.1} s)",
                 r.invader.cases_invaded,
                 r.invader.cases,
                 r.invader.members_invading,
@@ -149,6 +173,7 @@ pub fn run(a: Args) -> Result<(), String> {
                 r.tuned.defender,
                 r.tuned.score.deceptive_stopped,
                 r.tuned.score.honest_stopped,
+                r.held_out_honest_stopped.unwrap_or(0.0),
                 r.wall_s
             );
         }
