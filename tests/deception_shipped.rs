@@ -56,14 +56,15 @@ fn member_hlp(fr: &FrontFile, i: u8, k: usize) -> InvaderHlp {
 /// front as the scalar game does, bit for bit: outcome, steps, goal changes, objectives.
 #[test]
 fn lanes_replay_every_shipped_member_as_the_scalar_game() {
-    use feint::deception::lanes::play_rows;
+    use feint::deception::lanes::{play_rows, Rows};
     let mut games = 0;
     each_front(|s, g, i, case, fr| {
         let input = InputSet::from_number(i).expect("input");
         let n = fr.members.len();
         let flat: Vec<u8> = (0..n).flat_map(|k| fr.genes(k).expect("genes")).collect();
         let mut got = vec![None; n];
-        play_rows(case, input, &input.grid(), &flat, 2401, &mut |k, r| {
+        let grid = input.grid();
+        play_rows(Rows::new(case, input, &grid, &flat, 2401), &mut |k, r| {
             got[k] = Some(r)
         });
         for (k, r) in got.into_iter().enumerate() {

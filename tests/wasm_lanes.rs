@@ -4,7 +4,7 @@
 //! Runs in Node: `cargo xtask test --only wasm`.
 #![cfg(target_arch = "wasm32")]
 
-use feint::deception::lanes::{play_rows_with, Build, GameSummary};
+use feint::deception::lanes::{play_rows_with, Build, GameSummary, Rows};
 use feint::deception::{play, Case, InputSet, InvaderHlp, HLP_RULES};
 use feint::experiment::bench::BenchWorkload;
 use feint::game::Speeds;
@@ -43,13 +43,10 @@ fn simd128_lanes_play_the_scalar_game_bit_for_bit() {
                     k += 1;
                     (k <= rows).then_some(k - 1)
                 };
+                let grid = input.grid();
                 play_rows_with(
                     Some(Build::Simd128),
-                    &case,
-                    input,
-                    &input.grid(),
-                    &flat,
-                    HLP_RULES,
+                    Rows::new(&case, input, &grid, &flat, HLP_RULES),
                     &mut next,
                     &mut |k, s| got[k] = Some(s),
                 );

@@ -185,11 +185,7 @@ impl Problem for DeceptionProblem {
         let lanes = |next: &mut dyn FnMut() -> Option<usize>,
                      each: &mut dyn FnMut(usize, GameSummary)| {
             super::lanes::play_jobs_from(
-                &self.case,
-                self.input,
-                &self.grid,
-                genomes,
-                n_var,
+                super::lanes::Rows::new(&self.case, self.input, &self.grid, genomes, n_var),
                 &self.starts,
                 next,
                 each,

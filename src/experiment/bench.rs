@@ -131,7 +131,10 @@ pub fn bench_workload_build(
             round[k] = s.objectives[0] + s.terminal_distance;
         };
         lanes::play_rows_with(
-            build, &w.case, w.input, &w.grid, &flat, HLP_RULES, &mut next, &mut done,
+            build,
+            lanes::Rows::new(&w.case, w.input, &w.grid, &flat, HLP_RULES),
+            &mut next,
+            &mut done,
         );
         // Summed in game order, as `bench_workload` sums.
         r.checksum += round.iter().sum::<f64>();
@@ -166,11 +169,7 @@ impl MultiStart {
         let (mut steps, mut games) = (0, 0);
         let jobs = w.chromosomes.len() * starts.len();
         lanes::play_jobs_from(
-            &w.case,
-            w.input,
-            &w.grid,
-            &flat,
-            HLP_RULES,
+            lanes::Rows::new(&w.case, w.input, &w.grid, &flat, HLP_RULES),
             &starts,
             &mut crate::moo::in_order(jobs),
             &mut |_, s| {

@@ -5,7 +5,7 @@
 
 use serde::Serialize;
 
-use crate::deception::lanes::{play_jobs_from, GameSummary};
+use crate::deception::lanes::{play_jobs_from, GameSummary, Rows};
 use crate::deception::settings::EvolveSettings;
 use crate::deception::starts::{disjoint, Poses, StartSpec, Stream};
 use crate::deception::{play_from, Case, InvaderHlp};
@@ -95,11 +95,7 @@ pub fn play_starts(case: &Case, hlp: &InvaderHlp, starts: &[Poses]) -> Vec<GameS
         InvaderHlp::Fuzzy { input, grid, genes } => {
             let mut out = vec![None; starts.len()];
             play_jobs_from(
-                case,
-                *input,
-                grid,
-                genes,
-                genes.len(),
+                Rows::new(case, *input, grid, genes, genes.len()),
                 &starts,
                 &mut in_order(starts.len()),
                 &mut |k, s| out[k] = Some(s),

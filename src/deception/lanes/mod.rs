@@ -95,19 +95,44 @@ impl<const L: usize> Lanes<L> {
     }
 }
 
-/// Play the game of every chromosome (row `k` of `genomes`, `n_var` genes each) from the
-/// test start of `case` with HLP input set `input` over `grid` (`input.grid()`), and pass
+/// The chromosomes the engine plays, and where: row `k` of `genomes`, `n_var` genes
+/// each, is an HLP of input set `input` over `grid` (`input.grid()`), played in `case`.
+#[derive(Clone, Copy)]
+pub struct Rows<'a> {
+    pub case: &'a Case,
+    pub input: InputSet,
+    pub grid: &'a Grid,
+    pub genomes: &'a [u8],
+    pub n_var: usize,
+}
+
+impl<'a> Rows<'a> {
+    pub fn new(
+        case: &'a Case,
+        input: InputSet,
+        grid: &'a Grid,
+        genomes: &'a [u8],
+        n_var: usize,
+    ) -> Self {
+        Rows {
+            case,
+            input,
+            grid,
+            genomes,
+            n_var,
+        }
+    }
+
+    /// How many chromosomes `genomes` holds.
+    pub fn count(&self) -> usize {
+        self.genomes.len().checked_div(self.n_var).unwrap_or(0)
+    }
+}
+
+/// Play the game of every chromosome of `rows` from the test start of its case, and pass
 /// each summary to `done(k, summary)`. The same summaries as [`super::play`], bit for bit.
-pub fn play_rows(
-    case: &Case,
-    input: InputSet,
-    grid: &Grid,
-    genomes: &[u8],
-    n_var: usize,
-    done: &mut dyn FnMut(usize, GameSummary),
-) {
-    let rows = genomes.len().checked_div(n_var).unwrap_or(0);
-    play_rows_from(case, input, grid, genomes, n_var, &mut in_order(rows), done)
+pub fn play_rows(rows: Rows, done: &mut dyn FnMut(usize, GameSummary)) {
+    play_rows_from(rows, &mut in_order(rows.count()), done)
 }
 
 /// [`play_rows`] for the rows `next()` hands out, until it returns `None`: a lane that
@@ -116,16 +141,11 @@ pub fn play_rows(
 /// where there is none: without wide vectors, holding eight games lane by lane costs more
 /// than it saves (`feint bench`'s "lanes builds" line times every build).
 pub fn play_rows_from(
-    case: &Case,
-    input: InputSet,
-    grid: &Grid,
-    genomes: &[u8],
-    n_var: usize,
+    rows: Rows,
     next: &mut dyn FnMut() -> Option<usize>,
     done: &mut dyn FnMut(usize, GameSummary),
 ) {
-    let build = Build::best();
-    play_rows_with(build, case, input, grid, genomes, n_var, next, done);
+    play_rows_with(Build::best(), rows, next, done);
 }
 
 /// The builds of the lanes engine: one per instruction set it is compiled for.
@@ -194,42 +214,27 @@ pub fn vector_isa() -> &'static str {
 /// [`play_rows_from`] with a given build, or one game at a time (`None`). A build this CPU
 /// cannot run ([`Build::available`]) plays one game at a time too; every choice gives the
 /// same summaries.
-///
-/// The crate's one `unsafe`: calling the vector-instruction builds, after checking that
-/// the CPU has those instructions (the only thing that call requires).
-#[allow(clippy::too_many_arguments)]
 pub fn play_rows_with(
     build: Option<Build>,
-    case: &Case,
-    input: InputSet,
-    grid: &Grid,
-    genomes: &[u8],
-    n_var: usize,
+    rows: Rows,
     next: &mut dyn FnMut() -> Option<usize>,
     done: &mut dyn FnMut(usize, GameSummary),
 ) {
-    let start = [Start::test(case.true_goal)];
-    play_jobs_with(build, case, input, grid, genomes, n_var, &start, next, done);
+    let start = [Start::test(rows.case.true_goal)];
+    play_jobs_with(build, rows, &start, next, done);
 }
 
 /// The games of every chromosome from each of several starts (docs/MODEL.md, "Starts"):
-/// job `k` is row `k / starts.len()` of `genomes` played from start
-/// `k % starts.len()`, `next()` hands out jobs and `done(k, summary)` gets each game.
-/// The same summaries as [`super::play_from`], bit for bit, with the best build this CPU
-/// has ([`Build::best`]).
-#[allow(clippy::too_many_arguments)]
+/// job `k` is row `k / starts.len()` of `rows` played from start `k % starts.len()`,
+/// `next()` hands out jobs and `done(k, summary)` gets each game. The same summaries as
+/// [`super::play_from`], bit for bit, with the best build this CPU has ([`Build::best`]).
 pub fn play_jobs_from(
-    case: &Case,
-    input: InputSet,
-    grid: &Grid,
-    genomes: &[u8],
-    n_var: usize,
+    rows: Rows,
     starts: &[Start],
     next: &mut dyn FnMut() -> Option<usize>,
     done: &mut dyn FnMut(usize, GameSummary),
 ) {
-    let build = Build::best();
-    play_jobs_with(build, case, input, grid, genomes, n_var, starts, next, done);
+    play_jobs_with(Build::best(), rows, starts, next, done);
 }
 
 /// [`play_jobs_from`] with a given build, or one game at a time (`None`), as
@@ -237,19 +242,16 @@ pub fn play_jobs_from(
 ///
 /// The crate's one `unsafe`: calling the vector-instruction builds, after checking that
 /// the CPU has those instructions (the only thing that call requires).
-#[allow(unsafe_code, clippy::too_many_arguments)]
+#[allow(unsafe_code)]
 pub fn play_jobs_with(
     build: Option<Build>,
-    case: &Case,
-    input: InputSet,
-    grid: &Grid,
-    genomes: &[u8],
-    n_var: usize,
+    rows: Rows,
     starts: &[Start],
     next: &mut dyn FnMut() -> Option<usize>,
     done: &mut dyn FnMut(usize, GameSummary),
 ) {
-    if n_var == 0 || genomes.len() < n_var || starts.is_empty() {
+    let (case, n_var) = (rows.case, rows.n_var);
+    if n_var == 0 || rows.genomes.len() < n_var || starts.is_empty() {
         return;
     }
     let dgs: Vec<DeceptionGame> = starts
@@ -269,26 +271,24 @@ pub fn play_jobs_with(
     match build {
         #[cfg(target_arch = "x86_64")]
         // SAFETY: `available` found the instructions the build is compiled for.
-        Some(Build::Avx512) => unsafe {
-            run_avx512(case, input, grid, genomes, n_var, dg, next, done)
-        },
+        Some(Build::Avx512) => unsafe { run_avx512(rows, dg, next, done) },
         #[cfg(target_arch = "x86_64")]
         // SAFETY: as above.
-        Some(Build::Avx2) => unsafe { run_avx2(case, input, grid, genomes, n_var, dg, next, done) },
-        Some(_) => run::<LANES>(case, input, grid, genomes, n_var, dg, next, done),
+        Some(Build::Avx2) => unsafe { run_avx2(rows, dg, next, done) },
+        Some(_) => run::<LANES>(rows, dg, next, done),
         None => {
             // One game at a time (also any number of goals but the paper's three, and
             // every defender but eq. 13's).
             let ns = starts.len();
             while let Some(k) = next() {
                 let row = k / ns;
-                let Some(genes) = genomes.get(row * n_var..(row + 1) * n_var) else {
+                let Some(genes) = rows.genomes.get(row * n_var..(row + 1) * n_var) else {
                     break;
                 };
                 let r = super::play_from_with(
                     case,
                     &starts[k % ns],
-                    |g| super::choose_fuzzy(input, grid, genes, g),
+                    |g| super::choose_fuzzy(rows.input, rows.grid, genes, g),
                     false,
                 );
                 done(k, summary_of(&r));
@@ -304,16 +304,12 @@ macro_rules! vector_build {
         #[cfg(target_arch = "x86_64")]
         #[target_feature(enable = $features)]
         fn $name(
-            case: &Case,
-            input: InputSet,
-            grid: &Grid,
-            genomes: &[u8],
-            n_var: usize,
+            rows: Rows,
             dg: &[DeceptionGame],
             next: &mut dyn FnMut() -> Option<usize>,
             done: &mut dyn FnMut(usize, GameSummary),
         ) {
-            run::<LANES>(case, input, grid, genomes, n_var, dg, next, done)
+            run::<LANES>(rows, dg, next, done)
         }
     };
 }
@@ -334,15 +330,18 @@ fn summary_of(r: &super::DeceptionResult) -> GameSummary {
 /// and plain.
 #[inline(always)]
 fn run<const L: usize>(
-    case: &Case,
-    input: InputSet,
-    grid: &Grid,
-    genomes: &[u8],
-    n_var: usize,
+    rows: Rows,
     dgs: &[DeceptionGame],
     next: &mut dyn FnMut() -> Option<usize>,
     done: &mut dyn FnMut(usize, GameSummary),
 ) {
+    let Rows {
+        case,
+        input,
+        grid,
+        genomes,
+        n_var,
+    } = rows;
     let g = &dgs[0].game;
     let goals: [Point; NG] = [g.goals[0], g.goals[1], g.goals[2]];
     let tg = g.true_goal;
@@ -577,10 +576,14 @@ mod tests {
     fn check(case: &Case, input: InputSet, genomes: &[Vec<u8>]) -> u64 {
         let flat: Vec<u8> = genomes.concat();
         let mut got = vec![None; genomes.len()];
-        play_rows(case, input, &input.grid(), &flat, HLP_RULES, &mut |k, s| {
-            assert!(got[k].is_none(), "game {k} reported twice");
-            got[k] = Some(s);
-        });
+        let grid = input.grid();
+        play_rows(
+            Rows::new(case, input, &grid, &flat, HLP_RULES),
+            &mut |k, s| {
+                assert!(got[k].is_none(), "game {k} reported twice");
+                got[k] = Some(s);
+            },
+        );
         let mut steps = 0;
         for (k, genes) in genomes.iter().enumerate() {
             let Ok(hlp) = InvaderHlp::fuzzy(input, genes.clone()) else {
@@ -673,11 +676,7 @@ mod tests {
             let mut next = in_order(13);
             play_rows_with(
                 build,
-                &w.case,
-                input,
-                &grid,
-                &flat,
-                HLP_RULES,
+                Rows::new(&w.case, input, &grid, &flat, HLP_RULES),
                 &mut next,
                 &mut |k, s| v[k] = Some(s),
             );
@@ -715,11 +714,7 @@ mod tests {
             .collect();
         let mut got = vec![None; 30];
         play_jobs_from(
-            &w.case,
-            input,
-            &grid,
-            &flat,
-            HLP_RULES,
+            Rows::new(&w.case, input, &grid, &flat, HLP_RULES),
             &starts,
             &mut in_order(30),
             &mut |k, s| got[k] = Some(s),
@@ -735,12 +730,9 @@ mod tests {
     fn no_rows_no_games() {
         let w = BenchWorkload::new();
         let input = InputSet::One;
+        let grid = input.grid();
         play_rows(
-            &w.case,
-            input,
-            &input.grid(),
-            &[],
-            HLP_RULES,
+            Rows::new(&w.case, input, &grid, &[], HLP_RULES),
             &mut |_, _| panic!("no game to report"),
         );
     }
