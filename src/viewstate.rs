@@ -1,5 +1,5 @@
 //! The playground's view state in the URL hash, version 1:
-//! `#v=1&learn=N&mode=watch&speeds=equal&goal=2&input=1&member=K&tier=4&seed=S&defender=bayes:kappa=1&start=box:7&hide=controls,legend&show=optimal,rules`.
+//! `#v=1&learn=N&mode=watch&speeds=equal&goal=2&input=1&member=K&tier=4&seed=S&defender=bayes:kappa=1&start=box:7&front=robust&hide=controls,legend&show=optimal,rules`.
 //!
 //! `learn=N` opens chapter N (1–[`CHAPTERS`]) of the guided explanation; without it the
 //! view is the sandbox. An empty hash is a first visit, which opens chapter 1; any other
@@ -28,6 +28,10 @@ pub const TIERS: [&str; 8] = ["0.25", "0.5", "1", "2", "4", "8", "16", "end"];
 pub const CHAPTERS: u8 = 6;
 /// Largest member index accepted (the page checks it against the front it loads).
 pub const MAX_MEMBER: u32 = 9999;
+/// The fronts a watched invader comes from (`front=`): evolved from the paper's test
+/// start, or over many starts with the robust objectives (docs/MODEL.md, "Evolving over
+/// many starts"). The first is the default.
+pub const FRONTS: [&str; 2] = ["paper", "robust"];
 
 /// One view of the watch and play panel.
 #[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -53,6 +57,9 @@ pub struct ViewState {
     /// (`box:7`, `xI,yI,hI,xD,yD,hD`); `None` is the paper's test start.
     #[serde(default)]
     pub start: Option<String>,
+    /// One of [`FRONTS`]: the front a watched evolved invader comes from.
+    #[serde(default = "default_front")]
+    pub front: String,
     /// A subset of [`HIDE`], in that order, without repeats.
     pub hide: Vec<String>,
     /// A subset of [`SHOW`], in that order, without repeats.
@@ -75,6 +82,7 @@ impl Default for ViewState {
             seed: 1,
             defender: default_defender(),
             start: None,
+            front: default_front(),
             hide: Vec::new(),
             show: Vec::new(),
             learn: 0,
@@ -84,6 +92,10 @@ impl Default for ViewState {
 
 fn default_defender() -> String {
     Defender::default().to_string()
+}
+
+fn default_front() -> String {
+    FRONTS[0].into()
 }
 
 /// Parsed state and the notices for the visitor.
@@ -218,6 +230,13 @@ pub fn parse(hash: &str) -> Parsed {
                     quote(&v)
                 )),
             },
+            "front" => match FRONTS.iter().find(|f| **f == v) {
+                Some(f) => st.front = (*f).into(),
+                None => notices.push(format!(
+                    "Link: front {} is not valid (paper or robust); using the paper's front.",
+                    quote(&v)
+                )),
+            },
             "hide" => {
                 st.hide = subset(
                     &v,
@@ -246,6 +265,10 @@ pub fn parse(hash: &str) -> Parsed {
     if st.input == 0 && st.member.is_some() {
         notices.push("Link: a non-deceptive invader has no front member; member ignored.".into());
         st.member = None;
+    }
+    if st.input == 0 && st.front != default_front() {
+        notices.push("Link: a non-deceptive invader comes from no front; front ignored.".into());
+        st.front = default_front();
     }
     Parsed { state: st, notices }
 }
@@ -304,6 +327,8 @@ impl ViewState {
             && self.start.as_deref().is_none_or(|s| {
                 s != "paper" && s.trim() == s && !s.contains('&') && StartText::parse(s).is_ok()
             })
+            && FRONTS.contains(&self.front.as_str())
+            && (self.input > 0 || self.front == default_front())
             && is_ordered_subset(&self.hide, &HIDE)
             && is_ordered_subset(&self.show, &SHOW)
             && self.learn <= CHAPTERS
@@ -335,6 +360,10 @@ impl ViewState {
         }
         if let Some(start) = &self.start {
             s.push_str(&format!("&start={start}"));
+        }
+        // The paper's front is the default, and older links do not name it.
+        if self.front != default_front() {
+            s.push_str(&format!("&front={}", self.front));
         }
         if !self.hide.is_empty() {
             s.push_str(&format!("&hide={}", self.hide.join(",")));
@@ -445,6 +474,32 @@ mod tests {
             assert_eq!(p.notices.len(), 1, "{bad}: {:?}", p.notices);
             assert!(p.notices[0].starts_with("Link: start"), "{:?}", p.notices);
         }
+    }
+
+    #[test]
+    fn front_in_the_link() {
+        let p = parse("#v=1&input=2&front=robust&start=box:3");
+        assert!(p.notices.is_empty(), "{:?}", p.notices);
+        assert_eq!(p.state.front, "robust");
+        assert!(p.state.to_hash().ends_with("&start=box:3&front=robust"));
+        assert_eq!(parse(&p.state.to_hash()).state, p.state);
+        assert_eq!(parse("#v=1&front=paper").state, ViewState::default());
+        assert!(!ViewState::default().to_hash().contains("front"));
+        for bad in ["Robust", "many", "", "robust,paper"] {
+            let p = parse(&format!("#v=1&front={bad}"));
+            assert_eq!(p.state.front, "paper", "{bad}");
+            assert_eq!(p.notices.len(), 1, "{bad}: {:?}", p.notices);
+            assert!(p.notices[0].starts_with("Link: front"), "{:?}", p.notices);
+        }
+        let p = parse("#v=1&input=0&front=robust");
+        assert_eq!(p.state.front, "paper");
+        assert_eq!(p.notices.len(), 1, "{:?}", p.notices);
+        let st = ViewState {
+            input: 0,
+            front: "robust".into(),
+            ..ViewState::default()
+        };
+        assert!(!st.is_valid());
     }
 
     #[test]

@@ -1,7 +1,7 @@
 //! The URL-state parser (`feint::viewstate`): arbitrary strings never panic and always
 //! give a valid state; valid states survive `to_hash` then `parse` unchanged.
 
-use feint::viewstate::{parse, ViewState, CHAPTERS, HIDE, SHOW, TIERS};
+use feint::viewstate::{parse, ViewState, CHAPTERS, FRONTS, HIDE, SHOW, TIERS};
 use proptest::prelude::*;
 
 fn state() -> impl Strategy<Value = ViewState> {
@@ -16,7 +16,7 @@ fn state() -> impl Strategy<Value = ViewState> {
         prop::sample::subsequence(HIDE.to_vec(), 0..=HIDE.len()),
         prop::sample::subsequence(SHOW.to_vec(), 0..=SHOW.len()),
         defender(),
-        start(),
+        (start(), prop::sample::select(FRONTS.to_vec())),
         0u8..=CHAPTERS,
     )
         .prop_map(
@@ -31,7 +31,7 @@ fn state() -> impl Strategy<Value = ViewState> {
                 hide,
                 show,
                 defender,
-                start,
+                (start, front),
                 learn,
             )| {
                 let goal = if mode == "watch" && goal == 0 {
@@ -49,6 +49,8 @@ fn state() -> impl Strategy<Value = ViewState> {
                     seed,
                     defender,
                     start,
+                    // A non-deceptive invader comes from no front.
+                    front: if input == 0 { "paper" } else { front }.into(),
                     hide: hide.into_iter().map(String::from).collect(),
                     show: show.into_iter().map(String::from).collect(),
                     learn,

@@ -9,7 +9,8 @@ use crate::deception::lanes::{play_jobs_from, GameSummary};
 use crate::deception::settings::EvolveSettings;
 use crate::deception::starts::{disjoint, Poses, StartSpec, Stream};
 use crate::deception::{play_from, Case, InvaderHlp};
-use crate::game::Outcome;
+use crate::game::{Goal, Outcome};
+use crate::learn::file::RuleBaseFile;
 use crate::moo::in_order;
 
 /// The normal quantile of a two-sided 95 % interval.
@@ -140,6 +141,33 @@ pub fn held_out(
         ));
     }
     Ok(starts)
+}
+
+/// The starts the members of a front trained on: its run's training set, drawn in the
+/// run's own case (the rule base `llp`, true goal `goal`, the front's defender), so that
+/// held-out starts can be checked against it whatever defender judges them.
+pub fn front_training_starts(
+    llp: &RuleBaseFile,
+    goal: Goal,
+    settings: &EvolveSettings,
+) -> Result<Vec<Poses>, String> {
+    let case = Case::from_rule_base(llp, goal).with_defender(settings.defender);
+    training_starts(settings, &case)
+}
+
+/// `hlp` in `case` judged on the `n` held-out starts of `spec` for `seed`, which must share
+/// no start with `trained_on`: what `feint robustness` prints and the page's watch panel
+/// says.
+pub fn judge(
+    case: &Case,
+    hlp: &InvaderHlp,
+    spec: StartSpec,
+    seed: u64,
+    n: u32,
+    trained_on: &[Vec<Poses>],
+) -> Result<Judgement, String> {
+    let starts = held_out(case, spec, seed, n, trained_on)?;
+    Ok(Judgement::of(&play_starts(case, hlp, &starts)))
 }
 
 #[cfg(test)]

@@ -12,6 +12,9 @@
 // Evolve and train in the browser (www/evolve/), in the workers' module only.
 #[cfg(feature = "lab")]
 pub mod evolve;
+// The held-out judgement and the robust fronts of the watch panel, in its worker.
+#[cfg(feature = "lab")]
+pub mod robustness;
 #[cfg(feature = "lab")]
 pub mod train;
 // The page's parsed files as handles: rule bases and fronts.

@@ -9,7 +9,7 @@ use super::{install_panic_hook, js_error};
 use crate::deception::starts::{Poses, StartSpec, StartText, Stream};
 
 /// A seed from JS: a whole number from 0 to 2^53 (a JS number holds those exactly).
-fn seed_of(seed: f64) -> Result<u64, JsError> {
+pub(crate) fn seed_of(seed: f64) -> Result<u64, JsError> {
     if seed.is_finite() && seed >= 0.0 && seed.fract() == 0.0 && seed <= 9_007_199_254_740_992.0 {
         Ok(seed as u64)
     } else {

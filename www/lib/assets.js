@@ -34,6 +34,11 @@ export const llpPath = (speeds) => `policies/llp-${speeds}.json`;
 export const frontPath = (speeds, goal, input, against = '') =>
   `policies/fronts/${against ? `${against}/` : ''}front-${speeds}-g${goal}-i${input}.json`;
 /**
+ * The shipped robust `feint-front` of one case: evolved over many starts with the robust
+ * objectives (`feint evolve --objectives robust`), against the paper's defender.
+ */
+export const robustFrontPath = (speeds, goal, input) => `policies/fronts/robust/front-${speeds}-g${goal}-i${input}.json`;
+/**
  * The speed scenarios whose fronts are shipped evolved against every other defender too
  * (policies/fronts/<slug>/, one folder per defender of fieldInfo().defenders).
  */

@@ -2,7 +2,8 @@
 // or one from Train through 'feint:llp'), the defender (www/play/defender.js), in watch
 // mode the case's three shipped fronts evolved against that defender and the member to
 // replay (the Table 3 selection unless the visitor or the link chose
-// one), and the source that shows it (www/play/source.js): the whole game computed by the
+// one; with Front "robust", a member of the case's shipped robust front, evolved over many
+// starts, by default its best in training: www/play/heldout.js), and the source that shows it (www/play/source.js): the whole game computed by the
 // core (watchGame, what `feint play --json` computes), or a PlayGame the visitor steps.
 // Without the scenario's rule base the greedy baselines drive (PlayGame.baseline), the
 // page says why, and watching shows the non-deceptive baseline game.
@@ -31,13 +32,16 @@ export function caseFronts(speeds, goal, against = '') {
 
 /**
  * `deps`: the panel's other parts the loader tells about a new game: `start`, `defender`,
- * `overlays`, `front`, `share`, `input`, and `showError`, `notify`, `started()` (the new
- * game is on state.source).
+ * `overlays`, `front`, `share`, `input`, `heldOut` (www/play/heldout.js), `watchFront`
+ * (www/play/watchfront.js), and `showError`, `notify`, `started()` (the new game is on
+ * state.source).
  */
 export function createLoader(el, state, deps) {
   const data = el.panel.dataset;
-  const llpOverride = new Map(); // speeds -> {rb: WebRuleBase, label} from 'feint:llp'
+  const llpOverride = new Map(); // speeds -> {rb: WebRuleBase, label, json, key} from 'feint:llp'
   let request = 0;
+  let overrides = 0;
+  const pct = (x) => `${Math.round(100 * x)} %`;
 
   // The scenario's rule base, parsed once: one from Train, or the shipped one.
   const ruleBase = (speeds) => (llpOverride.has(speeds) ? Promise.resolve(llpOverride.get(speeds).rb) : shippedRuleBase(speeds));
@@ -47,6 +51,59 @@ export function createLoader(el, state, deps) {
   function fillMembers(objectives, selected) {
     const label = ([m, d], k) => (m >= 1000 ? `#${k}: no invasion` : `#${k}: m = ${m}, 1/d = ${d.toFixed(4)}${k === selected ? ' (Table 3)' : ''}`);
     el.member.replaceChildren(...objectives.map((o, k) => new Option(label(o, k), String(k))));
+  }
+
+  // A robust front's members: [share of training starts not invaded, mean m, mean 1/d].
+  function fillRobustMembers(objectives, best, starts) {
+    const label = ([f1, f2], k) => `#${k}: ${f1 >= 1 ? `no invasion in ${starts} starts` : `invades ${pct(1 - f1)}, mean m = ${f2.toFixed(2)}`}${k === best ? ' (best)' : ''}`;
+    el.member.replaceChildren(...objectives.map((o, k) => new Option(label(o, k), String(k))));
+  }
+
+  // The front a watched evolved invader comes from: the Front select's, in the sandbox.
+  const frontKind = () => (state.learn > 0 ? 'paper' : el.frontKind.value);
+
+  // The LLPs driving the cars, for the held-out games: {key, text: Promise<string>}.
+  function llpFor(speeds) {
+    const o = llpOverride.get(speeds);
+    return o ? { key: o.key, text: Promise.resolve(o.json) } : { key: 'shipped', text: shippedLlp(speeds) };
+  }
+
+  /** The member of the case's robust front to watch; null (and a notice) when it has none. */
+  async function robustMember(mine, speeds, goal, input, spec) {
+    let f;
+    try {
+      f = await deps.heldOut.robustFront(speeds, goal, input);
+    } catch (e) {
+      if (mine === request) {
+        deps.notify([`No robust front could be loaded for ${speeds} speeds, G${goal}, input set ${input} (${errorText(e)}); watching the paper's-start front.`]);
+        el.frontKind.value = 'paper';
+      }
+      return null;
+    }
+    if (mine !== request) return null;
+    fillRobustMembers(f.objectives, f.best, f.starts);
+    if (state.explicitMember !== null && state.explicitMember >= f.objectives.length) {
+      deps.notify([`Link: member ${state.explicitMember} is out of range (this robust front has ${f.objectives.length}); showing its best in training.`]);
+      state.explicitMember = null;
+    }
+    const k = state.explicitMember === null ? f.best : state.explicitMember;
+    const [f1, f2, f3] = f.objectives[k];
+    const trained = `${f.starts} ${f.startDist} starts (seed ${f.startSeed})`;
+    const how = f1 >= 1 ? 'invades from none of them' : `invades from ${pct(1 - f1)} of them, mean m = ${f2.toFixed(2)}, mean 1/d = ${f3.toFixed(4)}`;
+    return {
+      k,
+      genes: f.genes[k],
+      defender: f.defender,
+      label: `${speeds}, G${goal}, input set ${input}, member #${k}${k === f.best ? ' (best in training)' : ''} of the robust front, evolved over ${trained} against ${f.defender}: ${how}`,
+      note: spec === f.defender ? '' : ` This invader was evolved against ${f.defender}.`,
+      held: { member: k, best: f.best },
+      chart: {
+        kind: 'robust',
+        objectives: f.objectives,
+        selected: k,
+        caption: `Robust front, input set ${input}, evolved over ${trained}. Of its three objectives (all minimised) the chart draws the first two: f1, the share of its training starts not invaded, across; f2, the mean goal changes m of its invading games, up. Not drawn: f3, their mean 1 / terminal distance. Ringed: the member watched; click a point to watch another.`,
+      },
+    };
   }
 
   // Which LLPs drive the cars: the shipped ones, or one from Train (trained or imported).
@@ -61,6 +118,8 @@ export function createLoader(el, state, deps) {
     let genes = '';
     let label;
     let note = '';
+    let chart = null; // the watched front's chart (www/play/watchfront.js)
+    let held = null; // what #pl-heldout judges (www/play/heldout.js)
     const custom = state.custom;
     if (custom) {
       goal = custom.goal;
@@ -69,34 +128,68 @@ export function createLoader(el, state, deps) {
       label = custom.label;
       el.member.replaceChildren(new Option(custom.label || 'from Evolve', 'custom'));
     } else if (input > 0) {
+      const robust = frontKind() === 'robust' ? await robustMember(mine, speeds, goal, input, spec) : null;
       const all = await casesP;
       if (mine !== request) return null;
-      const objectives = all.objectives(input);
       const selected = all.selected(input);
-      fillMembers(objectives, selected);
-      if (state.explicitMember !== null && state.explicitMember >= objectives.length) {
-        deps.notify([`Link: member ${state.explicitMember} is out of range (this front has ${objectives.length}); showing the Table 3 selection.`]);
-        state.explicitMember = null;
+      if (robust) {
+        ({ genes, label, note } = robust);
+        el.member.value = String(robust.k);
+        data.member = String(robust.k);
+        data.evolvedAgainst = robust.defender;
+        data.front = 'robust';
+        chart = robust.chart;
+        held = { paper: { member: selected, table3: selected, slug: against.slug }, robust: Promise.resolve(robust.held), watching: 'robust' };
+      } else {
+        const objectives = all.objectives(input);
+        fillMembers(objectives, selected);
+        if (state.explicitMember !== null && state.explicitMember >= objectives.length) {
+          deps.notify([`Link: member ${state.explicitMember} is out of range (this front has ${objectives.length}); showing the Table 3 selection.`]);
+          state.explicitMember = null;
+        }
+        const k = state.explicitMember === null ? selected : state.explicitMember;
+        el.member.value = String(k);
+        genes = all.genes(input, k);
+        const [m, d] = objectives[k];
+        label = `${speeds}, G${goal}, input set ${input}, member #${k}${k === selected ? ' (Table 3 selection)' : ''} of the front evolved against ${against.spec}: ${m >= 1000 ? 'evolved without invading' : `m = ${m}, 1/d = ${d.toFixed(4)}`}`;
+        note = against.note;
+        data.member = String(k);
+        data.evolvedAgainst = against.spec;
+        data.front = 'paper';
+        chart = {
+          kind: 'paper',
+          objectives,
+          selected: k,
+          caption: `Paper's-start front, input set ${input}, evolved against ${against.spec}: goal changes m across, 1 / terminal distance up, both minimised. Ringed: the member watched; click a point to watch another.`,
+        };
+        // The robust front's best member beside it, when the case has one.
+        const robustBest = deps.heldOut
+          .robustFront(speeds, goal, input)
+          .then((f) => ({ member: f.best, best: f.best }))
+          .catch(() => 'missing');
+        held = { paper: { member: k, table3: selected, slug: against.slug }, robust: robustBest, watching: 'paper' };
       }
-      const k = state.explicitMember === null ? selected : state.explicitMember;
-      el.member.value = String(k);
-      genes = all.genes(input, k);
-      const [m, d] = objectives[k];
-      label = `${speeds}, G${goal}, input set ${input}, member #${k}${k === selected ? ' (Table 3 selection)' : ''} of the front evolved against ${against.spec}: ${m >= 1000 ? 'evolved without invading' : `m = ${m}, 1/d = ${d.toFixed(4)}`}`;
-      note = against.note;
-      data.member = String(k);
-      data.evolvedAgainst = against.spec;
     } else {
       el.member.replaceChildren(new Option('—', ''));
       label = `${speeds}, G${goal}: non-deceptive invader`;
       delete data.member;
     }
-    if (custom || input === 0) delete data.evolvedAgainst;
+    if (custom || input === 0) {
+      delete data.evolvedAgainst;
+      delete data.front;
+    }
+    if (!custom && input === 0) held = { paper: null, robust: null, watching: 'none' };
+    el.frontKind.disabled = !!custom || input === 0;
     const t0 = performance.now();
     const r = poses ? watchGameFrom(rb, goal, input, genes, poses, spec) : watchGame(rb, goal, input, genes, spec);
     data.computeMs = (performance.now() - t0).toFixed(2);
     deps.overlays.setGame({ rb, goal, input, genes, steer: false });
     el.info.textContent = `${label}. Defender: ${r.defender}. ${r.steps} steps, m = ${r.goalChanges} goal changes, terminal distance ${r.terminalDistance.toFixed(3)}. ${deps.start.label(poses)}${note}${llpNote(speeds, input > 0 && !custom)}`;
+    if (chart) deps.watchFront.show(chart);
+    else deps.watchFront.hide();
+    // The held-out line is the sandbox's (the chapters hide it).
+    if (held && state.learn === 0) deps.heldOut.show({ speeds, goal, input, defender: spec, llp: llpFor(speeds), ...held });
+    else deps.heldOut.hide();
     return { source: recordedSource(state.info, r), goal, input };
   }
 
@@ -109,6 +202,9 @@ export function createLoader(el, state, deps) {
     el.info.textContent = `You are the invader (vermillion). Your true goal is G${goal}; the defender (${spec}) does not know it. ${deps.start.label(poses)}${llpNote(speeds, false)}`;
     data.member = '';
     delete data.evolvedAgainst;
+    delete data.front;
+    deps.watchFront.hide();
+    deps.heldOut.hide();
     // The fronts the visitor's game is drawn on at its end.
     fronts(speeds, goal, against.slug)
       .then((x) => {
@@ -126,6 +222,9 @@ export function createLoader(el, state, deps) {
     el.info.textContent = `${speeds}, G${goal}: the greedy baselines, not deceptive.`;
     delete data.member;
     delete data.evolvedAgainst;
+    delete data.front;
+    deps.watchFront.hide();
+    deps.heldOut.hide();
     const source = liveSource(state.info, game, (g) => g.stepGoal(goal));
     source.baselineWatch = true;
     return { source, goal, input: 0 };
@@ -210,7 +309,7 @@ export function createLoader(el, state, deps) {
       throw new Error(`the rule base is for ${rb.speeds} speeds, not ${speeds}`);
     }
     // An older one is not freed: a game still loading may hold it.
-    llpOverride.set(speeds, { rb, label });
+    llpOverride.set(speeds, { rb, label, json, key: `custom-${++overrides}` });
   }
 
   return { load, useLlp };

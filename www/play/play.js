@@ -16,11 +16,16 @@
 //   defender.js  the defender's belief model, and so the fronts watched
 //   posterior.js the Bayesian defender's posterior: bars beside the field, timeline band
 //   start.js     where the game starts (the paper's, New start, a link's, a dropped car)
+//   heldout.js   the shipped robust fronts, and how the watched invaders fare on unseen
+//                starts (in a worker, heldout-worker.js: the core's `feint robustness`)
+//   watchfront.js the front the watched invader comes from, the member watched ringed
 //   frame.js     one frame drawn: the field, timeline, posterior, status line, timing
 //   events.js    what the Evolve and Train panels send it
 //
 // Contract with the e2e tests (xtask/src/e2e/play_tests.rs), on #play-panel's dataset:
 //   ready 'true' once a first frame is drawn; mode; speeds; goal; input; member
+//   front: 'paper' | 'robust', the front the watched evolved invader comes from
+//   heldOut: 'pending' | 'done' | 'error' while #pl-heldout judges on unseen starts
 //   defender (canonical, as the core writes it); evolvedAgainst (the watched front's
 //   defender, watching an evolved invader); posterior (at the row on screen, 4 decimals)
 //   start: the game's start as `feint play --start` reads it ('paper' for the test start)
@@ -38,6 +43,9 @@
 //   window.__feintTrajectory() -> the watched game's rows, flat numbers (9 per row)
 //   window.__feintRules() -> the rules overlay's data at the instant drawn (RuleView.at)
 //   window.__feintPosterior() -> the game's posteriors so far, flat (3 per row; [] if none)
+//   window.__feintHeldOut() -> #pl-heldout's judgements, [{front, member, invasion_rate,
+//     ci95, mean_goal_changes, mean_terminal_distance, games, invasions, ...}] (the keys
+//     of `feint robustness --json`)
 // Events: listens for 'feint:watch' {speeds, goal, input, genes, label} (www/evolve/) and
 // 'feint:llp' {speeds, json, label} (the trained LLP replaces the shipped one).
 
@@ -58,6 +66,8 @@ import { createDefender } from './defender.js';
 import { createPosteriorBars } from './posterior.js';
 import { createStart } from './start.js';
 import { createFrame } from './frame.js';
+import { createHeldOut } from './heldout.js';
+import { createWatchFront } from './watchfront.js';
 import { listenForPanels } from './events.js';
 
 const HELP = {
@@ -81,6 +91,7 @@ export function startPlayground(info) {
     copyEmbed: $('pl-copy-embed'),
     newStart: $('pl-new-start'),
     paperStart: $('pl-paper-start'),
+    frontKind: $('pl-front-kind'),
     shareText: $('pl-share-text'),
     policyNote: $('policy-note'),
   });
@@ -115,6 +126,12 @@ export function startPlayground(info) {
   const share = createShare(el, state, { notify, showError, defender });
   const overlays = createOverlays(el, state, { showError, changed: redraw });
   const front = createFrontFigure(el.frontFig, el.front);
+  const heldOut = createHeldOut($('pl-heldout'), data);
+  // A point of the watched front clicked: watch that member.
+  const watchFront = createWatchFront($('pl-watch-front-fig'), $('pl-watch-front'), $('pl-watch-front-cap'), (k) => {
+    el.member.value = String(k);
+    el.member.dispatchEvent(new Event('change'));
+  });
   const input = createInput(el, state, renderer, {
     togglePause: () => setPlaying(!state.playing),
     begin,
@@ -152,6 +169,8 @@ export function startPlayground(info) {
     defender,
     overlays,
     front,
+    heldOut,
+    watchFront,
     input,
     showError,
     notify,
@@ -308,6 +327,13 @@ export function startPlayground(info) {
     fresh();
   });
   for (const c of [el.speeds, el.goal, el.defender, el.input]) c.addEventListener('change', fresh);
+  // Another front: its default member (the Table 3 selection, or the robust front's best).
+  el.frontKind.addEventListener('change', () => {
+    learn.open(0, { keep: true });
+    state.custom = null;
+    state.explicitMember = null;
+    restart();
+  });
   el.member.addEventListener('change', () => {
     if (el.member.value === 'custom') return;
     learn.open(0, { keep: true });
@@ -358,6 +384,7 @@ export function startPlayground(info) {
     return src ? Array.from(src.rows.subarray(0, src.count * info.ROW.LEN)) : [];
   };
   window.__feintPosterior = () => (state.source ? Array.from(state.source.posteriors()) : []);
+  window.__feintHeldOut = () => heldOut.judgements();
 
   // A link's view, or (without one) a first visit: chapter 1.
   let chapter = 1;

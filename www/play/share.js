@@ -1,7 +1,7 @@
 // The watch/play panel's view in the URL hash, and sharing it: "Copy link" and "Copy
 // embed code". The core parses and writes the hash (src/viewstate.rs through
 // parseViewState / viewStateHash): any string gives a valid view, bad values come back as
-// notices. `hide=` hides parts of the panel (and with `page` the rest of the page);
+// notices. `front=robust` watches the case's robust front. `hide=` hides parts of the panel (and with `page` the rest of the page);
 // `learn=N` is the chapter on screen (state.learn, www/learn/learn.js).
 
 import { parseViewState, viewStateHash } from '../pkg/feint.js';
@@ -31,6 +31,7 @@ export function createShare(el, state, { notify, showError, defender }) {
       seed: state.seed,
       defender: defender.value(),
       start: state.start,
+      front: state.learn === 0 && el.mode.value === 'watch' && Number(el.input.value) > 0 ? el.frontKind.value : 'paper',
       hide: state.hidden,
       show: OVERLAYS.filter((n) => {
         const b = overlayBox(n);
@@ -67,6 +68,7 @@ export function createShare(el, state, { notify, showError, defender }) {
     el.input.value = String(v.input);
     el.tier.value = v.tier;
     defender.set(v.defender);
+    el.frontKind.value = v.front;
     state.start = v.start === undefined ? null : v.start;
     state.seed = v.seed;
     state.explicitMember = v.member === undefined ? null : v.member;

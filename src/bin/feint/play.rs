@@ -10,7 +10,7 @@ use feint::deception::{play_from, Case, InputSet, InvaderHlp};
 use feint::experiment::select::select_members;
 use feint::game::{Goal, Speeds, Start};
 
-use crate::policies::{load_front, load_front_for, load_llp, DEFAULT_POLICIES};
+use crate::policies::{load_front, load_front_for, load_llp, load_robust_front, DEFAULT_POLICIES};
 
 /// One game of the shipped policies: the case and the invader.
 #[derive(clap::Args)]
@@ -23,7 +23,7 @@ pub struct GameArgs {
     /// HLP input set: 1, 2 or 3 (with the shipped front of that case).
     #[arg(long, value_parser = clap::value_parser!(u8).range(1..=3), required_unless_present = "non_deceptive", conflicts_with = "non_deceptive")]
     input: Option<u8>,
-    /// Front member (0-based, sorted by goal changes); default: the Table 3 selection.
+    /// Front member (0-based, as the front is sorted); default: the Table 3 selection.
     #[arg(long, requires = "input", conflicts_with = "non_deceptive")]
     member: Option<usize>,
     /// The invader always heads for its true goal.
@@ -37,6 +37,10 @@ pub struct GameArgs {
     /// (<policies>/fronts/<defender>/); default: the paper's defender's, <policies>/fronts.
     #[arg(long, value_parser = Defender::parse, default_value = "distance-decrease", requires = "input")]
     evolved_against: Defender,
+    /// Take the invader from the shipped robust front (<policies>/fronts/robust/, evolved
+    /// over many starts); default member: the one with the highest training invasion rate.
+    #[arg(long, requires = "input", conflicts_with = "evolved_against")]
+    robust: bool,
     /// Where the game starts: drawn, DIST:SEED (box:7, field:7, hard-box:7: the first
     /// start `feint evolve --start-dist DIST --start-seed SEED` trains on) or `paper`, or
     /// explicit, xI,yI,hI,xD,yD,hD (headings in radians); default: the paper's test start.
@@ -63,9 +67,14 @@ impl GameArgs {
             Some(input) => {
                 let goal = self.goal.number();
                 let against = self.evolved_against;
-                let front = load_front_for(&self.policies, against, self.speeds, goal, input)?;
+                let front = if self.robust {
+                    load_robust_front(&self.policies, self.speeds, goal, input)?
+                } else {
+                    load_front_for(&self.policies, against, self.speeds, goal, input)?
+                };
                 let k = match self.member {
                     Some(k) => k,
+                    None if self.robust => front.most_invading(),
                     None => selected_member_for(&self.policies, against, self.speeds, goal, input)?,
                 };
                 InvaderHlp::fuzzy(InputSet::from_number(input)?, front.genes(k)?)?

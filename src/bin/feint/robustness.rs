@@ -7,7 +7,7 @@ use feint::belief::Defender;
 use feint::deception::front::FrontFile;
 use feint::deception::starts::{Poses, StartSpec};
 use feint::deception::{Case, InputSet, InvaderHlp};
-use feint::experiment::robustness::{held_out, play_starts, training_starts, Judgement};
+use feint::experiment::robustness::{front_training_starts, judge};
 use feint::experiment::select::select_members;
 use feint::game::{Goal, Speeds};
 
@@ -108,9 +108,7 @@ fn invader(a: &Args, llp: &feint::learn::file::RuleBaseFile) -> Result<Invader, 
         None => select_members(&[front.members.as_slice()])[0],
     };
     let hlp = InvaderHlp::fuzzy(InputSet::from_number(input)?, front.genes(k)?)?;
-    // The training set as the run drew it, in its own case (LLPs and defender).
-    let train_case = Case::from_rule_base(llp, a.goal).with_defender(front.settings.defender);
-    let trained_on = vec![training_starts(&front.settings, &train_case)?];
+    let trained_on = vec![front_training_starts(llp, a.goal, &front.settings)?];
     Ok(Invader {
         hlp,
         label: format!("{label}, member {k}"),
@@ -123,9 +121,14 @@ pub fn run(a: Args) -> Result<(), String> {
     let llp = load_llp(&a.policies, a.speeds)?;
     let case = Case::from_rule_base(&llp, a.goal).with_defender(a.defender);
     let inv = invader(&a, &llp)?;
-    let starts = held_out(&case, a.start_dist, a.seed, a.starts, &inv.trained_on)?;
-    let games = play_starts(&case, &inv.hlp, &starts);
-    let j = Judgement::of(&games);
+    let j = judge(
+        &case,
+        &inv.hlp,
+        a.start_dist,
+        a.seed,
+        a.starts,
+        &inv.trained_on,
+    )?;
     if a.json {
         let v = serde_json::json!({
             "invasion_rate": j.invasion_rate,

@@ -30,6 +30,7 @@ mod evolve_tests;
 mod learn_tests;
 mod play_tests;
 mod reliability_tests;
+mod robust_tests;
 mod start_tests;
 mod tests;
 
@@ -58,6 +59,7 @@ pub fn all_tests() -> impl Iterator<Item = &'static Test> {
         .chain(play_tests::TESTS)
         .chain(defender_tests::TESTS)
         .chain(start_tests::TESTS)
+        .chain(robust_tests::TESTS)
         .chain(embed_tests::TESTS)
         .chain(learn_tests::TESTS)
         .chain(reliability_tests::TESTS)

@@ -167,16 +167,15 @@ async fn watch_non_deceptive_captured_narrow(h: &Harness) -> Result<()> {
     h.assert_no_console_errors().await
 }
 
-fn workspace_root() -> PathBuf {
+pub(super) fn workspace_root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
         .parent()
         .map(PathBuf::from)
         .unwrap_or_default()
 }
 
-/// The native trajectory of `feint play --json` as f64 bit patterns (hex).
-/// `feint <args> --json` natively (building the binary if needed), parsed.
-pub(super) fn native_json(args: &[&str]) -> Result<Value> {
+/// The native `feint` binary (built if needed).
+pub(super) fn native_bin() -> Result<PathBuf> {
     let root = workspace_root();
     let bin = crate::wasm::target_dir(&root).join("release/feint");
     if !bin.is_file() {
@@ -188,8 +187,14 @@ pub(super) fn native_json(args: &[&str]) -> Result<Value> {
             .success();
         ensure!(ok, "cargo build --release --bin feint failed");
     }
+    Ok(bin)
+}
+
+/// `feint <args> --json` natively (building the binary if needed), parsed.
+pub(super) fn native_json(args: &[&str]) -> Result<Value> {
+    let bin = native_bin()?;
     let out = Command::new(&bin)
-        .current_dir(&root)
+        .current_dir(workspace_root())
         .args(args)
         .arg("--json")
         .output()

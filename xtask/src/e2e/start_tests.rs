@@ -12,7 +12,7 @@ use super::play_tests::{choose, native_json, open_panel, LOAD, PAGE_BITS, PANEL}
 use super::{Harness, Test, TestFuture};
 
 /// The page's watched trajectory equals `feint play ARGS --start START --json` bit for bit.
-async fn same_as_native(h: &Harness, args: &[&str], start: &str) -> Result<usize> {
+pub(super) async fn same_as_native(h: &Harness, args: &[&str], start: &str) -> Result<usize> {
     let mut argv = vec!["play"];
     argv.extend_from_slice(args);
     argv.extend(["--start", start]);
