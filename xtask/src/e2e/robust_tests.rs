@@ -411,9 +411,7 @@ async fn robust_link_round_trip(h: &Harness) -> Result<()> {
         "no clear notice for the missing robust front: {notice:?}"
     );
     let v = h
-        .js(&format!(
-            "return [document.querySelector('#pl-front-kind').value, location.hash];"
-        ))
+        .js("return [document.querySelector('#pl-front-kind').value, location.hash];")
         .await?;
     ensure!(
         v[0] == "paper" && v[1].as_str().is_some_and(|s| !s.contains("front=")),
