@@ -17,9 +17,7 @@ use std::time::Duration;
 use anyhow::{anyhow, ensure, Context, Result};
 use serde_json::Value;
 
-use super::play_tests::{choose, native_bin, native_json, open_panel, workspace_root, LOAD, PANEL};
-use super::start_tests::same_as_native;
-use super::{Harness, Test, TestFuture};
+use super::{native_json, workspace_root, Harness, Test, TestFuture, LOAD, PANEL};
 
 /// The case the tests watch (the page's default view).
 const CASE: [&str; 6] = [
@@ -53,7 +51,18 @@ fn ensure_robust_front(h: &Harness) -> Result<String> {
     let file = dir.join("front-superior-invader-g2-i1.json");
     if !file.is_file() {
         std::fs::create_dir_all(&dir)?;
-        let out = Command::new(native_bin()?)
+        // Builds the binary if need be.
+        native_json(&[
+            "front",
+            "--speeds",
+            "superior-invader",
+            "--goal",
+            "2",
+            "--input",
+            "1",
+        ])?;
+        let bin = crate::wasm::target_dir(&workspace_root()).join("release/feint");
+        let out = Command::new(bin)
             .current_dir(workspace_root())
             .arg("evolve")
             .args(CASE)
@@ -177,17 +186,14 @@ async fn robust_front_in_watch(h: &Harness) -> Result<()> {
     let policies = policies.as_str();
     for (w, hgt) in [(1440, 900), (390, 844)] {
         h.set_viewport(w, hgt).await?;
-        open_panel(h).await?;
-        choose(
-            h,
-            &[
-                ("mode", "watch"),
-                ("speeds", "superior-invader"),
-                ("goal", "2"),
-                ("input", "1"),
-                ("tier", "end"),
-            ],
-        )
+        h.open_panel().await?;
+        h.choose(&[
+            ("mode", "watch"),
+            ("speeds", "superior-invader"),
+            ("goal", "2"),
+            ("input", "1"),
+            ("tier", "end"),
+        ])
         .await?;
         wait_judged(h).await?;
         ensure!(
@@ -197,7 +203,7 @@ async fn robust_front_in_watch(h: &Harness) -> Result<()> {
         held_out_matches_native(h, policies, "paper", &[]).await?;
         held_out_matches_native(h, policies, "robust", &["--robust"]).await?;
         // The robust front: its best member, from the paper's start.
-        choose(h, &[("front-kind", "robust")]).await?;
+        h.choose(&[("front-kind", "robust")]).await?;
         wait_judged(h).await?;
         let v = h
             .js(&format!("return [{PANEL}.front, {PANEL}.member];"))
@@ -207,7 +213,8 @@ async fn robust_front_in_watch(h: &Harness) -> Result<()> {
             "choosing the robust front watches {}",
             v[0]
         );
-        same_as_native(h, &case_args(policies, &["--robust"]), "paper").await?;
+        h.same_as_native_play(&case_args(policies, &["--robust"]))
+            .await?;
         let member = v[1].as_str().unwrap_or_default().to_string();
         held_out_matches_native(h, policies, "robust", &["--robust", "--member", &member]).await?;
         held_out_matches_native(h, policies, "paper", &[]).await?;
@@ -290,11 +297,10 @@ async fn robust_member_from_a_new_start(h: &Harness) -> Result<()> {
         "after New start the page watches {v}, not robust member {k}"
     );
     let start = v[2].as_str().unwrap_or_default().to_string();
-    same_as_native(
-        h,
-        &case_args(policies, &["--robust", "--member", &k]),
-        &start,
-    )
+    h.same_as_native_play(&case_args(
+        policies,
+        &["--robust", "--member", &k, "--start", &start],
+    ))
     .await?;
     wait_judged(h).await?;
     held_out_matches_native(h, policies, "robust", &["--robust", "--member", &k]).await?;
@@ -361,7 +367,7 @@ async fn robust_link_round_trip(h: &Harness) -> Result<()> {
         v[2]
     );
     // Back to the paper's front: the link drops front= and the member.
-    choose(h, &[("front-kind", "paper")]).await?;
+    h.choose(&[("front-kind", "paper")]).await?;
     let hash = h.js("return location.hash;").await?;
     ensure!(
         hash.as_str()
