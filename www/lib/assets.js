@@ -39,6 +39,12 @@ export const frontPath = (speeds, goal, input, against = '') =>
  */
 export const robustFrontPath = (speeds, goal, input) => `policies/fronts/robust/front-${speeds}-g${goal}-i${input}.json`;
 /**
+ * The speed scenarios whose nine robust fronts are shipped: the watch panel compares their
+ * paper's-start members with the robust ones unasked. For any other the robust front is
+ * fetched only when the visitor asks for it (a missing file gets a notice).
+ */
+export const ROBUST_FRONT_SPEEDS = Object.freeze([]);
+/**
  * The speed scenarios whose fronts are shipped evolved against every other defender too
  * (policies/fronts/<slug>/, one folder per defender of fieldInfo().defenders).
  */

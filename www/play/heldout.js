@@ -8,7 +8,7 @@
 //
 // with its default held-out set (HELD_OUT). Each judgement is computed once per page.
 
-import { shippedText, frontPath, robustFrontPath } from '../lib/assets.js';
+import { shippedText, frontPath, robustFrontPath, ROBUST_FRONT_SPEEDS } from '../lib/assets.js';
 import { errorText } from '../lib/dom.js';
 
 /** The held-out set: `feint robustness`'s defaults (--starts, --start-dist, --seed). */
@@ -26,6 +26,7 @@ export function createHeldOut(line, data) {
   let nextId = 0;
   const waiting = new Map(); // id -> {resolve, reject}
   const fronts = new Map(); // "speeds-goal-input" -> Promise<robust front>
+  const loaded = new Set(); // the keys of robust fronts loaded and checked
   const judged = new Map(); // key -> Promise<judgement>
   let shown = 0; // the latest show(): an older one still computing says nothing
   let last = [];
@@ -68,10 +69,22 @@ export function createHeldOut(line, data) {
           throw new Error(`www/${path}: ${errorText(e)}`);
         }
       });
-      p.catch(() => fronts.delete(key));
+      p.then(
+        () => loaded.add(key),
+        () => fronts.delete(key)
+      );
       fronts.set(key, p);
     }
     return fronts.get(key);
+  }
+
+  /**
+   * The case's robust front when it is known to be there (shipped for its speeds, or
+   * loaded before), without asking for a file that may be missing; else null.
+   */
+  function knownRobustFront(speeds, goal, input) {
+    const key = `${speeds}-${goal}-${input}`;
+    return ROBUST_FRONT_SPEEDS.includes(speeds) || loaded.has(key) ? robustFront(speeds, goal, input) : null;
   }
 
   // One invader judged: `who` = {front: 'paper' | 'robust' | 'none', member, text (its
@@ -107,12 +120,14 @@ export function createHeldOut(line, data) {
   /**
    * Judge and say how the watched case's invaders fare: `what` = {speeds, goal, input,
    * defender, llp: {key, text}, paper: {member, table3, slug} | null, robust: a promise of
-   * {member, best} or 'missing' | null, watching: 'paper' | 'robust' | 'none'}.
+   * {member, best} or 'missing' | null (not judged), watching: 'paper' | 'robust' | 'none'}.
    */
   async function show(what) {
     const mine = ++shown;
     const { speeds, goal, input, defender, llp } = what;
     data.heldOut = 'pending';
+    // The first judgement waits until the game is on screen: the worker's module is large.
+    if (!worker) await new Promise((r) => requestAnimationFrame(() => setTimeout(r, 200)));
     const robust = await what.robust;
     if (mine !== shown) return;
     const rows = [];
@@ -158,5 +173,5 @@ export function createHeldOut(line, data) {
     say('');
   }
 
-  return { robustFront, show, hide, judgements: () => last };
+  return { robustFront, knownRobustFront, show, hide, judgements: () => last };
 }

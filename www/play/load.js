@@ -162,11 +162,9 @@ export function createLoader(el, state, deps) {
           selected: k,
           caption: `Paper's-start front, input set ${input}, evolved against ${against.spec}: goal changes m across, 1 / terminal distance up, both minimised. Ringed: the member watched; click a point to watch another.`,
         };
-        // The robust front's best member beside it, when the case has one.
-        const robustBest = deps.heldOut
-          .robustFront(speeds, goal, input)
-          .then((f) => ({ member: f.best, best: f.best }))
-          .catch(() => 'missing');
+        // The robust front's best member beside it, when the case is known to have one.
+        const known = deps.heldOut.knownRobustFront(speeds, goal, input);
+        const robustBest = known ? known.then((f) => ({ member: f.best, best: f.best })).catch(() => 'missing') : null;
         held = { paper: { member: k, table3: selected, slug: against.slug }, robust: robustBest, watching: 'paper' };
       }
     } else {

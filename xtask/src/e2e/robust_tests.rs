@@ -180,7 +180,8 @@ async fn wait_judged(h: &Harness) -> Result<()> {
 /// The watch panel offers the robust front beside the paper's: choosing it watches its
 /// best member (the game `feint play --robust` plays), the chart draws the robust front's
 /// projection and says which, and the held-out line gives both fronts' rates on unseen
-/// starts, equal to `feint robustness [--robust] --json`. At 1440 and 390 px.
+/// starts, equal to `feint robustness [--robust] --json`; back on the paper's front both
+/// are still judged. At 1440 and 390 px.
 async fn robust_front_in_watch(h: &Harness) -> Result<()> {
     let policies = ensure_robust_front(h)?;
     let policies = policies.as_str();
@@ -201,7 +202,6 @@ async fn robust_front_in_watch(h: &Harness) -> Result<()> {
             "the default front is not the paper's"
         );
         held_out_matches_native(h, policies, "paper", &[]).await?;
-        held_out_matches_native(h, policies, "robust", &["--robust"]).await?;
         // The robust front: its best member, from the paper's start.
         h.choose(&[("front-kind", "robust")]).await?;
         wait_judged(h).await?;
@@ -240,6 +240,16 @@ async fn robust_front_in_watch(h: &Harness) -> Result<()> {
         h.js("document.querySelector('#pl-watch-front-fig').scrollIntoView({block: 'end'});")
             .await?;
         h.screenshot(&format!("robust-chart-{w}")).await?;
+        // Back to the paper's front: both members judged, side by side (the field on
+        // screen, since an off-screen field does not play).
+        h.scroll_to("#pl-field", "center").await?;
+        h.choose(&[("front-kind", "paper")]).await?;
+        wait_judged(h).await?;
+        held_out_matches_native(h, policies, "paper", &[]).await?;
+        held_out_matches_native(h, policies, "robust", &["--robust"]).await?;
+        h.js("document.querySelector('#pl-watch-front-fig').scrollIntoView({block: 'end'});")
+            .await?;
+        h.screenshot(&format!("robust-paper-{w}")).await?;
         h.goto("about:blank").await?;
     }
     h.assert_no_console_errors().await
