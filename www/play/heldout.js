@@ -19,7 +19,7 @@ const num = (x) => (100 * x).toFixed(1);
 
 /**
  * `line` is #pl-heldout, `data` #play-panel's dataset (`heldOut`: 'pending', 'done' or
- * 'error'). Returns {robustFront(speeds, goal, input), show(what), hide(), judgements()}.
+ * 'error'; `heldOutMs`: the wall time of the last judging, cached judgements included). Returns {robustFront(speeds, goal, input), show(what), hide(), judgements()}.
  */
 export function createHeldOut(line, data) {
   let worker = null;
@@ -147,6 +147,7 @@ export function createHeldOut(line, data) {
     last = [];
     say(`${head} judging…`);
     let results;
+    const t0 = performance.now();
     try {
       results = await Promise.all(rows.map((r) => judge(llp, goal, defender, r)));
     } catch (e) {
@@ -156,6 +157,7 @@ export function createHeldOut(line, data) {
       return;
     }
     if (mine !== shown) return;
+    data.heldOutMs = (performance.now() - t0).toFixed(0);
     last = results.map((j, k) => ({ front: rows[k].front, ...j }));
     const items = results.map((j, k) => {
       const watched = rows.length > 1 && rows[k].front === what.watching ? ', watched' : '';

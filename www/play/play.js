@@ -25,7 +25,8 @@
 // Contract with the e2e tests (xtask/src/e2e/play_tests.rs), on #play-panel's dataset:
 //   ready 'true' once a first frame is drawn; mode; speeds; goal; input; member
 //   front: 'paper' | 'robust', the front the watched evolved invader comes from
-//   heldOut: 'pending' | 'done' | 'error' while #pl-heldout judges on unseen starts
+//   heldOut: 'pending' | 'done' | 'error' while #pl-heldout judges on unseen starts;
+//   heldOutMs the wall time of that judging (a cached judgement takes none)
 //   defender (canonical, as the core writes it); evolvedAgainst (the watched front's
 //   defender, watching an evolved invader); posterior (at the row on screen, 4 decimals)
 //   start: the game's start as `feint play --start` reads it ('paper' for the test start)

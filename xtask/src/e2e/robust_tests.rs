@@ -201,6 +201,8 @@ async fn robust_front_in_watch(h: &Harness) -> Result<()> {
             h.js(&format!("return {PANEL}.front;")).await? == "paper",
             "the default front is not the paper's"
         );
+        let ms = h.js(&format!("return {PANEL}.heldOutMs;")).await?;
+        println!("    held-out judgement of the paper's member in the page's worker: {ms} ms (1000 games, worker start included)");
         held_out_matches_native(h, policies, "paper", &[]).await?;
         // The robust front: its best member, from the paper's start.
         h.choose(&[("front-kind", "robust")]).await?;
