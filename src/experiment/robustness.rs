@@ -3,13 +3,18 @@
 //! Wilson interval, and the check that no held-out start is one the judged front trained
 //! on. `feint robustness` and the report's held-out table call it.
 
-use serde::Serialize;
+use std::fmt::Write;
 
+use serde::{Deserialize, Serialize};
+
+use super::svg::{Figure, Panel, DEFENDER, INVADER};
+use crate::belief::Defender;
+use crate::deception::front::FrontFile;
 use crate::deception::lanes::{play_jobs_from, GameSummary};
-use crate::deception::settings::EvolveSettings;
-use crate::deception::starts::{disjoint, Poses, StartSpec, Stream};
-use crate::deception::{play_from, Case, InvaderHlp};
-use crate::game::Outcome;
+use crate::deception::settings::{EvolveSettings, Objectives, Preset, StartSettings};
+use crate::deception::starts::{disjoint, Poses, StartDist, StartSpec, Stream};
+use crate::deception::{play_from, Case, InputSet, InvaderHlp};
+use crate::game::{Goal, Outcome, Speeds};
 use crate::moo::in_order;
 
 /// The normal quantile of a two-sided 95 % interval.
@@ -140,6 +145,297 @@ pub fn held_out(
         ));
     }
     Ok(starts)
+}
+
+/// The budget of a case's robust run in `feint repro --robust`: NSGA-II at the paper's
+/// crossover and mutation rates, every chromosome playing the first `starts` starts of
+/// `dist`'s training stream, with the robust objectives.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RobustBudget {
+    pub pop: u32,
+    pub gens: u32,
+    pub starts: u32,
+    pub dist: StartSpec,
+}
+
+impl RobustBudget {
+    /// The shipped robust fronts' budget. Chosen by measuring held-out rates against
+    /// population, generations and training starts, within what lets all 27 runs finish
+    /// in half an hour on two cores (README, "Robust fronts").
+    pub const SHIPPED: RobustBudget = RobustBudget {
+        pop: 200,
+        gens: 80,
+        starts: 128,
+        dist: StartSpec {
+            dist: StartDist::Box,
+            hard: false,
+        },
+    };
+
+    /// A budget small enough for tests.
+    pub const QUICK: RobustBudget = RobustBudget {
+        pop: 12,
+        gens: 3,
+        starts: 6,
+        dist: StartSpec {
+            dist: StartDist::Box,
+            hard: false,
+        },
+    };
+
+    /// The settings of the robust run of one case against the paper's defender; `seed`
+    /// seeds both the optimiser and the training starts.
+    pub fn settings(
+        &self,
+        speeds: Speeds,
+        goal: Goal,
+        input: InputSet,
+        seed: u64,
+        llp: String,
+    ) -> EvolveSettings {
+        EvolveSettings {
+            pop: self.pop,
+            gens: self.gens,
+            seed,
+            defender: Defender::DistanceDecrease,
+            starts: StartSettings {
+                dist: self.dist,
+                seed,
+                n: self.starts,
+                objectives: Objectives::Robust,
+            },
+            ..EvolveSettings::paper(speeds, goal, input, llp)
+        }
+    }
+
+    /// The budget in a few words, for the report.
+    pub fn describe(&self) -> String {
+        format!(
+            "population {}, {} generations, {} `{}` training starts, crossover {}, mutation {}",
+            self.pop,
+            self.gens,
+            self.starts,
+            self.dist,
+            Preset::PAPER.crossover,
+            Preset::PAPER.mutation
+        )
+    }
+}
+
+/// The training invasion rate of a robust front's member: one minus its first objective.
+pub fn training_rate(front: &FrontFile, k: usize) -> Option<f64> {
+    let m = front.members.get(k)?;
+    (m.objectives.len() == 3).then(|| 1.0 - m.objectives[0])
+}
+
+/// One case of the held-out table: three invaders on the same unseen starts.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct HeldOutRow {
+    pub speeds: Speeds,
+    pub goal: u8,
+    pub input: u8,
+    pub non_deceptive: Judgement,
+    /// The paper-start front's Table 3 member.
+    pub paper_member: usize,
+    pub paper: Judgement,
+    /// The robust front's member with the highest training invasion rate.
+    pub robust_member: usize,
+    pub robust: Judgement,
+    pub robust_training_rate: f64,
+}
+
+/// The held-out rows of one scenario and goal, one per input set: `fronts[i]` is input
+/// `i + 1`'s paper-start front with its Table 3 member and its robust front. All invaders
+/// play the same `n` held-out starts of `spec` for `seed`, checked to be none of the
+/// starts any of these fronts trained on.
+pub fn held_out_rows(
+    case: &Case,
+    speeds: Speeds,
+    fronts: &[(&FrontFile, usize, &FrontFile)],
+    spec: StartSpec,
+    seed: u64,
+    n: u32,
+) -> Result<Vec<HeldOutRow>, String> {
+    let mut trained_on = Vec::new();
+    for (paper, _, robust) in fronts {
+        trained_on.push(training_starts(&paper.settings, case)?);
+        trained_on.push(training_starts(&robust.settings, case)?);
+    }
+    let starts = held_out(case, spec, seed, n, &trained_on)?;
+    let non_deceptive = Judgement::of(&play_starts(case, &InvaderHlp::NonDeceptive, &starts));
+    let goal = case.true_goal as u8 + 1;
+    fronts
+        .iter()
+        .map(|(paper, k, robust)| {
+            let input = paper.settings.input;
+            let judge = |f: &FrontFile, k: usize| -> Result<Judgement, String> {
+                let hlp = InvaderHlp::fuzzy(InputSet::from_number(input)?, f.genes(k)?)?;
+                Ok(Judgement::of(&play_starts(case, &hlp, &starts)))
+            };
+            let r = robust.most_invading();
+            Ok(HeldOutRow {
+                speeds,
+                goal,
+                input,
+                non_deceptive: non_deceptive.clone(),
+                paper_member: *k,
+                paper: judge(paper, *k)?,
+                robust_member: r,
+                robust: judge(robust, r)?,
+                robust_training_rate: training_rate(robust, r).unwrap_or(0.0),
+            })
+        })
+        .collect()
+}
+
+fn pct(j: &Judgement) -> String {
+    format!(
+        "{:.1} % ({:.1}–{:.1})",
+        100.0 * j.invasion_rate,
+        100.0 * j.ci95[0],
+        100.0 * j.ci95[1]
+    )
+}
+
+/// How many times the paper-start member's held-out invasions the robust member's are
+/// (`None` when the paper-start member invades from no start).
+pub fn ratio(r: &HeldOutRow) -> Option<f64> {
+    (r.paper.invasions > 0).then(|| r.robust.invasions as f64 / r.paper.invasions as f64)
+}
+
+/// The held-out table as Markdown, one row per case.
+pub fn held_out_md(rows: &[HeldOutRow]) -> String {
+    let mut s = String::from("| scenario | goal | input | non-deceptive | paper-start member | robust member | robust, training | robust / paper |\n|---|---|---|---|---|---|---|---|\n");
+    for r in rows {
+        writeln!(
+            s,
+            "| {} | G{} | {} | {} | {}: {} | {}: {} | {:.1} % | {} |",
+            r.speeds,
+            r.goal,
+            r.input,
+            pct(&r.non_deceptive),
+            r.paper_member,
+            pct(&r.paper),
+            r.robust_member,
+            pct(&r.robust),
+            100.0 * r.robust_training_rate,
+            ratio(r).map_or("–".into(), |x| format!("{x:.2}"))
+        )
+        .ok();
+    }
+    s
+}
+
+/// The aim of the robust fronts, checked on the rows: in the superior-invader and equal
+/// cases the robust member invades from at least twice as many held-out starts as the
+/// paper-start member, and from at least half of them where the invader is faster.
+pub fn aim_md(rows: &[HeldOutRow]) -> String {
+    let name = |r: &HeldOutRow| format!("{} G{} input {}", r.speeds, r.goal, r.input);
+    let fast: Vec<&HeldOutRow> = rows
+        .iter()
+        .filter(|r| matches!(r.speeds, Speeds::SuperiorInvader | Speeds::Equal))
+        .collect();
+    let doubled: Vec<&&HeldOutRow> = fast
+        .iter()
+        .filter(|r| r.robust.invasions >= 2 * r.paper.invasions && r.robust.invasions > 0)
+        .collect();
+    let missed: Vec<String> = fast
+        .iter()
+        .filter(|r| !(r.robust.invasions >= 2 * r.paper.invasions && r.robust.invasions > 0))
+        .map(|r| name(r))
+        .collect();
+    let sup: Vec<&HeldOutRow> = rows
+        .iter()
+        .filter(|r| r.speeds == Speeds::SuperiorInvader)
+        .collect();
+    let half: Vec<String> = sup
+        .iter()
+        .filter(|r| r.robust.invasion_rate < 0.5)
+        .map(|r| name(r))
+        .collect();
+    let capped = fast.iter().filter(|r| r.paper.invasion_rate > 0.5).count();
+    let mut s = format!(
+        "Robust member at least twice the paper-start member's held-out invasions (and at least one): {} of {} superior-invader and equal cases",
+        doubled.len(),
+        fast.len()
+    );
+    if !missed.is_empty() {
+        write!(s, "; missed in {}", missed.join(", ")).ok();
+    }
+    writeln!(
+        s,
+        ". In {capped} of them the paper-start member already invades from more than half of the starts, so no member can double it."
+    )
+    .ok();
+    write!(
+        s,
+        "\nRobust member invading from at least 50 % of the held-out starts where the invader is faster: {} of {}",
+        sup.len() - half.len(),
+        sup.len()
+    )
+    .ok();
+    if !half.is_empty() {
+        write!(s, "; below it in {}", half.join(", ")).ok();
+    }
+    s.push_str(".\n");
+    s
+}
+
+/// The held-out rates of the three invaders with their 95 % intervals, one panel per
+/// speed scenario, the nine cases of each along x.
+pub fn held_out_svg(rows: &[HeldOutRow]) -> String {
+    const NON_DECEPTIVE: &str = "#777777";
+    let mut fig = Figure::new(3.0 * 330.0 + 60.0, 360.0);
+    for (si, speeds) in Speeds::ALL.iter().enumerate() {
+        let p = Panel {
+            x: 60.0 + si as f64 * 330.0,
+            y: 40.0,
+            w: 280.0,
+            h: 250.0,
+            xr: (0.0, 9.0),
+            yr: (0.0, 1.0),
+        };
+        let labels: Vec<String> = rows
+            .iter()
+            .filter(|r| r.speeds == *speeds)
+            .map(|r| format!("G{} i{}", r.goal, r.input))
+            .collect();
+        let p = fig.category_panel(
+            p,
+            &format!("{speeds}"),
+            &labels,
+            "true goal, input set",
+            "held-out invasion rate",
+        );
+        for (c, r) in rows.iter().filter(|r| r.speeds == *speeds).enumerate() {
+            let x = c as f64 + 0.5;
+            for (dx, j, colour) in [
+                (-0.25, &r.non_deceptive, NON_DECEPTIVE),
+                (0.0, &r.paper, DEFENDER),
+                (0.25, &r.robust, INVADER),
+            ] {
+                fig.line(
+                    &p,
+                    &[(x + dx, j.ci95[0]), (x + dx, j.ci95[1])],
+                    colour,
+                    1.5,
+                    None,
+                );
+                fig.circle(&p, x + dx, j.invasion_rate, 3.0, true, colour, colour);
+            }
+        }
+    }
+    fig.legend(
+        60.0,
+        348.0,
+        &[
+            (NON_DECEPTIVE, "non-deceptive invader"),
+            (DEFENDER, "paper-start Table 3 member"),
+            (INVADER, "robust member (highest training rate)"),
+        ],
+    );
+    fig.finish()
 }
 
 #[cfg(test)]

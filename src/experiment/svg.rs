@@ -93,6 +93,54 @@ impl Figure {
         p
     }
 
+    /// A panel whose x axis is categories, one unit wide each (`p.xr` is set to
+    /// `(0, labels.len())`): the category labels under it instead of numeric ticks.
+    pub fn category_panel(
+        &mut self,
+        p: Panel,
+        title: &str,
+        labels: &[String],
+        xlabel: &str,
+        ylabel: &str,
+    ) -> Panel {
+        let p = Panel {
+            xr: (0.0, labels.len().max(1) as f64),
+            ..p
+        };
+        write!(
+            self.body,
+            r##"<rect x="{:.1}" y="{:.1}" width="{:.1}" height="{:.1}" fill="#fff" stroke="#333" stroke-width="1"/>"##,
+            p.x, p.y, p.w, p.h
+        ).ok();
+        for k in 0..=4 {
+            let fy = p.yr.0 + (p.yr.1 - p.yr.0) * k as f64 / 4.0;
+            let y = p.py(fy);
+            write!(
+                self.body,
+                r##"<line x1="{:.1}" y1="{y:.1}" x2="{:.1}" y2="{y:.1}" stroke="#333"/><text x="{:.1}" y="{:.1}" font-size="10" text-anchor="end">{}</text>"##,
+                p.x - 4.0,
+                p.x,
+                p.x - 6.0,
+                y + 3.5,
+                tick(fy)
+            ).ok();
+        }
+        for (k, l) in labels.iter().enumerate() {
+            let x = p.px(k as f64 + 0.5);
+            self.text(x, p.y + p.h + 14.0, l, 9.0, "middle");
+        }
+        self.text(p.x + p.w / 2.0, p.y - 6.0, title, 12.0, "middle");
+        self.text(p.x + p.w / 2.0, p.y + p.h + 30.0, xlabel, 11.0, "middle");
+        write!(
+            self.body,
+            r##"<text transform="translate({:.1},{:.1}) rotate(-90)" font-size="11" text-anchor="middle">{}</text>"##,
+            p.x - 32.0,
+            p.y + p.h / 2.0,
+            esc(ylabel)
+        ).ok();
+        p
+    }
+
     pub fn text(&mut self, x: f64, y: f64, s: &str, size: f64, anchor: &str) {
         write!(
             self.body,

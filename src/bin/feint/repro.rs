@@ -1,25 +1,34 @@
 //! `feint repro`: every table and figure of the paper, for all 27 cases, into one folder.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 use indicatif::ProgressBar;
+use rayon::prelude::*;
 
 use feint::belief::Defender;
 use feint::deception::front::{FrontFile, Member};
-use feint::deception::settings::Preset;
+use feint::deception::settings::{Objectives, Preset};
+use feint::deception::starts::StartSpec;
 use feint::deception::{play, Case, InputSet, InvaderHlp, PENALTY};
 use feint::experiment::capture::{capture_cases, CaptureCase, CAPTURE_TOLERANCE};
 use feint::experiment::deceivability::{self, Story, StudyFile};
 use feint::experiment::llp::play_single_goal;
 use feint::experiment::narrated;
 use feint::experiment::report;
+use feint::experiment::robustness::{
+    aim_md, held_out_md, held_out_rows, held_out_svg, HeldOutRow, RobustBudget,
+};
 use feint::experiment::select::select_members;
 use feint::game::{Goal, Outcome, Speeds};
+use feint::learn::file::RuleBaseFile;
 
 use crate::evolve::{evolve, Args as EvolveArgs};
 use crate::io::write_atomic;
-use crate::policies::{front_path_for, load_front_for, load_llp, DEFAULT_POLICIES};
+use crate::policies::{
+    front_path_for, load_front_for, load_llp, load_robust_front, robust_front_path,
+    DEFAULT_POLICIES,
+};
 
 #[derive(clap::Args)]
 pub struct Args {
@@ -58,6 +67,32 @@ pub struct Args {
     /// it when the file is missing.
     #[arg(long, default_value = DEFAULT_ARMS_RACE)]
     arms_race: PathBuf,
+    /// Also evolve a robust front of every case into <out>/fronts/robust/ (many training
+    /// starts, the robust objectives; docs/MODEL.md, "Evolving over many starts"), and
+    /// judge it on held-out starts. With --use-shipped-fronts only the robust runs are
+    /// evolved.
+    #[arg(long)]
+    robust: bool,
+    /// Override the robust runs' population (default: the shipped robust fronts').
+    #[arg(long, requires = "robust")]
+    robust_pop: Option<u32>,
+    /// Override the robust runs' generations.
+    #[arg(long, requires = "robust")]
+    robust_gens: Option<u32>,
+    /// Override the robust runs' number of training starts.
+    #[arg(long, requires = "robust")]
+    robust_starts: Option<u32>,
+    /// How many held-out starts each invader of the held-out table plays.
+    #[arg(long, default_value_t = 1000, value_parser = clap::value_parser!(u32).range(1..=100_000))]
+    held_out: u32,
+    /// Run only shard K of N (1 <= K <= N) of the evolve runs: every N-th from the K-th.
+    /// Writes their fronts and <out>/shard.json; --merge makes the report.
+    #[arg(long, value_parser = Shard::parse, value_name = "K/N")]
+    shard: Option<Shard>,
+    /// Assemble the report into --out from the folders of all the shards of one run
+    /// (their budget comes from their shard.json).
+    #[arg(long, num_args = 1.., value_name = "DIR", conflicts_with_all = ["shard", "quick", "use_shipped_fronts", "pop", "gens", "seed", "defender", "robust", "held_out"])]
+    merge: Vec<PathBuf>,
 }
 
 /// The transfer matrix of the shipped fronts (`feint study transfer`), with the budget of
@@ -132,27 +167,629 @@ fn idx(s: Speeds) -> usize {
     Speeds::ALL.iter().position(|&x| x == s).unwrap_or(0)
 }
 
-pub fn run(a: Args) -> Result<(), String> {
-    crate::io::check_out_folder(&a.out)?;
-    let t0 = Instant::now();
-    let (pop, gens) = match (a.quick, a.pop, a.gens) {
-        (_, Some(p), Some(g)) => (p, g),
-        (true, p, g) => (p.unwrap_or(24), g.unwrap_or(6)),
-        (false, p, g) => (
-            p.unwrap_or(Preset::PAPER.pop),
-            g.unwrap_or(Preset::PAPER.gens),
+/// The budget and sources of one reproduction: what a shard records so that the shards of
+/// one run can be told from another's, and what the merge makes the report with.
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Plan {
+    /// The paper-start runs' population and generations.
+    pub pop: u32,
+    pub gens: u32,
+    pub seed: u64,
+    pub defender: Defender,
+    /// The paper-start fronts are the shipped ones (`--use-shipped-fronts`), not evolved.
+    pub paper_shipped: bool,
+    /// The robust runs' budget, when they are evolved (`--robust`).
+    pub robust: Option<RobustBudget>,
+    /// How many held-out starts each invader of the held-out table plays.
+    pub held_out: u32,
+}
+
+impl Plan {
+    fn of(a: &Args) -> Result<Plan, String> {
+        let (pop, gens) = match (a.quick, a.pop, a.gens) {
+            (_, Some(p), Some(g)) => (p, g),
+            (true, p, g) => (p.unwrap_or(24), g.unwrap_or(6)),
+            (false, p, g) => (
+                p.unwrap_or(Preset::PAPER.pop),
+                g.unwrap_or(Preset::PAPER.gens),
+            ),
+        };
+        let robust = a.robust.then(|| {
+            let b = if a.quick {
+                RobustBudget::QUICK
+            } else {
+                RobustBudget::SHIPPED
+            };
+            RobustBudget {
+                pop: a.robust_pop.unwrap_or(b.pop),
+                gens: a.robust_gens.unwrap_or(b.gens),
+                starts: a.robust_starts.unwrap_or(b.starts),
+                ..b
+            }
+        });
+        if robust.is_some() && !a.defender.is_distance_decrease() {
+            return Err(format!(
+                "--robust evolves against the paper's defender only, not {}",
+                a.defender
+            ));
+        }
+        Ok(Plan {
+            pop,
+            gens,
+            seed: a.seed,
+            defender: a.defender,
+            paper_shipped: a.use_shipped_fronts,
+            robust,
+            held_out: a.held_out,
+        })
+    }
+
+    /// The evolve runs, in order: the paper-start runs unless shipped, then the robust
+    /// runs with `--robust`; each over the speed scenarios, goals and input sets.
+    pub fn runs(&self) -> Vec<RunId> {
+        let mut out = Vec::new();
+        for robust in [false, true] {
+            if (robust && self.robust.is_none()) || (!robust && self.paper_shipped) {
+                continue;
+            }
+            for si in 0..3 {
+                for goal in 1..=3u8 {
+                    for input in 1..=3u8 {
+                        out.push(RunId {
+                            robust,
+                            si,
+                            goal,
+                            input,
+                        });
+                    }
+                }
+            }
+        }
+        out
+    }
+}
+
+/// One evolve run of a reproduction.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RunId {
+    pub robust: bool,
+    pub si: usize,
+    pub goal: u8,
+    pub input: u8,
+}
+
+impl RunId {
+    pub fn name(&self) -> String {
+        format!(
+            "{} {} g{} i{}",
+            if self.robust { "robust" } else { "paper" },
+            Speeds::ALL[self.si].name(),
+            self.goal,
+            self.input
+        )
+    }
+
+    /// Where the run's front lives under a policy or output folder.
+    pub fn path(&self, dir: &Path, defender: Defender) -> PathBuf {
+        let s = Speeds::ALL[self.si];
+        if self.robust {
+            robust_front_path(dir, s, self.goal, self.input)
+        } else {
+            front_path_for(dir, defender, s, self.goal, self.input)
+        }
+    }
+
+    /// The index of the case among the 27: scenario, then goal, then input set.
+    fn case(&self) -> usize {
+        self.si * 9 + (self.goal as usize - 1) * 3 + self.input as usize - 1
+    }
+}
+
+/// Evolve one run into `out` and return its front (as written: the text too).
+fn evolve_run(
+    plan: &Plan,
+    run: RunId,
+    llp: &RuleBaseFile,
+    policies: &Path,
+    out: &Path,
+) -> Result<FrontFile, String> {
+    let path = run.path(out, plan.defender);
+    let speeds = Speeds::ALL[run.si];
+    let (pop, gens, starts, start_dist, start_seed, objectives) = match (run.robust, plan.robust) {
+        (true, Some(b)) => (
+            b.pop,
+            b.gens,
+            b.starts,
+            b.dist,
+            plan.seed,
+            Objectives::Robust,
+        ),
+        _ => (
+            plan.pop,
+            plan.gens,
+            1,
+            StartSpec::PAPER,
+            0,
+            Objectives::Paper,
         ),
     };
-    let figs = a.out.join("figures");
+    let ea = EvolveArgs {
+        speeds,
+        goal: Goal::try_from(run.goal)?,
+        input: run.input,
+        pop,
+        gens,
+        seed: plan.seed,
+        crossover: Preset::PAPER.crossover,
+        mutation: Preset::PAPER.mutation,
+        policies: policies.to_path_buf(),
+        out: path.clone(),
+        resume: false,
+        force: true,
+        no_checkpoint: true,
+        stop_after: None,
+        quiet: true,
+        starts,
+        start_dist,
+        start_seed,
+        objectives,
+        defender: plan.defender,
+    };
+    let st = evolve(&ea, llp, &ProgressBar::hidden())?;
+    let ff = st.front_file();
+    write_atomic(&path, crate::evolve::front_text(&st)?.as_bytes())?;
+    std::fs::remove_file(crate::evolve::checkpoint_path(&path)).ok();
+    eprintln!(
+        "{}: HV {:.4}, {} members, {:.1} s",
+        run.name(),
+        ff.hypervolume.last().copied().unwrap_or(0.0),
+        ff.members.len(),
+        ff.wall_s
+    );
+    Ok(ff)
+}
+
+/// The process's CPU time so far (user + system, all threads), from `/proc/self/stat`
+/// (Linux; its clock ticks are `USER_HZ`, 100 per second on every Linux ABI).
+fn cpu_seconds() -> Option<f64> {
+    let stat = std::fs::read_to_string("/proc/self/stat").ok()?;
+    let rest = &stat[stat.rfind(')')? + 2..];
+    let f: Vec<&str> = rest.split_whitespace().collect();
+    let ticks = f.get(11)?.parse::<f64>().ok()? + f.get(12)?.parse::<f64>().ok()?;
+    Some(ticks / 100.0)
+}
+
+/// The time a run took, wall and CPU: the CPU seconds over the cores it used is the wall
+/// time it needs on that many idle cores.
+fn print_times(what: &str, t0: Instant) {
+    let wall = t0.elapsed().as_secs_f64();
+    let cores = rayon::current_num_threads();
+    match cpu_seconds() {
+        Some(cpu) => eprintln!(
+            "{what}: wall {wall:.1} s; CPU {cpu:.1} s (user + system), {:.1} s on each of the {cores} cores it used",
+            cpu / cores as f64
+        ),
+        None => eprintln!("{what}: wall {wall:.1} s"),
+    }
+}
+
+/// What the report is made of: the 27 paper-start fronts and, when at hand, the 27
+/// robust fronts, each in case order.
+struct Fronts {
+    paper: Vec<FrontFile>,
+    robust: Option<Vec<FrontFile>>,
+}
+
+/// The shipped robust fronts for the report: all 27, none (the report says how to make
+/// them), or an error naming the first missing or bad file when only some are there.
+fn shipped_robust(policies: &Path) -> Result<Option<Vec<FrontFile>>, String> {
+    let paths: Vec<(usize, u8, u8)> = (0..3)
+        .flat_map(|si| (1..=3u8).flat_map(move |g| (1..=3u8).map(move |i| (si, g, i))))
+        .collect();
+    if !paths
+        .iter()
+        .any(|&(si, g, i)| robust_front_path(policies, Speeds::ALL[si], g, i).exists())
+    {
+        return Ok(None);
+    }
+    paths
+        .iter()
+        .map(|&(si, g, i)| load_robust_front(policies, Speeds::ALL[si], g, i))
+        .collect::<Result<Vec<_>, _>>()
+        .map(Some)
+}
+
+/// A shard of a reproduction: `K` of `N`, 1-based.
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct Shard {
+    pub k: u32,
+    pub n: u32,
+}
+
+impl Shard {
+    pub fn parse(s: &str) -> Result<Shard, String> {
+        let (k, n) = s
+            .split_once('/')
+            .ok_or_else(|| format!("--shard takes K/N (shard K of N, 1 <= K <= N), got {s:?}"))?;
+        let num = |x: &str| {
+            x.trim()
+                .parse::<u32>()
+                .map_err(|_| format!("--shard takes K/N with whole numbers K and N, got {s:?}"))
+        };
+        let (k, n) = (num(k)?, num(n)?);
+        if n == 0 {
+            return Err(format!(
+                "--shard K/N needs at least one shard (N >= 1), got {s:?}"
+            ));
+        }
+        if k == 0 || k > n {
+            return Err(format!(
+                "--shard K/N needs 1 <= K <= N, got shard {k} of {n}"
+            ));
+        }
+        Ok(Shard { k, n })
+    }
+
+    /// Whether run `i` of a plan's runs is this shard's: every N-th, from the K-th, so
+    /// every shard gets a share of each scenario and of the paper and robust runs.
+    pub fn owns(&self, i: usize) -> bool {
+        i % self.n as usize == self.k as usize - 1
+    }
+}
+
+/// What a shard writes beside its fronts, last, once they are all written.
+#[derive(Debug, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+struct ShardFile {
+    format: String,
+    version: u32,
+    shard: Shard,
+    plan: Plan,
+    runs: Vec<String>,
+}
+
+const SHARD_FORMAT: &str = "feint-repro-shard";
+const SHARD_FILE: &str = "shard.json";
+
+pub fn run(a: Args) -> Result<(), String> {
+    let t0 = Instant::now();
+    crate::io::check_out_folder(&a.out)?;
+    if !a.merge.is_empty() {
+        return merge(&a, t0);
+    }
+    let plan = Plan::of(&a)?;
     let llps = Speeds::ALL
         .iter()
         .map(|&s| load_llp(&a.policies, s))
         .collect::<Result<Vec<_>, _>>()?;
+    let runs = plan.runs();
+    if let Some(shard) = a.shard {
+        if runs.is_empty() {
+            return Err(
+                "--shard splits the evolve runs, and --use-shipped-fronts without --robust has none"
+                    .into(),
+            );
+        }
+        let mine: Vec<RunId> = runs
+            .iter()
+            .enumerate()
+            .filter(|(i, _)| shard.owns(*i))
+            .map(|(_, r)| *r)
+            .collect();
+        // A re-run shard starts from nothing: its manifest goes first, and is written again
+        // only when every front of it is.
+        std::fs::remove_file(a.out.join(SHARD_FILE)).ok();
+        for r in &mine {
+            evolve_run(&plan, *r, &llps[r.si], &a.policies, &a.out)?;
+        }
+        let file = ShardFile {
+            format: SHARD_FORMAT.into(),
+            version: 1,
+            shard,
+            plan,
+            runs: mine.iter().map(RunId::name).collect(),
+        };
+        let text = serde_json::to_string_pretty(&file).map_err(|e| e.to_string())?;
+        write_atomic(&a.out.join(SHARD_FILE), text.as_bytes())?;
+        print_times(
+            &format!(
+                "shard {}/{}: {} of {} evolve runs into {}",
+                shard.k,
+                shard.n,
+                mine.len(),
+                runs.len(),
+                a.out.display()
+            ),
+            t0,
+        );
+        return Ok(());
+    }
+    let mut evolved: Vec<(RunId, FrontFile)> = Vec::new();
+    for r in &runs {
+        evolved.push((*r, evolve_run(&plan, *r, &llps[r.si], &a.policies, &a.out)?));
+    }
+    let fronts = assemble(&plan, &a.policies, evolved)?;
+    report(&ctx(&a, &plan), &plan, &fronts, &llps)?;
+    print_times(&format!("wrote {}", a.out.join("REPORT.md").display()), t0);
+    Ok(())
+}
 
+/// The 27 paper-start and robust fronts from the evolved runs, the others from the
+/// policies folder.
+fn assemble(
+    plan: &Plan,
+    policies: &Path,
+    evolved: Vec<(RunId, FrontFile)>,
+) -> Result<Fronts, String> {
+    let mut paper: Vec<Option<FrontFile>> = vec![None; 27];
+    let mut robust: Vec<Option<FrontFile>> = vec![None; 27];
+    for (r, f) in evolved {
+        let slot = if r.robust { &mut robust } else { &mut paper };
+        slot[r.case()] = Some(f);
+    }
+    for si in 0..3 {
+        for goal in 1..=3u8 {
+            for input in 1..=3u8 {
+                let c = si * 9 + (goal as usize - 1) * 3 + input as usize - 1;
+                if paper[c].is_none() {
+                    paper[c] = Some(load_front_for(
+                        policies,
+                        plan.defender,
+                        Speeds::ALL[si],
+                        goal,
+                        input,
+                    )?);
+                }
+            }
+        }
+    }
+    let robust = if plan.robust.is_some() {
+        Some(robust.into_iter().flatten().collect::<Vec<_>>())
+    } else if plan.paper_shipped && plan.defender.is_distance_decrease() {
+        shipped_robust(policies)?
+    } else {
+        None
+    };
+    Ok(Fronts {
+        paper: paper.into_iter().flatten().collect(),
+        robust,
+    })
+}
+
+/// Assemble the report from the folders of all the shards of one run, after checking
+/// that they are that: one budget, every shard once, every front there. Nothing is
+/// written before all of it is checked.
+fn merge(a: &Args, t0: Instant) -> Result<(), String> {
+    let mut shards: Vec<(PathBuf, ShardFile)> = Vec::new();
+    for d in &a.merge {
+        let p = d.join(SHARD_FILE);
+        if !d.is_dir() {
+            return Err(format!("shard folder {} does not exist", d.display()));
+        }
+        if !p.exists() {
+            return Err(format!(
+                "{} is not a finished shard of feint repro: it has no {SHARD_FILE}",
+                d.display()
+            ));
+        }
+        let f: ShardFile = serde_json::from_str(&crate::io::read_text(&p)?)
+            .map_err(|e| format!("{}: not a shard file of feint repro ({e})", p.display()))?;
+        if f.format != SHARD_FORMAT || f.version != 1 {
+            return Err(format!(
+                "{}: not a version 1 {SHARD_FORMAT} file",
+                p.display()
+            ));
+        }
+        shards.push((d.clone(), f));
+    }
+    let (d0, first) = &shards[0];
+    let (n, plan) = (first.shard.n, first.plan.clone());
+    for (d, f) in &shards[1..] {
+        if f.plan != plan {
+            return Err(format!(
+                "{} and {} are shards of runs of different budgets or sources; merge the shards of one run",
+                d0.display(),
+                d.display()
+            ));
+        }
+        if f.shard.n != n {
+            return Err(format!(
+                "{} is shard {}/{} but {} is shard {}/{}: merge the shards of one split",
+                d0.display(),
+                first.shard.k,
+                n,
+                d.display(),
+                f.shard.k,
+                f.shard.n
+            ));
+        }
+    }
+    let mut owner: Vec<Option<&PathBuf>> = vec![None; n as usize];
+    for (d, f) in &shards {
+        let slot = &mut owner[f.shard.k as usize - 1];
+        if let Some(other) = slot {
+            return Err(format!(
+                "shard {}/{n} is given twice, {} and {}: give each shard once",
+                f.shard.k,
+                other.display(),
+                d.display()
+            ));
+        }
+        *slot = Some(d);
+    }
+    if let Some(k) = owner.iter().position(Option::is_none) {
+        return Err(format!(
+            "shard {}/{n} is missing: give the folders of all {n} shards",
+            k + 1
+        ));
+    }
+    let runs = plan.runs();
+    for (d, f) in &shards {
+        let want: Vec<String> = runs
+            .iter()
+            .enumerate()
+            .filter(|(i, _)| f.shard.owns(*i))
+            .map(|(_, r)| r.name())
+            .collect();
+        if f.runs != want {
+            return Err(format!(
+                "{}: its runs are not those of shard {}/{n} of this budget",
+                d.display(),
+                f.shard.k
+            ));
+        }
+    }
+    let llps = Speeds::ALL
+        .iter()
+        .map(|&s| load_llp(&a.policies, s))
+        .collect::<Result<Vec<_>, _>>()?;
+    let mut evolved = Vec::new();
+    let mut texts = Vec::new();
+    for (i, r) in runs.iter().enumerate() {
+        let d = owner[i % n as usize].unwrap_or(d0);
+        let p = r.path(d, plan.defender);
+        let text = crate::io::read_text(&p).map_err(|e| {
+            format!(
+                "{e}; shard folder {} lacks the front of {}",
+                d.display(),
+                r.name()
+            )
+        })?;
+        let f = FrontFile::parse(&text).map_err(|e| format!("{}: {e}", p.display()))?;
+        evolved.push((*r, f));
+        texts.push((r.path(&a.out, plan.defender), text));
+    }
+    let fronts = assemble(&plan, &a.policies, evolved)?;
+    for (p, text) in &texts {
+        write_atomic(p, text.as_bytes())?;
+    }
+    let c = Ctx {
+        out: a.out.clone(),
+        policies: a.policies.clone(),
+        study: a.study.clone(),
+        arms_race: a.arms_race.clone(),
+        defender: plan.defender,
+        seed: plan.seed,
+        use_shipped_fronts: plan.paper_shipped,
+    };
+    report(&c, &plan, &fronts, &llps)?;
+    print_times(
+        &format!(
+            "merged {n} shards into {}",
+            a.out.join("REPORT.md").display()
+        ),
+        t0,
+    );
+    Ok(())
+}
+
+/// What the report needs besides the fronts.
+struct Ctx {
+    out: PathBuf,
+    policies: PathBuf,
+    study: PathBuf,
+    arms_race: PathBuf,
+    defender: Defender,
+    seed: u64,
+    use_shipped_fronts: bool,
+}
+
+fn ctx(a: &Args, plan: &Plan) -> Ctx {
+    Ctx {
+        out: a.out.clone(),
+        policies: a.policies.clone(),
+        study: a.study.clone(),
+        arms_race: a.arms_race.clone(),
+        defender: plan.defender,
+        seed: plan.seed,
+        use_shipped_fronts: plan.paper_shipped,
+    }
+}
+
+/// The held-out section: each case's three invaders on the same unseen starts, the
+/// aim's check and the figure. Returns the rows for results.json (null without robust
+/// fronts).
+fn held_out_section(
+    md: &mut String,
+    a: &Ctx,
+    fronts: &[Vec<Vec<FrontFile>>],
+    robust: Option<&[FrontFile]>,
+    selected: &[[[usize; 3]; 3]; 3],
+    plan: &Plan,
+    llps: &[RuleBaseFile],
+    figs: &Path,
+) -> Result<serde_json::Value, String> {
+    md.push_str("\n## Deception on unseen starts: robust fronts, held out\n\n");
+    let Some(robust) = robust else {
+        md.push_str(if a.defender.is_distance_decrease() {
+            "No robust fronts in this run: `feint repro --robust` evolves them, `--use-shipped-fronts` reports on the shipped ones.\n"
+        } else {
+            "Robust fronts are evolved against the paper's defender only.\n"
+        });
+        return Ok(serde_json::Value::Null);
+    };
+    let spec = StartSpec::parse("box")?;
+    let groups: Vec<(usize, u8)> = (0..3)
+        .flat_map(|si| (1..=3u8).map(move |g| (si, g)))
+        .collect();
+    let rows: Vec<Vec<HeldOutRow>> = groups
+        .par_iter()
+        .map(|&(si, goal)| {
+            let case = Case::from_rule_base(&llps[si], Goal::try_from(goal)?);
+            let g = (goal - 1) as usize;
+            let per: Vec<(&FrontFile, usize, &FrontFile)> = (0..3)
+                .map(|i| {
+                    (
+                        &fronts[si][g][i],
+                        selected[si][g][i],
+                        &robust[si * 9 + g * 3 + i],
+                    )
+                })
+                .collect();
+            held_out_rows(
+                &case,
+                Speeds::ALL[si],
+                &per,
+                spec,
+                HELD_OUT_SEED,
+                plan.held_out,
+            )
+        })
+        .collect::<Result<_, String>>()?;
+    let rows: Vec<HeldOutRow> = rows.into_iter().flatten().collect();
+    let s0 = &robust[0].settings;
+    let wall: f64 = robust.iter().map(|f| f.wall_s).sum();
+    md.push_str(&format!(
+        "Each case's three invaders play the same {} held-out `{spec}` starts (seed {HELD_OUT_SEED} of the held-out stream; none is a start any front of the case trained on, docs/MODEL.md, \"Evolving over many starts\"): the non-deceptive invader, the paper-start front's Table 3 member, and the robust front's member with the highest training invasion rate (chosen on the training starts, never on these). Invasion rates with their 95 % Wilson intervals; `feint robustness --speeds S --goal G (--input N [--robust] | --non-deceptive)` plays one of them.\n\nRobust fronts: population {}, {} generations, {} `{}` training starts of seed {}, robust objectives, against the paper's defender.\nWall time of the 27 robust evolve runs (their fronts' `wall_s`, summed): {wall:.1} s.\n\n",
+        plan.held_out, s0.pop, s0.gens, s0.starts.n, s0.starts.dist, s0.starts.seed
+    ));
+    md.push_str(&held_out_md(&rows));
+    md.push('\n');
+    md.push_str(&aim_md(&rows));
+    write_atomic(&figs.join("held-out.svg"), held_out_svg(&rows).as_bytes())?;
+    md.push_str("\n![Held-out invasion rates](figures/held-out.svg)\n");
+    serde_json::to_value(serde_json::json!({
+        "budget": {"pop": s0.pop, "gens": s0.gens, "starts": s0.starts.n, "start_dist": s0.starts.dist.name(), "start_seed": s0.starts.seed},
+        "held_out": {"starts": plan.held_out, "start_dist": spec.name(), "seed": HELD_OUT_SEED},
+        "cases": rows,
+        "wall_s": wall,
+    }))
+    .map_err(|e| e.to_string())
+}
+
+/// The seed of the held-out starts of the report (the held-out stream's, never a
+/// training stream's).
+const HELD_OUT_SEED: u64 = 1;
+
+/// REPORT.md, results.json and the figures, from the fronts.
+fn report(a: &Ctx, plan: &Plan, all: &Fronts, llps: &[RuleBaseFile]) -> Result<(), String> {
+    let (pop, gens) = (plan.pop, plan.gens);
+    let figs = a.out.join("figures");
     // Fig. 4: the capture test.
     let mut capture: Vec<CaptureCase> = Vec::new();
     let mut paths = Vec::new();
-    for f in &llps {
+    for f in llps {
         capture.extend(capture_cases(f));
         let (i, d) = f.controllers();
         for goal in 0..3 {
@@ -172,7 +809,7 @@ pub fn run(a: Args) -> Result<(), String> {
 
     // Figs 5-6: the non-deceptive invader.
     let mut non_deceptive = Vec::new();
-    for f in &llps {
+    for f in llps {
         let games: Vec<_> = (1..=3u8)
             .map(|g| {
                 let c = Case::from_rule_base(f, Goal::try_from(g)?).with_defender(a.defender);
@@ -189,58 +826,19 @@ pub fn run(a: Args) -> Result<(), String> {
     }
 
     // Fig. 7 and Table 2: the fronts of all 27 cases.
-    let mut fronts: Vec<Vec<Vec<FrontFile>>> = Vec::new();
-    let pb = ProgressBar::hidden();
-    for f in &llps {
-        let mut per_goal = Vec::new();
-        for goal in 1..=3u8 {
-            let mut per_input = Vec::new();
-            for input in 1..=3u8 {
-                let front = if a.use_shipped_fronts {
-                    load_front_for(&a.policies, a.defender, f.speeds, goal, input)?
-                } else {
-                    let out = front_path_for(&a.out, a.defender, f.speeds, goal, input);
-                    let ea = EvolveArgs {
-                        speeds: f.speeds,
-                        goal: Goal::try_from(goal)?,
-                        input,
-                        pop,
-                        gens,
-                        seed: a.seed,
-                        crossover: Preset::PAPER.crossover,
-                        mutation: Preset::PAPER.mutation,
-                        policies: a.policies.clone(),
-                        out: out.clone(),
-                        resume: false,
-                        force: true,
-                        no_checkpoint: true,
-                        stop_after: None,
-                        quiet: true,
-                        starts: 1,
-                        start_dist: feint::deception::starts::StartSpec::PAPER,
-                        start_seed: 0,
-                        objectives: feint::deception::settings::Objectives::Paper,
-                        defender: a.defender,
-                    };
-                    let st = evolve(&ea, f, &pb)?;
-                    let ff = st.front_file();
-                    write_atomic(&out, crate::evolve::front_text(&st)?.as_bytes())?;
-                    std::fs::remove_file(crate::evolve::checkpoint_path(&out)).ok();
-                    eprintln!(
-                        "{} G{goal} input {input}: HV {:.4}, {} members, {:.1} s",
-                        f.speeds,
-                        ff.hypervolume.last().copied().unwrap_or(0.0),
-                        ff.members.len(),
-                        ff.wall_s
-                    );
-                    ff
-                };
-                per_input.push(front);
-            }
-            per_goal.push(per_input);
-        }
-        fronts.push(per_goal);
-    }
+    let fronts: Vec<Vec<Vec<FrontFile>>> = (0..3)
+        .map(|si| {
+            (0..3)
+                .map(|g| {
+                    (0..3)
+                        .map(|i| all.paper[si * 9 + g * 3 + i].clone())
+                        .collect()
+                })
+                .collect()
+        })
+        .collect();
+    let fronts = &fronts;
+    let robust = all.robust.as_deref();
     let evolve_wall_s: f64 = fronts.iter().flatten().flatten().map(|f| f.wall_s).sum();
     let mut hv = [[[0.0; 3]; 3]; 3];
     let mut sel = [[[None; 3]; 3]; 3];
@@ -265,7 +863,7 @@ pub fn run(a: Args) -> Result<(), String> {
 
     // Figs 8-13: the selected deceptive members played.
     let mut deceptive = Vec::new();
-    for f in &llps {
+    for f in llps {
         let si = idx(f.speeds);
         for input in 1..=3u8 {
             let mut games = Vec::new();
@@ -300,13 +898,10 @@ pub fn run(a: Args) -> Result<(), String> {
     // REPORT.md and results.json.
     let mut md = String::new();
     md.push_str("# feint: reproduction report\n\n");
-    // With the shipped fronts the report is a pure function of the files (docs/repro/ is
-    // checked against it by a test), so it states the wall time of their evolve runs.
-    let wall_s = if a.use_shipped_fronts {
-        evolve_wall_s
-    } else {
-        t0.elapsed().as_secs_f64()
-    };
+    // The report is a pure function of the fronts (docs/repro/ is checked against it by a
+    // test, and a merge of shards is the one-machine report), so it states the wall time
+    // of their evolve runs, not of this process.
+    let wall_s = evolve_wall_s;
     md.push_str(&format!(
         "Budget: population {pop}, {gens} generations (initial population = generation 1), seed {}; fronts {}.\n{} {:.1} s. LLPs from `{}`.\n\n",
         a.seed,
@@ -314,7 +909,7 @@ pub fn run(a: Args) -> Result<(), String> {
         if a.use_shipped_fronts {
             "Wall time of the 27 evolve runs (the shipped files' `wall_s`, summed):"
         } else {
-            "Wall time of this run:"
+            "Wall time of the 27 evolve runs (their fronts' `wall_s`, summed):"
         },
         wall_s,
         a.policies.display()
@@ -418,6 +1013,7 @@ pub fn run(a: Args) -> Result<(), String> {
     }
     md.push_str(&narrated::table_md(&papers, &ours));
 
+    let held_out = held_out_section(&mut md, a, fronts, robust, &selected_idx, plan, llps, &figs)?;
     md.push_str("\n## How deceivable is the defender\n\n");
     if a.study.exists() {
         let text = std::fs::read_to_string(&a.study)
@@ -462,6 +1058,7 @@ pub fn run(a: Args) -> Result<(), String> {
             "goal_changes": r.goal_changes, "terminal_distance": r.terminal_distance, "objectives": r.objectives,
             "time_s": r.steps as f64 / 10.0}))).collect::<Vec<_>>(),
         "wall_s": wall_s,
+        "robust": held_out,
     });
     write_atomic(
         &a.out.join("results.json"),
@@ -469,11 +1066,6 @@ pub fn run(a: Args) -> Result<(), String> {
             .map_err(|e| e.to_string())?
             .as_bytes(),
     )?;
-    eprintln!(
-        "wrote {} ({:.1} s)",
-        a.out.join("REPORT.md").display(),
-        t0.elapsed().as_secs_f64()
-    );
     Ok(())
 }
 
