@@ -15,6 +15,7 @@ mod moo_bench;
 mod play;
 mod policies;
 mod repro;
+mod robust_limits;
 mod robustness;
 mod study;
 mod train;

@@ -17,7 +17,7 @@ use feint::experiment::llp::play_single_goal;
 use feint::experiment::narrated;
 use feint::experiment::report;
 use feint::experiment::robustness::{
-    aim_md, held_out_md, held_out_rows, held_out_svg, HeldOutRow, RobustBudget,
+    aim_md, held_out_md, held_out_rows, held_out_svg, HeldOutRow, LimitsFile, RobustBudget,
 };
 use feint::experiment::select::select_members;
 use feint::game::{Goal, Outcome, Speeds};
@@ -67,6 +67,10 @@ pub struct Args {
     /// it when the file is missing.
     #[arg(long, default_value = DEFAULT_ARMS_RACE)]
     arms_race: PathBuf,
+    /// The study of what limits the robust fronts to report on (`feint study
+    /// robust-limits`); its section says how to make it when the file is missing.
+    #[arg(long, default_value = DEFAULT_ROBUST_LIMITS)]
+    robust_limits: PathBuf,
     /// Also evolve a robust front of every case into <out>/fronts/robust/ (many training
     /// starts, the robust objectives; docs/MODEL.md, "Evolving over many starts"), and
     /// judge it on held-out starts. With --use-shipped-fronts only the robust runs are
@@ -140,6 +144,8 @@ fn transfer_section(
 const DEFAULT_STUDY: &str = "docs/repro/deceivability.json";
 /// Where the shipped arms race lives, beside the report.
 const DEFAULT_ARMS_RACE: &str = "docs/repro/arms-race.json";
+/// Where the study of the robust fronts' limits lives, beside the report.
+const DEFAULT_ROBUST_LIMITS: &str = "docs/repro/robust-limits.json";
 
 /// The arms race's section, from its file (`feint study arms-race`), and its figure.
 fn arms_race_section(
@@ -669,6 +675,7 @@ fn merge(a: &Args, t0: Instant) -> Result<(), String> {
         policies: a.policies.clone(),
         study: a.study.clone(),
         arms_race: a.arms_race.clone(),
+        robust_limits: a.robust_limits.clone(),
         defender: plan.defender,
         seed: plan.seed,
         use_shipped_fronts: plan.paper_shipped,
@@ -690,6 +697,7 @@ struct Ctx {
     policies: PathBuf,
     study: PathBuf,
     arms_race: PathBuf,
+    robust_limits: PathBuf,
     defender: Defender,
     seed: u64,
     use_shipped_fronts: bool,
@@ -701,6 +709,7 @@ fn ctx(a: &Args, plan: &Plan) -> Ctx {
         policies: a.policies.clone(),
         study: a.study.clone(),
         arms_race: a.arms_race.clone(),
+        robust_limits: a.robust_limits.clone(),
         defender: plan.defender,
         seed: plan.seed,
         use_shipped_fronts: plan.paper_shipped,
@@ -769,6 +778,18 @@ fn held_out_section(
     md.push_str(&aim_md(&rows));
     write_atomic(&figs.join("held-out.svg"), held_out_svg(&rows).as_bytes())?;
     md.push_str("\n![Held-out invasion rates](figures/held-out.svg)\n");
+    md.push_str("\n### What limits the robust fronts\n\n");
+    if a.robust_limits.exists() {
+        let p = &a.robust_limits;
+        let f = LimitsFile::parse(&crate::io::read_text(p)?)
+            .map_err(|e| format!("{}: {e}", p.display()))?;
+        md.push_str(&f.section_md());
+    } else {
+        md.push_str(&format!(
+            "No file at `{}`: `feint study robust-limits --out docs/repro` makes it.\n",
+            a.robust_limits.display()
+        ));
+    }
     serde_json::to_value(serde_json::json!({
         "budget": {"pop": s0.pop, "gens": s0.gens, "starts": s0.starts.n, "start_dist": s0.starts.dist.name(), "start_seed": s0.starts.seed},
         "held_out": {"starts": plan.held_out, "start_dist": spec.name(), "seed": HELD_OUT_SEED},

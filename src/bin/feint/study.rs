@@ -32,6 +32,9 @@ enum Command {
     /// Rounds of invader evolution against the defender, then defender tuning against the
     /// fronts: DIR/arms-race.json (resumed from) and DIR/arms-race.svg.
     ArmsRace(crate::arms_race::Args),
+    /// What limits the shipped robust fronts on unseen starts, and member 0's held-out
+    /// rate against the budget and the training starts: DIR/robust-limits.json.
+    RobustLimits(crate::robust_limits::Args),
 }
 
 #[derive(clap::Args)]
@@ -51,6 +54,7 @@ pub fn run(a: Args) -> Result<(), String> {
     match a.command {
         Command::Transfer(t) => transfer_cmd(t),
         Command::ArmsRace(r) => crate::arms_race::run(r),
+        Command::RobustLimits(r) => crate::robust_limits::run(r),
         Command::Deceivability(d) => crate::deceivability::deceivability(d),
         Command::Calibrate(c) => crate::deceivability::calibrate(c),
     }
