@@ -33,7 +33,7 @@ pub struct Args {
     #[arg(
         long,
         value_delimiter = ',',
-        default_value = "equal:3:1,superior-invader:1:2,superior-invader:3:3"
+        default_value = "equal:2:1,equal:2:3,superior-invader:2:1"
     )]
     sweep_cases: Vec<String>,
     /// The training starts of the sweep, at --sweep-pop x --sweep-gens.
@@ -47,7 +47,7 @@ pub struct Args {
     #[arg(
         long,
         value_delimiter = ',',
-        default_value = "50x20,100x40,200x80,300x120"
+        default_value = "50x20,100x40,200x80"
     )]
     sweep_budgets: Vec<String>,
     /// Folder of robust-limits.json.
