@@ -1,5 +1,5 @@
 //! `feint study deceivability` on a tiny grid: the file's keys, resuming a stopped study,
-//! refusing another budget; and the report's narrated-games table is what the shipped
+//! refusing another budget; `feint study calibrate` refusing a log of another budget; and the report's narrated-games table is what the shipped
 //! fronts play now.
 
 mod common;
@@ -23,9 +23,16 @@ const TINY: [&str; 14] = [
 ];
 
 fn study(out: &str, extra: &[&str]) -> std::process::Output {
+    let mut args = vec!["--quiet"];
+    args.extend(extra);
+    study_loud(out, &args)
+}
+
+/// The study with its progress on stderr (a pipe here, not a terminal).
+fn study_loud(out: &str, extra: &[&str]) -> std::process::Output {
     let mut args = vec!["study", "deceivability"];
     args.extend(TINY);
-    args.extend(["--out", out, "--quiet"]);
+    args.extend(["--out", out]);
     args.extend(extra);
     run(&args)
 }
@@ -44,10 +51,20 @@ fn study_json_has_the_documented_keys_and_resumes() {
     assert_eq!(first["settings"].as_array().expect("settings").len(), 1);
     assert!(String::from_utf8_lossy(&o.stdout).contains("not in the file yet"));
 
-    // Run again: only the missing setting runs, the first is kept as it was.
-    let o = study(&out, &["--json"]);
+    // Run again: only the missing setting runs, the first is kept as it was. Its
+    // stderr is no terminal, so the progress comes as plain lines, and the run's CPU
+    // time is printed beside its wall time.
+    let o = study_loud(&out, &["--json"]);
     assert!(o.status.success(), "{}", stderr(&o));
-    assert!(String::from_utf8_lossy(&o.stderr).contains("1 already in"));
+    let e = stderr(&o);
+    assert!(e.contains("1 already in"), "{e}");
+    assert!(
+        e.contains("\n1/1 settings, "),
+        "no plain progress line in {e}"
+    );
+    if cfg!(target_os = "linux") {
+        assert!(e.contains("s of CPU time;"), "no CPU time in {e}");
+    }
     let v = read_json(&file);
     let settings = v["settings"].as_array().expect("settings");
     assert_eq!(settings.len(), 2);
@@ -63,6 +80,10 @@ fn study_json_has_the_documented_keys_and_resumes() {
             "wall_s",
         ] {
             assert!(s.get(k).is_some(), "missing {k}: {s}");
+        }
+        if cfg!(target_os = "linux") {
+            let cpu = s["cpu_s"].as_f64().expect("cpu_s");
+            assert!(cpu >= 0.0 && cpu.is_finite(), "cpu_s {cpu}");
         }
         assert_eq!(s["speeds"], "equal");
         assert_eq!(s["captured"].as_array().expect("captured").len(), 3);
@@ -123,6 +144,78 @@ fn bad_study_input_is_one_sentence() {
     assert!(!std::path::Path::new(&out)
         .join("deceivability.json")
         .exists());
+}
+
+/// The shipped study, written before settings recorded their CPU time, still resumes: a
+/// run of its whole grid finds every setting done and keeps them as they were.
+#[test]
+fn the_shipped_study_resumes() {
+    let out = common::dir("study-shipped");
+    let shipped = read_json(&format!("{}/docs/repro/deceivability.json", root()));
+    std::fs::copy(
+        format!("{}/docs/repro/deceivability.json", root()),
+        out.join("deceivability.json"),
+    )
+    .expect("copy");
+    let o = run(&[
+        "study",
+        "deceivability",
+        "--speeds",
+        "equal,superior-invader",
+        "--out",
+        out.to_str().expect("utf-8 path"),
+        "--quiet",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(stderr(&o).contains(", 0 to run"), "{}", stderr(&o));
+    let after = read_json(out.join("deceivability.json").to_str().expect("path"));
+    assert_eq!(after["settings"], shipped["settings"]);
+}
+
+/// A calibration log is resumed only at the budget it was made with: another `--pop` or
+/// `--gens` is refused in one sentence naming what differs, and the log is kept.
+#[test]
+fn calibrate_refuses_a_log_of_another_budget() {
+    let out = common::dir("calibrate-budget");
+    let log = out.join("calibration-equal.json");
+    let shipped = std::fs::read(format!("{}/docs/repro/calibration-equal.json", root()))
+        .expect("the shipped calibration log");
+    std::fs::write(&log, &shipped).expect("write");
+    let from = format!("{}/docs/repro/deceivability.json", root());
+    let calibrate = |pop: &str, gens: &str| {
+        run(&[
+            "study",
+            "calibrate",
+            "--speeds",
+            "equal",
+            "--from",
+            &from,
+            "--out",
+            out.to_str().expect("utf-8 path"),
+            "--pop",
+            pop,
+            "--gens",
+            gens,
+        ])
+    };
+    for (pop, gens, said, unsaid) in [
+        ("8", "2", "--pop 1000 --gens 400, not --pop 8 --gens 2", ""),
+        ("1000", "2", "--gens 400, not --gens 2", "--pop"),
+        ("8", "400", "--pop 1000, not --pop 8", "--gens"),
+    ] {
+        let e = failed_with(
+            &calibrate(pop, gens),
+            "a calibration of another budget",
+            said,
+        );
+        assert_eq!(e.trim().lines().count(), 1, "{e}");
+        assert!(unsaid.is_empty() || !e.contains(unsaid), "{e}");
+        assert_eq!(
+            std::fs::read(&log).expect("read"),
+            shipped,
+            "the log changed"
+        );
+    }
 }
 
 /// The narrated-games table of `docs/repro/REPORT.md` is what the shipped fronts play now.
