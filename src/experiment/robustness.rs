@@ -173,6 +173,7 @@ pub fn judge(
 ) -> Result<Judgement, String> {
     let starts = held_out(case, spec, seed, n, trained_on)?;
     Ok(Judgement::of(&play_starts(case, hlp, &starts)))
+}
 
 /// The budget of a case's robust run in `feint repro --robust`: NSGA-II at the paper's
 /// crossover and mutation rates, every chromosome playing the first `starts` starts of

@@ -356,22 +356,12 @@ fn evolve_run(
     Ok(ff)
 }
 
-/// The process's CPU time so far (user + system, all threads), from `/proc/self/stat`
-/// (Linux; its clock ticks are `USER_HZ`, 100 per second on every Linux ABI).
-fn cpu_seconds() -> Option<f64> {
-    let stat = std::fs::read_to_string("/proc/self/stat").ok()?;
-    let rest = &stat[stat.rfind(')')? + 2..];
-    let f: Vec<&str> = rest.split_whitespace().collect();
-    let ticks = f.get(11)?.parse::<f64>().ok()? + f.get(12)?.parse::<f64>().ok()?;
-    Some(ticks / 100.0)
-}
-
 /// The time a run took, wall and CPU: the CPU seconds over the cores it used is the wall
 /// time it needs on that many idle cores.
-fn print_times(what: &str, t0: Instant) {
+fn print_times(what: &str, t0: Instant, c0: crate::cpu::Reading) {
     let wall = t0.elapsed().as_secs_f64();
     let cores = rayon::current_num_threads();
-    match cpu_seconds() {
+    match c0.seconds_to(crate::cpu::Reading::process()) {
         Some(cpu) => eprintln!(
             "{what}: wall {wall:.1} s; CPU {cpu:.1} s (user + system), {:.1} s on each of the {cores} cores it used",
             cpu / cores as f64
@@ -460,9 +450,10 @@ const SHARD_FILE: &str = "shard.json";
 
 pub fn run(a: Args) -> Result<(), String> {
     let t0 = Instant::now();
+    let c0 = crate::cpu::Reading::process();
     crate::io::check_out_folder(&a.out)?;
     if !a.merge.is_empty() {
-        return merge(&a, t0);
+        return merge(&a, t0, c0);
     }
     let plan = Plan::of(&a)?;
     let llps = Speeds::ALL
@@ -508,6 +499,7 @@ pub fn run(a: Args) -> Result<(), String> {
                 a.out.display()
             ),
             t0,
+            c0,
         );
         return Ok(());
     }
@@ -517,7 +509,11 @@ pub fn run(a: Args) -> Result<(), String> {
     }
     let fronts = assemble(&plan, &a.policies, evolved)?;
     report(&ctx(&a, &plan), &plan, &fronts, &llps)?;
-    print_times(&format!("wrote {}", a.out.join("REPORT.md").display()), t0);
+    print_times(
+        &format!("wrote {}", a.out.join("REPORT.md").display()),
+        t0,
+        c0,
+    );
     Ok(())
 }
 
@@ -566,7 +562,7 @@ fn assemble(
 /// Assemble the report from the folders of all the shards of one run, after checking
 /// that they are that: one budget, every shard once, every front there. Nothing is
 /// written before all of it is checked.
-fn merge(a: &Args, t0: Instant) -> Result<(), String> {
+fn merge(a: &Args, t0: Instant, c0: crate::cpu::Reading) -> Result<(), String> {
     let mut shards: Vec<(PathBuf, ShardFile)> = Vec::new();
     for d in &a.merge {
         let p = d.join(SHARD_FILE);
@@ -687,6 +683,7 @@ fn merge(a: &Args, t0: Instant) -> Result<(), String> {
             a.out.join("REPORT.md").display()
         ),
         t0,
+        c0,
     );
     Ok(())
 }

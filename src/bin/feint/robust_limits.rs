@@ -44,11 +44,7 @@ pub struct Args {
     #[arg(long, default_value_t = 40)]
     sweep_gens: u32,
     /// Budgets POPxGENS of the sweep, each at 128 training starts.
-    #[arg(
-        long,
-        value_delimiter = ',',
-        default_value = "50x20,100x40,200x80"
-    )]
+    #[arg(long, value_delimiter = ',', default_value = "50x20,100x40,200x80")]
     sweep_budgets: Vec<String>,
     /// Folder of robust-limits.json.
     #[arg(long)]
