@@ -1,7 +1,8 @@
 // Chapter 5, evolution finds feints: a short NSGA-II run (population 100, 40
 // generations) in the Evolve panel's workers grows the front live here; a click on a
-// point (or the member list and Watch) plays that policy on the field. The try-it asks
-// for a policy that invades with at least one goal change.
+// point (or the member list and Watch) plays that policy on the field; the list also
+// holds the invader that goes straight to G2, to compare. The try-it asks for a policy
+// that invades with at least one goal change.
 
 import { drawFront, hit } from '../evolve/charts.js';
 
@@ -37,12 +38,16 @@ export default {
     watchBtn.type = 'button';
     watchBtn.id = 'learn-watch';
     watchBtn.textContent = 'Watch';
-    watchBtn.disabled = true;
+    // The invader that goes straight to its goal, watchable before any run: no feint.
+    const STRAIGHT = 'straight';
+    const straight = () => new Option(`Straight to G${RUN.goal} (no feint)`, STRAIGHT);
+    select.append(straight());
+    let judgeStraight = false;
     const row = document.createElement('div');
     row.className = 'learn-row';
     row.append(pick, watchBtn);
     ctx.control.append(button, line, canvas, row);
-    ctx.task('Try it: evolve, then click a point of the front (or pick a policy and press Watch) whose policy invades with at least one goal change.');
+    ctx.task(`Try it: evolve, then click a point of the front (or pick a policy and press Watch) whose policy invades with at least one goal change. Compare it with the invader that goes straight to G${RUN.goal}.`);
     ctx.setView({ mode: 'watch', speeds: RUN.speeds, goal: RUN.goal, input: RUN.input, tier: '4' });
 
     let hits = [];
@@ -52,11 +57,15 @@ export default {
     };
     const fill = () => {
       const keep = select.value;
-      select.replaceChildren(...members.map((m, k) => new Option(m.f1 >= 1000 ? `#${k}: no invasion` : `#${k}: m = ${m.f1}, 1/d = ${m.f2.toFixed(4)}`, String(k))));
-      if (keep && Number(keep) < members.length) select.value = keep;
-      watchBtn.disabled = members.length === 0;
+      select.replaceChildren(straight(), ...members.map((m, k) => new Option(m.f1 >= 1000 ? `#${k}: no invasion` : `#${k}: m = ${m.f1}, 1/d = ${m.f2.toFixed(4)}`, String(k))));
+      if (keep === STRAIGHT || (keep && Number(keep) < members.length)) select.value = keep;
     };
     function watch(k) {
+      if (k === STRAIGHT) {
+        judgeStraight = true;
+        ctx.setView({ mode: 'watch', speeds: RUN.speeds, goal: RUN.goal, input: 0, tier: '4' });
+        return;
+      }
       const m = members[k];
       if (!m) return;
       select.value = String(k);
@@ -87,10 +96,16 @@ export default {
       const p = hit(hits, e.clientX - r.left, e.clientY - r.top, 14);
       if (p) watch(p.index);
     });
-    watchBtn.addEventListener('click', () => watch(Number(select.value)));
+    watchBtn.addEventListener('click', () => watch(select.value === STRAIGHT ? STRAIGHT : Number(select.value)));
     const resize = new ResizeObserver(draw);
     resize.observe(canvas);
     return {
+      started(src) {
+        if (!judgeStraight) return;
+        judgeStraight = false;
+        if (src.outcome === 'invasion') ctx.judge(false, `Going straight to G${RUN.goal} invades by speed alone (m = 0): no feint. Pick a point of the front with m ≥ 1.`);
+        else ctx.judge(false, `Going straight to G${RUN.goal}, the invader is caught: the defender reads where it heads. Evolve, then pick a point of the front with m ≥ 1.`);
+      },
       leave() {
         window.removeEventListener('feint:front', onFront);
         resize.disconnect();

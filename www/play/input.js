@@ -1,8 +1,9 @@
 // The visitor's controls in the play modes: steering (← → or A/D, or holding the pointer
 // or a finger on the field to steer toward it) and, being the higher-level policy, the
-// goal to pretend (keys 1/2/3, or tapping a goal). Space pauses. A game that waits for
-// the visitor starts on the first of these (`begin()`). Nothing here steps the game: the
-// live source asks `steer(row)` and reads `pretend` at each step.
+// goal to pretend (keys 1/2/3, or tapping a goal). Space pauses (a watched game too, on
+// the focused field). A game that waits for the visitor starts on the first of these
+// (`begin()`). Nothing here steps the game: the live source asks `steer(row)` and reads
+// `pretend` at each step.
 
 /**
  * `renderer` maps a pointer to the field (www/draw.js toField); `togglePause()` is Space;
@@ -34,7 +35,16 @@ export function createInput(el, state, renderer, { togglePause, begin }) {
 
   const typing = (t) => t && /^(INPUT|SELECT|TEXTAREA|BUTTON)$/.test(t.tagName);
   document.addEventListener('keydown', (e) => {
-    if (!live() || typing(e.target) || !state.visible) return;
+    if (typing(e.target) || !state.visible) return;
+    // A watched game has no player: Space on the focused field pauses and plays it (the
+    // chapters show no Play button, and reduced motion starts it paused).
+    if (!live()) {
+      if (e.key === ' ' && e.target === el.field && state.source) {
+        togglePause();
+        e.preventDefault();
+      }
+      return;
+    }
     const k = e.key;
     if (k === 'ArrowLeft' || k === 'a' || k === 'A') keys.left = true;
     else if (k === 'ArrowRight' || k === 'd' || k === 'D') keys.right = true;

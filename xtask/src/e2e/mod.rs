@@ -45,7 +45,9 @@ use std::process::{Child, Command, Stdio};
 use std::time::{Duration, Instant};
 
 use anyhow::{anyhow, bail, ensure, Context, Result};
-use fantoccini::actions::{InputSource, KeyAction, KeyActions};
+use fantoccini::actions::{
+    InputSource, KeyAction, KeyActions, MouseActions, PointerAction, MOUSE_BUTTON_LEFT,
+};
 use fantoccini::wd::WebDriverCompatibleCommand;
 use fantoccini::{Client, ClientBuilder};
 use serde_json::{json, Value};
@@ -301,6 +303,15 @@ impl Harness {
         Ok(())
     }
 
+    /// The first element matching `css`, for WebDriver's element commands (e.g.
+    /// `select_by_value`, a real click on an option).
+    pub async fn find(&self, css: &str) -> Result<fantoccini::elements::Element> {
+        self.client
+            .find(fantoccini::Locator::Css(css))
+            .await
+            .with_context(|| format!("no element matches {css:?}"))
+    }
+
     /// The text of the first element matching `css` if it is shown, `""` if it is hidden
     /// (e.g. `#pl-notice`).
     pub async fn shown_text(&self, css: &str) -> Result<String> {
@@ -342,6 +353,149 @@ impl Harness {
         ensure!(
             shared.as_str().is_some_and(|s| s.ends_with(hash)),
             "Copy link gave {shared}, the view's hash is {hash}"
+        );
+        Ok(())
+    }
+
+    /// Viewport coordinates (whole CSS pixels) of field point (`x`, `y`) on `#pl-field`
+    /// (www/draw.js's margin and scale), for a real pointer.
+    pub async fn field_point(&self, x: f64, y: f64) -> Result<(f64, f64)> {
+        let v = self
+            .js(&format!(
+                "const r = document.querySelector('#pl-field').getBoundingClientRect(); const m = 22, s = (r.width - 2 * m) / 50;
+                 return [r.left + m + {x} * s, r.top + r.height - m - {y} * s];"
+            ))
+            .await?;
+        Ok((
+            v[0].as_f64().context("no field")?.round(),
+            v[1].as_f64().context("no field")?.round(),
+        ))
+    }
+
+    /// A real mouse: press at each viewport point of `path` in turn (moving there with
+    /// the button down after the first), holding `hold_ms` at the last before releasing.
+    pub async fn mouse_path(&self, path: &[(f64, f64)], hold_ms: u64) -> Result<()> {
+        let Some(&(x0, y0)) = path.first() else {
+            bail!("an empty mouse path")
+        };
+        self.mouse_down(x0, y0).await?;
+        for &(x, y) in &path[1..] {
+            self.mouse_move(x, y).await?;
+        }
+        tokio::time::sleep(Duration::from_millis(hold_ms)).await;
+        self.mouse_up().await
+    }
+
+    /// A real mouse pressed at viewport point (`x`, `y`), kept down (until
+    /// [`Harness::mouse_up`]); [`Harness::mouse_move`] moves it while down.
+    pub async fn mouse_down(&self, x: f64, y: f64) -> Result<()> {
+        self.mouse(vec![
+            PointerAction::MoveTo {
+                duration: None,
+                x,
+                y,
+            },
+            PointerAction::Down {
+                button: MOUSE_BUTTON_LEFT,
+            },
+        ])
+        .await
+    }
+
+    /// Move the real mouse to viewport point (`x`, `y`).
+    pub async fn mouse_move(&self, x: f64, y: f64) -> Result<()> {
+        self.mouse(vec![PointerAction::MoveTo {
+            duration: Some(Duration::from_millis(50)),
+            x,
+            y,
+        }])
+        .await
+    }
+
+    /// Release the real mouse's button.
+    pub async fn mouse_up(&self) -> Result<()> {
+        self.mouse(vec![PointerAction::Up {
+            button: MOUSE_BUTTON_LEFT,
+        }])
+        .await
+    }
+
+    async fn mouse(&self, steps: Vec<PointerAction>) -> Result<()> {
+        let mut actions = MouseActions::new("mouse".into());
+        for s in steps {
+            actions = actions.then(s);
+        }
+        self.client
+            .perform_actions(actions)
+            .await
+            .context("performing mouse actions")?;
+        Ok(())
+    }
+
+    /// Emulate CSS media features for this session (e.g. `("prefers-reduced-motion",
+    /// "reduce")`), through Chromium's `Emulation.setEmulatedMedia`; the emulation holds
+    /// across navigations.
+    pub async fn emulate_media(&self, features: &[(&str, &str)]) -> Result<()> {
+        let features: Vec<Value> = features
+            .iter()
+            .map(|(name, value)| json!({ "name": name, "value": value }))
+            .collect();
+        self.client
+            .issue_cmd(Cdp {
+                cmd: "Emulation.setEmulatedMedia",
+                params: json!({ "features": features }),
+            })
+            .await
+            .context("emulating media features")?;
+        Ok(())
+    }
+
+    /// Press Tab (Shift+Tab with `back`) until the focused element matches `css`, at
+    /// most `max` times; the presses it took.
+    pub async fn tab_to(&self, css: &str, back: bool, max: usize) -> Result<usize> {
+        use fantoccini::key::Key;
+        let (shift, tab) = (char::from(Key::Shift), char::from(Key::Tab));
+        let mut path = Vec::new();
+        for n in 1..=max {
+            let mut press = KeyActions::new("keyboard".into());
+            if back {
+                press = press.then(KeyAction::Down { value: shift });
+            }
+            press = press
+                .then(KeyAction::Down { value: tab })
+                .then(KeyAction::Up { value: tab });
+            if back {
+                press = press.then(KeyAction::Up { value: shift });
+            }
+            self.client
+                .perform_actions(press)
+                .await
+                .context("pressing Tab")?;
+            let v = self
+                .js(&format!(
+                    "const e = document.activeElement; return [!!e && e.matches({}), e ? (e.id || e.className || e.tagName) : ''];",
+                    json!(css)
+                ))
+                .await?;
+            if v[0] == true {
+                return Ok(n);
+            }
+            path.push(v[1].as_str().unwrap_or_default().to_string());
+        }
+        bail!("{max} presses of Tab did not reach {css:?}; the focus went {path:?}")
+    }
+
+    /// The focused element shows its focus: an outline or a focus ring (box-shadow)
+    /// drawn by the page; its id or class otherwise in the error.
+    pub async fn ensure_visible_focus(&self, what: &str) -> Result<()> {
+        let v = self
+            .js("const e = document.activeElement; const s = getComputedStyle(e);
+                 return [e.id || e.className || e.tagName, s.outlineStyle !== 'none' && parseFloat(s.outlineWidth) > 0 || s.boxShadow !== 'none', e.matches(':focus-visible')];")
+            .await?;
+        ensure!(
+            v[1] == true && v[2] == true,
+            "{what}: the focused {} shows no visible focus ({v})",
+            v[0]
         );
         Ok(())
     }
