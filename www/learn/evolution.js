@@ -25,7 +25,7 @@ export default {
     line.textContent = 'Not started.';
     const canvas = document.createElement('canvas');
     canvas.id = 'learn-front';
-    canvas.className = 'learn-front';
+    canvas.className = 'learn-front-chart';
     canvas.setAttribute('role', 'img');
     canvas.setAttribute('aria-label', 'The front of the run: goal changes m against 1 / d; click a point to watch it');
     const pick = document.createElement('label');

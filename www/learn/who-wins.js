@@ -12,7 +12,7 @@ const SCENARIOS = [
 
 export default {
   title: 'Who can win',
-  html: `<p>With both cars playing perfectly, the race is decided at the start. The <strong>dominance boundary</strong> splits the field: the invader reaches every point on its side first, the defender every point on the other. The <strong>×</strong> is the optimal capture point: where a perfect defender catches an invader heading for G1.</p>
+  html: `<p>With both cars playing perfectly, the race is decided at the start. The <strong>dominance boundary</strong> splits the field: the invader reaches every point on its side first, the defender every point on the other. The <strong>⊗</strong> marks the optimal capture point: where a perfect defender catches an invader heading for G1.</p>
 <p>If G1 lies on the invader's side, the invader wins. The boundary's shape depends on the speeds.</p>`,
   enter(ctx) {
     const { el, state, info } = ctx;
@@ -39,7 +39,7 @@ export default {
       group.append(label);
     }
     ctx.control.append(group);
-    ctx.task('Try it: drag the invader (vermillion) or the defender (blue), or focus the field and use the arrow keys (Shift moves the defender), until the invader wins the race to G1.');
+    ctx.task('Try it: drag the invader (vermilion) or the defender (blue), or focus the field and use the arrow keys (Shift moves the defender), until the invader wins the race to G1.');
     ctx.drag(true);
     const show = () => ctx.setView({ mode: 'watch', speeds, goal: 1, input: 0, tier: '1', show: ['optimal'] });
     show();

@@ -85,6 +85,8 @@ export function startPlayground(info) {
     policyNote: $('policy-note'),
   });
   const data = el.panel.dataset;
+  // The waiting game's prompt names the mode's own first input (index.html's: steering).
+  const steerPrompt = el.prompt.textContent;
   const state = createState(info);
   const renderer = createRenderer(el.field);
   const stepsPerSecond = 1 / info.dt;
@@ -225,6 +227,7 @@ export function startPlayground(info) {
   function updateHelp() {
     el.panel.classList.toggle('pl-playing-mode', el.mode.value !== 'watch');
     el.help.textContent = HELP[el.mode.value];
+    el.prompt.textContent = el.mode.value === 'hlp' ? 'Press 1, 2, 3 or tap a goal to start' : steerPrompt;
   }
 
   function setPlaying(p) {
