@@ -13,7 +13,7 @@ use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::sync::Mutex;
 use std::time::Instant;
 
-use indicatif::{ProgressBar, ProgressStyle};
+use indicatif::ProgressBar;
 
 use feint::deception::front::FrontFile;
 use feint::deception::settings::Preset;
@@ -25,9 +25,11 @@ use feint::experiment::paper;
 use feint::game::{Goal, Speeds};
 use feint::learn::file::RuleBaseFile;
 
+use crate::cpu::Reading;
 use crate::evolve::{evolve, Args as EvolveArgs};
 use crate::io::{read_text, write_atomic};
 use crate::policies::{front_path_for, load_front, load_llp, DEFAULT_POLICIES};
+use crate::progress::Progress;
 
 /// A comma-separated list of values.
 fn list<T: std::str::FromStr>(s: &str, what: &str) -> Result<Vec<T>, String> {
@@ -102,6 +104,7 @@ fn load_study(path: &Path, budget: &Budget) -> Result<StudyFile, String> {
 
 pub fn deceivability(a: Args) -> Result<(), String> {
     let t0 = Instant::now();
+    let cpu0 = Reading::process();
     let speeds: Vec<Speeds> = a
         .speeds
         .split(',')
@@ -166,15 +169,7 @@ pub fn deceivability(a: Args) -> Result<(), String> {
         pending.len(),
         rayon::current_num_threads()
     );
-    let pb = if a.quiet {
-        ProgressBar::hidden()
-    } else {
-        ProgressBar::new(pending.len() as u64)
-    };
-    pb.set_style(
-        ProgressStyle::with_template("{bar:30} {pos}/{len} settings  {elapsed}  ETA {eta}  {msg}")
-            .map_err(|e| e.to_string())?,
-    );
+    let pb = Progress::new(pending.len() as u64, "settings", a.quiet)?;
     let shared = Mutex::new((file, t0.elapsed().as_secs_f64()));
     // Each setting is independent and seeded, and the file keeps grid order, so the
     // results do not depend on the threads. The threads take settings in order from one
@@ -182,8 +177,10 @@ pub fn deceivability(a: Args) -> Result<(), String> {
     let next = AtomicUsize::new(0);
     let one = |s: &Setting| -> Result<(), String> {
         let t = Instant::now();
+        let cpu = Reading::thread();
         let mut r = run_setting(s, &budget)?;
         r.wall_s = t.elapsed().as_secs_f64();
+        r.cpu_s = cpu.seconds_to(Reading::thread());
         let msg = format!(
             "last: {} W_I {} W_D {} seed {}: HV {:.3}",
             s.speeds, s.wi, s.wd, s.seed, r.mean_hypervolume
@@ -197,8 +194,7 @@ pub fn deceivability(a: Args) -> Result<(), String> {
         file.elapsed_s += now - *mark;
         *mark = now;
         write_atomic(&path, file.to_json().as_bytes())?;
-        pb.inc(1);
-        pb.set_message(msg);
+        pb.inc(msg);
         Ok(())
     };
     let failed = AtomicBool::new(false);
@@ -228,7 +224,7 @@ pub fn deceivability(a: Args) -> Result<(), String> {
             })
             .collect::<Result<Vec<()>, String>>()
     })?;
-    pb.finish_and_clear();
+    pb.finish();
     let (mut file, mark) = shared
         .into_inner()
         .map_err(|_| "a study thread panicked".to_string())?;
@@ -242,8 +238,11 @@ pub fn deceivability(a: Args) -> Result<(), String> {
         .collect();
     let missing = grid.len() - in_grid.len();
     print_summary(&file, &speeds, missing, a.json)?;
+    let cpu = cpu0
+        .seconds_to(Reading::process())
+        .map_or(String::new(), |s| format!(", {s:.1} s of CPU time"));
     eprintln!(
-        "this run: {} settings in {:.1} s; the file: {} settings, {:.1} s of wall time ({:.1} s of setting work); wrote {} and deceivability.svg",
+        "this run: {} settings in {:.1} s{cpu}; the file: {} settings, {:.1} s of wall time ({:.1} s of setting work); wrote {} and deceivability.svg",
         pending.len(),
         t0.elapsed().as_secs_f64(),
         file.settings.len(),
@@ -392,6 +391,39 @@ struct Candidate {
     wall_s: f64,
 }
 
+/// The evolve budget a calibration log was made with (its `budget`).
+#[derive(serde::Deserialize)]
+struct LogBudget {
+    pop: u32,
+    gens: u32,
+}
+
+impl LogBudget {
+    /// Refuses to resume the log at another `--pop` or `--gens`, naming those that differ.
+    fn check(&self, pop: u32, gens: u32) -> Result<(), String> {
+        let differ: Vec<(&str, u32, u32)> = [("--pop", self.pop, pop), ("--gens", self.gens, gens)]
+            .into_iter()
+            .filter(|&(_, was, now)| was != now)
+            .collect();
+        if differ.is_empty() {
+            return Ok(());
+        }
+        let list = |f: &dyn Fn(u32, u32) -> u32| {
+            differ
+                .iter()
+                .map(|&(flag, was, now)| format!("{flag} {}", f(was, now)))
+                .collect::<Vec<_>>()
+                .join(" ")
+        };
+        Err(format!(
+            "was made with {}, not {}; run again with {} to resume it, or use another --out (or delete it) to start over",
+            list(&|was, _| was),
+            list(&|_, now| now),
+            list(&|was, _| was)
+        ))
+    }
+}
+
 pub fn calibrate(a: CalibrateArgs) -> Result<(), String> {
     let t0 = Instant::now();
     if paper::table2(a.speeds).is_none() {
@@ -425,6 +457,11 @@ pub fn calibrate(a: CalibrateArgs) -> Result<(), String> {
     let mut done: Vec<Candidate> = if log.exists() {
         let v: serde_json::Value = serde_json::from_str(&read_text(&log)?)
             .map_err(|e| format!("{}: not a calibration file ({e})", log.display()))?;
+        let made: LogBudget = serde_json::from_value(v["budget"].clone())
+            .map_err(|e| format!("{}: not a calibration file ({e})", log.display()))?;
+        // Candidates evolved at another budget are not comparable with this run's.
+        made.check(a.pop, a.gens)
+            .map_err(|e| format!("{} {e}", log.display()))?;
         serde_json::from_value(v["candidates"].clone())
             .map_err(|e| format!("{}: not a calibration file ({e})", log.display()))?
     } else {
