@@ -84,11 +84,15 @@ export function createWatchFront(figure, canvas, caption, pick) {
     const colour = front.kind === 'robust' ? PALETTE.trueGoal : PALETTE.invader;
     ctx.fillStyle = colour;
     hits = pts.map((p) => ({ x: X(p.x), y: Y(p.y), k: p.k }));
+    // A front of many members (a robust one may have a hundred) in smaller, lighter dots.
+    const many = hits.length > 40;
+    ctx.globalAlpha = many ? 0.7 : 1;
     for (const p of hits) {
       ctx.beginPath();
-      ctx.arc(p.x, p.y, 4, 0, 2 * Math.PI);
+      ctx.arc(p.x, p.y, many ? 2.5 : 4, 0, 2 * Math.PI);
       ctx.fill();
     }
+    ctx.globalAlpha = 1;
     const sel = hits.find((p) => p.k === front.selected);
     if (sel) {
       ctx.strokeStyle = PALETTE.ink;
