@@ -1,22 +1,58 @@
 // The page's entry: loads the core once (www/lib/core.js), says so on the page if it
 // cannot, and starts the playground, the page's one field (www/play/play.js, with the
-// chapters of www/learn/). The evolve and train panels start from www/evolve/evolve.js.
+// chapters of www/learn/), then the evolve and train panels (www/evolve/evolve.js).
+//
+// The first drawn field waits only for what it needs: the wasm and chapter 1's rule base.
+// The playground's modules (index.html preloads them) are imported here rather than
+// statically, so the wasm compiles and the field is drawn while they arrive; the panels
+// below the field, which nobody sees at first, load after the playground's first frame.
 //
 // Contract with the e2e tests (xtask/src/e2e/tests.rs), kept in sync on both sides:
-//   document.body.dataset.ready         'true' once the wasm is loaded and the field drawn
+//   document.body.dataset.ready         'true' once the wasm is loaded, the field drawn
+//                                       and the evolve and train panels started
 //   document.body.dataset.firstFrameMs  when that first frame was drawn (since navigation)
 //   #error   the page's error box (www/errors.js)
+//   performance marks feint:* of the start-up's steps (www/lib/marks.js; cargo xtask bench-web)
 // Everything about the game on screen is on #play-panel's dataset (www/play/play.js).
 
 import { errorText, reportError } from './lib/dom.js';
-import { loadCore, fillScenarioSelects } from './lib/core.js';
-import { prefetch } from './play/load.js';
-import { startPlayground } from './play/play.js';
+import { loadCore, fillScenarioSelects, shippedRuleBase } from './lib/core.js';
+import { mark, whenMarked } from './lib/marks.js';
+import { PlayGame } from './pkg/feint.js';
+import { createRenderer } from './draw.js';
+
+// Chapter 1's game (www/learn/race.js): steering at equal speeds to G1 from the paper's
+// start, against the paper's defender.
+const FIRST_VISIT = { speeds: 'equal', goal: 1 };
+
+/**
+ * A first visit: chapter 1's game as it waits for the visitor at its start, drawn as soon
+ * as the core has parsed its rule base, while the playground's modules still arrive. The
+ * playground draws the same frame when it starts and takes the field over; if it has
+ * drawn already, nothing is drawn here.
+ */
+function drawWaitingField(info, rb) {
+  if (document.getElementById('play-panel').dataset.ready === 'true') return;
+  const game = new PlayGame(rb, FIRST_VISIT.goal);
+  try {
+    const renderer = createRenderer(document.getElementById('pl-field'));
+    renderer.resize();
+    const trails = { invader: [], defender: [], count: 1 };
+    renderer.draw({ info, goals: info.goals, trueGoal: FIRST_VISIT.goal, row: game.row(), trails, time: 0, pretend: true });
+    mark('field-drawn');
+  } finally {
+    game.free();
+  }
+}
 
 async function main() {
-  // A first visit opens chapter 1 (steering at equal speeds, G1): fetch its rule base
-  // while the wasm loads. A link's view is known only once the core has parsed it.
-  if (!location.hash || location.hash === '#') prefetch('equal', 1, 0, false);
+  mark('main');
+  const playground = import('./play/play.js');
+  // A first visit opens chapter 1: its rule base is fetched and parsed as soon as the core
+  // is there. A link's view is known only once the playground has read it. A failure is
+  // not kept: the playground tries again and says why.
+  const firstRuleBase = !location.hash || location.hash === '#' ? shippedRuleBase(FIRST_VISIT.speeds) : null;
+  if (firstRuleBase) firstRuleBase.catch(() => {});
   let info;
   try {
     info = await loadCore();
@@ -29,12 +65,34 @@ async function main() {
     if (box) box.textContent = 'Not running: see the message above.';
     return;
   }
+  fillScenarioSelects(info);
+  if (firstRuleBase) {
+    firstRuleBase.then(
+      (rb) => {
+        try {
+          drawWaitingField(info, rb);
+        } catch (e) {
+          reportError(`The field could not be drawn: ${errorText(e)}`);
+        }
+      },
+      () => undefined
+    );
+  }
   try {
-    fillScenarioSelects(info);
+    const { startPlayground } = await playground;
     startPlayground(info);
   } catch (e) {
     reportError(`The playground failed to start: ${errorText(e)}`);
   }
+  // The panels below the field start once it is drawn (or, if it never is, soon after).
+  const drawn = await Promise.race([whenMarked('first-frame').then(() => true), new Promise((r) => setTimeout(() => r(false), 3000))]);
+  try {
+    const { startPanels } = await import('./evolve/evolve.js');
+    startPanels(info);
+  } catch (e) {
+    reportError(`The evolve and train panels failed to load: ${errorText(e)}`);
+  }
+  if (drawn) document.body.dataset.ready = 'true';
 }
 
 main();

@@ -37,7 +37,7 @@ import { formRules, readForm, fillForm, fillPaper, createLlpChoice } from './for
 import { createSaved, KEYS } from './saved.js';
 import './bench.js';
 import { $, errorText, showError as say, reportError, download } from '../lib/dom.js';
-import { loadCore, fillScenarioSelects } from '../lib/core.js';
+import { fillScenarioSelects } from '../lib/core.js';
 
 // How many earlier fronts fade behind the current one.
 const HISTORY = 8;
@@ -380,21 +380,17 @@ function start() {
   requestAnimationFrame(frame);
 }
 
-// The panels wait for the core: their selects are filled from it (www/lib/core.js).
-loadCore().then(
-  (info) => {
-    fillScenarioSelects(info);
-    try {
-      start();
-    } catch (e) {
-      reportError(`The evolve panel failed to start: ${errorText(e)}`);
-    }
-    try {
-      startTrainPanel(info);
-    } catch (e) {
-      reportError(`The train panel failed to start: ${errorText(e)}`);
-    }
-  },
-  // main.js says that the core could not load.
-  () => undefined
-);
+/** Start the evolve and train panels (www/main.js calls it once the core is loaded). */
+export function startPanels(info) {
+  fillScenarioSelects(info);
+  try {
+    start();
+  } catch (e) {
+    reportError(`The evolve panel failed to start: ${errorText(e)}`);
+  }
+  try {
+    startTrainPanel(info);
+  } catch (e) {
+    reportError(`The train panel failed to start: ${errorText(e)}`);
+  }
+}

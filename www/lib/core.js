@@ -6,6 +6,7 @@
 
 import init, { fieldInfo, WebRuleBase } from '../pkg/feint.js';
 import { shippedLlp } from './assets.js';
+import { mark, arrived } from './marks.js';
 
 let loading = null;
 
@@ -16,7 +17,10 @@ let loading = null;
 export function loadCore() {
   if (!loading) {
     loading = init().then(() => {
+      const at = arrived('pkg/feint_bg.wasm');
+      if (at !== undefined) mark('wasm-fetched', at);
       const info = fieldInfo();
+      mark('wasm-instantiated');
       info.ROW = rowLayout(info.row);
       return info;
     });
@@ -73,8 +77,9 @@ const ruleBases = new Map(); // speeds -> Promise<WebRuleBase>
  */
 export function shippedRuleBase(speeds) {
   if (!ruleBases.has(speeds)) {
-    const p = Promise.all([shippedLlp(speeds), loadCore()]).then(([text]) => {
+    const p = Promise.all([shippedLlp(speeds).then((t) => (mark('policies-fetched'), t)), loadCore()]).then(([text]) => {
       const rb = new WebRuleBase(text);
+      mark('policies-parsed');
       if (rb.speeds !== speeds) throw new Error(`the rule-base file for ${speeds} speeds was trained for ${rb.speeds} speeds`);
       return rb;
     });

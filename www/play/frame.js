@@ -3,6 +3,7 @@
 // for screen readers), the end of a game noticed, and the frame's timing on the panel's
 // dataset (drawMs, firstFrameMs, ready). play.js decides when a frame is due.
 import { current, atEnd } from './state.js';
+import { mark } from '../lib/marks.js';
 
 // The line for screen readers (#pl-live) changes at most this often while a game runs.
 const LIVE_MS = 3000;
@@ -87,7 +88,8 @@ export function createFrame(el, state, renderer, info, parts) {
       data.firstFrameMs = performance.now().toFixed(0);
       data.ready = 'true';
       document.body.dataset.firstFrameMs = data.firstFrameMs;
-      document.body.dataset.ready = 'true';
+      mark('field-drawn');
+      mark('first-frame');
     }
   }
 

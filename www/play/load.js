@@ -8,9 +8,10 @@
 // page says why, and watching shows the non-deceptive baseline game.
 
 import { watchGame, watchGameFrom, PlayGame, WebRuleBase, WebFronts } from '../pkg/feint.js';
-import { shippedLlp, shippedFront } from '../lib/assets.js';
+import { shippedFront } from '../lib/assets.js';
 import { shippedRuleBase } from '../lib/core.js';
 import { errorText } from '../lib/dom.js';
+import { mark } from '../lib/marks.js';
 import { recordedSource, liveSource } from './source.js';
 
 const casesLoaded = new Map(); // "against/speeds-goal" -> Promise<WebFronts>
@@ -193,6 +194,7 @@ export function createLoader(el, state, deps) {
       }
       el.policyNote.textContent = rb && !rbInfo ? 'Trained policies in use.' : policyNote(rbInfo);
       deps.started();
+      mark('game-ready');
       if (failure !== null) deps.showError(`Could not load the trained policies for ${speeds} speeds: ${failure}. The greedy baselines drive instead.`);
     } catch (e) {
       if (mine === request) {
@@ -214,10 +216,4 @@ export function createLoader(el, state, deps) {
   }
 
   return { load, useLlp };
-}
-
-/** Fetch what a first view needs while the wasm loads (the shared cache keeps it). */
-export function prefetch(speeds, goal, input, watching) {
-  shippedLlp(speeds).catch(() => {});
-  if (watching && goal >= 1 && input >= 1) for (const i of [1, 2, 3]) shippedFront(speeds, goal, i).catch(() => {});
 }

@@ -34,7 +34,7 @@
 //   waiting: 'true' while a played game waits for the visitor's first input
 //   endCard: the outcome while the end card shows; learn: the chapter (0: the sandbox)
 //   learnTry: 'success' | 'failure' once the chapter's "try it" judged what was done
-//   document.body.dataset.ready / .firstFrameMs: the same first frame, for the page
+//   document.body.dataset.firstFrameMs: the same first frame, for the page (www/main.js)
 //   window.__feintTrajectory() -> the watched game's rows, flat numbers (9 per row)
 //   window.__feintRules() -> the rules overlay's data at the instant drawn (RuleView.at)
 //   window.__feintPosterior() -> the game's posteriors so far, flat (3 per row; [] if none)

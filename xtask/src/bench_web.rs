@@ -33,12 +33,14 @@ struct Measured {
     bench: Option<Value>,
     evaluate: Option<Value>,
     evolve: Option<Value>,
+    first_draw: Option<Value>,
 }
 
 static MEASURED: Mutex<Measured> = Mutex::new(Measured {
     bench: None,
     evaluate: None,
     evolve: None,
+    first_draw: None,
 });
 
 /// The workload size, shared with the browser test.
@@ -48,7 +50,19 @@ struct Options {
     json: bool,
     steps: u64,
     repeats: u32,
-    evolve: bool,
+    /// The parts to run, from [`PARTS`] (`--only`; `--no-evolve` drops `evolve`).
+    parts: Vec<&'static str>,
+}
+
+/// The parts of the bench, in the order they run: the `feint bench` workload natively and
+/// in one worker, the page's evaluation both ways, the paper-scale evolve run (with the
+/// native run of the same case), and the first load's breakdown up to the drawn field.
+const PARTS: [&str; 4] = ["workload", "evaluate", "evolve", "first-draw"];
+
+impl Options {
+    fn has(&self, part: &str) -> bool {
+        self.parts.contains(&part)
+    }
 }
 
 impl Options {
@@ -57,7 +71,7 @@ impl Options {
             json: false,
             steps: 2_000_000,
             repeats: 7,
-            evolve: true,
+            parts: PARTS.to_vec(),
         };
         let mut it = args.into_iter();
         while let Some(a) = it.next() {
@@ -76,7 +90,18 @@ impl Options {
                         .parse()
                         .with_context(|| format!("--repeats: {v:?} is not a number"))?;
                 }
-                "--no-evolve" => o.evolve = false,
+                "--no-evolve" => o.parts.retain(|p| *p != "evolve"),
+                "--only" => {
+                    let v = value("--only")?;
+                    let mut parts = Vec::new();
+                    for name in v.split(',').map(str::trim) {
+                        let part = PARTS.iter().find(|p| **p == name).with_context(|| {
+                            format!("--only: {name:?} is not a part of the bench (the parts: {})", PARTS.join(", "))
+                        })?;
+                        parts.push(*part);
+                    }
+                    o.parts = PARTS.iter().copied().filter(|p| parts.contains(p)).collect();
+                }
                 other => bail!("bench-web: unknown option {other:?} (see `cargo xtask help`)"),
             }
         }
@@ -104,11 +129,228 @@ pub fn run(root: &Path, args: Vec<String>) -> Result<()> {
             .args(["build", "--release", "--bin", "feint"]),
     )?;
     let feint = wasm::target_dir(root).join("release/feint");
+    let native = if o.has("workload") {
+        Some(native_bench(root, &feint, &o)?)
+    } else {
+        None
+    };
+    let native_evolve = if o.has("evolve") {
+        Some(native_paper_evolve(root, &feint)?)
+    } else {
+        None
+    };
+
+    if let Ok(mut s) = SIZE.lock() {
+        *s = (o.steps, o.repeats);
+    }
+    let mut tests: Vec<&Test> = Vec::new();
+    for (part, test) in [
+        ("workload", &BROWSER_BENCH),
+        ("evaluate", &BROWSER_EVALUATE),
+        ("evolve", &PAPER_EVOLVE),
+        ("first-draw", &FIRST_DRAW),
+    ] {
+        if o.has(part) {
+            tests.push(test);
+        }
+    }
+    e2e::run_selected(root, &tests)?;
+    let m = MEASURED
+        .lock()
+        .map_err(|_| anyhow::anyhow!("a browser test panicked"))?;
+    let mut summary = serde_json::Map::new();
+    println!();
+    println!(
+        "wasm                     page {} B ({} B gzipped), lab {} B ({} B gzipped)",
+        page.0,
+        page.1.unwrap_or(0),
+        lab.0,
+        lab.1.unwrap_or(0)
+    );
+    summary.insert("wasm_page_gz_bytes".into(), json!(page.1));
+    summary.insert("wasm_lab_gz_bytes".into(), json!(lab.1));
+
+    let mut same_workload = true;
+    if let Some(native) = &native {
+        let bench = m
+            .bench
+            .clone()
+            .context("the browser bench reported nothing")?;
+        // The browser plays one game at a time, so it is compared with the native game one
+        // at a time; the native optimiser's lanes rate is printed beside it.
+        let native_rate = native["scalar_game_steps_per_s"]
+            .as_f64()
+            .context("feint bench: no scalar_game_steps_per_s")?;
+        let native_lanes = native["game_steps_per_s"].as_f64().unwrap_or(f64::NAN);
+        let browser_rate = bench["game_steps_per_s"]
+            .as_f64()
+            .context("the browser bench: no game_steps_per_s")?;
+        let ratio = browser_rate / native_rate;
+        same_workload = bench["workload"] == native["workload"];
+        println!(
+            "workload                 {}",
+            native["workload"].as_str().unwrap_or("?")
+        );
+        println!(
+            "native  game steps/s     {native_rate:.0} (median of {}, one game at a time; the optimiser's lanes: {native_lanes:.0})",
+            o.repeats
+        );
+        println!(
+            "browser game steps/s     {browser_rate:.0} (median of {}, one worker; workload {})",
+            o.repeats,
+            if same_workload { "identical" } else { "DIFFERENT" }
+        );
+        println!("browser / native         {ratio:.3}");
+        summary.insert("native_steps_per_s".into(), json!(native_rate));
+        summary.insert("native_lanes_steps_per_s".into(), json!(native_lanes));
+        summary.insert("browser_steps_per_s".into(), json!(browser_rate));
+        summary.insert("ratio".into(), json!(ratio));
+        if !same_workload {
+            println!(
+                "                         the browser ran {} (native: {})",
+                bench["workload"], native["workload"]
+            );
+        }
+    }
+
+    let mut evaluate_identical = true;
+    if o.has("evaluate") {
+        let evaluate = m
+            .evaluate
+            .clone()
+            .context("the browser evaluation bench reported nothing")?;
+        let (lanes_s, one_s) = (
+            evaluate["lanes_s"].as_f64().unwrap_or(f64::NAN),
+            evaluate["one_at_a_time_s"].as_f64().unwrap_or(f64::NAN),
+        );
+        let speedup = one_s / lanes_s;
+        evaluate_identical = evaluate["identical"] == Value::Bool(true);
+        println!(
+            "page evolve engine       {} genomes in one worker: lanes (simd128) {:.3} s, one game at a time {:.3} s: {speedup:.2}x (median of {}); objectives identical: {}",
+            evaluate["genomes"], lanes_s, one_s, evaluate["repeats"], evaluate["identical"]
+        );
+        summary.insert("evaluate_lanes_s".into(), json!(lanes_s));
+        summary.insert("evaluate_one_at_a_time_s".into(), json!(one_s));
+        summary.insert("evaluate_speedup".into(), json!(speedup));
+        summary.insert("evaluate_identical".into(), evaluate["identical"].clone());
+    }
+
+    let mut front_differs = false;
+    if let Some(native_evolve) = &native_evolve {
+        let evolve = m.evolve.clone().unwrap_or(Value::Null);
+        let browser_s = evolve["total_s"].as_f64().unwrap_or(f64::NAN);
+        let native_s = native_evolve.wall_s;
+        let matches = front_equal(&evolve["front"], &native_evolve.front);
+        front_differs = matches != Some(true);
+        println!(
+            "paper-scale evolve       browser {browser_s:.1} s from Start to the front ({:.1} s of generations) on {} workers; native `feint evolve` {native_s:.1} s ({} threads); browser / native {:.2}",
+            evolve["generations_s"].as_f64().unwrap_or(f64::NAN),
+            evolve["workers"],
+            native_evolve.threads,
+            browser_s / native_s,
+        );
+        println!(
+            "                         {} games; front identical to this run's native front: {}; to the shipped front: {}",
+            evolve["evaluations"],
+            matches.map_or("?".to_string(), |b| b.to_string()),
+            evolve["matches_shipped"],
+        );
+        println!(
+            "                         coordinator per generation (median ms): {}",
+            evolve["profile"]
+        );
+        println!(
+            "                         main-thread long tasks meanwhile: {} (longest {} ms)",
+            evolve["long_tasks"], evolve["longest_task_ms"]
+        );
+        summary.insert("paper_evolve_browser_s".into(), evolve["total_s"].clone());
+        summary.insert(
+            "paper_evolve_generations_s".into(),
+            evolve["generations_s"].clone(),
+        );
+        summary.insert("paper_evolve_workers".into(), evolve["workers"].clone());
+        summary.insert("paper_evolve_native_s".into(), json!(native_s));
+        summary.insert(
+            "paper_evolve_browser_over_native".into(),
+            json!(browser_s / native_s),
+        );
+        summary.insert("paper_front_matches_native".into(), json!(matches));
+        summary.insert(
+            "paper_front_matches_shipped".into(),
+            evolve["matches_shipped"].clone(),
+        );
+        summary.insert("paper_evolve_profile_ms".into(), evolve["profile"].clone());
+    }
+
+    let mut first_errors = false;
+    if o.has("first-draw") {
+        let fd = m
+            .first_draw
+            .clone()
+            .context("the first-draw bench reported nothing")?;
+        first_errors = fd["console_errors"].as_u64() != Some(0);
+        let ms = |k: &str| {
+            fd["median_ms"][k]
+                .as_f64()
+                .map_or("?".to_string(), |v| format!("{v:.0}"))
+        };
+        println!(
+            "first draw               field drawn {} ms after the wasm arrived, playground's first frame (interactive) {} ms after (median of {} first visits)",
+            ms("after_wasm"),
+            ms("interactive_after_wasm"),
+            fd["loads"],
+        );
+        println!(
+            "                         ms since navigation: html {}, main.js runs {}, wasm fetched {}, instantiated {}, policies fetched {}, parsed {}, field drawn {}, game ready {}, first frame {} ({} scripts fetched, the last at {})",
+            ms("html"),
+            ms("main"),
+            ms("wasm-fetched"),
+            ms("wasm-instantiated"),
+            ms("policies-fetched"),
+            ms("policies-parsed"),
+            ms("field-drawn"),
+            ms("game-ready"),
+            ms("first-frame"),
+            fd["scripts"],
+            ms("last-script"),
+        );
+        println!(
+            "                         console errors: {}",
+            fd["console_errors"]
+        );
+        summary.insert(
+            "first_draw_after_wasm_ms".into(),
+            fd["median_ms"]["after_wasm"].clone(),
+        );
+        summary.insert(
+            "first_frame_after_wasm_ms".into(),
+            fd["median_ms"]["interactive_after_wasm"].clone(),
+        );
+        summary.insert("first_draw_ms".into(), fd["median_ms"].clone());
+    }
+
+    if o.json {
+        println!("{}", Value::Object(summary));
+    }
+    ensure!(
+        evaluate_identical,
+        "the page's lanes and one-game-at-a-time evaluation gave different objectives"
+    );
+    ensure!(same_workload, "the browser ran another workload than native");
+    ensure!(
+        !front_differs,
+        "the browser's paper-scale front differs from the native front of the same case"
+    );
+    ensure!(!first_errors, "the first load logged console errors");
+    Ok(())
+}
+
+fn native_bench(root: &Path, feint: &Path, o: &Options) -> Result<Value> {
     println!(
         "native: feint bench --json ({} steps x {} repeats)",
         o.steps, o.repeats
     );
-    let out = Command::new(&feint)
+    let out = Command::new(feint)
         .current_dir(root)
         .args([
             "bench",
@@ -126,112 +368,62 @@ pub fn run(root: &Path, args: Vec<String>) -> Result<()> {
         String::from_utf8_lossy(&out.stderr)
     );
     let text = String::from_utf8_lossy(&out.stdout);
-    let native: Value = serde_json::from_str(text.lines().last().unwrap_or_default())
-        .with_context(|| format!("feint bench --json printed {text:?}"))?;
-    // The browser plays one game at a time, so it is compared with the native game one at
-    // a time; the native optimiser's lanes rate is printed beside it.
-    let native_rate = native["scalar_game_steps_per_s"]
-        .as_f64()
-        .context("feint bench: no scalar_game_steps_per_s")?;
-    let native_lanes = native["game_steps_per_s"].as_f64().unwrap_or(f64::NAN);
+    serde_json::from_str(text.lines().last().unwrap_or_default())
+        .with_context(|| format!("feint bench --json printed {text:?}"))
+}
 
-    if let Ok(mut s) = SIZE.lock() {
-        *s = (o.steps, o.repeats);
-    }
-    let mut tests: Vec<&Test> = vec![&BROWSER_BENCH, &BROWSER_EVALUATE];
-    if o.evolve {
-        tests.push(&PAPER_EVOLVE);
-    }
-    e2e::run_selected(root, &tests)?;
-    let m = MEASURED
-        .lock()
-        .map_err(|_| anyhow::anyhow!("a browser test panicked"))?;
-    let bench = m
-        .bench
-        .clone()
-        .context("the browser bench reported nothing")?;
-    let browser_rate = bench["game_steps_per_s"]
-        .as_f64()
-        .context("the browser bench: no game_steps_per_s")?;
-    let ratio = browser_rate / native_rate;
-    let evolve = m.evolve.clone().unwrap_or(Value::Null);
-    let evaluate = m
-        .evaluate
-        .clone()
-        .context("the browser evaluation bench reported nothing")?;
-    let (lanes_s, one_s) = (
-        evaluate["lanes_s"].as_f64().unwrap_or(f64::NAN),
-        evaluate["one_at_a_time_s"].as_f64().unwrap_or(f64::NAN),
-    );
-    let speedup = one_s / lanes_s;
+/// The native run of the case the browser evolves, in the same invocation.
+struct NativeEvolve {
+    wall_s: f64,
+    threads: usize,
+    front: Value,
+}
 
-    println!();
-    println!(
-        "workload                 {}",
-        native["workload"].as_str().unwrap_or("?")
-    );
-    println!(
-        "native  game steps/s     {native_rate:.0} (median of {}, one game at a time; the optimiser's lanes: {native_lanes:.0})",
-        o.repeats
-    );
-    println!(
-        "browser game steps/s     {browser_rate:.0} (median of {}, one worker; workload {})",
-        o.repeats,
-        if bench["workload"] == native["workload"] {
-            "identical"
-        } else {
-            "DIFFERENT"
-        }
-    );
-    println!("browser / native         {ratio:.3}");
-    println!(
-        "wasm                     page {} B ({} B gzipped), lab {} B ({} B gzipped)",
-        page.0,
-        page.1.unwrap_or(0),
-        lab.0,
-        lab.1.unwrap_or(0)
-    );
-    println!(
-        "page evolve engine       {} genomes in one worker: lanes (simd128) {:.3} s, one game at a time {:.3} s: {speedup:.2}x (median of {}); objectives identical: {}",
-        evaluate["genomes"], lanes_s, one_s, evaluate["repeats"], evaluate["identical"]
-    );
-    if o.evolve {
-        println!(
-            "paper-scale evolve       {:.1} s in the browser from Start to the front ({:.1} s of generations) on {} workers; {} games; front identical to the shipped native run: {}",
-            evolve["total_s"].as_f64().unwrap_or(f64::NAN),
-            evolve["generations_s"].as_f64().unwrap_or(f64::NAN),
-            evolve["workers"],
-            evolve["evaluations"],
-            evolve["matches_native"]
-        );
-        println!(
-            "                         main-thread long tasks meanwhile: {} (longest {} ms)",
-            evolve["long_tasks"], evolve["longest_task_ms"]
-        );
-    }
-    if o.json {
-        println!(
-            "{{\"native_steps_per_s\": {native_rate}, \"native_lanes_steps_per_s\": {native_lanes}, \"browser_steps_per_s\": {browser_rate}, \"ratio\": {ratio}, \"paper_evolve_browser_s\": {}, \"paper_evolve_generations_s\": {}, \"paper_evolve_workers\": {}, \"paper_front_matches_native\": {}, \"wasm_page_gz_bytes\": {}, \"wasm_lab_gz_bytes\": {}, \"evaluate_lanes_s\": {lanes_s}, \"evaluate_one_at_a_time_s\": {one_s}, \"evaluate_speedup\": {speedup}, \"evaluate_identical\": {}}}",
-            evolve["total_s"],
-            evolve["generations_s"],
-            evolve["workers"],
-            evolve["matches_native"],
-            page.1.map_or(Value::Null, Value::from),
-            lab.1.map_or(Value::Null, Value::from),
-            evaluate["identical"],
-        );
-    }
-    if evaluate["identical"] != Value::Bool(true) {
-        bail!("the page's lanes and one-game-at-a-time evaluation gave different objectives");
-    }
-    if bench["workload"] != native["workload"] {
-        bail!(
-            "the browser ran another workload: {} (native: {})",
-            bench["workload"],
-            native["workload"]
-        );
-    }
-    Ok(())
+/// `feint evolve` of the paper-scale case ([`PAPER_CASE`]), timed from start to its front
+/// file, on all the machine's threads (as `feint repro` runs it).
+fn native_paper_evolve(root: &Path, feint: &Path) -> Result<NativeEvolve> {
+    let dir = wasm::target_dir(root).join("bench-web");
+    std::fs::create_dir_all(&dir)?;
+    let out = dir.join("native-front.json");
+    let _ = std::fs::remove_file(&out);
+    let mut args: Vec<&str> = vec!["evolve"];
+    args.extend_from_slice(PAPER_CASE);
+    println!("native: feint {} (timed)", args.join(" "));
+    let t = Instant::now();
+    let status = Command::new(feint)
+        .current_dir(root)
+        .args(&args)
+        .args(["--no-checkpoint", "--quiet", "--out"])
+        .arg(&out)
+        .status()
+        .with_context(|| format!("running {}", feint.display()))?;
+    let wall_s = t.elapsed().as_secs_f64();
+    ensure!(status.success(), "feint evolve failed ({status})");
+    let text = std::fs::read_to_string(&out)
+        .with_context(|| format!("reading {}", out.display()))?;
+    Ok(NativeEvolve {
+        wall_s,
+        threads: std::thread::available_parallelism().map_or(1, |n| n.get()),
+        front: serde_json::from_str(&text).context("the native front")?,
+    })
+}
+
+/// The case and budget of the paper-scale run, as `feint evolve` flags: the equal-speed G1
+/// case with input set 1 and seed 1, the settings of the shipped front.
+const PAPER_CASE: &[&str] = &[
+    "--speeds", "equal", "--goal", "1", "--input", "1", "--pop", "1000", "--gens", "400",
+    "--seed", "1",
+];
+
+/// Two `feint-front` files are the same run's result: equal but for the wall time (`None`
+/// when either is missing).
+fn front_equal(a: &Value, b: &Value) -> Option<bool> {
+    let strip = |v: &Value| {
+        let mut v = v.as_object()?.clone();
+        v.remove("wall_s");
+        Some(v)
+    };
+    Some(strip(a)? == strip(b)?)
 }
 
 const BROWSER_BENCH: Test = Test {
@@ -338,7 +530,7 @@ async fn paper_evolve(h: &Harness) -> Result<()> {
              document.getElementById('ev-json').value = '';
              document.getElementById('ev-export').click();
              return { wallS: Number(d.wallS), workers: Number(d.workers), evaluations: Number(d.evaluations), long: window.__evLong,
-                      ms: Number(d.doneMs) - Number(d.startedMs) };",
+                      ms: Number(d.doneMs) - Number(d.startedMs), profile: window.__evProfile || null };",
         )
         .await?;
     h.wait_for(
@@ -349,20 +541,15 @@ async fn paper_evolve(h: &Harness) -> Result<()> {
     let json = h
         .js("return document.getElementById('ev-json').value;")
         .await?;
-    let mut browser: Value =
+    let browser: Value =
         serde_json::from_str(json.as_str().unwrap_or_default()).context("the exported front")?;
     let root = crate::repo_root()?;
     let shipped_path = root.join("www/policies/fronts/front-equal-g1-i1.json");
     let matches = match std::fs::read_to_string(&shipped_path) {
         Ok(text) => {
-            let mut shipped: Value = serde_json::from_str(&text)?;
-            let same_settings = shipped["settings"] == browser["settings"];
-            if let (Some(a), Some(b)) = (shipped.as_object_mut(), browser.as_object_mut()) {
-                a.remove("wall_s");
-                b.remove("wall_s");
-            }
-            if same_settings {
-                Value::Bool(shipped == browser)
+            let shipped: Value = serde_json::from_str(&text)?;
+            if shipped["settings"] == browser["settings"] {
+                json!(front_equal(&shipped, &browser))
             } else {
                 Value::Null
             }
@@ -378,11 +565,14 @@ async fn paper_evolve(h: &Harness) -> Result<()> {
         "generations_s": (v["wallS"].as_f64().unwrap_or(f64::NAN) * 10.0).round() / 10.0,
         "workers": v["workers"],
         "evaluations": v["evaluations"],
-        "matches_native": matches,
+        "matches_shipped": matches,
         "long_tasks": long.len(),
         "longest_task_ms": long.iter().max(),
+        "profile": v["profile"],
     });
     println!("    paper-scale evolve in the browser: {result}");
+    let mut result = result;
+    result["front"] = browser;
     // Checkpoints written to localStorage by the main thread: [start ms, took ms, chars].
     let saves = h.js("return window.__evSaves || [];").await?;
     let saves: Vec<(i64, i64)> = saves
@@ -410,5 +600,100 @@ async fn paper_evolve(h: &Harness) -> Result<()> {
         matches != Value::Bool(false),
         "the browser's paper-scale front differs from the shipped native front"
     );
+    Ok(())
+}
+
+/// First visits measured: the median of each start-up step is printed.
+const FIRST_LOADS: usize = 7;
+
+const FIRST_DRAW: Test = Test {
+    name: "bench_web_first_draw",
+    run: |h| -> TestFuture<'_> { Box::pin(first_draw(h)) },
+    timeout: Duration::from_secs(300),
+};
+
+/// The page's start-up, step by step (the `feint:*` performance marks of
+/// `www/lib/marks.js`), over [`FIRST_LOADS`] first visits (the test server sends
+/// `no-store`, so each fetches everything again); the first visit's resource timeline is
+/// printed to show what waits for what.
+async fn first_draw(h: &Harness) -> Result<()> {
+    let mut runs: Vec<Value> = Vec::new();
+    let mut errors: Vec<String> = Vec::new();
+    for k in 0..FIRST_LOADS {
+        h.goto(&h.url("")).await?;
+        h.js("localStorage.clear();").await?;
+        h.goto(&h.url("")).await?;
+        h.wait_for(
+            "document.body.dataset.ready === 'true'",
+            Duration::from_secs(30),
+        )
+        .await?;
+        let v = h
+            .js("const n = performance.getEntriesByType('navigation')[0];
+                 const m = {};
+                 for (const e of performance.getEntriesByType('mark')) if (e.name.startsWith('feint:')) m[e.name.slice(6)] = e.startTime;
+                 const res = performance.getEntriesByType('resource');
+                 const scripts = res.filter((e) => /[.]js$/.test(e.name.split(/[?#]/)[0]) && e.startTime <= (m['first-frame'] || Infinity));
+                 m.html = n.responseEnd;
+                 m['last-script'] = Math.max(0, ...scripts.map((e) => e.responseEnd));
+                 m.after_wasm = m['field-drawn'] - m['wasm-fetched'];
+                 m.interactive_after_wasm = m['first-frame'] - m['wasm-fetched'];
+                 const base = new URL('.', location.href).href;
+                 const timeline = res.map((e) => `${e.name.replace(base, '')} ${e.startTime.toFixed(0)}-${e.responseEnd.toFixed(0)}`);
+                 return { marks: m, scripts: scripts.length, timeline, dcl: n.domContentLoadedEventEnd };")
+            .await?;
+        if k == 0 {
+            println!(
+                "    first visit: marks {}, DOMContentLoaded {:.0} ms",
+                v["marks"],
+                v["dcl"].as_f64().unwrap_or(f64::NAN)
+            );
+            println!(
+                "    resources (ms since navigation): {}",
+                v["timeline"]
+                    .as_array()
+                    .map(|a| a
+                        .iter()
+                        .filter_map(Value::as_str)
+                        .collect::<Vec<_>>()
+                        .join("; "))
+                    .unwrap_or_default()
+            );
+        }
+        runs.push(v);
+        for e in h.console_errors().await? {
+            if !errors.contains(&e) {
+                errors.push(e);
+            }
+        }
+    }
+    let mut median = serde_json::Map::new();
+    let keys: Vec<String> = runs[0]["marks"]
+        .as_object()
+        .map(|o| o.keys().cloned().collect())
+        .unwrap_or_default();
+    for key in keys {
+        let mut xs: Vec<f64> = runs
+            .iter()
+            .filter_map(|r| r["marks"][&key].as_f64())
+            .collect();
+        xs.sort_by(f64::total_cmp);
+        if let Some(x) = xs.get(xs.len() / 2) {
+            median.insert(key, json!((x * 10.0).round() / 10.0));
+        }
+    }
+    let result = json!({
+        "loads": runs.len(),
+        "median_ms": median,
+        "scripts": runs[0]["scripts"],
+        "console_errors": errors.len(),
+    });
+    println!("    first draw: {result}");
+    if !errors.is_empty() {
+        println!("    console errors:\n      {}", errors.join("\n      "));
+    }
+    if let Ok(mut m) = MEASURED.lock() {
+        m.first_draw = Some(result);
+    }
     Ok(())
 }

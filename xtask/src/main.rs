@@ -12,6 +12,8 @@
 
 mod bench_web;
 mod e2e;
+#[cfg(test)]
+mod preload;
 mod serve;
 mod sh;
 mod test;
