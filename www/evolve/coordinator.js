@@ -14,7 +14,7 @@
 //   {type: 'progress', generation, gens, evaluations, evalsPerS, hypervolume, front, wallS, workers}
 //   {type: 'status', status: 'running' | 'paused' | 'stopped', evaluations}
 //   {type: 'checkpoint', text, generation, gens, settings, ms}
-//   {type: 'done', json, wallS, generation, evaluations}
+//   {type: 'done', json, wallS, generation, evaluations, profile} (profile: newProfile())
 //   {type: 'exported', json} {type: 'imported', front, restored} {type: 'import-error', message, restored}
 //   {type: 'error', message, user, saved} (saved: the saved run could not be resumed)
 
@@ -83,14 +83,25 @@ function checkpoint(r, force) {
   r.saveMs = performance.now() - t;
   r.saveChars = text.length;
   r.lastSave = performance.now();
+  r.saves++;
   post({ type: 'checkpoint', text, generation: r.ev.generation, gens: r.ev.generations, settings: r.settings, ms: r.saveMs });
 }
 
+// Where a generation's time goes in this worker, summed over the run (ms): asking the
+// optimiser, the pool's evaluation (and of it, the workers' own evaluation time and the
+// generation's slowest worker), telling, the progress messages and the checkpoints. The
+// page shows none of it; `cargo xtask bench-web` prints it.
+function newProfile() {
+  return { generations: 0, ask: 0, evaluate: 0, workerEval: 0, slowestWorker: 0, tell: 0, progress: 0, checkpoint: 0, checkpoints: 0 };
+}
+
 async function loop(r) {
+  const prof = r.profile;
   while (run === r && !r.ev.isDone) {
     const t0 = performance.now();
     r.pausedMs = 0;
     const genes = r.ev.ask();
+    const t1 = performance.now();
     const n = genes.length / GENES;
     let objectives;
     try {
@@ -100,17 +111,31 @@ async function loop(r) {
       return;
     }
     if (run !== r || objectives === null) return; // stopped, or replaced by another run
-    const dt = Math.max(0, performance.now() - t0 - r.pausedMs) / 1000;
+    const t2 = performance.now();
+    const dt = Math.max(0, t2 - t0 - r.pausedMs) / 1000;
     r.ev.tell(objectives, dt);
+    const t3 = performance.now();
     r.evalsPerS = dt > 0 ? n / dt : 0;
     progress(r, r.ev.isDone);
+    const t4 = performance.now();
+    const saves = r.saves;
     if (!r.ev.isDone) checkpoint(r, false);
+    const t5 = performance.now();
+    prof.generations++;
+    prof.ask += t1 - t0;
+    prof.evaluate += t2 - t1;
+    prof.workerEval += pool.lastJob.workerMs;
+    prof.slowestWorker += pool.lastJob.slowestMs;
+    prof.tell += t3 - t2;
+    prof.progress += t4 - t3;
+    prof.checkpoint += t5 - t4;
+    prof.checkpoints += r.saves - saves;
   }
   if (run !== r) return;
   r.status = 'done';
   progress(r, true);
   lastFront = r.ev.frontJson();
-  post({ type: 'done', json: lastFront, wallS: r.ev.wallS, generation: r.ev.generation, evaluations: r.ev.evaluations });
+  post({ type: 'done', json: lastFront, wallS: r.ev.wallS, generation: r.ev.generation, evaluations: r.ev.evaluations, profile: { ...r.profile, workers: pool.size } });
   run = null;
   r.ev.free();
 }
@@ -118,7 +143,7 @@ async function loop(r) {
 function begin(ev, llp, workers, resumed) {
   if (run) stop(false);
   const settings = ev.settings();
-  const r = { ev, settings, status: 'running', lastProgress: 0, lastSave: performance.now(), saveMs: 0, saveChars: 0, evalsPerS: 0, pausedMs: 0, pausedAt: 0 };
+  const r = { ev, settings, status: 'running', lastProgress: 0, lastSave: performance.now(), saveMs: 0, saveChars: 0, saves: 0, evalsPerS: 0, pausedMs: 0, pausedAt: 0, profile: newProfile() };
   run = r;
   ensurePool(workers);
   pool.resume();

@@ -24,7 +24,8 @@
 //                   (performance.now() at Start and at the end)
 // and ids in index.html (section #evolve-panel): ev-*. window.__evSaves lists the
 // checkpoint writes, [performance.now(), ms taken, characters] (cargo xtask bench-web);
-// window.__evMsgSlow the slowest handling of each coordinator message type, ms.
+// window.__evMsgSlow the slowest handling of each coordinator message type, ms;
+// window.__evProfile where the last finished run's time went (coordinator.js).
 //
 // localStorage (a run survives a reload): saved.js. The panel's parts: display.js (status
 // line, member select, charts), form.js (the settings), saved.js, bench.js (the browser
@@ -189,6 +190,7 @@ function start() {
       case 'done': {
         setStatus('done');
         data.doneMs = performance.now().toFixed(0);
+        window.__evProfile = m.profile;
         saved.forget();
         saved.keepFront(m.json);
         el.json.value = m.json;

@@ -5,12 +5,20 @@
 // every chunk's objectives are written back at its own index, so the result is the same
 // whatever the number of workers, their speed or the order they finish in.
 //
+// Speed: each worker holds up to DEPTH chunks, so it starts its next chunk as soon as it
+// posts a result instead of waiting for this worker's reply; the chunks shrink as the
+// generation runs out (a share of what is left), so the workers finish it together.
+//
 // Coupling with src/web/evolve.rs: genomes are `genes` bytes each (the core's gene count,
 // fieldInfo().genes), row-major; objectives OBJECTIVES values each (WebEvolve::ask /
 // WebEvaluator::evaluate / WebEvolve::tell).
 
 export const OBJECTIVES = 2;
 export const MAX_WORKERS = 32;
+// Chunks queued per worker, and the smallest chunk (two batches of the lanes engine's
+// eight games) handed out.
+const DEPTH = 2;
+const MIN_CHUNK = 16;
 
 export class Pool {
   // `genes` is the length of one genome. onFatal(message) is called once per failure that
@@ -28,6 +36,9 @@ export class Pool {
     this.onFatal = onFatal;
     this.idleWaiters = [];
     this.nextSlotId = 1;
+    // The last finished generation: the workers' own evaluation time summed, and the
+    // busiest worker's (ms), as the workers measured them.
+    this.lastJob = { workerMs: 0, slowestMs: 0 };
   }
 
   get size() {
@@ -40,7 +51,7 @@ export class Pool {
   }
 
   get inFlight() {
-    return this.slots.filter((s) => s.busy).length;
+    return this.slots.filter(busy).length;
   }
 
   // Grow or shrink to n workers. New workers load the wasm and post 'ready' before they
@@ -51,7 +62,7 @@ export class Pool {
     for (let k = live.length; k < n; k++) this.spawn();
     for (const s of live.slice(n)) {
       s.retiring = true;
-      if (!s.busy) this.retire(s);
+      if (!busy(s)) this.retire(s);
     }
   }
 
@@ -61,9 +72,9 @@ export class Pool {
       worker: new Worker(this.url, { type: 'module' }),
       ready: false,
       configured: -1,
-      busy: false,
+      configuring: false,
       retiring: false,
-      chunk: null,
+      chunks: [], // {jobId, start, count} handed to it, in the order it evaluates them
     };
     slot.worker.onmessage = (e) => this.onMessage(slot, e.data);
     slot.worker.onerror = (e) => {
@@ -96,8 +107,8 @@ export class Pool {
   }
 
   sendConfig(slot) {
-    if (!slot.ready || !this.config || slot.configured === this.configVersion || slot.busy) return;
-    slot.busy = true;
+    if (!slot.ready || !this.config || slot.configured === this.configVersion || busy(slot)) return;
+    slot.configuring = true;
     slot.worker.postMessage({ type: 'configure', version: this.configVersion, ...this.config });
   }
 
@@ -109,25 +120,30 @@ export class Pool {
         else this.sendConfig(slot);
         break;
       case 'configured':
-        slot.busy = false;
+        slot.configuring = false;
         slot.configured = m.version;
         if (slot.retiring) this.retire(slot);
         else this.sendConfig(slot); // the config may have changed meanwhile
         break;
       case 'result': {
-        slot.busy = false;
-        const chunk = slot.chunk;
-        slot.chunk = null;
+        const chunk = slot.chunks.shift();
+        if (!chunk || chunk.start !== m.start) {
+          this.fail(slot, `pool worker ${slot.id} answered for genome ${m.start}, not for the chunk it was given`);
+          return;
+        }
         const job = this.job;
         if (job && chunk && chunk.jobId === job.id) {
           job.out.set(m.objectives, chunk.start * OBJECTIVES);
           job.done += chunk.count;
+          job.workerMs.set(slot.id, (job.workerMs.get(slot.id) || 0) + (m.ms || 0));
           if (job.done === job.n) {
             this.job = null;
+            const per = [...job.workerMs.values()];
+            this.lastJob = { workerMs: per.reduce((a, b) => a + b, 0), slowestMs: Math.max(0, ...per) };
             job.resolve(job.out);
           }
         }
-        if (slot.retiring) this.retire(slot);
+        if (slot.retiring && !busy(slot)) this.retire(slot);
         break;
       }
       case 'error':
@@ -145,18 +161,14 @@ export class Pool {
   evaluate(genes, n) {
     if (this.job) return Promise.reject(new Error('Pool: a generation is already being evaluated'));
     return new Promise((resolve, reject) => {
-      const workers = Math.max(1, this.size);
-      // About four chunks per worker: small enough to balance games of different
-      // lengths and to pause quickly, large enough that messages cost little.
-      const chunk = Math.max(1, Math.min(256, Math.ceil(n / (4 * workers))));
       this.job = {
         id: ++this.jobId,
         genes,
         n,
-        chunk,
         next: 0,
         done: 0,
         out: new Float64Array(n * OBJECTIVES),
+        workerMs: new Map(), // slot id -> ms spent evaluating this generation
         resolve,
         reject,
       };
@@ -169,20 +181,26 @@ export class Pool {
     });
   }
 
+  // Hand out chunks: every free worker its first before any gets a second. A chunk is
+  // a share of what is left (half of it spread over the workers, at most 256 genomes:
+  // small enough to pause quickly), and at least MIN_CHUNK.
   pump() {
     const job = this.job;
     if (!job || this.paused) return;
-    for (const s of this.slots) {
-      if (job.next >= job.n) break;
-      if (!s.ready || s.busy || s.retiring || s.configured !== this.configVersion) continue;
-      const start = job.next;
-      const count = Math.min(job.chunk, job.n - start);
-      job.next += count;
-      // A copy of the slice, transferred: the worker owns it, nothing is shared.
-      const slice = job.genes.slice(start * this.genes, (start + count) * this.genes);
-      s.busy = true;
-      s.chunk = { jobId: job.id, start, count };
-      s.worker.postMessage({ type: 'eval', start, genes: slice }, [slice.buffer]);
+    const workers = Math.max(1, this.size);
+    for (let depth = 1; depth <= DEPTH; depth++) {
+      for (const s of this.slots) {
+        if (job.next >= job.n) return;
+        if (!s.ready || s.configuring || s.retiring || s.configured !== this.configVersion || s.chunks.length >= depth) continue;
+        const start = job.next;
+        const left = job.n - start;
+        const count = Math.min(left, Math.max(MIN_CHUNK, Math.min(256, Math.ceil(left / (2 * workers)))));
+        job.next += count;
+        // A copy of the slice, transferred: the worker owns it, nothing is shared.
+        const slice = job.genes.slice(start * this.genes, (start + count) * this.genes);
+        s.chunks.push({ jobId: job.id, start, count });
+        s.worker.postMessage({ type: 'eval', start, genes: slice }, [slice.buffer]);
+      }
     }
   }
 
@@ -224,3 +242,7 @@ export class Pool {
   }
 }
 
+/** A worker that is configuring or holds chunks. */
+function busy(slot) {
+  return slot.configuring || slot.chunks.length > 0;
+}

@@ -7,7 +7,7 @@
 //               {type: 'bench', llp, steps, repeats}
 //               {type: 'bench-evaluate', llp, genomes, repeats}
 // Messages out: {type: 'ready'} once the wasm is loaded, before any work;
-//               {type: 'configured', version}; {type: 'result', start, objectives: Float64Array};
+//               {type: 'configured', version}; {type: 'result', start, objectives: Float64Array, ms};
 //               {type: 'bench', ...}; {type: 'bench-evaluate', ...}; {type: 'error', message}.
 
 import init, { WebEvaluator, WebBench } from '../pkg/feint_lab.js';
@@ -110,8 +110,10 @@ self.onmessage = async (e) => {
         break;
       case 'eval': {
         if (!evaluator) throw new Error('asked to evaluate before being configured');
+        const t = performance.now();
         const objectives = evaluator.evaluate(m.genes);
-        self.postMessage({ type: 'result', start: m.start, objectives }, [objectives.buffer]);
+        const ms = performance.now() - t;
+        self.postMessage({ type: 'result', start: m.start, objectives, ms }, [objectives.buffer]);
         break;
       }
       case 'bench':

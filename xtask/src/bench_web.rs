@@ -255,9 +255,21 @@ pub fn run(root: &Path, args: Vec<String>) -> Result<()> {
             matches.map_or("?".to_string(), |b| b.to_string()),
             evolve["matches_shipped"],
         );
+        let p = &evolve["profile"];
+        let per = |k: &str| {
+            let g = p["generations"].as_f64().unwrap_or(f64::NAN);
+            p[k].as_f64().map_or("?".to_string(), |v| format!("{:.1}", v / g))
+        };
         println!(
-            "                         coordinator per generation (median ms): {}",
-            evolve["profile"]
+            "                         per generation (ms): ask {}, evaluate {} (the workers evaluating {} summed, the busiest {}), tell {}, progress {}, checkpoints {} ({} written)",
+            per("ask"),
+            per("evaluate"),
+            per("workerEval"),
+            per("slowestWorker"),
+            per("tell"),
+            per("progress"),
+            per("checkpoint"),
+            p["checkpoints"],
         );
         println!(
             "                         main-thread long tasks meanwhile: {} (longest {} ms)",
