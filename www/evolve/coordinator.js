@@ -243,6 +243,7 @@ const handlers = {
 const loaded = init().then(
   () => {
     GENES = fieldInfo().genes;
+    if (pool) pool.genes = GENES;
     post({ type: 'ready' });
     return true;
   },
@@ -253,8 +254,14 @@ const loaded = init().then(
 );
 
 self.onmessage = async (e) => {
-  if (!(await loaded)) return;
   const m = e.data;
+  if (m.type === 'workers') {
+    // At once, before this worker's own wasm is there: the pool's workers load theirs
+    // meanwhile (evolve.js sends it first when a run starts).
+    handlers.workers(m);
+    return;
+  }
+  if (!(await loaded)) return;
   const h = handlers[m.type];
   if (!h) {
     post({ type: 'error', message: `evolve worker: unknown message ${JSON.stringify(m.type)}` });

@@ -250,6 +250,8 @@ function start() {
       return;
     }
     setStatus('starting');
+    // The coordinator and its pool load their wasm while the LLP file is read.
+    coord().postMessage({ type: 'workers', n: workers() });
     try {
       currentLlp = await llpFor(settings.speeds);
     } catch (e) {
@@ -271,6 +273,7 @@ function start() {
     currentLlp = run.llp;
     saved.begin();
     setStatus('starting');
+    coord().postMessage({ type: 'workers', n: workers() });
     coord().postMessage({ type: 'resume-saved', checkpoint: run.checkpoint, llp: currentLlp, workers: workers() });
   }
 

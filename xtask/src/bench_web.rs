@@ -96,11 +96,18 @@ impl Options {
                     let mut parts = Vec::new();
                     for name in v.split(',').map(str::trim) {
                         let part = PARTS.iter().find(|p| **p == name).with_context(|| {
-                            format!("--only: {name:?} is not a part of the bench (the parts: {})", PARTS.join(", "))
+                            format!(
+                                "--only: {name:?} is not a part of the bench (the parts: {})",
+                                PARTS.join(", ")
+                            )
                         })?;
                         parts.push(*part);
                     }
-                    o.parts = PARTS.iter().copied().filter(|p| parts.contains(p)).collect();
+                    o.parts = PARTS
+                        .iter()
+                        .copied()
+                        .filter(|p| parts.contains(p))
+                        .collect();
                 }
                 other => bail!("bench-web: unknown option {other:?} (see `cargo xtask help`)"),
             }
@@ -198,7 +205,11 @@ pub fn run(root: &Path, args: Vec<String>) -> Result<()> {
         println!(
             "browser game steps/s     {browser_rate:.0} (median of {}, one worker; workload {})",
             o.repeats,
-            if same_workload { "identical" } else { "DIFFERENT" }
+            if same_workload {
+                "identical"
+            } else {
+                "DIFFERENT"
+            }
         );
         println!("browser / native         {ratio:.3}");
         summary.insert("native_steps_per_s".into(), json!(native_rate));
@@ -258,7 +269,8 @@ pub fn run(root: &Path, args: Vec<String>) -> Result<()> {
         let p = &evolve["profile"];
         let per = |k: &str| {
             let g = p["generations"].as_f64().unwrap_or(f64::NAN);
-            p[k].as_f64().map_or("?".to_string(), |v| format!("{:.1}", v / g))
+            p[k].as_f64()
+                .map_or("?".to_string(), |v| format!("{:.1}", v / g))
         };
         println!(
             "                         per generation (ms): ask {}, evaluate {} (the workers evaluating {} summed, the busiest {}), tell {}, progress {}, checkpoints {} ({} written)",
@@ -348,7 +360,10 @@ pub fn run(root: &Path, args: Vec<String>) -> Result<()> {
         evaluate_identical,
         "the page's lanes and one-game-at-a-time evaluation gave different objectives"
     );
-    ensure!(same_workload, "the browser ran another workload than native");
+    ensure!(
+        same_workload,
+        "the browser ran another workload than native"
+    );
     ensure!(
         !front_differs,
         "the browser's paper-scale front differs from the native front of the same case"
@@ -411,8 +426,8 @@ fn native_paper_evolve(root: &Path, feint: &Path) -> Result<NativeEvolve> {
         .with_context(|| format!("running {}", feint.display()))?;
     let wall_s = t.elapsed().as_secs_f64();
     ensure!(status.success(), "feint evolve failed ({status})");
-    let text = std::fs::read_to_string(&out)
-        .with_context(|| format!("reading {}", out.display()))?;
+    let text =
+        std::fs::read_to_string(&out).with_context(|| format!("reading {}", out.display()))?;
     Ok(NativeEvolve {
         wall_s,
         threads: std::thread::available_parallelism().map_or(1, |n| n.get()),
@@ -423,8 +438,8 @@ fn native_paper_evolve(root: &Path, feint: &Path) -> Result<NativeEvolve> {
 /// The case and budget of the paper-scale run, as `feint evolve` flags: the equal-speed G1
 /// case with input set 1 and seed 1, the settings of the shipped front.
 const PAPER_CASE: &[&str] = &[
-    "--speeds", "equal", "--goal", "1", "--input", "1", "--pop", "1000", "--gens", "400",
-    "--seed", "1",
+    "--speeds", "equal", "--goal", "1", "--input", "1", "--pop", "1000", "--gens", "400", "--seed",
+    "1",
 ];
 
 /// Two `feint-front` files are the same run's result: equal but for the wall time (`None`

@@ -55,7 +55,8 @@ fn static_imports(text: &str) -> Vec<String> {
     let mut statement = String::new();
     for line in text.lines() {
         let t = line.trim_start();
-        let opens = (t.starts_with("import ") && !t.starts_with("import(")) || t.starts_with("export ");
+        let opens =
+            (t.starts_with("import ") && !t.starts_with("import(")) || t.starts_with("export ");
         if statement.is_empty() && !opens {
             continue;
         }

@@ -2,7 +2,8 @@
 //!
 //! The page's side of the contract (kept in sync with `www/main.js` and
 //! `www/play/play.js`, which comment the same names): `document.body.dataset.ready` is
-//! `"true"` once the wasm is loaded and the one field drawn, `firstFrameMs` when; the game
+//! `"true"` once the wasm is loaded, the one field drawn and the panels below it started
+//! (`www/main.js`), `firstFrameMs` when the field was drawn; the game
 //! on screen is on `#play-panel`'s dataset (`learn`, `mode`, `step`, `waiting`, `outcome`,
 //! `endCard`, `trained`, `drawMs`, …); `#pl-outcome` says it in words; `#policy-note`
 //! names the policies in use; `#error` and `#pl-error` are the visible error boxes;
