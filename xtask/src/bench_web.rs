@@ -1,10 +1,13 @@
-//! `cargo xtask bench-web [--json]`: the `feint bench` workload natively and in headless
-//! Chromium in one run, their ratio, and the wall time of one paper-scale evolve run
-//! (population 1000, 400 generations) in the page's worker pool.
+//! `cargo xtask bench-web [--json] [--only PARTS]`: the `feint bench` workload natively and
+//! in headless Chromium in one run and their ratio; the page's evaluation both ways; one
+//! paper-scale evolve run (population 1000, 400 generations) in the page's worker pool,
+//! timed beside `feint evolve` of the same case in the same run, with the ratio, whether
+//! the two fronts are the same and where the coordinator's time went per generation; and
+//! the first load's steps up to the drawn field (the `feint:*` marks of `www/lib/marks.js`).
 //!
 //! The browser half reuses the end-to-end harness ([`crate::e2e::run_selected`]: the
-//! served dist site, chromedriver, session cleanup) with two [`Test`]s. In the page,
-//! `window.feintBenchWeb` (`www/evolve/evolve.js`) runs the workload of
+//! served dist site, chromedriver, session cleanup) with one [`Test`] per part. In the
+//! page, `window.feintBenchWeb` (`www/evolve/evolve.js`) runs the workload of
 //! `feint::experiment::bench` in one pool worker (`www/evolve/worker.js`, `WebBench` in
 //! `src/web/evolve.rs`) with the same warm-up, repeats and median as `feint bench`.
 //!
@@ -14,8 +17,10 @@
 //! and one game at a time (`evaluateOneAtATime`), and checks that both give the same
 //! objectives bit for bit.
 //!
-//! With `--json` the last line is
-//! `{"native_steps_per_s": …, "browser_steps_per_s": …, "ratio": …, …}`.
+//! With `--json` the last line is one object of every figure printed
+//! (`native_steps_per_s`, `browser_steps_per_s`, `ratio`, `paper_evolve_browser_s`,
+//! `paper_evolve_native_s`, `paper_evolve_browser_over_native`,
+//! `first_draw_after_wasm_ms`, …); the parts not run leave their keys out.
 
 use std::path::Path;
 use std::process::Command;

@@ -38,8 +38,11 @@ commands:
     --e2e NAME           run only the end-to-end tests whose name contains NAME (repeatable)
     --list               list the stages and end-to-end tests, run nothing
   bench-web [--json]     the `feint bench` workload natively and in headless Chromium, their ratio,
-                         and one paper-scale evolve run (1000 x 400) in the browser's worker pool
+                         the page's evaluation (lanes against one game at a time), one paper-scale
+                         evolve run (1000 x 400) in the browser's worker pool beside the native run
+                         of the same case, and the first load's steps to the drawn field
     --steps N, --repeats N   the workload size (default 2000000 steps, 7 repeats, as feint bench)
+    --only P1,P2         run only these parts: workload, evaluate, evolve, first-draw
     --no-evolve          skip the paper-scale evolve run
   help                   this text
 ";
