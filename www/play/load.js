@@ -9,7 +9,7 @@
 // page says why, and watching shows the non-deceptive baseline game.
 
 import { watchGame, watchGameFrom, PlayGame, WebRuleBase, WebFronts } from '../pkg/feint.js';
-import { shippedFront } from '../lib/assets.js';
+import { shippedLlp, shippedFront } from '../lib/assets.js';
 import { shippedRuleBase } from '../lib/core.js';
 import { errorText } from '../lib/dom.js';
 import { mark } from '../lib/marks.js';
