@@ -24,7 +24,8 @@
 //                   (performance.now() at Start and at the end)
 // and ids in index.html (section #evolve-panel): ev-*. window.__evSaves lists the
 // checkpoint writes, [performance.now(), ms taken, characters] (cargo xtask bench-web);
-// window.__evMsgSlow the slowest handling of each coordinator message type, ms.
+// window.__evMsgSlow the slowest handling of each coordinator message type, ms;
+// window.__evProfile where the last finished run's time went (coordinator.js).
 //
 // localStorage (a run survives a reload): saved.js. The panel's parts: display.js (status
 // line, member select, charts), form.js (the settings), saved.js, bench.js (the browser
@@ -37,7 +38,7 @@ import { formRules, readForm, fillForm, fillPaper, createLlpChoice } from './for
 import { createSaved, KEYS } from './saved.js';
 import './bench.js';
 import { $, errorText, showError as say, reportError, download } from '../lib/dom.js';
-import { loadCore, fillScenarioSelects } from '../lib/core.js';
+import { fillScenarioSelects } from '../lib/core.js';
 
 // How many earlier fronts fade behind the current one.
 const HISTORY = 8;
@@ -189,6 +190,7 @@ function start() {
       case 'done': {
         setStatus('done');
         data.doneMs = performance.now().toFixed(0);
+        window.__evProfile = m.profile;
         saved.forget();
         saved.keepFront(m.json);
         el.json.value = m.json;
@@ -248,6 +250,8 @@ function start() {
       return;
     }
     setStatus('starting');
+    // The coordinator and its pool load their wasm while the LLP file is read.
+    coord().postMessage({ type: 'workers', n: workers() });
     try {
       currentLlp = await llpFor(settings.speeds);
     } catch (e) {
@@ -269,6 +273,7 @@ function start() {
     currentLlp = run.llp;
     saved.begin();
     setStatus('starting');
+    coord().postMessage({ type: 'workers', n: workers() });
     coord().postMessage({ type: 'resume-saved', checkpoint: run.checkpoint, llp: currentLlp, workers: workers() });
   }
 
@@ -380,21 +385,17 @@ function start() {
   requestAnimationFrame(frame);
 }
 
-// The panels wait for the core: their selects are filled from it (www/lib/core.js).
-loadCore().then(
-  (info) => {
-    fillScenarioSelects(info);
-    try {
-      start();
-    } catch (e) {
-      reportError(`The evolve panel failed to start: ${errorText(e)}`);
-    }
-    try {
-      startTrainPanel(info);
-    } catch (e) {
-      reportError(`The train panel failed to start: ${errorText(e)}`);
-    }
-  },
-  // main.js says that the core could not load.
-  () => undefined
-);
+/** Start the evolve and train panels (www/main.js calls it once the core is loaded). */
+export function startPanels(info) {
+  fillScenarioSelects(info);
+  try {
+    start();
+  } catch (e) {
+    reportError(`The evolve panel failed to start: ${errorText(e)}`);
+  }
+  try {
+    startTrainPanel(info);
+  } catch (e) {
+    reportError(`The train panel failed to start: ${errorText(e)}`);
+  }
+}
