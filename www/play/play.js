@@ -40,7 +40,7 @@
 //   waiting: 'true' while a played game waits for the visitor's first input
 //   endCard: the outcome while the end card shows; learn: the chapter (0: the sandbox)
 //   learnTry: 'success' | 'failure' once the chapter's "try it" judged what was done
-//   document.body.dataset.ready / .firstFrameMs: the same first frame, for the page
+//   document.body.dataset.firstFrameMs: the same first frame, for the page (www/main.js)
 //   window.__feintTrajectory() -> the watched game's rows, flat numbers (9 per row)
 //   window.__feintRules() -> the rules overlay's data at the instant drawn (RuleView.at)
 //   window.__feintPosterior() -> the game's posteriors so far, flat (3 per row; [] if none)
@@ -97,6 +97,8 @@ export function startPlayground(info) {
     policyNote: $('policy-note'),
   });
   const data = el.panel.dataset;
+  // The waiting game's prompt names the mode's own first input (index.html's: steering).
+  const steerPrompt = el.prompt.textContent;
   const state = createState(info);
   const renderer = createRenderer(el.field);
   const stepsPerSecond = 1 / info.dt;
@@ -245,6 +247,7 @@ export function startPlayground(info) {
   function updateHelp() {
     el.panel.classList.toggle('pl-playing-mode', el.mode.value !== 'watch');
     el.help.textContent = HELP[el.mode.value];
+    el.prompt.textContent = el.mode.value === 'hlp' ? 'Press 1, 2, 3 or tap a goal to start' : steerPrompt;
   }
 
   function setPlaying(p) {

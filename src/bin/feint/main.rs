@@ -17,6 +17,7 @@ mod play;
 mod policies;
 mod progress;
 mod repro;
+mod robust_limits;
 mod robustness;
 mod study;
 mod train;
