@@ -43,7 +43,7 @@ export const robustFrontPath = (speeds, goal, input) => `policies/fronts/robust/
  * paper's-start members with the robust ones unasked. For any other the robust front is
  * fetched only when the visitor asks for it (a missing file gets a notice).
  */
-export const ROBUST_FRONT_SPEEDS = Object.freeze([]);
+export const ROBUST_FRONT_SPEEDS = Object.freeze(['equal', 'superior-invader', 'superior-defender']);
 /**
  * The speed scenarios whose fronts are shipped evolved against every other defender too
  * (policies/fronts/<slug>/, one folder per defender of fieldInfo().defenders).
