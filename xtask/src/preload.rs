@@ -29,12 +29,16 @@ pub fn preloaded(root: &Path) -> Result<BTreeSet<String>> {
     Ok(out)
 }
 
+/// The generated wasm-bindgen glue: preloaded like the rest, but not read, because it is
+/// built (absent in a fresh clone before the wasm stage) and imports nothing of the page.
+const GENERATED: &str = "www/pkg/";
+
 /// Every module statically imported from `entries`, transitively, and the entries.
 pub fn static_graph(root: &Path, entries: &[&str]) -> Result<BTreeSet<String>> {
     let mut seen = BTreeSet::new();
     let mut stack: Vec<String> = entries.iter().map(|s| s.to_string()).collect();
     while let Some(module) = stack.pop() {
-        if !seen.insert(module.clone()) {
+        if !seen.insert(module.clone()) || module.starts_with(GENERATED) {
             continue;
         }
         let text = std::fs::read_to_string(root.join(&module))
