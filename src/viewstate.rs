@@ -33,6 +33,80 @@ pub const MAX_MEMBER: u32 = 9999;
 /// many starts"). The first is the default.
 pub const FRONTS: [&str; 2] = ["paper", "robust"];
 
+/// The link's view-state keys, one per field of [`ViewState`], in the order
+/// [`ViewState::to_hash`] writes them. `v=` (the version) is not view state.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Key {
+    Learn,
+    Mode,
+    Speeds,
+    Goal,
+    Input,
+    Member,
+    Tier,
+    Seed,
+    Defender,
+    Start,
+    Front,
+    Hide,
+    Show,
+}
+
+impl Key {
+    /// Every key, in the hash's order.
+    pub const ALL: [Key; 13] = [
+        Key::Learn,
+        Key::Mode,
+        Key::Speeds,
+        Key::Goal,
+        Key::Input,
+        Key::Member,
+        Key::Tier,
+        Key::Seed,
+        Key::Defender,
+        Key::Start,
+        Key::Front,
+        Key::Hide,
+        Key::Show,
+    ];
+
+    /// The key's name in the link.
+    pub const fn name(self) -> &'static str {
+        match self {
+            Key::Learn => "learn",
+            Key::Mode => "mode",
+            Key::Speeds => "speeds",
+            Key::Goal => "goal",
+            Key::Input => "input",
+            Key::Member => "member",
+            Key::Tier => "tier",
+            Key::Seed => "seed",
+            Key::Defender => "defender",
+            Key::Start => "start",
+            Key::Front => "front",
+            Key::Hide => "hide",
+            Key::Show => "show",
+        }
+    }
+
+    /// The key named `name`, if any.
+    pub fn from_name(name: &str) -> Option<Key> {
+        Key::ALL.into_iter().find(|k| k.name() == name)
+    }
+}
+
+/// The names of [`Key::ALL`]: every key a link accepts besides `v=`, which the page
+/// exports for embedding (`viewKeys()` in src/web, `www/lib/view-keys.js`).
+pub const KEYS: [&str; Key::ALL.len()] = {
+    let mut names = [""; Key::ALL.len()];
+    let mut i = 0;
+    while i < names.len() {
+        names[i] = Key::ALL[i].name();
+        i += 1;
+    }
+    names
+};
+
 /// One view of the watch and play panel.
 #[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub struct ViewState {
@@ -165,56 +239,61 @@ pub fn parse(hash: &str) -> Parsed {
                 quote(&v)
             )
         };
-        match k.as_str() {
-            "v" => {
-                version_seen = true;
-                if v != VERSION.to_string() {
-                    notices.push(format!(
-                        "Link: version {} is not supported (this page reads v={VERSION}); values are read as v={VERSION}.",
-                        quote(&v)
-                    ));
-                }
+        if k == "v" {
+            version_seen = true;
+            if v != VERSION.to_string() {
+                notices.push(format!(
+                    "Link: version {} is not supported (this page reads v={VERSION}); values are read as v={VERSION}.",
+                    quote(&v)
+                ));
             }
-            "mode" => match v.as_str() {
+            continue;
+        }
+        let Some(key) = Key::from_name(&k) else {
+            notices.push(format!("Link: unknown setting {}; ignored.", quote(&k)));
+            continue;
+        };
+        match key {
+            Key::Mode => match v.as_str() {
                 "watch" | "steer" | "hlp" => st.mode = v,
                 _ => notices.push(bad("mode (watch, steer or hlp)")),
             },
-            "speeds" => match Speeds::parse(&v) {
+            Key::Speeds => match Speeds::parse(&v) {
                 Ok(s) => st.speeds = s.name().into(),
                 Err(_) => notices.push(bad("speeds")),
             },
-            "goal" => match v.as_str() {
+            Key::Goal => match v.as_str() {
                 "1" | "2" | "3" => st.goal = v.as_bytes()[0] - b'0',
                 "random" => st.goal = 0,
                 _ => notices.push(bad("goal (1, 2, 3 or random)")),
             },
-            "input" => match v.as_str() {
+            Key::Input => match v.as_str() {
                 "0" | "1" | "2" | "3" => st.input = v.as_bytes()[0] - b'0',
                 "none" => st.input = 0,
                 _ => notices.push(bad("input (0 for non-deceptive, or 1, 2, 3)")),
             },
-            "member" => match v.parse::<u32>() {
+            Key::Member => match v.parse::<u32>() {
                 Ok(m) if m <= MAX_MEMBER && !v.starts_with('+') => st.member = Some(m),
                 _ if v == "table3" => st.member = None,
                 _ => notices.push(bad("member")),
             },
-            "learn" => match v.parse::<u8>() {
+            Key::Learn => match v.parse::<u8>() {
                 Ok(n) if n <= CHAPTERS && !v.starts_with('+') => st.learn = n,
                 _ if v == "sandbox" => st.learn = 0,
                 _ => notices.push(bad(&format!("chapter (1 to {CHAPTERS}, or sandbox)"))),
             },
-            "tier" => match TIERS.iter().find(|t| **t == v) {
+            Key::Tier => match TIERS.iter().find(|t| **t == v) {
                 Some(t) => {
                     tier_seen = true;
                     st.tier = (*t).into()
                 }
                 None => notices.push(bad("tier")),
             },
-            "seed" => match v.parse::<u64>() {
+            Key::Seed => match v.parse::<u64>() {
                 Ok(s) if !v.starts_with('+') => st.seed = s,
                 _ => notices.push(bad("seed")),
             },
-            "defender" => match Defender::parse(&v) {
+            Key::Defender => match Defender::parse(&v) {
                 Ok(d) => st.defender = d.to_string(),
                 Err(e) => notices.push(format!(
                     "Link: defender {} is not valid ({e}); using the default, {}.",
@@ -222,7 +301,7 @@ pub fn parse(hash: &str) -> Parsed {
                     default_defender()
                 )),
             },
-            "start" => match StartText::parse(&v) {
+            Key::Start => match StartText::parse(&v) {
                 Ok(_) if v.trim() == "paper" => st.start = None,
                 Ok(_) => st.start = Some(v.trim().to_string()),
                 Err(e) => notices.push(format!(
@@ -230,14 +309,14 @@ pub fn parse(hash: &str) -> Parsed {
                     quote(&v)
                 )),
             },
-            "front" => match FRONTS.iter().find(|f| **f == v) {
+            Key::Front => match FRONTS.iter().find(|f| **f == v) {
                 Some(f) => st.front = (*f).into(),
                 None => notices.push(format!(
                     "Link: front {} is not valid (paper or robust); using the paper's front.",
                     quote(&v)
                 )),
             },
-            "hide" => {
+            Key::Hide => {
                 st.hide = subset(
                     &v,
                     &HIDE,
@@ -246,8 +325,7 @@ pub fn parse(hash: &str) -> Parsed {
                     &mut notices,
                 )
             }
-            "show" => st.show = subset(&v, &SHOW, "show", "an overlay", &mut notices),
-            _ => notices.push(format!("Link: unknown setting {}; ignored.", quote(&k))),
+            Key::Show => st.show = subset(&v, &SHOW, "show", "an overlay", &mut notices),
         }
     }
     if !version_seen {
@@ -336,42 +414,39 @@ impl ViewState {
 
     /// The hash for this state, `#v=1&...`; [`parse`] of it gives the state back.
     pub fn to_hash(&self) -> String {
-        let goal = if self.goal == 0 {
-            "random".to_string()
-        } else {
-            self.goal.to_string()
-        };
         let mut s = format!("#v={VERSION}");
-        if self.learn > 0 {
-            s.push_str(&format!("&learn={}", self.learn));
-        }
-        s.push_str(&format!(
-            "&mode={}&speeds={}&goal={goal}&input={}",
-            self.mode, self.speeds, self.input
-        ));
-        if let Some(m) = self.member {
-            s.push_str(&format!("&member={m}"));
-        }
-        s.push_str(&format!("&tier={}&seed={}", self.tier, self.seed));
-        // The paper's defender is the default, and links from before there were others
-        // do not name it.
-        if self.defender != default_defender() {
-            s.push_str(&format!("&defender={}", self.defender));
-        }
-        if let Some(start) = &self.start {
-            s.push_str(&format!("&start={start}"));
-        }
-        // The paper's front is the default, and older links do not name it.
-        if self.front != default_front() {
-            s.push_str(&format!("&front={}", self.front));
-        }
-        if !self.hide.is_empty() {
-            s.push_str(&format!("&hide={}", self.hide.join(",")));
-        }
-        if !self.show.is_empty() {
-            s.push_str(&format!("&show={}", self.show.join(",")));
+        for key in Key::ALL {
+            if let Some(v) = self.value(key) {
+                s.push_str(&format!("&{}={v}", key.name()));
+            }
         }
         s
+    }
+
+    /// The text of `key` in the hash, or `None` when the hash leaves it out.
+    fn value(&self, key: Key) -> Option<String> {
+        match key {
+            Key::Learn => (self.learn > 0).then(|| self.learn.to_string()),
+            Key::Mode => Some(self.mode.clone()),
+            Key::Speeds => Some(self.speeds.clone()),
+            Key::Goal => Some(if self.goal == 0 {
+                "random".to_string()
+            } else {
+                self.goal.to_string()
+            }),
+            Key::Input => Some(self.input.to_string()),
+            Key::Member => self.member.map(|m| m.to_string()),
+            Key::Tier => Some(self.tier.clone()),
+            Key::Seed => Some(self.seed.to_string()),
+            // The paper's defender is the default, and links from before there were
+            // others do not name it.
+            Key::Defender => (self.defender != default_defender()).then(|| self.defender.clone()),
+            Key::Start => self.start.clone(),
+            // The paper's front is the default, and older links do not name it.
+            Key::Front => (self.front != default_front()).then(|| self.front.clone()),
+            Key::Hide => (!self.hide.is_empty()).then(|| self.hide.join(",")),
+            Key::Show => (!self.show.is_empty()).then(|| self.show.join(",")),
+        }
     }
 }
 

@@ -262,6 +262,28 @@ pub fn view_state_hash(state: JsValue) -> Result<String, JsError> {
     Ok(st.to_hash())
 }
 
+#[derive(Serialize)]
+struct ViewInfoDto {
+    /// Every key a link accepts besides `v=` ([`crate::viewstate::KEYS`]).
+    keys: [&'static str; crate::viewstate::KEYS.len()],
+    /// The chapters of the guided explanation (`learn=1` … `learn=chapters`).
+    chapters: u8,
+    /// The version the page reads and writes (`v=`).
+    version: u32,
+}
+
+/// The view state's shape for the page: `{keys, chapters, version}`. The page's view
+/// table binds exactly these keys, and its chapter list has this many chapters.
+#[wasm_bindgen(js_name = viewInfo)]
+pub fn view_info() -> Result<JsValue, JsError> {
+    install_panic_hook();
+    to_js(&ViewInfoDto {
+        keys: crate::viewstate::KEYS,
+        chapters: crate::viewstate::CHAPTERS,
+        version: crate::viewstate::VERSION,
+    })
+}
+
 /// The optimal-strategy overlay (docs/MODEL.md, "Optimal strategy") from the current positions, for the page:
 /// `[invaderWins (0/1), captureX, captureY (NaN when the invader wins), pieces,
 /// n_1, x, y, x, y, … (n_1 points), n_2, …]`, the dominance boundary clipped to the field.
