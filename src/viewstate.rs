@@ -3,7 +3,9 @@
 //!
 //! `learn=N` opens chapter N (1–[`CHAPTERS`]) of the guided explanation; without it the
 //! view is the sandbox. An empty hash is a first visit, which opens chapter 1; any other
-//! link without `learn=` shows the link's own view. A playing mode without `tier=` plays
+//! link without `learn=` shows the link's own view. A link without `v=` (one a person
+//! types, such as `#learn=3`) is read as the current version without a notice; only a
+//! version this build does not read gets one. A playing mode without `tier=` plays
 //! at 1×, a game a person plays in real time; watching defaults to 4×.
 //!
 //! [`parse`] is total: any string gives a valid [`ViewState`] and a list of notices, one
@@ -228,7 +230,6 @@ pub fn parse(hash: &str) -> Parsed {
         st.learn = 1;
         return Parsed { state: st, notices };
     }
-    let mut version_seen = false;
     let mut tier_seen = false;
     for part in body.split('&').filter(|p| !p.is_empty()) {
         let (k, v) = part.split_once('=').unwrap_or((part, ""));
@@ -240,7 +241,6 @@ pub fn parse(hash: &str) -> Parsed {
             )
         };
         if k == "v" {
-            version_seen = true;
             if v != VERSION.to_string() {
                 notices.push(format!(
                     "Link: version {} is not supported (this page reads v={VERSION}); values are read as v={VERSION}.",
@@ -327,11 +327,6 @@ pub fn parse(hash: &str) -> Parsed {
             }
             Key::Show => st.show = subset(&v, &SHOW, "show", "an overlay", &mut notices),
         }
-    }
-    if !version_seen {
-        notices.push(format!(
-            "Link: no version (v={VERSION}); values are read as v={VERSION}."
-        ));
     }
     if !tier_seen && st.mode != "watch" {
         st.tier = "1".into();
@@ -467,6 +462,25 @@ mod tests {
         assert_eq!(parse("").state.learn, 1, "a first visit opens chapter 1");
         assert_eq!(parse("#v=1").state.learn, 0, "a link shows its own view");
         assert_eq!(unescape("a%2Cb+c%zz%"), "a,b c%zz%");
+    }
+
+    #[test]
+    fn a_link_without_a_version_is_the_current_one() {
+        for hash in ["#learn=3", "learn=3", "#mode=steer&goal=1"] {
+            let p = parse(hash);
+            assert!(p.notices.is_empty(), "{hash}: {:?}", p.notices);
+            assert_eq!(
+                p.state,
+                parse(&format!("#v={VERSION}&{}", hash.trim_start_matches('#'))).state
+            );
+        }
+        assert_eq!(parse("#learn=3").state.learn, 3);
+        for other in ["2", "0", "", "one"] {
+            let p = parse(&format!("#v={other}&learn=3"));
+            assert_eq!(p.notices.len(), 1, "v={other}: {:?}", p.notices);
+            assert!(p.notices[0].starts_with("Link: version"), "{:?}", p.notices);
+            assert_eq!(p.state.learn, 3);
+        }
     }
 
     #[test]

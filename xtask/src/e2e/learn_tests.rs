@@ -4,7 +4,7 @@
 //! real input (WebDriver keys, mouse and clicks, as a visitor would); a keyboard-only walk
 //! that operates every chapter's control; reduced motion; the throttled status line for
 //! screen readers; a corrupted stored best; screenshots of every chapter at 1440, 1024 and
-//! 390 px; axe-core.
+//! 390 px; axe-core; a link without `v=`.
 //!
 //! To keep the tests short, a played game is sped up by setting the playground's speed
 //! (`#pl-tier`, the sandbox's Speed select, hidden in the chapters) once it has started;
@@ -805,7 +805,22 @@ async fn learn_axe(h: &Harness) -> Result<()> {
     h.assert_no_console_errors().await
 }
 
+/// A link a person types or a slide shows, `#learn=3` without `v=`, opens chapter 3 as
+/// the current version, with no notice.
+async fn learn_link_without_version(h: &Harness) -> Result<()> {
+    h.open("#learn=3").await?;
+    h.wait_for(&format!("{PANEL}.learn === '3'"), LOAD).await?;
+    let title = h.text("#learn-title").await?;
+    ensure!(title.starts_with("3. "), "#learn=3 shows {title:?}");
+    let notice = h
+        .js("const n = document.querySelector('#pl-notice'); return n.hidden ? '' : n.textContent;")
+        .await?;
+    ensure!(notice == "", "#learn=3 shows a notice: {notice}");
+    h.assert_no_console_errors().await
+}
+
 tests! {
+    learn_link_without_version: 60,
     learn_chapter_1: 150,
     learn_chapter_2: 90,
     learn_chapter_3: 150,
