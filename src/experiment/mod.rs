@@ -1,16 +1,15 @@
 //! The paper's runs, tables and workloads, shared by the CLI and the page.
+//!
+//! `paper/` holds the paper's own experiments, `study/` one folder per study beyond it
+//! (its run, its file, its report section), and `report/` the report made of both.
 
-pub mod arms_race;
 pub mod bench;
-pub mod capture;
-pub mod deceivability;
-pub mod evolve;
 pub mod llp;
-pub mod narrated;
 pub mod paper;
 pub mod report;
-pub mod robustness;
-pub mod select;
+pub mod study;
 pub mod svg;
 pub mod trace;
-pub mod transfer;
+
+pub use paper::{capture, evolve, narrated, select};
+pub use study::{arms_race, deceivability, robust as robustness, transfer};

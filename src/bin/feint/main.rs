@@ -5,11 +5,9 @@
 
 use clap::{CommandFactory, FromArgMatches, Parser, Subcommand};
 
-mod arms_race;
 mod bench;
 mod capture;
 mod cpu;
-mod deceivability;
 mod evolve;
 mod io;
 mod moo_bench;
@@ -17,7 +15,6 @@ mod play;
 mod policies;
 mod progress;
 mod repro;
-mod robust_limits;
 mod robustness;
 mod study;
 mod train;

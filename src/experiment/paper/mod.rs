@@ -1,4 +1,10 @@
-//! The numbers the paper reports, to print beside ours.
+//! The paper's own experiments (`capture`, `evolve`, `select`, `narrated`) and the numbers
+//! the paper reports, to print beside ours.
+
+pub mod capture;
+pub mod evolve;
+pub mod narrated;
+pub mod select;
 
 use crate::game::Speeds;
 

@@ -7,13 +7,13 @@ use std::fmt::Write;
 
 use serde::{Deserialize, Serialize};
 
-use super::svg::{Figure, Panel, DEFENDER, INVADER};
 use crate::belief::Defender;
 use crate::deception::front::FrontFile;
 use crate::deception::lanes::{play_jobs_from, GameSummary, Rows};
 use crate::deception::settings::{EvolveSettings, Objectives, Preset, StartSettings};
 use crate::deception::starts::{disjoint, Poses, StartDist, StartSpec, Stream};
 use crate::deception::{play_from, Case, InputSet, InvaderHlp};
+use crate::experiment::svg::{Figure, Panel, DEFENDER, INVADER};
 use crate::game::{Goal, Outcome, Speeds};
 use crate::learn::file::RuleBaseFile;
 use crate::moo::in_order;

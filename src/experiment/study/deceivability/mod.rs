@@ -12,13 +12,13 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::capture::{capture_cases, CAPTURE_TOLERANCE};
-use super::evolve::{front_hypervolume, front_members, EvolveState};
-use super::paper;
-use super::select::knee;
 use crate::deception::front::Member;
 use crate::deception::settings::EvolveSettings;
 use crate::deception::{play, Case, InputSet, InvaderHlp, TrajectoryRow, PENALTY};
+use crate::experiment::paper;
+use crate::experiment::paper::capture::{capture_cases, CAPTURE_TOLERANCE};
+use crate::experiment::paper::evolve::{front_hypervolume, front_members, EvolveState};
+use crate::experiment::paper::select::knee;
 use crate::game::{Goal, Outcome, RewardWeights, Speeds};
 use crate::learn::file::RuleBaseFile;
 use crate::learn::{FaclConfig, Trainer};
@@ -274,7 +274,7 @@ pub fn evolve_case(
         crossover: 0.8,
         mutation: 0.2,
         seed,
-        llp: super::evolve::llp_provenance(llp),
+        llp: crate::experiment::paper::evolve::llp_provenance(llp),
         defender: crate::belief::Defender::default(),
         starts: Default::default(),
     })?;
@@ -702,7 +702,7 @@ pub fn study_md(file: &StudyFile, figure: &str) -> String {
 /// paper's Table 2 for each scenario. Settings whose defender lets a goal through sit in
 /// a column right of the axis.
 pub fn figure(file: &StudyFile) -> String {
-    use super::svg::{Figure, Panel, DEFENDER, GOAL, INVADER};
+    use crate::experiment::svg::{Figure, Panel, DEFENDER, GOAL, INVADER};
     const MUTED: &str = "#777777";
     let colour = |s: Speeds| match s {
         Speeds::Equal => DEFENDER,

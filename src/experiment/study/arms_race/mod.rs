@@ -21,13 +21,13 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::evolve::{front_members, invaded, EvolveState};
 use crate::belief::Defender;
 use crate::deception::front::Member;
 use crate::deception::problem::deception_hypervolume;
 use crate::deception::settings::{EvolveSettings, Objectives, StartSettings};
 use crate::deception::starts::{StartSpec, Stream};
 use crate::deception::{play, play_from, Case, InputSet, InvaderHlp};
+use crate::experiment::paper::evolve::{front_members, invaded, EvolveState};
 use crate::game::{Goal, Outcome, Speeds, Start};
 use crate::learn::file::RuleBaseFile;
 use crate::moo::{Nsga2, Nsga2Config, Population, Problem, Space};
@@ -59,7 +59,7 @@ pub struct ArmsRaceSettings {
     pub defender_gens: u32,
     /// The defender of round 1.
     pub first_defender: Defender,
-    /// The LLP files' provenance ([`super::evolve::llp_provenance`]), per scenario of
+    /// The LLP files' provenance ([`crate::experiment::paper::evolve::llp_provenance`]), per scenario of
     /// [`SPEEDS`].
     pub llp: Vec<String>,
     /// Where the non-deceptive invaders start. Absent in files of runs that played them
@@ -615,7 +615,7 @@ impl ArmsRaceFile {
     /// defender they were evolved against), and the tuned defender's (deceptive invaders
     /// of the round it stops, and non-deceptive ones).
     pub fn figure(&self) -> String {
-        use super::svg::{Figure, Panel, DEFENDER, GOAL, INVADER};
+        use crate::experiment::svg::{Figure, Panel, DEFENDER, GOAL, INVADER};
         // Ticks at quarters of the x range: a range of a multiple of 4 rounds puts them on
         // whole rounds.
         let n = self.rounds.len().max(1) as f64;

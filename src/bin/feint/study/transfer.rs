@@ -1,4 +1,4 @@
-//! `feint study`: experiments beyond the paper's, over the shipped policies.
+//! `feint study transfer`: fronts evolved against one defender replayed against another.
 
 use std::path::{Path, PathBuf};
 
@@ -16,29 +16,6 @@ use crate::policies::{load_front_for, load_llp, DEFAULT_POLICIES};
 
 #[derive(clap::Args)]
 pub struct Args {
-    #[command(subcommand)]
-    command: Command,
-}
-
-#[derive(clap::Subcommand)]
-enum Command {
-    /// Train, capture-test and deceive every LLP setting of a grid: DIR/deceivability.json and .svg.
-    Deceivability(crate::deceivability::Args),
-    /// The paper-calibrated LLPs: re-evolve the best passing settings of a study at the paper's budget.
-    Calibrate(crate::deceivability::CalibrateArgs),
-    /// Invasions and hypervolume of fronts evolved against one defender when they play
-    /// another: rows = the defender evolved against, columns = the defender played.
-    Transfer(TransferArgs),
-    /// Rounds of invader evolution against the defender, then defender tuning against the
-    /// fronts: DIR/arms-race.json (resumed from) and DIR/arms-race.svg.
-    ArmsRace(crate::arms_race::Args),
-    /// What limits the shipped robust fronts on unseen starts, and member 0's held-out
-    /// rate against the budget and the training starts: DIR/robust-limits.json.
-    RobustLimits(crate::robust_limits::Args),
-}
-
-#[derive(clap::Args)]
-pub struct TransferArgs {
     /// Folder with the LLP files and the fronts: <policies>/fronts for the paper's
     /// defender, <policies>/fronts/<defender>/ for the others.
     #[arg(long, default_value = DEFAULT_POLICIES)]
@@ -48,16 +25,6 @@ pub struct TransferArgs {
     defenders: Vec<Defender>,
     #[arg(long)]
     json: bool,
-}
-
-pub fn run(a: Args) -> Result<(), String> {
-    match a.command {
-        Command::Transfer(t) => transfer_cmd(t),
-        Command::ArmsRace(r) => crate::arms_race::run(r),
-        Command::RobustLimits(r) => crate::robust_limits::run(r),
-        Command::Deceivability(d) => crate::deceivability::deceivability(d),
-        Command::Calibrate(c) => crate::deceivability::calibrate(c),
-    }
 }
 
 /// The 18 cases' fronts evolved against each defender, and every cell of the matrix.
@@ -101,7 +68,7 @@ pub fn transfer_matrix(
         .collect()
 }
 
-fn transfer_cmd(a: TransferArgs) -> Result<(), String> {
+pub fn run(a: Args) -> Result<(), String> {
     let cells = transfer_matrix(&a.policies, &a.defenders)?;
     if a.json {
         let v = serde_json::json!({

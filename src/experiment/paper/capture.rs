@@ -3,9 +3,9 @@
 
 use serde::Serialize;
 
-use super::llp::play_single_goal;
 use crate::belief::Defender;
 use crate::deception::{Case, DeceptionGame};
+use crate::experiment::llp::play_single_goal;
 use crate::game::{dist, Outcome, Point, Speeds, Start};
 use crate::learn::file::RuleBaseFile;
 use crate::optimal;

@@ -12,7 +12,7 @@
 
 use std::fmt::Write;
 
-use super::deceivability::Story;
+use crate::experiment::study::deceivability::Story;
 use crate::game::Speeds;
 
 /// How far our end time may be from the paper's, as a fraction of it.

@@ -2,10 +2,10 @@
 
 use std::fmt::Write;
 
-use super::capture::CaptureCase;
-use super::paper;
-use super::svg::{Figure, Panel, DEFENDER, GOAL, INPUT_COLOURS, INVADER, OPTIMAL};
 use crate::deception::{DeceptionResult, PENALTY};
+use crate::experiment::paper;
+use crate::experiment::paper::capture::CaptureCase;
+use crate::experiment::svg::{Figure, Panel, DEFENDER, GOAL, INPUT_COLOURS, INVADER, OPTIMAL};
 use crate::game::{test_goals, Speeds, FIELD, GOAL_RADIUS};
 
 fn field_panel(fig: &mut Figure, x: f64, y: f64, size: f64, title: &str) -> Panel {

@@ -107,7 +107,7 @@ fn transfer_section(
     figs: &std::path::Path,
 ) -> Result<(), String> {
     let defenders = Defender::all_default();
-    let cells = crate::study::transfer_matrix(policies, &defenders)?;
+    let cells = crate::study::transfer::transfer_matrix(policies, &defenders)?;
     md.push_str(
         "\n## Transfer: deception evolved against one defender, played against another\n\n",
     );
