@@ -11,6 +11,10 @@
 //! | `smoothed` | [`Smoothed`], eq. 13 on exponentially weighted distance changes | `tau` (s) |
 //! | `bayes` | [`Bayes`], inverse planning: a posterior over the goals | `kappa` |
 //! | `guard` | [`Guard`], no inference: the goal the defender is closest to losing | — |
+//!
+//! One file per model: `distance.rs`, `smoothed.rs`, `bayes.rs` and `guard.rs` (race
+//! margins from the optimal strategy's dominance boundary, [`crate::optimal`]); `spec.rs`
+//! holds [`Defender`], the one parser of `NAME[:k=v,...]` and its canonical string.
 
 mod bayes;
 mod distance;

@@ -6,6 +6,21 @@
 //! invader's LLP steers toward that goal, the defender's belief (eq. 13) picks the goal its
 //! LLP defends. One deterministic game from the test start is one evaluation of the
 //! deception problem.
+//!
+//! ## Code map
+//! - this file: the HLP's input sets, [`Case::from_rule_base`], [`DeceptionGame`] and
+//!   [`play`];
+//! - [`settings`]: an evolve run's settings and every rule they obey;
+//! - [`starts`]: the start distributions (`paper`, `box`, `field`, the filter `hard`),
+//!   their seeded streams and the text forms of a start;
+//! - [`problem`]: the NSGA-II problem over one or many starts, its objectives (the
+//!   paper's, the robust ones) and hypervolumes;
+//! - [`front`]: the `feint-front` format;
+//! - [`lanes`]: the optimiser's 8-games-at-once engine (jobs of chromosome × start;
+//!   `Rows`, the chromosomes a call plays and where); `lanes/math.rs` computes libm's
+//!   `atan2` and `sincos` per lane with the same bits, `lanes/simd128.rs` is its
+//!   WebAssembly build for the workers' module;
+//! - [`explain`]: the rules firing at one instant.
 
 pub mod explain;
 pub mod front;

@@ -7,6 +7,12 @@
 //!
 //! Rule index layout: the first input varies slowest,
 //! `rule = sum_j i_j * K^(n-1-j)`, where `i_j` is the triangle index of input `j`.
+//!
+//! ## Code map
+//! - `partition.rs`: one input's triangles ([`Partition`]);
+//! - `grid.rs`: the rule grid and its firing ([`Grid`], [`Firing`]);
+//! - `kernel.rs`: the 4-input hot path, `dot4`, and `dot4_lanes` for the 8-games-at-once
+//!   engine, which sums in the same order and so gives the same bits.
 
 mod grid;
 mod kernel;

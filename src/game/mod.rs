@@ -22,6 +22,13 @@
 //! Checked after each step, in this order: **capture** (`d_ID <= 1`, terminated),
 //! **invasion** (invader within 1 of its *true* goal, terminated), **timeout** at 200 s
 //! (2000 steps, truncated).
+//!
+//! ## Code map
+//! - `scenario.rs`: the speed scenarios, the goals ([`Goal`]) and the starts;
+//! - `geometry.rs`: points, angles and distances;
+//! - `car.rs`: the car (eq. 1) and one step of its motion;
+//! - this file: the environment [`Game`] (observations eq. 11, rewards eq. 12, the
+//!   terminal rules) and the [`Distances`] the belief models share.
 
 mod car;
 mod geometry;

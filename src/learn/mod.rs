@@ -16,6 +16,9 @@
 //! - The learning rates of epoch `e` (0-based) are `rate0 · 0.1^(e / epochs)`, which is
 //!   the per-epoch factor `10^(log10(0.1)/epochs)` applied `e` times, so the rate
 //!   after the last epoch is exactly 10 % of the start.
+//!
+//! The trained consequents of both agents are saved and loaded as the versioned
+//! `feint-llp` format of [`file`] (docs/FORMATS.md).
 
 pub mod file;
 

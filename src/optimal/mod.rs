@@ -79,6 +79,12 @@
 //! # Ok::<(), String>(())
 //! ```
 //!
+//! ## Code map
+//! - `boundary.rs`: the dominance boundary and the optimal capture point;
+//! - `oval.rs`: the Cartesian oval;
+//! - `clip.rs`: clipping curves to a window;
+//! - `minimise.rs`: the nearest-point search for the curves with no closed form.
+//!
 //! ## References
 //! - Paper §4.3 and eq. 16–18; docs/MODEL.md, "Optimal strategy".
 

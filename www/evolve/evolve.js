@@ -4,7 +4,7 @@
 // the charts, keeps the run in localStorage and talks to the other modes through events.
 // It also starts the train panel (train.js).
 //
-// Events (window, CustomEvent) — the contract with the other modes, also in README.md:
+// Events (window, CustomEvent) — the contract with the other modes, also in docs/PLAYGROUND.md:
 //   'feint:watch'  dispatched when a front member is clicked (or "Watch" pressed):
 //                  detail = {speeds, goal, input, genes, label, objectives}
 //                  with genes the 644-character packed string of the feint-front format;
