@@ -70,7 +70,6 @@ export function startTrainPanel(info) {
   };
 
   let worker = null;
-  let status = 'idle';
   let run = null; // {settings, rates: [[e, c, i, t]], tests: [...], epoch, epochs, json}
   let surface = null; // {values, n, agent, x, y}
   let dirty = true;
@@ -116,7 +115,6 @@ export function startTrainPanel(info) {
   el.y.value = '2';
 
   function setStatus(s) {
-    status = s;
     data.status = s;
     el.start.disabled = s === 'running';
     el.stop.disabled = s !== 'running';

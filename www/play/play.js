@@ -142,7 +142,7 @@ export function startPlayground(info) {
   const start = createStart(el, state, { restart: () => restart(), notify });
   // In the sandbox a car dropped while paused sets the next game's start.
   const sandboxDrag = () => state.learn === 0 && !!state.source && !state.waiting;
-  const drag = createDrag(el.field, renderer, info, {
+  createDrag(el.field, renderer, info, {
     enabled: () => (!!learn.dragging || sandboxDrag()) && !state.playing,
     pose: () => state.pose || poseOf(state.source ? state.source.row(current(state)) : null),
     moved(p) {

@@ -16,8 +16,6 @@ export function createState(info) {
     waiting: false,
     /** The game on screen reached its end and the end was handled. */
     ended: false,
-    /** The cars where the visitor dragged them, {xI, yI, xD, yD}, or null. */
-    pose: null,
     /** When the screen readers' line last changed, ms. */
     lastLive: 0,
     /** Whether the field is on screen (nothing advances or draws off-screen). */

@@ -11,6 +11,7 @@ use crate::{e2e, sh, tools, wasm};
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Stage {
     Fmt,
+    LintJs,
     Clippy,
     ClippyWasm,
     Native,
@@ -19,8 +20,9 @@ pub enum Stage {
 }
 
 impl Stage {
-    pub const ALL: [Stage; 6] = [
+    pub const ALL: [Stage; 7] = [
         Stage::Fmt,
+        Stage::LintJs,
         Stage::Clippy,
         Stage::ClippyWasm,
         Stage::Native,
@@ -31,6 +33,7 @@ impl Stage {
     pub fn name(self) -> &'static str {
         match self {
             Stage::Fmt => "fmt",
+            Stage::LintJs => "lint-js",
             Stage::Clippy => "clippy",
             Stage::ClippyWasm => "clippy-wasm",
             Stage::Native => "native",
@@ -42,6 +45,7 @@ impl Stage {
     fn describe(self) -> &'static str {
         match self {
             Stage::Fmt => "formatting (cargo fmt --check)",
+            Stage::LintJs => "ESLint over www/ (eslint.config.js); index.html has no inline script",
             Stage::Clippy => "clippy, native, all targets, -D warnings",
             Stage::ClippyWasm => "clippy, wasm32 library, -D warnings",
             Stage::Native => "native tests (release)",
@@ -167,6 +171,17 @@ fn run_stage(root: &Path, stage: Stage, opts: &Options) -> Result<()> {
             tools::ensure_components()?;
             sh::run(cargo().args(["fmt", "--all", "--", "--check"]))
         }
+        Stage::LintJs => {
+            inline_scripts(root)?;
+            let eslint = tools::ensure_eslint(&wasm::target_dir(root).join("eslint"))?;
+            tools::ensure_node()?;
+            sh::run(
+                std::process::Command::new("node")
+                    .current_dir(root)
+                    .arg(eslint)
+                    .args(["--max-warnings", "0", "--no-warn-ignored", "www"]),
+            )
+        }
         Stage::Clippy => {
             tools::ensure_components()?;
             sh::run(cargo().args([
@@ -241,6 +256,24 @@ fn run_stage(root: &Path, stage: Stage, opts: &Options) -> Result<()> {
             e2e::run(root, &opts.e2e_filter)
         }
     }
+}
+
+/// The lint stage checks the JavaScript under www/: a script written inside index.html would
+/// escape it, so every `<script>` there must load a file (`src="www/…"`).
+fn inline_scripts(root: &Path) -> Result<()> {
+    let html = std::fs::read_to_string(root.join("index.html"))?;
+    let inline: Vec<usize> = html
+        .lines()
+        .enumerate()
+        .filter(|(_, l)| l.contains("<script") && !l.contains("src=\"www/"))
+        .map(|(i, _)| i + 1)
+        .collect();
+    if !inline.is_empty() {
+        bail!(
+            "index.html line {inline:?}: a <script> without src=\"www/...\"; move its code into a file under www/ so that ESLint checks it"
+        );
+    }
+    Ok(())
 }
 
 /// The integration tests that run in wasm: `tests/wasm_*.rs`.

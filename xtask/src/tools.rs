@@ -1,7 +1,8 @@
 //! Installing what the tasks need when it is missing: the wasm32 target, rustfmt and
 //! clippy, the wasm-bindgen CLI at the version `Cargo.lock` pins, Node.js for the wasm
 //! tests, Chromium and chromedriver for the end-to-end tests, binaryen's `wasm-opt`
-//! (from npm) for the page's wasm, and axe-core (from npm) for the e2e accessibility checks.
+//! (from npm) for the page's wasm, axe-core (from npm) for the e2e accessibility checks,
+//! and ESLint (from npm) for the page's JavaScript.
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -208,6 +209,25 @@ pub fn npm_package(dir: &Path, name: &str, version: &str, why: &str) -> Result<P
         );
     }
     Ok(pkg)
+}
+
+/// The ESLint release the lint-js stage runs: a newer one may change what a rule reports,
+/// so a version change is a deliberate edit here.
+pub const ESLINT: &str = "10.16.0";
+
+/// ESLint's command-line script at [`ESLINT`] (run with `node`), installed with npm under
+/// `dir` when it is missing or another version.
+pub fn ensure_eslint(dir: &Path) -> Result<PathBuf> {
+    let pkg = npm_package(dir, "eslint", ESLINT, "linting the page's JavaScript")?;
+    let bin = pkg.join("bin/eslint.js");
+    if !bin.is_file() {
+        bail!(
+            "eslint@{ESLINT} is installed under {}, but {} is missing",
+            dir.display(),
+            bin.display()
+        );
+    }
+    Ok(bin)
 }
 
 /// axe-core's browser bundle at [`AXE_CORE`], installed with npm under `dir` when it is
