@@ -1,6 +1,6 @@
 // The page's entry: loads the core once (www/lib/core.js), says so on the page if it
 // cannot, and starts the playground, the page's one field (www/play/play.js, with the
-// chapters of www/learn/), then the evolve and train panels (www/evolve/evolve.js).
+// chapters of www/learn/), then the evolve and train panels (www/lab/evolve.js).
 //
 // The first drawn field waits only for what it needs: the wasm and chapter 1's rule base.
 // The playground's modules (index.html preloads them) are imported here rather than
@@ -87,7 +87,7 @@ async function main() {
   // The panels below the field start once it is drawn (or, if it never is, soon after).
   const drawn = await Promise.race([whenMarked('first-frame').then(() => true), new Promise((r) => setTimeout(() => r(false), 3000))]);
   try {
-    const { startPanels } = await import('./evolve/evolve.js');
+    const { startPanels } = await import('./lab/evolve.js');
     startPanels(info);
   } catch (e) {
     reportError(`The evolve and train panels failed to load: ${errorText(e)}`);

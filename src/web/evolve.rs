@@ -1,5 +1,5 @@
-//! Evolve in the browser: the NSGA-II run that `www/evolve/coordinator.js`
-//! drives ask/tell, the evaluator each pool worker (`www/evolve/worker.js`) owns, and the
+//! Evolve in the browser: the NSGA-II run that `www/lab/coordinator.js`
+//! drives ask/tell, the evaluator each pool worker (`www/lab/worker.js`) owns, and the
 //! `feint bench` workload for `cargo xtask bench-web`.
 //!
 //! The run is [`crate::experiment::evolve::EvolveState`], the same type `feint evolve`
@@ -8,9 +8,9 @@
 //! workers only compute objectives, and the coordinator puts them back by index.
 //!
 //! Coupling with JS: genomes cross the boundary row-major, [`GENES`] bytes each, and
-//! objectives two per genome (`www/evolve/pool.js` slices them the same way); the
+//! objectives two per genome (`www/lab/pool.js` slices them the same way); the
 //! checkpoint text of [`WebEvolve::checkpoint`] is what the page keeps in localStorage
-//! (`www/evolve/evolve.js`).
+//! (`www/lab/evolve.js`).
 
 use serde::{Deserialize, Serialize};
 use serde_json::Value;
@@ -27,7 +27,7 @@ use crate::game::{Goal, Speeds};
 use crate::learn::file::RuleBaseFile;
 use crate::moo::Evaluator;
 
-/// Genes per genome (the HLP's rule count); `www/evolve/pool.js` (`GENES`) slices by it.
+/// Genes per genome (the HLP's rule count); `www/lab/pool.js` (`GENES`) slices by it.
 pub const GENES: usize = HLP_RULES;
 /// Objectives per genome (`[m, 1/d]`).
 pub const OBJECTIVES: usize = 2;

@@ -9,7 +9,7 @@
 //! the trajectory row's layout, [`play::ROW_COLUMNS`], that every JS file reads rows by);
 //! `www/main.js` and `www/play/` drive the games of [`play`] with the files of [`files`].
 
-// Evolve and train in the browser (www/evolve/), in the workers' module only.
+// Evolve and train in the browser (www/lab/), in the workers' module only.
 #[cfg(feature = "lab")]
 pub mod evolve;
 // The held-out judgement and the robust fronts of the watch panel, in its worker.
@@ -24,7 +24,7 @@ pub mod play;
 mod rules;
 // Start distributions and the `start=` forms.
 pub mod starts;
-// The saved evolve run's record, checked before the page uses it (www/evolve/saved.js).
+// The saved evolve run's record, checked before the page uses it (www/lab/saved.js).
 mod saved;
 
 use std::sync::Once;

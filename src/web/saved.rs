@@ -1,4 +1,4 @@
-//! The page's saved evolve run (`www/evolve/saved.js`, localStorage), checked by the core
+//! The page's saved evolve run (`www/lab/saved.js`, localStorage), checked by the core
 //! before the page believes any of it: the small record the resume offer is made from.
 //! The checkpoint itself is held to its settings by the coordinator's
 //! `WebEvolve::fromCheckpoint` (`EvolveState::validate`), and a kept front by

@@ -1,5 +1,5 @@
 //! Train in the browser: FACL of both LLPs in a worker
-//! (`www/evolve/train-worker.js`), one [`crate::learn::Trainer`] epoch at a time, with the
+//! (`www/lab/train-worker.js`), one [`crate::learn::Trainer`] epoch at a time, with the
 //! capture test of paper Fig. 4 and the actor surface for the heat map.
 //!
 //! The trainer is the one `feint train-llp` runs, so the same scenario, epochs, seed and
@@ -14,7 +14,7 @@ use crate::game::{Outcome, RewardWeights, Speeds, MAX_DIST};
 use crate::learn::{FaclConfig, Trainer};
 use crate::policy::{FuzzyController, Steer};
 
-/// Outcome codes [`WebTrainer::run`] returns, one byte per epoch; `www/evolve/train-worker.js`
+/// Outcome codes [`WebTrainer::run`] returns, one byte per epoch; `www/lab/train-worker.js`
 /// (`OUTCOMES`) reads them in this order.
 fn outcome_code(o: Outcome) -> u8 {
     match o {

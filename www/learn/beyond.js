@@ -6,7 +6,7 @@
 import { watchGame } from '../pkg/feint.js';
 import { shippedRuleBase } from '../lib/core.js';
 import { errorText } from '../lib/dom.js';
-import { caseFronts } from '../play/load.js';
+import { caseFronts } from '../lib/fronts.js';
 
 const CASE = { speeds: 'superior-invader', goal: 2, input: 1 };
 

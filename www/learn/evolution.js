@@ -4,7 +4,7 @@
 // holds the invader that goes straight to G2, to compare. The try-it asks for a policy
 // that invades with at least one goal change.
 
-import { drawFront, hit } from '../evolve/charts.js';
+import { drawFront, hit } from '../lib/charts.js';
 
 const RUN = { speeds: 'superior-invader', goal: 2, input: 1, pop: 100, gens: 40, seed: 1 };
 

@@ -1,4 +1,4 @@
-// The one palette of the page's canvases (www/draw.js, www/evolve/charts.js,
+// The one palette of the page's canvases (www/draw.js, www/lib/charts.js,
 // www/play/*.js): Okabe–Ito, distinguishable with the common colour-vision deficiencies.
 // The legends in index.html (classes in www/style.css) and the colour-count check of the
 // e2e test `first_load` (xtask/src/e2e/tests.rs) use the same values; change them together.

@@ -1,8 +1,8 @@
 // The visitor's game on the shipped fronts of its case (#pl-front-fig): the evolved
 // fronts of input sets 1, 2 and 3 with the visitor's [m, 1/d] as a star, drawn by the
-// charts' one front figure (www/evolve/charts.js drawFront).
+// charts' one front figure (www/lib/charts.js drawFront).
 
-import { drawFront } from '../evolve/charts.js';
+import { drawFront } from '../lib/charts.js';
 import { PALETTE } from '../lib/palette.js';
 
 // Input sets 1, 2, 3 (the figure's caption in index.html names these colours).

@@ -8,28 +8,13 @@
 // Without the scenario's rule base the greedy baselines drive (PlayGame.baseline), the
 // page says why, and watching shows the non-deceptive baseline game.
 
-import { watchGame, watchGameFrom, PlayGame, WebRuleBase, WebFronts } from '../pkg/feint.js';
-import { shippedLlp, shippedFront } from '../lib/assets.js';
+import { watchGame, watchGameFrom, PlayGame, WebRuleBase } from '../pkg/feint.js';
+import { shippedLlp } from '../lib/assets.js';
+import { caseFronts } from '../lib/fronts.js';
 import { shippedRuleBase } from '../lib/core.js';
 import { errorText } from '../lib/dom.js';
 import { mark } from '../lib/marks.js';
 import { recordedSource, liveSource } from './source.js';
-
-const casesLoaded = new Map(); // "against/speeds-goal" -> Promise<WebFronts>
-
-/**
- * A case's three shipped fronts, evolved against the defender of folder `against` ('' the
- * paper's), parsed once (with their Table 3 selection).
- */
-export function caseFronts(speeds, goal, against = '') {
-  const key = `${against}/${speeds}-${goal}`;
-  if (!casesLoaded.has(key)) {
-    const p = Promise.all([1, 2, 3].map((i) => shippedFront(speeds, goal, i, against))).then((t) => new WebFronts(t[0], t[1], t[2]));
-    p.catch(() => casesLoaded.delete(key));
-    casesLoaded.set(key, p);
-  }
-  return casesLoaded.get(key);
-}
 
 /**
  * `deps`: the panel's other parts the loader tells about a new game: `start`, `defender`,
@@ -46,8 +31,6 @@ export function createLoader(el, state, deps) {
 
   // The scenario's rule base, parsed once: one from Train, or the shipped one.
   const ruleBase = (speeds) => (llpOverride.has(speeds) ? Promise.resolve(llpOverride.get(speeds).rb) : shippedRuleBase(speeds));
-
-  const fronts = caseFronts;
 
   function fillMembers(objectives, selected) {
     const label = ([m, d], k) => (m >= 1000 ? `#${k}: no invasion` : `#${k}: m = ${m}, 1/d = ${d.toFixed(4)}${k === selected ? ' (Table 3)' : ''}`);
@@ -205,7 +188,7 @@ export function createLoader(el, state, deps) {
     deps.watchFront.hide();
     deps.heldOut.hide();
     // The fronts the visitor's game is drawn on at its end.
-    fronts(speeds, goal, against.slug)
+    caseFronts(speeds, goal, against.slug)
       .then((x) => {
         if (mine === request) state.fronts = [1, 2, 3].map((i) => x.objectives(i));
       })
@@ -252,7 +235,7 @@ export function createLoader(el, state, deps) {
     const against = deps.defender.frontsFor(speeds);
     try {
       // The rule base and (watching a shipped front) the case's three fronts load together.
-      const casesP = mode === 'watch' && !state.custom && input > 0 ? fronts(speeds, goal, against.slug) : null;
+      const casesP = mode === 'watch' && !state.custom && input > 0 ? caseFronts(speeds, goal, against.slug) : null;
       if (casesP) casesP.catch(() => {}); // awaited in watch(); a failure is reported there
       let rb = null;
       let failure = null;

@@ -47,7 +47,7 @@
 //   window.__feintHeldOut() -> #pl-heldout's judgements, [{front, member, invasion_rate,
 //     ci95, mean_goal_changes, mean_terminal_distance, games, invasions, ...}] (the keys
 //     of `feint robustness --json`)
-// Events: listens for 'feint:watch' {speeds, goal, input, genes, label} (www/evolve/) and
+// Events: listens for 'feint:watch' {speeds, goal, input, genes, label} (www/lab/) and
 // 'feint:llp' {speeds, json, label} (the trained LLP replaces the shipped one).
 
 import { createRenderer } from '../draw.js';

@@ -5,11 +5,10 @@
 // against the mean goal changes of the invading games, and the caption says so. Members
 // that never invade (the penalty) have no point.
 
-import { prepare, ticks } from '../evolve/charts.js';
+import { prepare, axes, message, hit } from '../lib/charts.js';
 import { PALETTE } from '../lib/palette.js';
 
 const PENALTY = 1000;
-const PAD = { l: 46, r: 20, t: 10, b: 32 };
 
 const AXES = {
   paper: { x: 'f1: goal changes m', y: 'f2: 1 / terminal distance', xFmt: (v) => (Number.isInteger(v) ? String(v) : '') },
@@ -30,7 +29,6 @@ export function createWatchFront(figure, canvas, caption, pick) {
     const { ctx, w, h } = prepare(canvas);
     const ax = AXES[front.kind];
     const pts = front.objectives.map((o, k) => ({ x: o[0], y: o[1], k })).filter((p) => p.x < (front.kind === 'robust' ? 1 : PENALTY) && p.y < PENALTY);
-    const box = { x: PAD.l, y: PAD.t, w: Math.max(10, w - PAD.l - PAD.r), h: Math.max(10, h - PAD.t - PAD.b) };
     const span = (vs, floor) => {
       const lo = Math.min(...vs);
       const hi = Math.max(...vs);
@@ -39,48 +37,8 @@ export function createWatchFront(figure, canvas, caption, pick) {
     };
     const xr = pts.length ? (front.kind === 'robust' ? span(pts.map((p) => p.x), 0.1) : [0, Math.max(4, ...pts.map((p) => p.x)) * 1.08]) : [0, 1];
     const yr = pts.length ? span(pts.map((p) => p.y), 0.05) : [0, 1];
-    const X = (v) => box.x + ((v - xr[0]) / (xr[1] - xr[0])) * box.w;
-    const Y = (v) => box.y + box.h - ((v - yr[0]) / (yr[1] - yr[0])) * box.h;
-    ctx.lineWidth = 1;
-    ctx.strokeStyle = PALETTE.grid;
-    ctx.fillStyle = PALETTE.muted;
-    ctx.textAlign = 'center';
-    ctx.textBaseline = 'top';
-    for (const v of ticks(xr[0], xr[1], Math.max(2, Math.floor(box.w / 60)))) {
-      const x = Math.round(X(v)) + 0.5;
-      ctx.beginPath();
-      ctx.moveTo(x, box.y);
-      ctx.lineTo(x, box.y + box.h);
-      ctx.stroke();
-      ctx.fillText(ax.xFmt(v), x, box.y + box.h + 3);
-    }
-    ctx.textAlign = 'right';
-    ctx.textBaseline = 'middle';
-    for (const v of ticks(yr[0], yr[1], Math.max(2, Math.floor(box.h / 36)))) {
-      const y = Math.round(Y(v)) + 0.5;
-      ctx.beginPath();
-      ctx.moveTo(box.x, y);
-      ctx.lineTo(box.x + box.w, y);
-      ctx.stroke();
-      ctx.fillText(String(+v.toPrecision(3)), box.x - 4, y);
-    }
-    ctx.strokeStyle = PALETTE.muted;
-    ctx.strokeRect(box.x + 0.5, box.y + 0.5, box.w, box.h);
-    ctx.fillStyle = PALETTE.ink;
-    ctx.textAlign = 'center';
-    ctx.textBaseline = 'bottom';
-    ctx.fillText(ax.x, box.x + box.w / 2, h - 1);
-    ctx.save();
-    ctx.translate(10, box.y + box.h / 2);
-    ctx.rotate(-Math.PI / 2);
-    ctx.textBaseline = 'middle';
-    ctx.fillText(ax.y, 0, 0);
-    ctx.restore();
-    if (!pts.length) {
-      ctx.fillStyle = PALETTE.muted;
-      ctx.textBaseline = 'middle';
-      ctx.fillText('No member of this front invades.', box.x + box.w / 2, box.y + box.h / 2);
-    }
+    const { X, Y, box } = axes(ctx, w, h, xr, yr, { xLabel: ax.x, yLabel: ax.y, xFormat: ax.xFmt });
+    if (!pts.length) message(ctx, box, 'No member of this front invades.');
     const colour = front.kind === 'robust' ? PALETTE.trueGoal : PALETTE.invader;
     ctx.fillStyle = colour;
     hits = pts.map((p) => ({ x: X(p.x), y: Y(p.y), k: p.k }));
@@ -105,14 +63,7 @@ export function createWatchFront(figure, canvas, caption, pick) {
 
   canvas.addEventListener('click', (e) => {
     const r = canvas.getBoundingClientRect();
-    const x = e.clientX - r.left;
-    const y = e.clientY - r.top;
-    let best = null;
-    let bestD = 12 * 12;
-    for (const p of hits) {
-      const d = (p.x - x) ** 2 + (p.y - y) ** 2;
-      if (d <= bestD) [best, bestD] = [p, d];
-    }
+    const best = hit(hits, e.clientX - r.left, e.clientY - r.top, 12);
     if (best && best.k !== front.selected) pick(best.k);
   });
   new ResizeObserver(draw).observe(canvas);

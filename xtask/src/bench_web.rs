@@ -7,12 +7,12 @@
 //!
 //! The browser half reuses the end-to-end harness ([`crate::e2e::run_selected`]: the
 //! served dist site, chromedriver, session cleanup) with one [`Test`] per part. In the
-//! page, `window.feintBenchWeb` (`www/evolve/evolve.js`) runs the workload of
-//! `feint::experiment::bench` in one pool worker (`www/evolve/worker.js`, `WebBench` in
+//! page, `window.feintBenchWeb` (`www/lab/evolve.js`) runs the workload of
+//! `feint::experiment::bench` in one pool worker (`www/lab/worker.js`, `WebBench` in
 //! `src/web/evolve.rs`) with the same warm-up, repeats and median as `feint bench`.
 //!
 //! The page's evolve engine is timed both ways in the same run:
-//! `window.feintBenchEvaluate` (`www/evolve/bench.js`) evaluates 1000 seeded random
+//! `window.feintBenchEvaluate` (`www/lab/bench.js`) evaluates 1000 seeded random
 //! genomes in one worker with the lanes engine's `simd128` build (`WebEvaluator::evaluate`)
 //! and one game at a time (`evaluateOneAtATime`), and checks that both give the same
 //! objectives bit for bit.

@@ -18,7 +18,7 @@ pub fn target_dir(root: &Path) -> PathBuf {
 /// `cargo build --lib --release` for wasm32, then `wasm-bindgen --target web` into
 /// `www/pkg/` (gitignored), twice: the page's module `feint` (without the `lab` feature,
 /// so the main thread loads little) and `feint_lab` (with it) for the evolve and train
-/// workers (`www/evolve/`). Returns the path of the page's `.wasm`.
+/// workers (`www/lab/`). Returns the path of the page's `.wasm`.
 ///
 /// The page's module is built with the `wasm-page` profile (opt-level "z", for size: it is
 /// the download a first visit waits for), the workers' with `release` (their games are the

@@ -1,8 +1,8 @@
 //! End-to-end tests of the evolve and train panels, registered in the `tests!`
 //! table at the end and run after the playground's tests.
 //!
-//! The page's side of the contract (kept in sync with `www/evolve/evolve.js` and
-//! `www/evolve/train.js`, which comment the same names): `#evolve-panel`'s dataset has
+//! The page's side of the contract (kept in sync with `www/lab/evolve.js` and
+//! `www/lab/train.js`, which comment the same names): `#evolve-panel`'s dataset has
 //! `status` (`idle`, `running`, `paused`, `done`, ...), `generation`, `evaluations`,
 //! `frontSize`, `savedGeneration`, `chartFrames`, `watchCount`; `#ev-front`'s dataset
 //! `points` holds the clickable front points `[x, y, member]` in CSS pixels; `#ev-json` is
@@ -275,13 +275,13 @@ fn check_long_tasks(long: &[i64], loaf: &Value, load_before: f64) -> Result<()> 
         .flat_map(|f| f["scripts"].as_array().cloned().unwrap_or_default())
         .filter(|sc| {
             sc["ms"].as_i64().unwrap_or(0) > 50
-                && sc["what"].as_str().is_some_and(|w| w.contains("evolve/"))
+                && sc["what"].as_str().is_some_and(|w| w.contains("lab/"))
         })
         .map(|sc| sc.to_string())
         .collect();
     ensure!(
         ours.is_empty(),
-        "scripts of www/evolve ran over 50 ms on the main thread: {ours:?}"
+        "scripts of www/lab ran over 50 ms on the main thread: {ours:?}"
     );
     if long.is_empty() {
         return Ok(());
@@ -292,7 +292,7 @@ fn check_long_tasks(long: &[i64], loaf: &Value, load_before: f64) -> Result<()> 
         "main-thread tasks over 50 ms while evolving: {long:?} ms (load {load_before:.1} on {cores} cores before the run); long frames: {loaf}"
     );
     println!(
-        "    note: {} main-thread tasks of {long:?} ms, none from www/evolve; the machine was busy before the run (load {load_before:.1} on {cores} cores)",
+        "    note: {} main-thread tasks of {long:?} ms, none from www/lab; the machine was busy before the run (load {load_before:.1} on {cores} cores)",
         long.len()
     );
     Ok(())

@@ -1,11 +1,11 @@
-// Small canvas charts for the evolve and train panels: the Pareto front (with earlier
+// Small canvas charts for the lab panels and the watch panel: the Pareto front (with earlier
 // generations fading), line charts (hypervolume, outcome rates, capture error) and the
 // heat map of an actor surface. Sharp on high-DPI screens; every function draws the
 // whole chart from its data, so a redraw after a resize is one call.
 //
 // Colours: www/lib/palette.js, shared with the field and the legends.
 
-import { PALETTE } from '../lib/palette.js';
+import { PALETTE } from './palette.js';
 
 // 1234567 -> "1,234,567" (rounded). Not toLocaleString: its first call loads locale data,
 // a 20-30 ms task on the main thread.
@@ -55,7 +55,7 @@ function fmt(v) {
 }
 
 // Axes, grid and labels in a box; returns the mapping from data to CSS pixels.
-function axes(ctx, w, h, xr, yr, opts) {
+export function axes(ctx, w, h, xr, yr, opts) {
   const pad = { l: 50, r: 16, t: 10, b: 34 };
   const box = { x: pad.l, y: pad.t, w: Math.max(10, w - pad.l - pad.r), h: Math.max(10, h - pad.t - pad.b) };
   const X = (v) => box.x + ((v - xr[0]) / (xr[1] - xr[0])) * box.w;
@@ -102,7 +102,7 @@ function axes(ctx, w, h, xr, yr, opts) {
 // A message in the middle of the plot box (not of the canvas, where it would cross the
 // tick labels), or at its top (`top`, over data), on a backing so grid lines do not run
 // through it.
-function message(ctx, box, text, top = false) {
+export function message(ctx, box, text, top = false) {
   const cx = box.x + box.w / 2;
   const cy = top ? box.y + 14 : box.y + box.h / 2;
   const width = Math.min(ctx.measureText(text).width, box.w - 12);

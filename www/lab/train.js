@@ -13,29 +13,11 @@
 //   imported       the speeds of the last imported rule base; importError its message
 // and ids in index.html (section #train-panel): tr-*.
 
-import { drawLines, drawHeatmap, drawColorBar, grouped } from './charts.js';
-import { PALETTE } from '../lib/palette.js';
-import { WebRuleBase } from '../pkg/feint.js';
+import { grouped } from '../lib/charts.js';
 import { $, errorText, showError as say, reportError, download } from '../lib/dom.js';
-
-// The LLP inputs, in the order of src/web/train.rs (INPUT_RANGES) and eq. 11: distances
-// up to the field's diagonal, angles in [-π, π]; `value` is where a slider starts.
-function llpInputs(info) {
-  const diagonal = info.size * Math.SQRT2;
-  return [
-    { name: 'd_ID, distance to the opponent', short: 'd_ID', min: 0, max: diagonal, value: 15 },
-    { name: 'd_G, distance to the goal', short: 'd_G', min: 0, max: diagonal, value: 20 },
-    { name: 'α, angle to the opponent', short: 'α', min: -Math.PI, max: Math.PI, value: 0 },
-    { name: 'β, angle to the goal', short: 'β', min: -Math.PI, max: Math.PI, value: 0 },
-  ];
-}
-const CELLS = 64;
-
-// π/4 as the axis says it: a simple fraction of π, else radians.
-function angleText(a) {
-  const k = Math.PI / a;
-  return Number.isInteger(Math.round(k * 1e9) / 1e9) ? `π/${Math.round(k)}` : `${a.toFixed(3)} rad`;
-}
+import { llpInputs, CELLS, drawTrainCharts } from './train-display.js';
+import { readTrainForm } from './train-form.js';
+import { createImport } from './train-import.js';
 
 // `info` is the core's fieldInfo() (www/lib/core.js): the steering limit scales the heat map.
 export function startTrainPanel(info) {
@@ -236,27 +218,11 @@ export function startTrainPanel(info) {
     return worker;
   }
 
-  function readForm() {
-    const epochs = Number(el.epochs.value);
-    if (!Number.isInteger(epochs) || epochs < 1 || epochs > 1_000_000) throw new Error('Epochs must be a whole number from 1 to 1,000,000.');
-    const seed = el.seed.value.trim();
-    if (!/^\d{1,20}$/.test(seed)) throw new Error('Seed must be a whole number (0 or more).');
-    const weight = (input, name) => {
-      const v = Number(input.value);
-      if (input.value.trim() === '' || !(v >= 0 && v <= 1)) throw new Error(`${name} must be from 0 to 1.`);
-      return v;
-    };
-    const everyText = el.every.value.trim();
-    const every = everyText === '' ? Math.ceil(epochs / 20) : Number(everyText);
-    if (!Number.isInteger(every) || every < 1) throw new Error('The capture test interval must be a whole number of epochs (1 or more), or empty for every 5 % of the run.');
-    return { speeds: el.speeds.value, epochs, seed, wi: weight(el.wi, 'W_I'), wd: weight(el.wd, 'W_D'), every };
-  }
-
   el.start.addEventListener('click', () => {
     showError('');
     let s;
     try {
-      s = readForm();
+      s = readTrainForm(el);
     } catch (e) {
       showError(errorText(e));
       return;
@@ -284,82 +250,12 @@ export function startTrainPanel(info) {
   });
   for (const sel of [el.agent, el.x, el.y]) sel.addEventListener('change', askSurface);
 
-  // Importing a feint-llp file (from `feint train-llp` or an earlier export): the core's
-  // loader checks it (WebRuleBase, src/web/files.rs); a good one is offered to Play and
-  // Evolve like a trained one, a bad one's message is shown and nothing changes.
-  const importError = $('tr-import-error');
-  const importStatus = $('tr-import-status');
-  function importSays(error, status) {
-    say(importError, error);
-    importStatus.hidden = !status;
-    importStatus.textContent = status || '';
-  }
-  async function importRuleBase(text, source) {
-    importSays('', '');
-    delete data.importError;
-    try {
-      const rb = new WebRuleBase(text);
-      const f = rb.info();
-      rb.free();
-      const label = `imported from ${source}: ${f.epochs} epochs, seed ${f.seed}, W_I ${f.wi}, W_D ${f.wd}`;
-      window.dispatchEvent(new CustomEvent('feint:llp', { detail: { speeds: f.speeds, json: text, label } }));
-      const said = `The ${f.speeds} rule base (${label}) is now used in Play and Evolve.`;
-      el.status.textContent = said;
-      importSays('', said);
-      data.imported = f.speeds;
-    } catch (e) {
-      data.importError = errorText(e);
-      importSays(`Not imported: the rule base in ${source} is not usable. ${errorText(e)}`, '');
-    }
-  }
-  $('tr-import-text').addEventListener('click', () => importRuleBase(el.json.value, 'the text box'));
-  const importFile = $('tr-import-file');
-  importFile.addEventListener('change', async () => {
-    const f = importFile.files && importFile.files[0];
-    if (!f) return;
-    let text;
-    try {
-      text = await f.text();
-    } catch (e) {
-      importSays(`Could not read ${f.name}: ${errorText(e)}`, '');
-      return;
-    }
-    el.json.value = text;
-    importFile.value = '';
-    await importRuleBase(text, f.name);
-  });
+  createImport(el, data);
 
   function draw() {
     if (dirty) {
       dirty = false;
-      const epochs = run ? run.epochs : 100;
-      const rates = run ? run.rates : [];
-      drawLines(
-        el.curve,
-        [
-          { label: 'capture', color: PALETTE.defender, points: rates.map((r) => [r[0], r[1]]) },
-          { label: 'invasion', color: PALETTE.invader, points: rates.map((r) => [r[0], r[2]]), dash: [6, 3] },
-          { label: 'timeout', color: PALETTE.muted, points: rates.map((r) => [r[0], r[3]]), dash: [2, 3] },
-        ],
-        [0, epochs],
-        [0, 1],
-        { xLabel: 'epoch', yLabel: run && run.window ? `rate (last ${run.window})` : 'rate', emptyText: 'Outcome rates of the training games.' }
-      );
-      const tests = run ? run.tests.filter((t) => t.worst != null) : [];
-      const ymax = Math.max(1, ...tests.map((t) => t.worst)) * 1.1;
-      drawLines(el.errorChart, [{ color: PALETTE.trueGoal, points: tests.map((t) => [t.epoch, t.worst]), dots: true }], [0, epochs], [0, ymax], {
-        xLabel: 'epoch',
-        yLabel: 'capture error',
-        emptyText: run && run.tests.length ? 'No capture of every goal yet.' : 'Worst distance to the optimal capture point.',
-      });
-      const x = Number(el.x.value);
-      const y = Number(el.y.value);
-      drawHeatmap(el.heat, surface && surface.x === x && surface.y === y ? surface.values : null, CELLS, CELLS, [INPUTS[x].min, INPUTS[x].max], [INPUTS[y].min, INPUTS[y].max], MAX_STEER, {
-        xLabel: INPUTS[x].name,
-        yLabel: INPUTS[y].short,
-        emptyText: x === y ? 'Choose two different inputs.' : 'Train to see the steering surface.',
-      });
-      drawColorBar(el.bar, MAX_STEER, `steer −${angleText(MAX_STEER)} (right)`, `steer +${angleText(MAX_STEER)} (left)`);
+      drawTrainCharts(el, { run, surface, inputs: INPUTS, maxSteer: MAX_STEER });
       heatFrames++;
       data.heatFrames = String(heatFrames);
     }

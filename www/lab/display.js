@@ -2,7 +2,7 @@
 // and the two charts (the front over earlier fronts, the hypervolume per generation),
 // all read from the panel's one state (`ui` in evolve.js): {status, view, selected, dirty}.
 
-import { drawFront, drawLines, grouped } from './charts.js';
+import { drawFront, drawLines, grouped } from '../lib/charts.js';
 import { PALETTE } from '../lib/palette.js';
 
 /** "equal speeds, true goal G1, input set 1": a run's case in words. */

@@ -28,12 +28,13 @@
 // window.__evProfile where the last finished run's time went (coordinator.js).
 //
 // localStorage (a run survives a reload): saved.js. The panel's parts: display.js (status
-// line, member select, charts), form.js (the settings), saved.js, bench.js (the browser
-// half of `cargo xtask bench-web`); this file wires them and talks to the coordinator.
+// line, member select, charts), form.js (the settings), watch.js (a member sent to the
+// playground), saved.js, bench.js (the browser half of `cargo xtask bench-web`); this
+// file wires them and talks to the coordinator.
 
-import { hit } from './charts.js';
 import { startTrainPanel } from './train.js';
-import { createDisplay, caseLabel } from './display.js';
+import { createDisplay } from './display.js';
+import { createWatch } from './watch.js';
 import { formRules, readForm, fillForm, fillPaper, createLlpChoice } from './form.js';
 import { createSaved, KEYS } from './saved.js';
 import './bench.js';
@@ -63,7 +64,6 @@ function start() {
   let coordinator = null;
   // The panel's one state: what display.js shows.
   const ui = { status: 'idle', view: null, selected: -1, dirty: true };
-  let watchCount = 0;
 
   const showError = (text) => say(el.error, text);
   const saved = createSaved(el, data, showError);
@@ -286,40 +286,7 @@ function start() {
     coord().postMessage({ type: 'import', text, restored: !!restored });
   }
 
-  // --- watching a member ---------------------------------------------------------------
-
-  function watch(k) {
-    const view = ui.view;
-    if (!view || !view.members[k]) return;
-    const m = view.members[k];
-    const s = view.settings;
-    ui.selected = k;
-    el.member.value = String(k);
-    invalidate();
-    const label =
-      m.f1 >= 1000
-        ? `Evolved HLP (no invasion), ${caseLabel(s)}, seed ${s.seed}`
-        : `Evolved HLP: m = ${m.f1}, 1/d = ${m.f2.toFixed(4)}; ${caseLabel(s)}, seed ${s.seed}, generation ${view.generation}`;
-    const detail = { speeds: s.speeds, goal: s.goal, input: s.input, genes: m.genes, label, objectives: [m.f1, m.f2] };
-    watchCount++;
-    data.watchCount = String(watchCount);
-    window.dispatchEvent(new CustomEvent('feint:watch', { detail }));
-  }
-
-  el.front.addEventListener('click', (e) => {
-    const r = el.front.getBoundingClientRect();
-    const p = hit(display.hits(), e.clientX - r.left, e.clientY - r.top, 14);
-    if (p) watch(p.index);
-  });
-  el.front.addEventListener('pointermove', (e) => {
-    const r = el.front.getBoundingClientRect();
-    el.front.style.cursor = hit(display.hits(), e.clientX - r.left, e.clientY - r.top, 14) ? 'pointer' : '';
-  });
-  el.watch.addEventListener('click', () => watch(Number(el.member.value)));
-  el.member.addEventListener('change', () => {
-    ui.selected = Number(el.member.value);
-    invalidate();
-  });
+  createWatch(el, data, ui, { hits: () => display.hits(), invalidate });
 
   // --- controls ----------------------------------------------------------------------
 
