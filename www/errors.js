@@ -1,12 +1,13 @@
 // Loaded first, as a classic script, so that it sees every error, including a module or
-// wasm that fails to load before main.js runs. It keeps them in `window.__feintErrors`
+// wasm that fails to load before main.js runs. It keeps them in `window.__feint.errors`
 // (read by the e2e harness, xtask/src/e2e/mod.rs) and shows them in the visible error box
 // `#error` (index.html): a failure must never leave a silently blank canvas.
 'use strict';
 (function () {
   var errors = [];
   var pending = [];
-  window.__feintErrors = errors;
+  window.__feint = window.__feint || {};
+  window.__feint.errors = errors;
 
   function box() {
     return document.getElementById('error');

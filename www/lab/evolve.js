@@ -22,10 +22,10 @@
 //   chartFrames     front-chart redraws; watchCount  feint:watch events dispatched
 //   wallS           the run's wall time (sum of generation times), startedMs / doneMs
 //                   (performance.now() at Start and at the end)
-// and ids in index.html (section #evolve-panel): ev-*. window.__evSaves lists the
-// checkpoint writes, [performance.now(), ms taken, characters] (cargo xtask bench-web);
-// window.__evMsgSlow the slowest handling of each coordinator message type, ms;
-// window.__evProfile where the last finished run's time went (coordinator.js).
+// and ids in index.html (section #evolve-panel): ev-*. On window.__feint
+// (www/lib/hooks.js): evolveSaves, the checkpoint writes [performance.now(), ms taken,
+// characters] (cargo xtask bench-web); evolveSlowest, the slowest handling of each
+// coordinator message type, ms; evolveProfile, where the last run's time went.
 //
 // localStorage (a run survives a reload): saved.js. The panel's parts: display.js (status
 // line, member select, charts), form.js (the settings), watch.js (a member sent to the
@@ -40,6 +40,7 @@ import { createSaved, KEYS } from './saved.js';
 import './bench.js';
 import { $, errorText, showError as say, reportError, download } from '../lib/dom.js';
 import { fillScenarioSelects } from '../lib/core.js';
+import { hooks } from '../lib/hooks.js';
 
 // How many earlier fronts fade behind the current one.
 const HISTORY = 8;
@@ -110,7 +111,7 @@ function start() {
       onMessage(e.data);
       // The slowest handling of each message type, ms (e2e diagnostics).
       const ms = performance.now() - t;
-      const slow = (window.__evMsgSlow = window.__evMsgSlow || {});
+      const slow = (hooks.evolveSlowest = hooks.evolveSlowest || {});
       if (!(slow[e.data.type] >= ms)) slow[e.data.type] = Math.round(ms * 10) / 10;
     };
     coordinator.onerror = (e) => {
@@ -190,7 +191,7 @@ function start() {
       case 'done': {
         setStatus('done');
         data.doneMs = performance.now().toFixed(0);
-        window.__evProfile = m.profile;
+        hooks.evolveProfile = m.profile;
         saved.forget();
         saved.keepFront(m.json);
         el.json.value = m.json;
@@ -293,7 +294,7 @@ function start() {
   el.start.addEventListener('click', () => {
     const t = performance.now();
     onStart();
-    const slow = (window.__evMsgSlow = window.__evMsgSlow || {});
+    const slow = (hooks.evolveSlowest = hooks.evolveSlowest || {});
     slow.startClick = Math.round((performance.now() - t) * 10) / 10;
   });
   el.pause.addEventListener('click', () => coordinator && coordinator.postMessage({ type: 'pause' }));

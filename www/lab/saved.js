@@ -4,6 +4,7 @@
 // last finished run's front (shown again on the next visit).
 
 import { errorText } from '../lib/dom.js';
+import { hooks } from '../lib/hooks.js';
 import { checkSavedMeta } from '../pkg/feint.js';
 import { caseLabel } from './display.js';
 
@@ -96,7 +97,7 @@ export function createSaved(el, data, notice) {
       if (m.generation === 0 || ls.getItem(KEYS.llp) !== llp) ls.setItem(KEYS.llp, llp);
       ls.setItem(KEYS.meta, JSON.stringify({ v: 1, settings: m.settings, generation: m.generation, gens: m.gens, savedAt: Date.now() }));
       const ms = performance.now() - t;
-      const saves = (window.__evSaves = window.__evSaves || []);
+      const saves = (hooks.evolveSaves = hooks.evolveSaves || []);
       if (saves.length < 5000) saves.push([Math.round(t), Math.round(ms), m.text.length]);
       data.savedGeneration = String(m.generation);
     } catch (e) {

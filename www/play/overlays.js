@@ -6,6 +6,7 @@
 
 import { optimalOverlay, RuleView } from '../pkg/feint.js';
 import { errorText } from '../lib/dom.js';
+import { hooks } from '../lib/hooks.js';
 import { createRulesDrawer, parseFiring } from './rules.js';
 
 export function createOverlays(el, state, { showError, changed }) {
@@ -18,7 +19,7 @@ export function createOverlays(el, state, { showError, changed }) {
   let spec = null; // what RuleView explains: {rb, goal, input, genes, steer}
   let view = null; // the RuleView of spec, made when first drawn
   let tables = null;
-  let last = null; // RuleView.at's flat array of the instant drawn (window.__feintRules)
+  let last = null; // RuleView.at's flat array of the instant drawn (window.__feint.rules)
 
   for (const box of [optimalBox, rulesBox]) if (box) box.addEventListener('change', changed);
 
@@ -72,7 +73,7 @@ export function createOverlays(el, state, { showError, changed }) {
     }
   }
 
-  window.__feintRules = () => (last ? Array.from(last) : null);
+  hooks.rules = () => (last ? Array.from(last) : null);
 
   return { setGame, optimal, rules };
 }

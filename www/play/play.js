@@ -41,17 +41,16 @@
 //   endCard: the outcome while the end card shows; learn: the chapter (0: the sandbox)
 //   learnTry: 'success' | 'failure' once the chapter's "try it" judged what was done
 //   document.body.dataset.firstFrameMs: the same first frame, for the page (www/main.js)
-//   window.__feintTrajectory() -> the watched game's rows, flat numbers (9 per row)
-//   window.__feintRules() -> the rules overlay's data at the instant drawn (RuleView.at)
-//   window.__feintPosterior() -> the game's posteriors so far, flat (3 per row; [] if none)
-//   window.__feintHeldOut() -> #pl-heldout's judgements, [{front, member, invasion_rate,
-//     ci95, mean_goal_changes, mean_terminal_distance, games, invasions, ...}] (the keys
-//     of `feint robustness --json`)
+//   window.__feint (www/lib/hooks.js): trajectory() the watched game's rows, flat (9 per
+//   row); rules() the rules overlay's data at the instant drawn (RuleView.at); posterior()
+//   the posteriors so far, flat (3 per row; [] if none); heldOut() #pl-heldout's
+//   judgements, [{front, member, invasion_rate, ci95, ...}] (`feint robustness --json`'s keys)
 // Events: listens for 'feint:watch' {speeds, goal, input, genes, label} (www/lab/) and
 // 'feint:llp' {speeds, json, label} (the trained LLP replaces the shipped one).
 
 import { createRenderer } from '../draw.js';
 import { $, errorText, showError as say } from '../lib/dom.js';
+import { hooks } from '../lib/hooks.js';
 import { createState, current, atEnd } from './state.js';
 import { createLoader } from './load.js';
 import { createTimeline } from './timeline.js';
@@ -383,12 +382,12 @@ export function startPlayground(info) {
 
   listenForPanels(el, state, info, { learn, loader, restart, updateHelp, showError, reducedMotion });
 
-  window.__feintTrajectory = () => {
+  hooks.trajectory = () => {
     const src = state.source;
     return src ? Array.from(src.rows.subarray(0, src.count * info.ROW.LEN)) : [];
   };
-  window.__feintPosterior = () => (state.source ? Array.from(state.source.posteriors()) : []);
-  window.__feintHeldOut = () => heldOut.judgements();
+  hooks.posterior = () => (state.source ? Array.from(state.source.posteriors()) : []);
+  hooks.heldOut = () => heldOut.judgements();
 
   // A link's view, or (without one) a first visit: chapter 1.
   let chapter = 1;

@@ -562,7 +562,7 @@ async fn paper_evolve(h: &Harness) -> Result<()> {
              document.getElementById('ev-json').value = '';
              document.getElementById('ev-export').click();
              return { wallS: Number(d.wallS), workers: Number(d.workers), evaluations: Number(d.evaluations), long: window.__evLong,
-                      ms: Number(d.doneMs) - Number(d.startedMs), profile: window.__evProfile || null };",
+                      ms: Number(d.doneMs) - Number(d.startedMs), profile: window.__feint.evolveProfile || null };",
         )
         .await?;
     h.wait_for(
@@ -606,7 +606,7 @@ async fn paper_evolve(h: &Harness) -> Result<()> {
     let mut result = result;
     result["front"] = browser;
     // Checkpoints written to localStorage by the main thread: [start ms, took ms, chars].
-    let saves = h.js("return window.__evSaves || [];").await?;
+    let saves = h.js("return window.__feint.evolveSaves || [];").await?;
     let saves: Vec<(i64, i64)> = saves
         .as_array()
         .map(|a| {

@@ -2,7 +2,7 @@
 //! `www/play/defender.js`) and the Bayesian defender's posterior (`#pl-posterior`,
 //! `www/play/posterior.js`). The page's side of the contract is commented at the top of
 //! play.js: `#play-panel`'s dataset `defender`, `evolvedAgainst` and `posterior`, and
-//! `window.__feintPosterior()`.
+//! `window.__feint.posterior()`.
 
 use std::time::Duration;
 
@@ -142,7 +142,7 @@ async fn posterior_bars_and_band(h: &Harness) -> Result<()> {
     let v = h
         .js(&format!(
             "const p = {PANEL}.posterior.split(',').map(Number); const k = Number({PANEL}.step);
-             const a = window.__feintPosterior().slice(3 * k, 3 * k + 3);
+             const a = window.__feint.posterior().slice(3 * k, 3 * k + 3);
              const bars = Array.from(document.querySelectorAll('#pl-posterior .pl-post-fill'), (b) => b.getBoundingClientRect().height);
              const f = document.querySelector('#pl-field').getBoundingClientRect(), b = document.querySelector('#pl-posterior').getBoundingClientRect();
              return [p, a, bars, f.right <= b.left + 1 && b.top < f.bottom, document.documentElement.scrollWidth <= window.innerWidth];"
@@ -233,7 +233,7 @@ async fn posterior_bars_and_band(h: &Harness) -> Result<()> {
     .await?;
     let live = h
         .js(&format!(
-            "const a = window.__feintPosterior(); return [a.length, 3 * Number({PANEL}.steps)];"
+            "const a = window.__feint.posterior(); return [a.length, 3 * Number({PANEL}.steps)];"
         ))
         .await?;
     ensure!(

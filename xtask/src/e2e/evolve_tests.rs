@@ -385,7 +385,7 @@ async fn evolve_main_thread_free(h: &Harness) -> Result<()> {
     wait_done(h).await?;
     let secs = t.elapsed().as_secs_f64();
     let v = h
-        .js("return { long: window.__evLong, raf: window.__evRaf, loaf: window.__evLoaf, slow: window.__evMsgSlow, workers: document.querySelector('#evolve-panel').dataset.workers };")
+        .js("return { long: window.__evLong, raf: window.__evRaf, loaf: window.__evLoaf, slow: window.__feint.evolveSlowest, workers: document.querySelector('#evolve-panel').dataset.workers };")
         .await?;
     let long: Vec<i64> = v["long"]
         .as_array()

@@ -80,7 +80,7 @@ async fn play_again(h: &Harness) -> Result<()> {
 async fn cars(h: &Harness) -> Result<[f64; 4]> {
     let v = h
         .js(&format!(
-            "const a = window.__feintTrajectory(); const k = 9 * Number({PANEL}.step); return [a[k + 1], a[k + 2], a[k + 4], a[k + 5]];"
+            "const a = window.__feint.trajectory(); const k = 9 * Number({PANEL}.step); return [a[k + 1], a[k + 2], a[k + 4], a[k + 5]];"
         ))
         .await?;
     let c: Vec<f64> = serde_json::from_value(v)?;
@@ -483,7 +483,7 @@ async fn learn_keyboard_walk(h: &Harness) -> Result<()> {
     focus_field(h, "chapter 4's field").await?;
     h.keys("3").await?;
     h.wait_for(
-        &format!("(() => {{ const a = window.__feintTrajectory(); return {PANEL}.waiting === 'false' && a.length > 18 && a[a.length - 2] === 3; }})()"),
+        &format!("(() => {{ const a = window.__feint.trajectory(); return {PANEL}.waiting === 'false' && a.length > 18 && a[a.length - 2] === 3; }})()"),
         LOAD,
     )
     .await

@@ -84,10 +84,10 @@ pub const LOAD: Duration = Duration::from_secs(30);
 /// The playground's dataset, the page's side of the contract (commented at the top of
 /// `www/play/play.js`).
 pub const PANEL: &str = "document.querySelector('#play-panel').dataset";
-/// The game on screen (`window.__feintTrajectory()`) as f64 bit patterns (hex).
-pub const PAGE_BITS: &str = "window.__feintTrajectory()";
-/// The Bayesian defender's posteriors (`window.__feintPosterior()`) as bit patterns.
-pub const PAGE_POSTERIOR_BITS: &str = "window.__feintPosterior()";
+/// The game on screen (`window.__feint.trajectory()`) as f64 bit patterns (hex).
+pub const PAGE_BITS: &str = "window.__feint.trajectory()";
+/// The Bayesian defender's posteriors (`window.__feint.posterior()`) as bit patterns.
+pub const PAGE_POSTERIOR_BITS: &str = "window.__feint.posterior()";
 
 /// The tests that run axe-core ([`Harness::axe`]) start with this.
 pub const AXE_TESTS: &str = "learn_axe";
@@ -200,7 +200,7 @@ impl Harness {
 
     async fn poll(&self, condition: &str, timeout: Duration, fail_on_errors: bool) -> Result<()> {
         let script = format!(
-            "return {{ ok: !!({condition}), errors: (window.__feintErrors || []).map(String) }};"
+            "return {{ ok: !!({condition}), errors: ((window.__feint || {{}}).errors || []).map(String) }};"
         );
         let t = Instant::now();
         loop {
@@ -639,12 +639,12 @@ impl Harness {
         }
     }
 
-    /// Every error the page recorded (`window.__feintErrors`: uncaught errors, rejected
+    /// Every error the page recorded (`window.__feint.errors`: uncaught errors, rejected
     /// promises, `console.error`, CSP violations, failed resources) and every SEVERE
     /// entry of the browser log (which also catches errors before the page's scripts ran).
     pub async fn console_errors(&self) -> Result<Vec<String>> {
         let mut errors: Vec<String> = match self
-            .js("return (window.__feintErrors || []).map(String);")
+            .js("return ((window.__feint || {}).errors || []).map(String);")
             .await?
             .as_array()
         {
@@ -652,7 +652,7 @@ impl Harness {
                 .iter()
                 .map(|e| format!("page: {}", e.as_str().unwrap_or_default()))
                 .collect(),
-            None => vec!["page: window.__feintErrors is not an array".into()],
+            None => vec!["page: window.__feint.errors is not an array".into()],
         };
         let fresh = self
             .client

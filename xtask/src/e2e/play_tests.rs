@@ -2,7 +2,7 @@
 //! `#play-panel`). The page's side of the contract is commented at the top of play.js:
 //! `#play-panel`'s dataset (`ready`, `mode`, `speeds`, `goal`, `input`, `member`, `step`,
 //! `steps`, `games`, `outcome`, `goalChanges`, `firstFrameMs`, `frameMs`, `drawMs`) and
-//! `window.__feintTrajectory()`.
+//! `window.__feint.trajectory()`.
 
 use std::time::Duration;
 
@@ -378,7 +378,7 @@ async fn rules_overlay_explains_controllers(h: &Harness) -> Result<()> {
     // `feint explain --json` prints natively.
     let page = h
         .js(&format!(
-            "return [Number({PANEL}.step), window.__feintRules()];"
+            "return [Number({PANEL}.step), window.__feint.rules()];"
         ))
         .await?;
     let step = page[0].as_u64().context("no step")?;
@@ -411,7 +411,7 @@ async fn rules_overlay_explains_controllers(h: &Harness) -> Result<()> {
     };
     let got = page[1]
         .as_array()
-        .context("window.__feintRules() is not an array")?;
+        .context("window.__feint.rules() is not an array")?;
     ensure!(
         bits(got) == bits(&want),
         "the rules overlay at step {step} differs from feint explain --t {t}: page {got:?}, native {want:?}"
@@ -482,7 +482,7 @@ async fn play_steer_with_touch(h: &Harness) -> Result<()> {
     let error = |rows: &Value| -> Result<(f64, f64)> {
         let r: Vec<f64> = rows
             .as_array()
-            .context("__feintTrajectory() is not an array")?
+            .context("__feint.trajectory() is not an array")?
             .iter()
             .filter_map(Value::as_f64)
             .collect();
@@ -492,7 +492,7 @@ async fn play_steer_with_touch(h: &Harness) -> Result<()> {
         let e = want - r[k + 3];
         Ok((r[k], e.sin().atan2(e.cos()).abs()))
     };
-    let (_, before) = error(&h.js("return window.__feintTrajectory();").await?)?;
+    let (_, before) = error(&h.js("return window.__feint.trajectory();").await?)?;
     let touch = TouchActions::new("finger".into())
         .then(PointerAction::MoveTo {
             duration: None,
@@ -508,7 +508,7 @@ async fn play_steer_with_touch(h: &Harness) -> Result<()> {
         .perform_actions(touch)
         .await
         .context("performing touch actions")?;
-    let (t, after) = error(&h.js("return window.__feintTrajectory();").await?)?;
+    let (t, after) = error(&h.js("return window.__feint.trajectory();").await?)?;
     println!(
         "    touch at field ({}, {}): heading error {before:.3} rad before, {after:.3} rad after holding until t = {t:.1} s",
         target.0, target.1

@@ -4,7 +4,7 @@
 //! (`#pl-heldout`, equal to `feint robustness --json` bit for bit), a robust member
 //! watched from another start (equal to `feint play --robust --start` bit for bit), and
 //! `front=` in the link. The page's side of the contract is `#play-panel`'s dataset
-//! `front` and `heldOut` and `window.__feintHeldOut()`, commented at the top of play.js.
+//! `front` and `heldOut` and `window.__feint.heldOut()`, commented at the top of play.js.
 //!
 //! The native commands read the served site's policies (`--policies`), so page and
 //! command line judge the same files; a case whose robust front the site lacks gets one
@@ -135,7 +135,7 @@ async fn held_out_matches_native(
     front: &str,
     extra: &[&str],
 ) -> Result<f64> {
-    let page = h.js("return window.__feintHeldOut();").await?;
+    let page = h.js("return window.__feint.heldOut();").await?;
     let page = page
         .as_array()
         .and_then(|a| a.iter().find(|j| j["front"] == front))

@@ -136,7 +136,7 @@ async fn drag_a_car_sets_the_start(h: &Harness) -> Result<()> {
         // The invader's place on screen, picked up and moved to (14, 12).
         let v = h
             .js(&format!(
-                "{FIELD_AT} const a = window.__feintTrajectory(); const k = Number({PANEL}.step);
+                "{FIELD_AT} const a = window.__feint.trajectory(); const k = Number({PANEL}.step);
                  const [x0, y0] = at(a[9 * k + 1], a[9 * k + 2]); const [x1, y1] = at(14, 12);
                  const c = document.querySelector('#pl-field');
                  const ev = (type, x, y) => c.dispatchEvent(new PointerEvent(type, {{ clientX: x, clientY: y, pointerId: 5, bubbles: true }}));

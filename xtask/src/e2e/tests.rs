@@ -7,7 +7,7 @@
 //! on screen is on `#play-panel`'s dataset (`learn`, `mode`, `step`, `waiting`, `outcome`,
 //! `endCard`, `trained`, `drawMs`, …); `#pl-outcome` says it in words; `#policy-note`
 //! names the policies in use; `#error` and `#pl-error` are the visible error boxes;
-//! `window.__feintErrors` collects every error the page saw (`www/errors.js`).
+//! `window.__feint.errors` collects every error the page saw (`www/errors.js`).
 
 use std::time::Duration;
 
