@@ -60,9 +60,10 @@ const RULES = {
   'no-dupe-keys': 'error',
   'no-unused-vars': ['error', { args: 'after-used', caughtErrors: 'none', ignoreRestSiblings: true }],
   'no-undef': 'error',
-  // Functions are hoisted and the page's wiring calls later ones from callbacks; a
-  // variable read before its declaration in its own scope is a temporal-dead-zone error.
-  'no-use-before-define': ['error', { functions: false, classes: true, variables: false }],
+  // Variables (and classes) are declared before any use, even from a callback, so a
+  // read in the temporal dead zone cannot happen; functions are hoisted. Parts that call
+  // each other (www/play/play.js) meet through one object filled once they all exist.
+  'no-use-before-define': ['error', { functions: false, classes: true, variables: true }],
   'no-redeclare': 'error',
   'no-const-assign': 'error',
   'no-dupe-args': 'error',

@@ -15,7 +15,7 @@ export default {
   html: `<p>The paper's defender believes whatever you approached fastest. Smarter defenders read intent differently: <em>smoothed</em> averages the approach over time, <em>Bayesian</em> keeps a probability for each goal, and <em>guard</em> reads no intent at all: it defends the goal it is closest to losing the race for.</p>
 <p>Here is the feint evolved against the paper's defender (faster invader, true goal G2), played against each of them. Watch any of them on the field.</p>`,
   enter(ctx) {
-    const { info, el } = ctx;
+    const { info } = ctx;
     const list = document.createElement('ul');
     list.className = 'learn-defenders';
     const ask = document.createElement('fieldset');
@@ -69,7 +69,7 @@ export default {
     }
     ctx.control.append(list, ask);
     ctx.task('Try it: compare the games and answer below.');
-    ctx.setView({ mode: 'watch', ...CASE, tier: '4', defender: el.defender.options[0].value });
+    ctx.setView({ mode: 'watch', ...CASE, tier: '4', defender: info.defenders[0].spec });
     return {};
   },
 };

@@ -6,6 +6,7 @@
 // view through `ctx.setView` and returns the hooks it needs (started, frame, ended,
 // dropped, leave).
 
+import { viewInfo } from '../pkg/feint.js';
 import { $ } from '../lib/dom.js';
 import race from './race.js';
 import whoWins from './who-wins.js';
@@ -17,12 +18,14 @@ import beyond from './beyond.js';
 export const CHAPTERS = [race, whoWins, belief, feint, evolution, beyond];
 
 /**
- * `api`: the playground's parts a chapter may use: `el`, `state`, `info`, `renderer`,
+ * `api`: the playground's parts a chapter may use: `el`, `state`, `view` (the view
+ * table, www/play/view.js), `info`, `renderer`,
  * `restart()`, `updateHelp()`, `setPlaying(p)`, `showError(text)`, `write()` (the link
  * follows the view), `redraw()`.
  */
 export function createLearn(api) {
-  const { el, state } = api;
+  const { el, state, view } = api;
+  if (CHAPTERS.length !== viewInfo().chapters) throw new Error(`the page has ${CHAPTERS.length} chapters, the core's view state ${viewInfo().chapters}`);
   const data = el.panel.dataset;
   const box = $('learn');
   const title = $('learn-title');
@@ -70,18 +73,17 @@ export function createLearn(api) {
   /** Set the field's view: {mode, speeds, goal, input, member, tier, show, custom,
    * defender} (without `defender`, the paper's: the first the core lists). */
   function setView(v) {
-    el.mode.value = v.mode;
-    if (el.defender && el.defender.options.length) el.defender.value = v.defender ?? el.defender.options[0].value;
-    el.speeds.value = v.speeds;
-    el.goal.value = String(v.goal);
-    el.input.value = String(v.input ?? 0);
-    el.tier.value = v.tier ?? (v.mode === 'watch' ? '4' : '1');
-    state.explicitMember = v.member ?? null;
+    view.set({
+      mode: v.mode,
+      defender: v.defender ?? api.info.defenders[0].spec,
+      speeds: v.speeds,
+      goal: v.goal,
+      input: v.input ?? 0,
+      tier: v.tier ?? (v.mode === 'watch' ? '4' : '1'),
+      member: v.member ?? null,
+      show: v.show ?? [],
+    });
     state.custom = v.custom ?? null;
-    for (const n of ['optimal', 'rules']) {
-      const b = document.getElementById(`pl-${n}`);
-      if (b) b.checked = !!(v.show && v.show.includes(n));
-    }
     api.updateHelp();
     api.restart();
   }
@@ -91,7 +93,7 @@ export function createLearn(api) {
     hooks = {};
     const was = learn.current;
     learn.current = n;
-    state.learn = n;
+    state.view.learn = n;
     data.learn = String(n);
     delete data.learnTry;
     tryLine.textContent = '';

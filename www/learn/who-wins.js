@@ -15,7 +15,7 @@ export default {
   html: `<p>With both cars playing perfectly, the race is decided at the start. The <strong>dominance boundary</strong> splits the field: the invader reaches every point on its side first, the defender every point on the other. The <strong>⊗</strong> marks the optimal capture point: where a perfect defender catches an invader heading for G1.</p>
 <p>If G1 lies on the invader's side, the invader wins. The boundary's shape depends on the speeds.</p>`,
   enter(ctx) {
-    const { el, state, info } = ctx;
+    const { state, info } = ctx;
     let speeds = 'equal';
     let pose = null;
     const group = document.createElement('fieldset');
@@ -23,6 +23,7 @@ export default {
     const legend = document.createElement('legend');
     legend.textContent = 'Speeds';
     group.append(legend);
+    const show = () => ctx.setView({ mode: 'watch', speeds, goal: 1, input: 0, tier: '1', show: ['optimal'] });
     for (const [value, text] of SCENARIOS) {
       const label = document.createElement('label');
       const radio = document.createElement('input');
@@ -41,7 +42,6 @@ export default {
     ctx.control.append(group);
     ctx.task('Try it: drag the invader (vermilion) or the defender (blue), or focus the field and use the arrow keys (Shift moves the defender), until the invader wins the race to G1.');
     ctx.drag(true);
-    const show = () => ctx.setView({ mode: 'watch', speeds, goal: 1, input: 0, tier: '1', show: ['optimal'] });
     show();
     return {
       started() {
@@ -53,7 +53,7 @@ export default {
         const [gx, gy] = info.goals[0];
         let wins;
         try {
-          wins = optimalOverlay(el.speeds.value, p.xI, p.yI, p.xD, p.yD, gx, gy)[0] === 1;
+          wins = optimalOverlay(state.view.speeds, p.xI, p.yI, p.xD, p.yD, gx, gy)[0] === 1;
         } catch {
           return;
         }

@@ -3,7 +3,7 @@
 // {speeds, json, label} (a rule base from Train drives the cars).
 import { errorText } from '../lib/dom.js';
 
-export function listenForPanels(el, state, info, { learn, loader, restart, updateHelp, showError, reducedMotion }) {
+export function listenForPanels(el, state, info, { view, learn, loader, restart, updateHelp, showError, reducedMotion }) {
   // From the evolve panel: watch that member.
   const speedNames = info.speedScenarios.map((s) => s.name);
   window.addEventListener('feint:watch', (e) => {
@@ -17,10 +17,7 @@ export function listenForPanels(el, state, info, { learn, loader, restart, updat
     // A chapter that sent it keeps its view; from the Evolve panel it is the sandbox's.
     if (!d.chapter) learn.open(0, { keep: true });
     state.custom = { speeds: d.speeds, goal, input, genes: d.genes, label: typeof d.label === 'string' ? d.label : 'from Evolve' };
-    el.mode.value = 'watch';
-    el.speeds.value = d.speeds;
-    el.goal.value = String(goal);
-    el.input.value = String(input);
+    view.set({ mode: 'watch', speeds: d.speeds, goal, input });
     updateHelp();
     restart();
     if (!d.chapter) el.panel.scrollIntoView({ behavior: reducedMotion() ? 'auto' : 'smooth', block: 'start' });
@@ -34,6 +31,6 @@ export function listenForPanels(el, state, info, { learn, loader, restart, updat
       showError(`The rule base sent to the panel is not usable: ${errorText(e)}`);
       return;
     }
-    if (d.speeds === el.speeds.value) restart();
+    if (d.speeds === state.view.speeds) restart();
   });
 }

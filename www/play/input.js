@@ -17,7 +17,7 @@ export function createInput(el, state, renderer, { togglePause, begin }) {
   const input = { pretend: 1 };
 
   const live = () => state.source && state.source.live;
-  const hlpMode = () => el.mode.value === 'hlp';
+  const hlpMode = () => state.view.mode === 'hlp';
 
   /**
    * The steering angle for the car in `row` (radians, within the core's limit): full lock

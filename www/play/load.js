@@ -1,9 +1,10 @@
-// Loading the game the watch/play controls describe: the scenario's rule base (shipped,
-// or one from Train through 'feint:llp'), the defender (www/play/defender.js), in watch
-// mode the case's three shipped fronts evolved against that defender and the member to
-// replay (the Table 3 selection unless the visitor or the link chose
-// one; with Front "robust", a member of the case's shipped robust front, evolved over many
-// starts, by default its best in training: www/play/heldout.js), and the source that shows it (www/play/source.js): the whole game computed by the
+// Loading the game the view describes (`state.view`, www/play/view.js): the scenario's
+// rule base (shipped, or one from Train through 'feint:llp'), the defender
+// (www/play/defender.js), in watch mode the case's three shipped fronts evolved against
+// that defender and the member to replay (the Table 3 selection unless the visitor or the
+// link chose one; with Front "robust", a member of the case's shipped robust front,
+// evolved over many starts, by default its best in training: www/play/heldout.js), and
+// the source that shows it (www/play/source.js): the whole game computed by the
 // core (watchGame, what `feint play --json` computes), or a PlayGame the visitor steps.
 // Without the scenario's rule base the greedy baselines drive (PlayGame.baseline), the
 // page says why, and watching shows the non-deceptive baseline game.
@@ -17,7 +18,8 @@ import { mark } from '../lib/marks.js';
 import { recordedSource, liveSource } from './source.js';
 
 /**
- * `deps`: the panel's other parts the loader tells about a new game: `start`, `defender`,
+ * `deps`: the panel's other parts the loader tells about a new game: `view` (the view
+ * table, www/play/view.js), `start`, `defender`,
  * `overlays`, `front`, `share`, `input`, `heldOut` (www/play/heldout.js), `watchFront`
  * (www/play/watchfront.js), and `showError`, `notify`, `started()` (the new game is on
  * state.source).
@@ -44,7 +46,7 @@ export function createLoader(el, state, deps) {
   }
 
   // The front a watched evolved invader comes from: the Front select's, in the sandbox.
-  const frontKind = () => (state.learn > 0 ? 'paper' : el.frontKind.value);
+  const frontKind = () => (state.view.learn > 0 ? 'paper' : state.view.front);
 
   // The LLPs driving the cars, for the held-out games: {key, text: Promise<string>}.
   function llpFor(speeds) {
@@ -60,17 +62,18 @@ export function createLoader(el, state, deps) {
     } catch (e) {
       if (mine === request) {
         deps.notify([`No robust front could be loaded for ${speeds} speeds, G${goal}, input set ${input} (${errorText(e)}); watching the paper's-start front.`]);
-        el.frontKind.value = 'paper';
+        deps.view.set({ front: 'paper' });
       }
       return null;
     }
     if (mine !== request) return null;
     fillRobustMembers(f.objectives, f.best, f.starts);
-    if (state.explicitMember !== null && state.explicitMember >= f.objectives.length) {
-      deps.notify([`Link: member ${state.explicitMember} is out of range (this robust front has ${f.objectives.length}); showing its best in training.`]);
-      state.explicitMember = null;
+    const member = state.view.member;
+    if (member !== null && member >= f.objectives.length) {
+      deps.notify([`Link: member ${member} is out of range (this robust front has ${f.objectives.length}); showing its best in training.`]);
+      state.view.member = null;
     }
-    const k = state.explicitMember === null ? f.best : state.explicitMember;
+    const k = state.view.member === null ? f.best : state.view.member;
     const [f1, f2, f3] = f.objectives[k];
     const trained = `${f.starts} ${f.startDist} starts (seed ${f.startSeed})`;
     const how = f1 >= 1 ? 'invades from none of them' : `invades from ${pct(1 - f1)} of them, mean m = ${f2.toFixed(2)}, mean 1/d = ${f3.toFixed(4)}`;
@@ -127,11 +130,12 @@ export function createLoader(el, state, deps) {
       } else {
         const objectives = all.objectives(input);
         fillMembers(objectives, selected);
-        if (state.explicitMember !== null && state.explicitMember >= objectives.length) {
-          deps.notify([`Link: member ${state.explicitMember} is out of range (this front has ${objectives.length}); showing the Table 3 selection.`]);
-          state.explicitMember = null;
+        const member = state.view.member;
+        if (member !== null && member >= objectives.length) {
+          deps.notify([`Link: member ${member} is out of range (this front has ${objectives.length}); showing the Table 3 selection.`]);
+          state.view.member = null;
         }
-        const k = state.explicitMember === null ? selected : state.explicitMember;
+        const k = state.view.member === null ? selected : state.view.member;
         el.member.value = String(k);
         genes = all.genes(input, k);
         const [m, d] = objectives[k];
@@ -170,7 +174,7 @@ export function createLoader(el, state, deps) {
     if (chart) deps.watchFront.show(chart);
     else deps.watchFront.hide();
     // The held-out line is the sandbox's (the chapters hide it).
-    if (held && state.learn === 0) deps.heldOut.show({ speeds, goal, input, defender: spec, llp: llpFor(speeds), ...held });
+    if (held && state.view.learn === 0) deps.heldOut.show({ speeds, goal, input, defender: spec, llp: llpFor(speeds), ...held });
     else deps.heldOut.hide();
     return { source: recordedSource(state.info, r), goal, input };
   }
@@ -224,14 +228,11 @@ export function createLoader(el, state, deps) {
     return 'Baseline policies in use. Invader: greedy baseline: steers straight at its goal. Defender: greedy baseline: steers straight at the invader. No trained rule base is loaded, so no learned or deceptive play is shown.';
   }
 
-  /** Start the game the controls describe; a newer call supersedes one still loading. */
+  /** Start the game `state.view` describes; a newer call supersedes one still loading. */
   async function load() {
     const mine = ++request;
-    const mode = el.mode.value;
-    const speeds = el.speeds.value;
-    const goal = el.goal.value === 'random' ? 1 + (state.seed % 3) : Number(el.goal.value);
-    const input = Number(el.input.value);
-    const spec = deps.defender.value();
+    const { mode, speeds, input, defender: spec } = state.view;
+    const goal = state.view.goal === 0 ? 1 + (state.view.seed % 3) : state.view.goal;
     const against = deps.defender.frontsFor(speeds);
     try {
       // The rule base and (watching a shipped front) the case's three fronts load together.

@@ -36,7 +36,7 @@ export function createOverlays(el, state, { showError, changed }) {
     if (!optimalBox || !optimalBox.checked) return undefined;
     const [gx, gy] = state.info.goals[state.trueGoal - 1];
     try {
-      const o = optimalOverlay(el.speeds.value, row[R.xI], row[R.yI], row[R.xD], row[R.yD], gx, gy);
+      const o = optimalOverlay(state.view.speeds, row[R.xI], row[R.yI], row[R.xD], row[R.yD], gx, gy);
       data.optimal = Number.isFinite(o[1]) ? `${o[1].toFixed(2)},${o[2].toFixed(2)}` : 'invader-wins';
       return o;
     } catch {

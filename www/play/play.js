@@ -7,7 +7,9 @@
 //   timeline.js  the pretended goal and the belief over time; scrubbing
 //   front.js     the visitor's finished game on the case's fronts
 //   overlays.js  the optimal strategy and the fuzzy rules firing (rules.js draws them)
+//   view.js      the view (`state.view`, the core's ViewState) and its one table of controls
 //   share.js     the view in the URL hash; copy link and embed code
+//   controls.js  the sandbox's selects and the Play, Step and Replay buttons
 //   input.js     keys and pointer in the play modes (a played game waits for the first)
 //   drag.js      dragging a car while paused (the chapter on who can win; in the sandbox
 //                the dropped cars are the next game's start)
@@ -57,6 +59,7 @@ import { createTimeline } from './timeline.js';
 import { createFrontFigure } from './front.js';
 import { createOverlays } from './overlays.js';
 import { createShare } from './share.js';
+import { createView } from './view.js';
 import { createInput } from './input.js';
 import { createDrag } from './drag.js';
 import { createEndCard } from './endcard.js';
@@ -69,6 +72,7 @@ import { createFrame } from './frame.js';
 import { createHeldOut } from './heldout.js';
 import { createWatchFront } from './watchfront.js';
 import { listenForPanels } from './events.js';
+import { wireControls } from './controls.js';
 
 const HELP = {
   watch:
@@ -102,7 +106,7 @@ export function startPlayground(info) {
   const renderer = createRenderer(el.field);
   const stepsPerSecond = 1 / info.dt;
   const perf = { rafN: 0, rafSum: 0, lastNow: 0 };
-  // The playground's parts that a frame draws, filled in below once they exist.
+  // The playground's parts, filled in below once they exist (a frame draws some).
   const parts = {};
   const { render, poseOf } = createFrame(el, state, renderer, info, parts);
   const R = info.ROW;
@@ -118,14 +122,19 @@ export function startPlayground(info) {
     say(el.notice, shown);
   };
   const redraw = () => {
-    share.write();
+    parts.share.write();
     if (data.ready === 'true') render();
   };
+  // The parts below call each other: through `parts`, filled in once they all exist.
+  function restart() {
+    parts.loader.load();
+  }
   const best = createBest(notify);
 
   const defender = createDefender(el.defender, info);
   const posterior = createPosteriorBars($('pl-posterior'), data);
-  const share = createShare(el, state, { notify, showError, defender });
+  const view = createView(el, state, defender);
+  const share = createShare(el, state, view, { notify, showError });
   const overlays = createOverlays(el, state, { showError, changed: redraw });
   const front = createFrontFigure(el.frontFig, el.front);
   const heldOut = createHeldOut($('pl-heldout'), data);
@@ -138,11 +147,11 @@ export function startPlayground(info) {
     togglePause: () => setPlaying(!state.playing),
     begin,
   });
-  const start = createStart(el, state, { restart: () => restart(), notify });
+  const start = createStart(el, state, { restart, notify });
   // In the sandbox a car dropped while paused sets the next game's start.
-  const sandboxDrag = () => state.learn === 0 && !!state.source && !state.waiting;
+  const sandboxDrag = () => state.view.learn === 0 && !!state.source && !state.waiting;
   createDrag(el.field, renderer, info, {
-    enabled: () => (!!learn.dragging || sandboxDrag()) && !state.playing,
+    enabled: () => (!!parts.learn.dragging || sandboxDrag()) && !state.playing,
     pose: () => state.pose || poseOf(state.source ? state.source.row(current(state)) : null),
     moved(p) {
       state.pose = p;
@@ -151,12 +160,12 @@ export function startPlayground(info) {
     dropped(p) {
       state.pose = p;
       state.dirty = true;
-      if (learn.dragging) {
-        learn.dropped(p);
+      if (parts.learn.dragging) {
+        parts.learn.dropped(p);
         return;
       }
       // The cars where they were dropped, with their headings on screen; it waits, paused.
-      state.start = start.fromPose(state.source.row(current(state)), p, R);
+      state.view.start = start.fromPose(state.source.row(current(state)), p, R);
       state.holdPaused = true;
       restart();
     },
@@ -167,6 +176,7 @@ export function startPlayground(info) {
     state.dirty = true;
   });
   const loader = createLoader(el, state, {
+    view,
     start,
     defender,
     overlays,
@@ -184,8 +194,8 @@ export function startPlayground(info) {
       state.ended = false;
       state.pose = null;
       state.lastLive = 0;
-      endCard.hide();
-      setPlaying(!state.waiting && !reducedMotion() && !learn.still && !state.holdPaused);
+      parts.endCard.hide();
+      setPlaying(!state.waiting && !reducedMotion() && !parts.learn.still && !state.holdPaused);
       state.holdPaused = false;
       el.prompt.hidden = !state.waiting;
       data.waiting = String(state.waiting);
@@ -194,22 +204,17 @@ export function startPlayground(info) {
       share.write();
       state.firstFrame = true;
       state.dirty = true;
-      learn.started(src);
+      parts.learn.started(src);
     },
   });
-  const restart = () => loader.load();
   const endCard = createEndCard(el, {
     again: () => {
       restart();
       el.field.focus();
     },
     watch: () => {
-      learn.open(0);
-      el.mode.value = 'watch';
-      el.input.value = '1';
-      if (el.goal.value === 'random') el.goal.value = String(state.trueGoal);
-      state.explicitMember = null;
-      el.tier.value = '4';
+      parts.learn.open(0);
+      view.set({ mode: 'watch', input: 1, goal: state.view.goal || state.trueGoal, member: null, tier: '4' });
       updateHelp();
       restart();
     },
@@ -217,6 +222,7 @@ export function startPlayground(info) {
   const learn = createLearn({
     el,
     state,
+    view,
     info,
     renderer,
     restart,
@@ -228,7 +234,7 @@ export function startPlayground(info) {
       state.dirty = true;
     },
   });
-  Object.assign(parts, { overlays, timeline, posterior, front, learn, ended });
+  Object.assign(parts, { overlays, timeline, posterior, front, learn, ended, share, loader, endCard });
 
   /** The visitor's first input: a waiting game starts. */
   function begin() {
@@ -244,9 +250,10 @@ export function startPlayground(info) {
     el.field.focus();
   });
   function updateHelp() {
-    el.panel.classList.toggle('pl-playing-mode', el.mode.value !== 'watch');
-    el.help.textContent = HELP[el.mode.value];
-    el.prompt.textContent = el.mode.value === 'hlp' ? 'Press 1, 2, 3 or tap a goal to start' : steerPrompt;
+    const mode = state.view.mode;
+    el.panel.classList.toggle('pl-playing-mode', mode !== 'watch');
+    el.help.textContent = HELP[mode];
+    el.prompt.textContent = mode === 'hlp' ? 'Press 1, 2, 3 or tap a goal to start' : steerPrompt;
   }
 
   function setPlaying(p) {
@@ -259,7 +266,7 @@ export function startPlayground(info) {
   function advance(dt) {
     const src = state.source;
     if (!state.playing || !state.visible || !src) return;
-    const tier = el.tier.value;
+    const tier = state.view.tier;
     const want = tier === 'end' ? Infinity : state.idx + dt * stepsPerSecond * Number(tier);
     const last = src.reach(Math.floor(want));
     // A live game keeps the fraction of a step still to come; no game goes past its end.
@@ -275,7 +282,7 @@ export function startPlayground(info) {
     const k = src.count - 1;
     const game = { outcome: src.outcome, invaded: src.outcome === 'invasion', m: src.summary.goalChanges, d: src.summary.terminalDistance, t: src.at(k, 't') };
     if (src.live && !src.baselineWatch) {
-      const r = best.record(el.speeds.value, state.trueGoal, game);
+      const r = best.record(state.view.speeds, state.trueGoal, game);
       endCard.show(game, r.best, r.isNew);
     }
     learn.ended(src, game);
@@ -315,72 +322,9 @@ export function startPlayground(info) {
     state.dirty = true;
   }).observe(el.field);
 
-  // --- controls ------------------------------------------------------------------------
+  wireControls(el, state, { learn, restart, setPlaying, begin, updateHelp, write: share.write });
 
-  // A new case chosen by the visitor: the chapter and any member chosen before are over.
-  const fresh = () => {
-    learn.open(0, { keep: true });
-    state.custom = null;
-    state.explicitMember = null;
-    if (el.goal.value === 'random') state.seed = 1 + Math.floor(Math.random() * 2 ** 31);
-    restart();
-  };
-  el.mode.addEventListener('change', () => {
-    updateHelp();
-    fresh();
-  });
-  for (const c of [el.speeds, el.goal, el.defender, el.input]) c.addEventListener('change', fresh);
-  // Another front: its default member (the Table 3 selection, or the robust front's best).
-  el.frontKind.addEventListener('change', () => {
-    learn.open(0, { keep: true });
-    state.custom = null;
-    state.explicitMember = null;
-    restart();
-  });
-  el.member.addEventListener('change', () => {
-    if (el.member.value === 'custom') return;
-    learn.open(0, { keep: true });
-    state.custom = null;
-    state.explicitMember = Number(el.member.value);
-    restart();
-  });
-  el.play.addEventListener('click', () => {
-    if (state.waiting) {
-      begin();
-      return;
-    }
-    if (state.source && !state.source.live && atEnd(state)) state.idx = 0;
-    state.pose = null;
-    setPlaying(!state.playing);
-    state.dirty = true;
-  });
-  el.step.addEventListener('click', () => {
-    const src = state.source;
-    if (!src) return;
-    setPlaying(false);
-    if (state.waiting) {
-      state.waiting = false;
-      el.prompt.hidden = true;
-      data.waiting = 'false';
-    }
-    if (src.live) {
-      src.step();
-      state.idx = src.count - 1;
-    } else state.idx = Math.min(current(state) + 1, src.count - 1);
-    state.dirty = true;
-  });
-  el.replay.addEventListener('click', () => {
-    if (!state.source || state.source.live) {
-      restart();
-      return;
-    }
-    state.idx = 0;
-    setPlaying(true);
-    state.dirty = true;
-  });
-  el.tier.addEventListener('change', share.write);
-
-  listenForPanels(el, state, info, { learn, loader, restart, updateHelp, showError, reducedMotion });
+  listenForPanels(el, state, info, { view, learn, loader, restart, updateHelp, showError, reducedMotion });
 
   hooks.trajectory = () => {
     const src = state.source;

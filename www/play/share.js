@@ -1,51 +1,31 @@
 // The watch/play panel's view in the URL hash, and sharing it: "Copy link" and "Copy
 // embed code". The core parses and writes the hash (src/viewstate.rs through
 // parseViewState / viewStateHash): any string gives a valid view, bad values come back as
-// notices. `front=robust` watches the case's robust front. `hide=` hides parts of the panel (and with `page` the rest of the page);
-// `learn=N` is the chapter on screen (state.learn, www/learn/learn.js).
+// notices. The view itself is `state.view` (www/play/view.js), which the link follows.
 
 import { parseViewState, viewStateHash } from '../pkg/feint.js';
 import { errorText } from '../lib/dom.js';
-
-const OVERLAYS = ['optimal', 'rules'];
-const PANEL_PARTS = ['controls', 'legend', 'timeline', 'info'];
+import { PANEL_PARTS } from './view.js';
 
 /**
- * `el` holds the panel's controls, `state` the panel's state (www/play/state.js);
- * `notify(lines)` shows notices, `showError(text)` an error; `defender` is the panel's
- * defender select (www/play/defender.js).
+ * `el` holds the panel's controls, `state.view` the view (www/play/view.js), `view` its
+ * table; `notify(lines)` shows notices, `showError(text)` an error.
  */
-export function createShare(el, state, { notify, showError, defender }) {
+export function createShare(el, state, view, { notify, showError }) {
   const data = el.panel.dataset;
-  const overlayBox = (name) => document.getElementById(`pl-${name}`);
 
-  /** The view on screen, as the core's ViewState. */
-  function view() {
-    return {
-      mode: el.mode.value,
-      speeds: el.speeds.value,
-      goal: el.goal.value === 'random' ? 0 : Number(el.goal.value),
-      input: Number(el.input.value),
-      member: el.mode.value === 'watch' && Number(el.input.value) > 0 ? state.explicitMember : null,
-      tier: el.tier.value,
-      seed: state.seed,
-      defender: defender.value(),
-      start: state.start,
-      front: state.learn === 0 && el.mode.value === 'watch' && Number(el.input.value) > 0 ? el.frontKind.value : 'paper',
-      hide: state.hidden,
-      show: OVERLAYS.filter((n) => {
-        const b = overlayBox(n);
-        return b && b.checked;
-      }),
-      learn: state.learn,
-    };
+  /** The view as the link writes it: a member and a front only where they are used. */
+  function linkView() {
+    const v = state.view;
+    const evolved = v.mode === 'watch' && v.input > 0;
+    return { ...v, member: evolved ? v.member : null, front: v.learn === 0 && evolved ? v.front : 'paper' };
   }
 
   /** The link follows the view (a member sent from Evolve has no link of its own). */
   function write() {
     if (state.custom) return;
     try {
-      const h = viewStateHash(view());
+      const h = viewStateHash(linkView());
       if (location.hash !== h) history.replaceState(null, '', h);
       data.hash = h;
     } catch (e) {
@@ -53,30 +33,10 @@ export function createShare(el, state, { notify, showError, defender }) {
     }
   }
 
-  function applyHide(names) {
-    state.hidden = names;
-    for (const n of PANEL_PARTS) el.panel.classList.toggle(`pl-hide-${n}`, names.includes(n));
-    document.body.classList.toggle('pl-hide-page', names.includes('page'));
-  }
-
-  /** The link's view onto the controls; returns its chapter (0: the sandbox). */
+  /** The link's view into `state.view` and onto the controls; returns its chapter (0: the sandbox). */
   function read() {
     const { state: v, notices } = parseViewState(location.hash);
-    el.mode.value = v.mode;
-    el.speeds.value = v.speeds;
-    el.goal.value = v.goal === 0 ? 'random' : String(v.goal);
-    el.input.value = String(v.input);
-    el.tier.value = v.tier;
-    defender.set(v.defender);
-    el.frontKind.value = v.front;
-    state.start = v.start === undefined ? null : v.start;
-    state.seed = v.seed;
-    state.explicitMember = v.member === undefined ? null : v.member;
-    applyHide(v.hide);
-    for (const n of OVERLAYS) {
-      const b = overlayBox(n);
-      if (b) b.checked = v.show.includes(n);
-    }
+    view.set({ ...v, member: v.member ?? null, start: v.start ?? null });
     notify(notices);
     data.notices = String(notices.length);
     return v.learn;
@@ -101,7 +61,7 @@ export function createShare(el, state, { notify, showError, defender }) {
   el.copyEmbed.addEventListener('click', () => {
     write();
     const url = new URL(location.href);
-    const v = view();
+    const v = linkView();
     const hide = new Set(['page', ...v.hide]);
     v.hide = [...PANEL_PARTS, 'page'].filter((h) => hide.has(h));
     url.hash = viewStateHash(v);

@@ -11,7 +11,7 @@ import { errorText } from '../lib/dom.js';
 const NEW_START_DIST = 'box';
 
 /**
- * `state.start` holds the start's text (null: the paper's). `restart()` starts the game
+ * `state.view.start` holds the start's text (null: the paper's). `restart()` starts the game
  * again, `notify(lines)` shows notices. Returns {poses(rb, goal, defender), label(),
  * fromPose(row, pose)}.
  */
@@ -19,11 +19,11 @@ export function createStart(el, state, { restart, notify }) {
   const data = el.panel.dataset;
 
   el.newStart.addEventListener('click', () => {
-    state.start = `${NEW_START_DIST}:${1 + Math.floor(Math.random() * 2 ** 31)}`;
+    state.view.start = `${NEW_START_DIST}:${1 + Math.floor(Math.random() * 2 ** 31)}`;
     restart();
   });
   el.paperStart.addEventListener('click', () => {
-    state.start = null;
+    state.view.start = null;
     restart();
   });
 
@@ -32,7 +32,7 @@ export function createStart(el, state, { restart, notify }) {
    * paper's; a start the core cannot use gets a notice and the paper's.
    */
   function poses(rb, goal, defender) {
-    const text = state.start;
+    const text = state.view.start;
     data.start = text || 'paper';
     el.paperStart.disabled = !text;
     if (!text) return null;
@@ -40,7 +40,7 @@ export function createStart(el, state, { restart, notify }) {
       return resolveStart(text, rb, goal, defender);
     } catch (e) {
       notify([`The start ${text} cannot be used (${errorText(e)}); starting from the paper's start.`]);
-      state.start = null;
+      state.view.start = null;
       data.start = 'paper';
       el.paperStart.disabled = true;
       return null;
@@ -51,7 +51,7 @@ export function createStart(el, state, { restart, notify }) {
   function label(p) {
     if (!p) return 'From the paper\u2019s test start.';
     const f = (x) => x.toFixed(1);
-    return `From the start ${state.start}: the invader at (${f(p[0])}, ${f(p[1])}), the defender at (${f(p[3])}, ${f(p[4])}).`;
+    return `From the start ${state.view.start}: the invader at (${f(p[0])}, ${f(p[1])}), the defender at (${f(p[3])}, ${f(p[4])}).`;
   }
 
   /**

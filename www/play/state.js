@@ -2,9 +2,13 @@
 // panel's modules (source, timeline, front figure, share, input, drag, overlays, loader)
 // read and write it; www/play/play.js only wires them.
 
+import { defaultView } from './view.js';
+
 export function createState(info) {
   return {
     info,
+    /** The view, the core's ViewState (www/play/view.js): what the link keeps. */
+    view: defaultView(),
     /** The game on screen (www/play/source.js), null until the first one loads. */
     source: null,
     /** The row on screen: a float while playing, so slow tiers move by fractions. */
@@ -24,25 +28,14 @@ export function createState(info) {
     dirty: true,
     /** A new game's first frame is drawn even off-screen (never a stale game). */
     firstFrame: true,
-    // The view, as the link keeps it (www/play/share.js).
-    /** The random goal's seed. */
-    seed: 1,
-    /** Parts hidden by the link's hide=. */
-    hidden: [],
-    /** A front member chosen by the visitor or the link; null = the Table 3 selection. */
-    explicitMember: null,
     /** A member sent from Evolve ('feint:watch'): {speeds, goal, input, genes, label}. */
     custom: null,
     /** The case's shipped fronts, objectives per input set, for the front figure. */
     fronts: null,
-    /** The game's start as `feint play --start` reads it; null: the paper's test start. */
-    start: null,
     /** The cars where the visitor is dragging them, {xI, yI, xD, yD}; null when not. */
     pose: null,
     /** The next game starts paused (its start was just set by dragging a car). */
     holdPaused: false,
-    /** The chapter on screen (www/learn/), 0 for the sandbox. */
-    learn: 0,
     /** Games started (the e2e contract's dataset.games). */
     games: 0,
   };
