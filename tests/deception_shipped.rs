@@ -375,39 +375,62 @@ fn repro_quick_writes_the_report() {
     );
 }
 
-/// `docs/repro/` is what `feint repro --use-shipped-fronts` writes from the shipped files,
-/// byte for byte: the committed report cannot go stale. Regenerate it with
-/// `feint repro --use-shipped-fronts --out docs/repro`.
+/// `docs/repro/` is what `experiment::report::build` makes of the shipped files (what
+/// `feint repro --use-shipped-fronts` writes), byte for byte: the committed report cannot
+/// go stale. Regenerate it with `feint repro --use-shipped-fronts --out docs/repro`.
 #[test]
 fn committed_report_is_current() {
-    let out = format!("{}/repro-shipped", env!("CARGO_TARGET_TMPDIR"));
-    std::fs::remove_dir_all(&out).ok();
-    let o = feint(&["repro", "--use-shipped-fronts", "--out", &out]);
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    let committed = std::path::Path::new(root()).join("docs/repro");
-    let mut files = vec!["REPORT.md".to_string(), "results.json".to_string()];
-    for e in std::fs::read_dir(committed.join("figures")).expect("docs/repro/figures") {
-        let name = e
-            .expect("entry")
-            .file_name()
-            .into_string()
-            .expect("utf-8 name");
-        files.push(format!("figures/{name}"));
+    use feint::experiment::report::inputs::{Evolved, Files};
+    use feint::experiment::report::{build, ReportInputs, Setup};
+    use std::path::Path;
+    struct Shipped;
+    impl Files for Shipped {
+        fn read(&self, p: &Path) -> Result<String, String> {
+            std::fs::read_to_string(Path::new(root()).join(p))
+                .map_err(|e| format!("cannot read {}: {e}", p.display()))
+        }
+        fn exists(&self, p: &Path) -> bool {
+            Path::new(root()).join(p).exists()
+        }
     }
+    let inputs =
+        ReportInputs::load(Setup::shipped(), Evolved::default(), &Shipped).expect("inputs");
+    let report = build(&inputs).expect("report");
+    let committed = Path::new(root()).join("docs/repro");
+    let stale = |f: &str| {
+        format!("docs/repro/{f} is not what `feint repro --use-shipped-fronts` writes now; regenerate it with `feint repro --use-shipped-fronts --out docs/repro`")
+    };
+    let read = |f: &str| std::fs::read(committed.join(f)).expect("committed file");
+    assert!(
+        read("REPORT.md") == report.markdown.as_bytes(),
+        "{}",
+        stale("REPORT.md")
+    );
+    let results = report.results.to_json().expect("results.json");
+    assert!(
+        read("results.json") == results.as_bytes(),
+        "{}",
+        stale("results.json")
+    );
+    let mut names: Vec<String> = std::fs::read_dir(committed.join("figures"))
+        .expect("docs/repro/figures")
+        .map(|e| {
+            e.expect("entry")
+                .file_name()
+                .into_string()
+                .expect("utf-8 name")
+        })
+        .collect();
+    names.sort();
+    let mut made: Vec<String> = report.figures.iter().map(|(n, _)| n.clone()).collect();
+    made.sort();
     assert_eq!(
-        std::fs::read_dir(format!("{out}/figures"))
-            .expect("figures")
-            .count(),
-        files.len() - 2,
+        names, made,
         "docs/repro/figures has other figures than feint repro writes"
     );
-    for f in &files {
-        let a = std::fs::read(committed.join(f)).expect("committed file");
-        let b = std::fs::read(format!("{out}/{f}")).unwrap_or_default();
-        assert!(
-            a == b,
-            "docs/repro/{f} is not what `feint repro --use-shipped-fronts` writes now; regenerate it with `feint repro --use-shipped-fronts --out docs/repro`"
-        );
+    for (name, svg) in &report.figures {
+        let f = format!("figures/{name}");
+        assert!(read(&f) == svg.as_bytes(), "{}", stale(&f));
     }
 }
 

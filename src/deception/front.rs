@@ -10,6 +10,7 @@ use serde::{Deserialize, Serialize};
 
 use super::settings::{EvolveSettings, Objectives};
 use super::{InputSet, HLP_RULES, PENALTY};
+use crate::game::{Goal, Speeds};
 
 pub const FORMAT: &str = "feint-front";
 /// The version of a paper run's front.
@@ -73,6 +74,19 @@ impl FrontFile {
             crate::format::parse_versions(text, "front file", FORMAT, &[VERSION, VERSION_STARTS])?;
         f.validate()?;
         Ok(f)
+    }
+
+    /// Refuses a front of another case than (`speeds`, `goal`, `input`) in a sentence
+    /// that names both, for the caller to prefix with where the front came from.
+    pub fn expect_case(&self, speeds: Speeds, goal: Goal, input: u8) -> Result<(), String> {
+        let s = &self.settings;
+        if s.speeds == speeds && s.goal == goal && s.input == input {
+            return Ok(());
+        }
+        Err(format!(
+            "holds case {} G{} input {}, expected {speeds} G{goal} input {input}",
+            s.speeds, s.goal, s.input
+        ))
     }
 
     pub fn validate(&self) -> Result<(), String> {

@@ -13,7 +13,7 @@
 //! - [`problems`]: ZDT1–3 and DTLZ2.
 //!
 //! Architecture Invariant: nothing here does I/O, reads a clock or uses a platform crate;
-//! rayon appears only behind `cfg(not(target_arch = "wasm32"))` in [`Parallel`].
+//! rayon appears only behind `cfg(not(target_arch = "wasm32"))` in [`Parallel`] and [`par_map`].
 //!
 //! # Example
 //! ```
@@ -63,6 +63,6 @@ pub use operators::{
 pub use population::{Individual, Population};
 #[cfg(not(target_arch = "wasm32"))]
 pub use problem::Parallel;
-pub use problem::{dominates, in_order, Evaluator, Gene, PackedGenes, Problem, Space};
+pub use problem::{dominates, in_order, par_map, Evaluator, Gene, PackedGenes, Problem, Space};
 pub use problems::{Dtlz2, Zdt, ZdtKind};
 pub use sort::{non_dominated_brute_force, non_dominated_sort, Fronts, Sorter};

@@ -493,6 +493,21 @@ impl<P: Problem> Evaluator for Parallel<'_, P> {
     }
 }
 
+/// `f` applied to every item, natively on rayon's current thread pool, in order on
+/// wasm32. The results come back in the items' order, so they never depend on the number
+/// of threads.
+#[cfg(not(target_arch = "wasm32"))]
+pub fn par_map<T: Sync, R: Send>(items: &[T], f: impl Fn(&T) -> R + Sync + Send) -> Vec<R> {
+    use rayon::prelude::*;
+    items.par_iter().map(f).collect()
+}
+
+/// `f` applied to every item, in order (the page runs studies in its workers instead).
+#[cfg(target_arch = "wasm32")]
+pub fn par_map<T: Sync, R: Send>(items: &[T], f: impl Fn(&T) -> R + Sync + Send) -> Vec<R> {
+    items.iter().map(f).collect()
+}
+
 /// Whether `a` Pareto-dominates `b` (minimisation): no worse in every objective and
 /// better in at least one.
 #[inline]

@@ -1,19 +1,24 @@
 //! Judging an invader on starts it never saw (docs/MODEL.md, "Evolving over many
 //! starts"): the held-out starts, the games from them, the invasion rate with its 95 %
 //! Wilson interval, and the check that no held-out start is one the judged front trained
-//! on. `feint robustness` and the report's held-out table call it.
+//! on. `feint robustness` and the report's held-out table call it. `budget` is the
+//! robust runs' budget, `limits` what limits their fronts, `report` the report's section.
 
-use std::fmt::Write;
+pub mod budget;
+pub mod limits;
+pub mod report;
 
-use serde::{Deserialize, Serialize};
+pub use budget::RobustBudget;
+pub use limits::{limits_case, LimitsCase, LimitsFile, SweepRun, LIMITS_FORMAT};
+pub use report::{aim_md, held_out_md, held_out_svg, ratio};
 
-use crate::belief::Defender;
+use serde::Serialize;
+
 use crate::deception::front::FrontFile;
 use crate::deception::lanes::{play_jobs_from, GameSummary, Rows};
-use crate::deception::settings::{EvolveSettings, Objectives, Preset, StartSettings};
+use crate::deception::settings::EvolveSettings;
 use crate::deception::starts::{disjoint, Poses, StartDist, StartSpec, Stream};
 use crate::deception::{play_from, Case, InputSet, InvaderHlp};
-use crate::experiment::svg::{Figure, Panel, DEFENDER, INVADER};
 use crate::game::{Goal, Outcome, Speeds};
 use crate::learn::file::RuleBaseFile;
 use crate::moo::in_order;
@@ -171,79 +176,43 @@ pub fn judge(
     Ok(Judgement::of(&play_starts(case, hlp, &starts)))
 }
 
-/// The budget of a case's robust run in `feint repro --robust`: NSGA-II at the paper's
-/// crossover and mutation rates, every chromosome playing the first `starts` starts of
-/// `dist`'s training stream, with the robust objectives.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct RobustBudget {
-    pub pop: u32,
-    pub gens: u32,
+/// The held-out judgement's defaults: how many starts, of which distribution, from which
+/// seed of the held-out stream. `feint robustness`, the report, the limits study and the
+/// page all judge on these unless told otherwise.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct HeldOut {
     pub starts: u32,
     pub dist: StartSpec,
+    pub seed: u64,
 }
 
-impl RobustBudget {
-    /// The shipped robust fronts' budget. Chosen by measuring held-out rates against
-    /// population, generations and training starts, within what lets all 27 runs finish
-    /// in half an hour on two cores (README, "Robust fronts").
-    pub const SHIPPED: RobustBudget = RobustBudget {
-        pop: 200,
-        gens: 80,
-        starts: 128,
+impl HeldOut {
+    pub const DEFAULT: HeldOut = HeldOut {
+        starts: 1000,
         dist: StartSpec {
             dist: StartDist::Box,
             hard: false,
         },
+        seed: 1,
     };
 
-    /// A budget small enough for tests.
-    pub const QUICK: RobustBudget = RobustBudget {
-        pop: 12,
-        gens: 3,
-        starts: 6,
-        dist: StartSpec {
-            dist: StartDist::Box,
-            hard: false,
-        },
-    };
+    /// The most held-out starts one judgement plays (`feint robustness`, the page).
+    pub const MAX_STARTS: u32 = 1_000_000;
 
-    /// The settings of the robust run of one case against the paper's defender; `seed`
-    /// seeds both the optimiser and the training starts.
-    pub fn settings(
-        &self,
-        speeds: Speeds,
-        goal: Goal,
-        input: InputSet,
-        seed: u64,
-        llp: String,
-    ) -> EvolveSettings {
-        EvolveSettings {
-            pop: self.pop,
-            gens: self.gens,
-            seed,
-            defender: Defender::DistanceDecrease,
-            starts: StartSettings {
-                dist: self.dist,
-                seed,
-                n: self.starts,
-                objectives: Objectives::Robust,
-            },
-            ..EvolveSettings::paper(speeds, goal, input, llp)
+    /// The most held-out starts each invader of a table plays (the report's held-out
+    /// table, the limits study), where every case's invaders play them.
+    pub const MAX_TABLE_STARTS: u32 = 100_000;
+
+    /// Refuses a number of held-out starts outside 1 to [`HeldOut::MAX_STARTS`].
+    pub fn check_starts(starts: u32) -> Result<(), String> {
+        if (1..=Self::MAX_STARTS).contains(&starts) {
+            Ok(())
+        } else {
+            Err(format!(
+                "held-out starts must number from 1 to {}, got {starts}",
+                Self::MAX_STARTS
+            ))
         }
-    }
-
-    /// The budget in a few words, for the report.
-    pub fn describe(&self) -> String {
-        format!(
-            "population {}, {} generations, {} `{}` training starts, crossover {}, mutation {}",
-            self.pop,
-            self.gens,
-            self.starts,
-            self.dist,
-            Preset::PAPER.crossover,
-            Preset::PAPER.mutation
-        )
     }
 }
 
@@ -311,363 +280,6 @@ pub fn held_out_rows(
             })
         })
         .collect()
-}
-
-fn pct(j: &Judgement) -> String {
-    format!(
-        "{:.1} % ({:.1}–{:.1})",
-        100.0 * j.invasion_rate,
-        100.0 * j.ci95[0],
-        100.0 * j.ci95[1]
-    )
-}
-
-/// How many times the paper-start member's held-out invasions the robust member's are
-/// (`None` when the paper-start member invades from no start).
-pub fn ratio(r: &HeldOutRow) -> Option<f64> {
-    (r.paper.invasions > 0).then(|| r.robust.invasions as f64 / r.paper.invasions as f64)
-}
-
-/// The held-out table as Markdown, one row per case.
-pub fn held_out_md(rows: &[HeldOutRow]) -> String {
-    let mut s = String::from("| scenario | goal | input | non-deceptive | paper-start member | robust member | robust, training | robust / paper |\n|---|---|---|---|---|---|---|---|\n");
-    for r in rows {
-        writeln!(
-            s,
-            "| {} | G{} | {} | {} | {}: {} | {}: {} | {:.1} % | {} |",
-            r.speeds,
-            r.goal,
-            r.input,
-            pct(&r.non_deceptive),
-            r.paper_member,
-            pct(&r.paper),
-            r.robust_member,
-            pct(&r.robust),
-            100.0 * r.robust_training_rate,
-            ratio(r).map_or("–".into(), |x| format!("{x:.2}"))
-        )
-        .ok();
-    }
-    s
-}
-
-/// The aim of the robust fronts, checked on the rows: in the superior-invader and equal
-/// cases the robust member invades from at least twice as many held-out starts as the
-/// paper-start member, and from at least half of them where the invader is faster.
-pub fn aim_md(rows: &[HeldOutRow]) -> String {
-    let name = |r: &HeldOutRow| format!("{} G{} input {}", r.speeds, r.goal, r.input);
-    let fast: Vec<&HeldOutRow> = rows
-        .iter()
-        .filter(|r| matches!(r.speeds, Speeds::SuperiorInvader | Speeds::Equal))
-        .collect();
-    let doubled: Vec<&&HeldOutRow> = fast
-        .iter()
-        .filter(|r| r.robust.invasions >= 2 * r.paper.invasions && r.robust.invasions > 0)
-        .collect();
-    let missed: Vec<String> = fast
-        .iter()
-        .filter(|r| !(r.robust.invasions >= 2 * r.paper.invasions && r.robust.invasions > 0))
-        .map(|r| name(r))
-        .collect();
-    let sup: Vec<&HeldOutRow> = rows
-        .iter()
-        .filter(|r| r.speeds == Speeds::SuperiorInvader)
-        .collect();
-    let half: Vec<String> = sup
-        .iter()
-        .filter(|r| r.robust.invasion_rate < 0.5)
-        .map(|r| name(r))
-        .collect();
-    let capped = fast.iter().filter(|r| r.paper.invasion_rate > 0.5).count();
-    let mut s = format!(
-        "Robust member at least twice the paper-start member's held-out invasions (and at least one): {} of {} superior-invader and equal cases",
-        doubled.len(),
-        fast.len()
-    );
-    if !missed.is_empty() {
-        write!(s, "; missed in {}", missed.join(", ")).ok();
-    }
-    writeln!(
-        s,
-        ". In {capped} of them the paper-start member already invades from more than half of the starts, so no member can double it."
-    )
-    .ok();
-    write!(
-        s,
-        "\nRobust member invading from at least 50 % of the held-out starts where the invader is faster: {} of {}",
-        sup.len() - half.len(),
-        sup.len()
-    )
-    .ok();
-    if !half.is_empty() {
-        write!(s, "; below it in {}", half.join(", ")).ok();
-    }
-    s.push_str(".\n");
-    s
-}
-
-/// The held-out rates of the three invaders with their 95 % intervals, one panel per
-/// speed scenario, the nine cases of each along x.
-pub fn held_out_svg(rows: &[HeldOutRow]) -> String {
-    const NON_DECEPTIVE: &str = "#777777";
-    let mut fig = Figure::new(3.0 * 330.0 + 60.0, 360.0);
-    for (si, speeds) in Speeds::ALL.iter().enumerate() {
-        let p = Panel {
-            x: 60.0 + si as f64 * 330.0,
-            y: 40.0,
-            w: 280.0,
-            h: 250.0,
-            xr: (0.0, 9.0),
-            yr: (0.0, 1.0),
-        };
-        let labels: Vec<String> = rows
-            .iter()
-            .filter(|r| r.speeds == *speeds)
-            .map(|r| format!("G{} i{}", r.goal, r.input))
-            .collect();
-        let p = fig.category_panel(
-            p,
-            &format!("{speeds}"),
-            &labels,
-            "true goal, input set",
-            "held-out invasion rate",
-        );
-        for (c, r) in rows.iter().filter(|r| r.speeds == *speeds).enumerate() {
-            let x = c as f64 + 0.5;
-            for (dx, j, colour) in [
-                (-0.25, &r.non_deceptive, NON_DECEPTIVE),
-                (0.0, &r.paper, DEFENDER),
-                (0.25, &r.robust, INVADER),
-            ] {
-                fig.line(
-                    &p,
-                    &[(x + dx, j.ci95[0]), (x + dx, j.ci95[1])],
-                    colour,
-                    1.5,
-                    None,
-                );
-                fig.circle(&p, x + dx, j.invasion_rate, 3.0, true, colour, colour);
-            }
-        }
-    }
-    fig.legend(
-        60.0,
-        348.0,
-        &[
-            (NON_DECEPTIVE, "non-deceptive invader"),
-            (DEFENDER, "paper-start Table 3 member"),
-            (INVADER, "robust member (highest training rate)"),
-        ],
-    );
-    fig.finish()
-}
-
-/// What limits a robust front in one case, on the held-out starts: how far member 0's
-/// held-out rate is below its training rate (generalisation), below the best held-out
-/// rate any member of the front reaches (selection on the training starts), and below
-/// the share of starts some member of the robust or the paper-start front invades from
-/// (what the fronts can do at all).
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct LimitsCase {
-    pub speeds: Speeds,
-    pub goal: u8,
-    pub input: u8,
-    pub robust_members: usize,
-    pub paper_members: usize,
-    pub training_rate: f64,
-    pub held_out_rate: f64,
-    /// The member of the robust front with the highest held-out rate, in hindsight.
-    pub best_member: usize,
-    pub best_member_rate: f64,
-    /// The share of the held-out starts some member of the robust front invades from.
-    pub robust_coverage: f64,
-    /// The same for the paper-start front.
-    pub paper_coverage: f64,
-    /// The share some member of either front invades from.
-    pub any_coverage: f64,
-    pub non_deceptive_rate: f64,
-}
-
-/// Every member of both fronts of a case on the same `n` held-out starts.
-pub fn limits_case(
-    case: &Case,
-    speeds: Speeds,
-    paper: &FrontFile,
-    robust: &FrontFile,
-    spec: StartSpec,
-    seed: u64,
-    n: u32,
-) -> Result<LimitsCase, String> {
-    let trained_on = vec![
-        training_starts(&paper.settings, case)?,
-        training_starts(&robust.settings, case)?,
-    ];
-    let starts = held_out(case, spec, seed, n, &trained_on)?;
-    let input = InputSet::from_number(robust.settings.input)?;
-    let invaded = |f: &FrontFile, k: usize| -> Result<Vec<bool>, String> {
-        let hlp = InvaderHlp::fuzzy(input, f.genes(k)?)?;
-        Ok(play_starts(case, &hlp, &starts)
-            .iter()
-            .map(|g| g.outcome == Outcome::Invasion)
-            .collect())
-    };
-    let rate = |v: &[bool]| v.iter().filter(|&&x| x).count() as f64 / v.len().max(1) as f64;
-    let union = |acc: &mut Vec<bool>, v: &[bool]| {
-        for (a, b) in acc.iter_mut().zip(v) {
-            *a |= *b;
-        }
-    };
-    let mut robust_any = vec![false; starts.len()];
-    let (mut best_member, mut best_member_rate, mut held_out_rate) = (0, -1.0, 0.0);
-    for k in 0..robust.members.len() {
-        let v = invaded(robust, k)?;
-        let r = rate(&v);
-        if k == robust.most_invading() {
-            held_out_rate = r;
-        }
-        if r > best_member_rate {
-            (best_member, best_member_rate) = (k, r);
-        }
-        union(&mut robust_any, &v);
-    }
-    let mut paper_any = vec![false; starts.len()];
-    for k in 0..paper.members.len() {
-        union(&mut paper_any, &invaded(paper, k)?);
-    }
-    let mut any = robust_any.clone();
-    union(&mut any, &paper_any);
-    let honest = Judgement::of(&play_starts(case, &InvaderHlp::NonDeceptive, &starts));
-    Ok(LimitsCase {
-        speeds,
-        goal: case.true_goal as u8 + 1,
-        input: input.number(),
-        robust_members: robust.members.len(),
-        paper_members: paper.members.len(),
-        training_rate: training_rate(robust, robust.most_invading()).unwrap_or(0.0),
-        held_out_rate,
-        best_member,
-        best_member_rate: best_member_rate.max(0.0),
-        robust_coverage: rate(&robust_any),
-        paper_coverage: rate(&paper_any),
-        any_coverage: rate(&any),
-        non_deceptive_rate: honest.invasion_rate,
-    })
-}
-
-/// One robust run of the sweep: member 0's training and held-out rates at a budget.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct SweepRun {
-    pub speeds: Speeds,
-    pub goal: u8,
-    pub input: u8,
-    pub pop: u32,
-    pub gens: u32,
-    pub starts: u32,
-    pub training_rate: f64,
-    pub held_out_rate: f64,
-    pub wall_s: f64,
-}
-
-/// `feint study robust-limits`' file: the limits of every case it looked at and its sweep.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct LimitsFile {
-    pub format: String,
-    pub version: u32,
-    pub held_out: u32,
-    pub held_out_seed: u64,
-    pub cases: Vec<LimitsCase>,
-    pub sweep: Vec<SweepRun>,
-}
-
-pub const LIMITS_FORMAT: &str = "feint-robust-limits";
-
-impl LimitsFile {
-    pub fn parse(text: &str) -> Result<LimitsFile, String> {
-        let f: LimitsFile = serde_json::from_str(text).map_err(|e| e.to_string())?;
-        if f.format != LIMITS_FORMAT || f.version != 1 {
-            return Err(format!("not a version 1 {LIMITS_FORMAT} file"));
-        }
-        Ok(f)
-    }
-
-    /// The report's section on what limits the robust fronts, from this file.
-    pub fn section_md(&self) -> String {
-        let p = |x: f64| format!("{:.1} %", 100.0 * x);
-        let mut s = format!(
-            "`feint study robust-limits --out docs/repro` plays every member of both fronts of each case on its {} held-out `box` starts (seed {}). Member 0's training rate against its held-out rate is the generalisation gap; the best member in hindsight shows what choosing on the training starts costs; the share of starts some member of either front invades from bounds what any one member of these fronts can reach.\n\n",
-            self.held_out, self.held_out_seed
-        );
-        s.push_str("| scenario | goal | input | robust member 0: training | held-out | best robust member, held-out | starts some robust member invades from | some paper-start member | either front | non-deceptive |\n|---|---|---|---|---|---|---|---|---|---|\n");
-        for c in &self.cases {
-            writeln!(
-                s,
-                "| {} | G{} | {} | {} | {} | {}: {} | {} | {} | {} | {} |",
-                c.speeds,
-                c.goal,
-                c.input,
-                p(c.training_rate),
-                p(c.held_out_rate),
-                c.best_member,
-                p(c.best_member_rate),
-                p(c.robust_coverage),
-                p(c.paper_coverage),
-                p(c.any_coverage),
-                p(c.non_deceptive_rate)
-            )
-            .ok();
-        }
-        let n = self.cases.len().max(1) as f64;
-        let gap: f64 = self
-            .cases
-            .iter()
-            .map(|c| c.training_rate - c.held_out_rate)
-            .sum::<f64>()
-            / n;
-        let sel: f64 = self
-            .cases
-            .iter()
-            .map(|c| c.best_member_rate - c.held_out_rate)
-            .sum::<f64>()
-            / n;
-        let cap: f64 = self
-            .cases
-            .iter()
-            .map(|c| c.any_coverage - c.held_out_rate)
-            .sum::<f64>()
-            / n;
-        writeln!(
-            s,
-            "\nMean over these {} cases, in points of held-out rate below member 0's training rate: {:.1}; below the best member's held-out rate: {:.1}; below the share of starts either front invades from: {:.1}.",
-            self.cases.len(),
-            100.0 * gap,
-            100.0 * sel,
-            100.0 * cap
-        )
-        .ok();
-        if !self.sweep.is_empty() {
-            s.push_str("\nMember 0 against the budget and the number of training starts (robust runs of this study, seed 1):\n\n| scenario | goal | input | population | generations | training starts | training rate | held-out rate | wall s |\n|---|---|---|---|---|---|---|---|---|\n");
-            for r in &self.sweep {
-                writeln!(
-                    s,
-                    "| {} | G{} | {} | {} | {} | {} | {} | {} | {:.1} |",
-                    r.speeds,
-                    r.goal,
-                    r.input,
-                    r.pop,
-                    r.gens,
-                    r.starts,
-                    p(r.training_rate),
-                    p(r.held_out_rate),
-                    r.wall_s
-                )
-                .ok();
-            }
-        }
-        s
-    }
 }
 
 #[cfg(test)]

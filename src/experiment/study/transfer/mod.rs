@@ -13,7 +13,14 @@ use crate::belief::Defender;
 use crate::deception::front::FrontFile;
 use crate::deception::problem::deception_hypervolume;
 use crate::deception::{play, Case, InvaderHlp, PENALTY};
-use crate::game::Speeds;
+use crate::experiment::report::inputs::{transfer_cases, Transfer};
+use crate::game::{Goal, Speeds};
+use crate::learn::file::RuleBaseFile;
+use crate::moo::par_map;
+
+pub mod report;
+
+pub use report::{heatmap_svg, matrix_md};
 
 /// The speed scenarios of the matrix: those in which the paper's invader deceives.
 pub const TRANSFER_SPEEDS: [Speeds; 2] = [Speeds::Equal, Speeds::SuperiorInvader];
@@ -92,99 +99,31 @@ pub fn cell(
     })
 }
 
-/// The matrix as a Markdown table: a row per evolved-against defender, a column per
-/// played defender, each cell `invasions/cases (mean HV)`.
-pub fn matrix_md(defenders: &[Defender], cells: &[TransferCell]) -> String {
-    let mut md = String::from("| evolved against \\ plays |");
-    for d in defenders {
-        md.push_str(&format!(" `{d}` |"));
-    }
-    md.push_str("\n|---|");
-    md.push_str(&"---|".repeat(defenders.len()));
-    md.push('\n');
-    for r in defenders {
-        md.push_str(&format!("| `{r}` |"));
-        for c in defenders {
-            let (r, c) = (r.to_string(), c.to_string());
-            match cells
+/// Every cell of the matrix of `t`'s fronts (rows: each defender evolved against,
+/// columns: each defender played), their cases built from the LLP of their scenario
+/// among `llps`.
+pub fn matrix(llps: &[RuleBaseFile], t: &Transfer) -> Result<Vec<TransferCell>, String> {
+    let cases = transfer_cases()
+        .map(|(s, g, _)| {
+            let llp = llps
                 .iter()
-                .find(|x| x.evolved_against == r && x.plays == c)
-            {
-                Some(x) => md.push_str(&format!(
-                    " {}/{} ({:.4}) |",
-                    x.invasions, x.cases, x.mean_hypervolume
-                )),
-                None => md.push_str(" – |"),
-            }
-        }
-        md.push('\n');
-    }
-    md
-}
-
-/// The matrix as a heat map (SVG): each cell shaded by its invasions, from white (none)
-/// to the invader's colour (all), labelled with the count and the mean hypervolume.
-pub fn heatmap_svg(defenders: &[Defender], cells: &[TransferCell]) -> String {
-    let n = defenders.len();
-    let (left, top, size) = (190.0, 70.0, 120.0);
-    let (w, h) = (left + size * n as f64 + 20.0, top + size * n as f64 + 40.0);
-    let mut s = format!(
-        r##"<svg xmlns="http://www.w3.org/2000/svg" width="{w:.0}" height="{h:.0}" viewBox="0 0 {w:.0} {h:.0}" font-family="sans-serif"><rect width="100%" height="100%" fill="#fff"/>"##
-    );
-    s.push_str(&format!(
-        r##"<text x="{:.1}" y="22" font-size="15" text-anchor="middle">Invasions of 18 (mean HV): rows evolved against, columns played</text>"##,
-        w / 2.0
-    ));
-    for (k, d) in defenders.iter().enumerate() {
-        let c = left + size * (k as f64 + 0.5);
-        s.push_str(&format!(
-            r##"<text x="{c:.1}" y="{:.1}" font-size="12" text-anchor="middle">{d}</text>"##,
-            top - 10.0
-        ));
-        let r = top + size * (k as f64 + 0.5);
-        s.push_str(&format!(
-            r##"<text x="{:.1}" y="{r:.1}" font-size="12" text-anchor="end">{d}</text>"##,
-            left - 10.0
-        ));
-    }
-    for (i, r) in defenders.iter().enumerate() {
-        for (j, c) in defenders.iter().enumerate() {
-            let (r, c) = (r.to_string(), c.to_string());
-            let Some(x) = cells
-                .iter()
-                .find(|x| x.evolved_against == r && x.plays == c)
-            else {
-                continue;
-            };
-            let f = if x.cases == 0 {
-                0.0
-            } else {
-                x.invasions as f64 / x.cases as f64
-            };
-            // White to the invader's orange (#D55E00).
-            let mix = |a: f64| (255.0 + (a - 255.0) * f).round() as u8;
-            let (px, py) = (left + size * j as f64, top + size * i as f64);
-            s.push_str(&format!(
-                r##"<rect x="{px:.1}" y="{py:.1}" width="{size:.1}" height="{size:.1}" fill="#{:02x}{:02x}{:02x}" stroke="#333"/>"##,
-                mix(213.0),
-                mix(94.0),
-                mix(0.0)
-            ));
-            let ink = if f > 0.6 { "#fff" } else { "#000" };
-            s.push_str(&format!(
-                r##"<text x="{:.1}" y="{:.1}" font-size="22" text-anchor="middle" fill="{ink}">{}/{}</text><text x="{:.1}" y="{:.1}" font-size="13" text-anchor="middle" fill="{ink}">HV {:.4}</text>"##,
-                px + size / 2.0,
-                py + size / 2.0,
-                x.invasions,
-                x.cases,
-                px + size / 2.0,
-                py + size / 2.0 + 24.0,
-                x.mean_hypervolume
-            ));
-        }
-    }
-    s.push_str("</svg>\n");
-    s
+                .find(|f| f.speeds == s)
+                .ok_or_else(|| format!("the transfer matrix needs the LLPs of the {s} scenario"))?;
+            Ok(Case::from_rule_base(llp, Goal::try_from(g)?))
+        })
+        .collect::<Result<Vec<_>, String>>()?;
+    let n = t.defenders.len();
+    let pairs: Vec<(usize, usize)> = (0..n).flat_map(|r| (0..n).map(move |c| (r, c))).collect();
+    par_map(&pairs, |&(r, c)| {
+        let row: Vec<TransferCase> = cases
+            .iter()
+            .zip(&t.fronts[r])
+            .map(|(case, front)| TransferCase { case, front })
+            .collect();
+        cell(t.defenders[r], &row, t.defenders[c])
+    })
+    .into_iter()
+    .collect()
 }
 
 #[cfg(test)]
