@@ -107,6 +107,8 @@ struct FieldDto {
     speed_scenarios: Vec<SpeedsDto>,
     /// Each belief model with its default parameters, the paper's first.
     defenders: Vec<DefenderDto>,
+    /// The objectives of a game without invasion (docs/MODEL.md, "Evolving the HLP").
+    penalty: f64,
     version: &'static str,
 }
 
@@ -163,6 +165,7 @@ pub fn field_info() -> Result<JsValue, JsError> {
                 posterior: d.model(Speeds::Equal).posterior().is_some(),
             })
             .collect(),
+        penalty: crate::deception::PENALTY,
         version: env!("CARGO_PKG_VERSION"),
     })
 }

@@ -15,7 +15,7 @@ use crate::deception::front::FrontFile;
 use crate::deception::settings::Objectives;
 use crate::deception::starts::StartSpec;
 use crate::deception::{Case, InputSet, InvaderHlp};
-use crate::experiment::robustness::{front_training_starts, judge, Judgement};
+use crate::experiment::robustness::{front_training_starts, judge, HeldOut, Judgement};
 use crate::game::{Goal, Speeds};
 use crate::learn::file::RuleBaseFile;
 
@@ -47,12 +47,10 @@ pub fn robust_front(text: &str, speeds: &str, goal: u32, input: u32) -> Result<J
     let f = FrontFile::parse(text).map_err(js_error)?;
     let s = &f.settings;
     let speeds = Speeds::parse(speeds).map_err(js_error)?;
-    if s.speeds != speeds || u32::from(s.goal.number()) != goal || u32::from(s.input) != input {
-        return Err(js_error(format!(
-            "the robust front holds case {} G{} input set {}, expected {speeds} G{goal} input set {input}",
-            s.speeds, s.goal, s.input
-        )));
-    }
+    let goal = Goal::from_number(goal).map_err(js_error)?;
+    let input = u8::try_from(input).map_err(|_| js_error(format!("no input set {input}")))?;
+    f.expect_case(speeds, goal, input)
+        .map_err(|e| js_error(format!("the robust front {e}")))?;
     if s.starts.objectives != Objectives::Robust {
         return Err(js_error(
             "the robust front is not a front of the robust objectives",
@@ -105,11 +103,7 @@ pub fn judge_held_out(
     let defender = Defender::parse(defender).map_err(js_error)?;
     let spec = StartSpec::parse(dist).map_err(js_error)?;
     let seed = seed_of(seed)?;
-    if !(1..=1_000_000).contains(&starts) {
-        return Err(js_error(format!(
-            "held-out starts must number from 1 to 1000000, got {starts}"
-        )));
-    }
+    HeldOut::check_starts(starts).map_err(js_error)?;
     let (hlp, trained_on) = match &front {
         None => (InvaderHlp::NonDeceptive, Vec::new()),
         Some(text) => {

@@ -7,7 +7,7 @@ use feint::belief::Defender;
 use feint::deception::front::FrontFile;
 use feint::deception::starts::{Poses, StartSpec};
 use feint::deception::{Case, InputSet, InvaderHlp};
-use feint::experiment::robustness::{front_training_starts, judge};
+use feint::experiment::robustness::{front_training_starts, judge, HeldOut};
 use feint::experiment::select::select_members;
 use feint::game::{Goal, Speeds};
 
@@ -39,13 +39,13 @@ pub struct Args {
     #[arg(long)]
     non_deceptive: bool,
     /// How many held-out starts to play.
-    #[arg(long, default_value_t = 1000, value_parser = clap::value_parser!(u32).range(1..=1_000_000))]
+    #[arg(long, default_value_t = HeldOut::DEFAULT.starts, value_parser = clap::value_parser!(u32).range(1..=i64::from(HeldOut::MAX_STARTS)))]
     starts: u32,
     /// The distribution of the held-out starts: box, field, paper, or hard-box, hard-field.
-    #[arg(long, value_parser = StartSpec::parse, default_value = "box")]
+    #[arg(long, value_parser = StartSpec::parse, default_value_t = HeldOut::DEFAULT.dist)]
     start_dist: StartSpec,
     /// The seed of the held-out stream (never a training stream: docs/MODEL.md, "Starts").
-    #[arg(long, default_value_t = 1)]
+    #[arg(long, default_value_t = HeldOut::DEFAULT.seed)]
     seed: u64,
     /// The defender's belief model, NAME[:k=v,...]: distance-decrease (the paper's),
     /// smoothed[:tau=S], bayes[:kappa=K] or guard.
@@ -79,17 +79,8 @@ fn invader(a: &Args, llp: &feint::learn::file::RuleBaseFile) -> Result<Invader, 
         (Some(p), _) => {
             let f =
                 FrontFile::parse(&read_text(p)?).map_err(|e| format!("{}: {e}", p.display()))?;
-            let s = &f.settings;
-            if s.speeds != a.speeds || s.goal != a.goal || s.input != input {
-                return Err(format!(
-                    "{}: holds case {} G{} input {}, expected {} G{goal} input {input}",
-                    p.display(),
-                    s.speeds,
-                    s.goal,
-                    s.input,
-                    a.speeds
-                ));
-            }
+            f.expect_case(a.speeds, a.goal, input)
+                .map_err(|e| format!("{}: {e}", p.display()))?;
             (f, p.display().to_string())
         }
         (None, true) => (

@@ -7,11 +7,10 @@ use std::path::PathBuf;
 use rayon::prelude::*;
 
 use feint::deception::settings::{Objectives, Preset};
-use feint::deception::starts::StartSpec;
 use feint::deception::{Case, InputSet, InvaderHlp};
 use feint::experiment::robustness::{
-    held_out, limits_case, play_starts, training_rate, training_starts, Judgement, LimitsCase,
-    LimitsFile, SweepRun, LIMITS_FORMAT,
+    held_out, limits_case, play_starts, training_rate, training_starts, HeldOut, Judgement,
+    LimitsCase, LimitsFile, SweepRun, LIMITS_FORMAT,
 };
 use feint::game::{Goal, Speeds};
 
@@ -26,8 +25,9 @@ pub struct Args {
     /// The scenarios whose 9 cases are looked at.
     #[arg(long, value_delimiter = ',', value_parser = Speeds::parse, default_value = "equal,superior-invader")]
     speeds: Vec<Speeds>,
-    /// How many held-out `box` starts (seed 1) every member plays.
-    #[arg(long, default_value_t = 1000, value_parser = clap::value_parser!(u32).range(1..=100_000))]
+    /// How many held-out starts (the held-out judgement's distribution and seed) every
+    /// member plays.
+    #[arg(long, default_value_t = HeldOut::DEFAULT.starts, value_parser = clap::value_parser!(u32).range(1..=i64::from(HeldOut::MAX_TABLE_STARTS)))]
     held_out: u32,
     /// The cases of the sweep, SPEEDS:GOAL:INPUT separated by commas (none: no sweep).
     #[arg(
@@ -51,8 +51,6 @@ pub struct Args {
     out: PathBuf,
 }
 
-const HELD_OUT_SEED: u64 = 1;
-
 fn parse_case(s: &str) -> Result<(Speeds, u8, u8), String> {
     let p: Vec<&str> = s.split(':').collect();
     let bad = || format!("a sweep case is SPEEDS:GOAL:INPUT (equal:3:1), got {s:?}");
@@ -75,7 +73,11 @@ fn parse_budget(s: &str) -> Result<(u32, u32), String> {
 
 pub fn run(a: Args) -> Result<(), String> {
     crate::io::check_out_folder(&a.out)?;
-    let spec = StartSpec::parse("box")?;
+    let HeldOut {
+        dist: spec,
+        seed: held_out_seed,
+        ..
+    } = HeldOut::DEFAULT;
     let sweep_cases = a
         .sweep_cases
         .iter()
@@ -102,7 +104,7 @@ pub fn run(a: Args) -> Result<(), String> {
             let case = Case::from_rule_base(&llp, Goal::try_from(goal)?);
             let paper = load_front(&a.policies, s, goal, input)?;
             let robust = load_robust_front(&a.policies, s, goal, input)?;
-            let c = limits_case(&case, s, &paper, &robust, spec, HELD_OUT_SEED, a.held_out)?;
+            let c = limits_case(&case, s, &paper, &robust, spec, held_out_seed, a.held_out)?;
             eprintln!(
                 "{s} G{goal} input {input}: training {:.3}, held-out {:.3}, best member {:.3}, either front {:.3}",
                 c.training_rate, c.held_out_rate, c.best_member_rate, c.any_coverage
@@ -150,7 +152,7 @@ pub fn run(a: Args) -> Result<(), String> {
         let starts = held_out(
             &case,
             spec,
-            HELD_OUT_SEED,
+            held_out_seed,
             a.held_out,
             &[training_starts(&f.settings, &case)?],
         )?;
@@ -178,7 +180,7 @@ pub fn run(a: Args) -> Result<(), String> {
         format: LIMITS_FORMAT.into(),
         version: 1,
         held_out: a.held_out,
-        held_out_seed: HELD_OUT_SEED,
+        held_out_seed: held_out_seed,
         cases,
         sweep,
     };
