@@ -8,12 +8,9 @@
 //! - [`sort`]: Deb's fast non-dominated sort and the two-objective sweep;
 //! - [`crowding`]: crowding distance, total (never NaN);
 //! - [`operators`]: crossover, mutation, selection;
-//! - [`nsga2`]: the configuration presets (`config.rs`), mating (`mating.rs`) and
-//!   survival (`survival.rs`), joined in the step-wise / ask–tell optimiser;
+//! - [`nsga2`]: the configuration presets and the step-wise / ask–tell optimiser;
 //! - [`hypervolume`]: exact hypervolume, and normalised by a box;
-//! - [`problems`]: ZDT1–3 and DTLZ2;
-//! - [`base3`]: genes of three values packed five to a byte, the compact form of the
-//!   deception problem's chromosomes in files and checkpoints.
+//! - [`problems`]: ZDT1–3 and DTLZ2.
 //!
 //! Architecture Invariant: nothing here does I/O, reads a clock or uses a platform crate;
 //! rayon appears only behind `cfg(not(target_arch = "wasm32"))` in [`Parallel`].
@@ -45,6 +42,11 @@
 //! let front: Vec<Vec<f64>> = nsga.population().front_objectives();
 //! assert!(hypervolume(&front, &[17.0, 17.0]).unwrap() > 0.0);
 //! ```
+//!
+//! Beside the optimiser: [`nsga2`]'s folder holds the presets (`config.rs`), mating
+//! (`mating.rs`) and survival (`survival.rs`), joined in its `mod.rs`; [`base3`] packs genes
+//! of three values five to a byte, the compact form of the deception problem's chromosomes
+//! in files and checkpoints.
 
 pub mod base3;
 pub mod crowding;
