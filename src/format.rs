@@ -91,3 +91,24 @@ fn json_error(what: &str, e: &serde_json::Error) -> String {
         format!("{what}: {e}")
     }
 }
+
+/// The most characters of a value a message quotes: enough to recognise it, short enough
+/// that a hostile value (a 100,000-character flag, a link's parameter) cannot flood a
+/// terminal or a notice.
+pub const QUOTE_CHARS: usize = 60;
+
+/// `value` quoted for a message, once: in single quotes, control characters shown as `?`,
+/// cut to [`QUOTE_CHARS`] characters with `…` and its length when it is longer.
+pub fn quote(value: &str) -> String {
+    let n = value.chars().count();
+    let clean: String = value
+        .chars()
+        .take(QUOTE_CHARS)
+        .map(|c| if c.is_control() { '?' } else { c })
+        .collect();
+    if n > QUOTE_CHARS {
+        format!("'{clean}…' ({n} characters)")
+    } else {
+        format!("'{clean}'")
+    }
+}

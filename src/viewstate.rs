@@ -216,9 +216,9 @@ pub fn parse(hash: &str) -> Parsed {
             },
             "defender" => match Defender::parse(&v) {
                 Ok(d) => st.defender = d.to_string(),
+                // The parser's sentence quotes the bad part, once and cut short.
                 Err(e) => notices.push(format!(
-                    "Link: defender {} is not valid ({e}); using the default, {}.",
-                    quote(&v),
+                    "Link: defender is not valid ({e}); using the default, {}.",
                     default_defender()
                 )),
             },
@@ -226,8 +226,7 @@ pub fn parse(hash: &str) -> Parsed {
                 Ok(_) if v.trim() == "paper" => st.start = None,
                 Ok(_) => st.start = Some(v.trim().to_string()),
                 Err(e) => notices.push(format!(
-                    "Link: start {} is not valid ({e}); using the paper's start.",
-                    quote(&v)
+                    "Link: start is not valid ({e}); using the paper's start."
                 )),
             },
             "front" => match FRONTS.iter().find(|f| **f == v) {
@@ -447,6 +446,32 @@ mod tests {
             ..ViewState::default()
         };
         assert!(!st.is_valid());
+    }
+
+    #[test]
+    fn a_long_bad_value_gives_a_short_notice() {
+        // A 20,000-character defender or start in a link: one short notice, the value
+        // quoted once and cut.
+        let long = "y".repeat(20_000);
+        for hash in [
+            format!("#v=1&defender={long}"),
+            format!("#v=1&defender=bayes:kappa={long}"),
+            format!("#v=1&start={long}"),
+            format!("#v=1&start=box:{long}"),
+            format!("#v=1&start=1,2,3,4,5,{long}"),
+        ] {
+            let p = parse(&hash);
+            assert_eq!(p.notices.len(), 1, "{:?}", p.notices);
+            let n = &p.notices[0];
+            assert!(n.len() < 300, "{} bytes: {}", n.len(), &n[..300]);
+            // One run of the value's characters, at most 60 long.
+            let runs: Vec<usize> = n
+                .split(|c| c != 'y')
+                .map(str::len)
+                .filter(|&l| l > 5)
+                .collect();
+            assert!(runs.len() == 1 && runs[0] <= 60, "{n}");
+        }
     }
 
     #[test]

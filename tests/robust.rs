@@ -130,7 +130,7 @@ fn bad_start_settings_are_refused() {
     );
     ev(
         &["--start-dist", "ring"],
-        "unknown start distribution \"ring\"",
+        "unknown start distribution 'ring'",
     );
     ev(&["--objectives", "best"], "unknown objectives \"best\"");
     assert!(!out.exists());

@@ -75,7 +75,7 @@ fn play_and_explain_start_anywhere() {
 fn bad_starts_are_refused_with_a_sentence() {
     let run =
         |s: &str, part: &str| fails_with(&[&["play", "--start", s][..], &GAME].concat(), part);
-    run("disc:3", "unknown start distribution \"disc\"");
+    run("disc:3", "unknown start distribution 'disc'");
     run("box:seven", "must be a whole number");
     run("1,2,3", "neither DIST:SEED");
     run("5,5,0,70,30,0", "xD must be from 0 to 50");

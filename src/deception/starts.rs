@@ -15,6 +15,7 @@ use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 
 use super::{play_from, Case, InvaderHlp};
+use crate::format::quote;
 use crate::game::{dist, test_goals, Outcome, Pose, Start, CAPTURE_RADIUS, FIELD, GOAL_RADIUS};
 use crate::policy::Steer;
 use crate::rng::{child_seed, rng_from_seed, uniform, Rng};
@@ -226,7 +227,8 @@ impl StartSpec {
             .map(|dist| StartSpec { dist, hard })
             .ok_or_else(|| {
                 format!(
-                    "unknown start distribution {s:?}: expected paper, box or field, optionally after hard- (hard-box)"
+                    "unknown start distribution {}: expected paper, box or field, optionally after hard- (hard-box)",
+                    quote(s)
                 )
             })
     }
@@ -347,7 +349,8 @@ impl StartText {
             let spec = StartSpec::parse(name)?;
             let seed = seed.trim().parse::<u64>().map_err(|_| {
                 format!(
-                    "start {s:?}: the seed after {name:?} must be a whole number from 0 to {}",
+                    "start {}: the seed after {name:?} must be a whole number from 0 to {}",
+                    quote(s),
                     u64::MAX
                 )
             })?;
@@ -356,7 +359,8 @@ impl StartText {
         let parts: Vec<&str> = s.split(',').collect();
         if parts.len() != 6 {
             return Err(format!(
-                "start {s:?} is neither DIST:SEED (box:7, field:7, hard-box:7) nor six numbers xI,yI,hI,xD,yD,hD"
+                "start {} is neither DIST:SEED (box:7, field:7, hard-box:7) nor six numbers xI,yI,hI,xD,yD,hD",
+                quote(s)
             ));
         }
         let mut v = [0.0; 6];
@@ -364,7 +368,7 @@ impl StartText {
             *x = p
                 .trim()
                 .parse::<f64>()
-                .map_err(|_| format!("start {s:?}: {:?} is not a number", p.trim()))?;
+                .map_err(|_| format!("start: {} is not a number", quote(p.trim())))?;
         }
         let p = Poses::new(v[0], v[1], v[2], v[3], v[4], v[5]);
         // Checked on the values given, before Pose::new wraps the headings.
@@ -484,7 +488,7 @@ mod tests {
         }
         assert!(StartSpec::parse("boxes")
             .unwrap_err()
-            .contains("unknown start distribution \"boxes\""));
+            .contains("unknown start distribution 'boxes'"));
         assert_eq!(
             StartText::parse("hard-box:12"),
             Ok(StartText::Drawn {
@@ -505,7 +509,7 @@ mod tests {
         assert!(err("box:-1").contains("whole number"));
         assert!(err("disc:4").contains("unknown start distribution"));
         assert!(err("1,2,3").contains("neither DIST:SEED"));
-        assert!(err("1,2,a,4,5,6").contains("\"a\" is not a number"));
+        assert!(err("1,2,a,4,5,6").contains("'a' is not a number"));
         assert!(err("60,5,0,30,30,0").contains("xI must be from 0 to 50"));
         assert!(err("5,5,4,30,30,0").contains("heading hI must be from -pi to pi"));
         assert!(err("5,5,0,5.5,5,0").contains("capture radius"));

@@ -133,10 +133,42 @@ impl Args {
 fn describe(s: &EvolveSettings) -> String {
     let st = &s.starts;
     format!(
-        "{} G{} input {}, population {}, {} generations, crossover {}, mutation {}, seed {}, {} {} start(s) of seed {}, {} objectives",
+        "{} G{} input {}, population {}, {} generations, crossover {}, mutation {}, seed {}, defender {}, {} {} start(s) of seed {}, {} objectives",
         s.speeds, s.goal, s.input, s.pop, s.gens, s.crossover, s.mutation, s.seed,
-        st.n, st.dist, st.seed, st.objectives.name()
+        s.defender, st.n, st.dist, st.seed, st.objectives.name()
     )
+}
+
+/// The settings in which `have` (a file's) differs from `want` (this run's), each as
+/// "name X, not Y", so that a refusal names what differs even where [`describe`] does
+/// not show it (the LLP files).
+fn differences(have: &EvolveSettings, want: &EvolveSettings) -> String {
+    let field = |s: &EvolveSettings| {
+        let st = &s.starts;
+        [
+            ("speeds", s.speeds.to_string()),
+            ("goal", format!("G{}", s.goal)),
+            ("input", s.input.to_string()),
+            ("population", s.pop.to_string()),
+            ("generations", s.gens.to_string()),
+            ("crossover", s.crossover.to_string()),
+            ("mutation", s.mutation.to_string()),
+            ("seed", s.seed.to_string()),
+            ("defender", s.defender.to_string()),
+            ("LLP", format!("'{}'", s.llp)),
+            ("start distribution", st.dist.to_string()),
+            ("start seed", st.seed.to_string()),
+            ("starts", st.n.to_string()),
+            ("objectives", st.objectives.name().to_string()),
+        ]
+    };
+    let list: Vec<String> = field(have)
+        .into_iter()
+        .zip(field(want))
+        .filter(|(h, w)| h.1 != w.1)
+        .map(|((name, h), (_, w))| format!("{name} {h}, not {w}"))
+        .collect();
+    list.join("; ")
 }
 
 /// Where a run starts: its checkpoint with `--resume`, else a fresh state. A checkpoint
@@ -158,9 +190,9 @@ fn starting_state(a: &Args, ckpt: &Path, wanted: EvolveSettings) -> Result<Evolv
         Some(Ok(st)) if a.resume => {
             if st.settings != wanted {
                 return Err(format!(
-                    "{c} holds a run of other settings ({}), not {}; run with those settings to continue it, or without --resume and with --force to replace it",
+                    "{c} holds a run of other settings ({}: {}); run with those settings to continue it, or without --resume and with --force to replace it",
                     describe(&st.settings),
-                    describe(&wanted)
+                    differences(&st.settings, &wanted)
                 ));
             }
             Ok(st)
@@ -180,8 +212,9 @@ fn starting_state(a: &Args, ckpt: &Path, wanted: EvolveSettings) -> Result<Evolv
             EvolveState::new(wanted)
         }
         Some(Ok(st)) => Err(format!(
-            "{c} holds a run of other settings ({}) at generation {}; --force replaces it",
+            "{c} holds a run of other settings ({}: {}) at generation {}; --force replaces it",
             describe(&st.settings),
+            differences(&st.settings, &wanted),
             st.generation()
         )),
         Some(Err(e)) => Err(format!(

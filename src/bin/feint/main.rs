@@ -86,8 +86,62 @@ fn command() -> clap::Command {
     cmd
 }
 
+/// Exit quietly when stdout or stderr is a pipe whose reader has gone (`feint front |
+/// head`): `println!` panics on the broken pipe, and this hook turns that one panic into
+/// the exit status a process killed by SIGPIPE has (128 + 13), with nothing printed.
+/// Outputs are written atomically, so what the reader did not want is never half-written.
+fn exit_quietly_on_broken_pipe() {
+    let default = std::panic::take_hook();
+    std::panic::set_hook(Box::new(move |info| {
+        let payload = info.payload();
+        let text = payload
+            .downcast_ref::<String>()
+            .map(String::as_str)
+            .or_else(|| payload.downcast_ref::<&str>().copied())
+            .unwrap_or_default();
+        if text.starts_with("failed printing to std") && text.contains("Broken pipe") {
+            std::process::exit(141);
+        }
+        default(info)
+    }));
+}
+
+/// A command-line error, printed and exited on. A value a parser refused is quoted at
+/// most once and cut short (`format::quote`): clap's own message repeats the whole value
+/// before the parser's sentence, which a 100,000-character `--defender` made 200 KB.
+fn exit_on(e: clap::Error) -> ! {
+    use clap::error::{ContextKind, ContextValue, ErrorKind};
+    if e.kind() == ErrorKind::ValueValidation {
+        let arg = match e.get(ContextKind::InvalidArg) {
+            Some(ContextValue::String(a)) => Some(a.clone()),
+            _ => None,
+        };
+        let value = match e.get(ContextKind::InvalidValue) {
+            Some(ContextValue::String(v)) => v.clone(),
+            _ => String::new(),
+        };
+        if let (Some(arg), Some(source)) = (arg, std::error::Error::source(&e)) {
+            let why = source.to_string();
+            // A parser whose sentence quotes what it refused (the defender's, the start's)
+            // is not quoted again.
+            if why.contains(['\'', '"']) {
+                eprintln!("error: {arg}: {why}");
+            } else {
+                eprintln!(
+                    "error: invalid value {} for '{arg}': {why}",
+                    feint::format::quote(&value)
+                );
+            }
+            std::process::exit(2);
+        }
+    }
+    e.exit()
+}
+
 fn main() {
-    let cli = Cli::from_arg_matches(&command().get_matches()).unwrap_or_else(|e| e.exit());
+    exit_quietly_on_broken_pipe();
+    let matches = command().try_get_matches().unwrap_or_else(|e| exit_on(e));
+    let cli = Cli::from_arg_matches(&matches).unwrap_or_else(|e| exit_on(e));
     let result = match cli.command {
         Command::Bench(a) => bench::run(a),
         Command::TrainLlp(a) => train::run(a),
