@@ -22,23 +22,25 @@
 //   chartFrames     front-chart redraws; watchCount  feint:watch events dispatched
 //   wallS           the run's wall time (sum of generation times), startedMs / doneMs
 //                   (performance.now() at Start and at the end)
-// and ids in index.html (section #evolve-panel): ev-*. window.__evSaves lists the
-// checkpoint writes, [performance.now(), ms taken, characters] (cargo xtask bench-web);
-// window.__evMsgSlow the slowest handling of each coordinator message type, ms;
-// window.__evProfile where the last finished run's time went (coordinator.js).
+// and ids in index.html (section #evolve-panel): ev-*. On window.__feint
+// (www/lib/hooks.js): evolveSaves, the checkpoint writes [performance.now(), ms taken,
+// characters] (cargo xtask bench-web); evolveSlowest, the slowest handling of each
+// coordinator message type, ms; evolveProfile, where the last run's time went.
 //
 // localStorage (a run survives a reload): saved.js. The panel's parts: display.js (status
-// line, member select, charts), form.js (the settings), saved.js, bench.js (the browser
-// half of `cargo xtask bench-web`); this file wires them and talks to the coordinator.
+// line, member select, charts), form.js (the settings), watch.js (a member sent to the
+// playground), saved.js, bench.js (the browser half of `cargo xtask bench-web`); this
+// file wires them and talks to the coordinator.
 
-import { hit } from './charts.js';
 import { startTrainPanel } from './train.js';
-import { createDisplay, caseLabel } from './display.js';
+import { createDisplay } from './display.js';
+import { createWatch } from './watch.js';
 import { formRules, readForm, fillForm, fillPaper, createLlpChoice } from './form.js';
 import { createSaved, KEYS } from './saved.js';
 import './bench.js';
 import { $, errorText, showError as say, reportError, download } from '../lib/dom.js';
 import { fillScenarioSelects } from '../lib/core.js';
+import { hooks } from '../lib/hooks.js';
 
 // How many earlier fronts fade behind the current one.
 const HISTORY = 8;
@@ -63,7 +65,6 @@ function start() {
   let coordinator = null;
   // The panel's one state: what display.js shows.
   const ui = { status: 'idle', view: null, selected: -1, dirty: true };
-  let watchCount = 0;
 
   const showError = (text) => say(el.error, text);
   const saved = createSaved(el, data, showError);
@@ -110,7 +111,7 @@ function start() {
       onMessage(e.data);
       // The slowest handling of each message type, ms (e2e diagnostics).
       const ms = performance.now() - t;
-      const slow = (window.__evMsgSlow = window.__evMsgSlow || {});
+      const slow = (hooks.evolveSlowest = hooks.evolveSlowest || {});
       if (!(slow[e.data.type] >= ms)) slow[e.data.type] = Math.round(ms * 10) / 10;
     };
     coordinator.onerror = (e) => {
@@ -190,7 +191,7 @@ function start() {
       case 'done': {
         setStatus('done');
         data.doneMs = performance.now().toFixed(0);
-        window.__evProfile = m.profile;
+        hooks.evolveProfile = m.profile;
         saved.forget();
         saved.keepFront(m.json);
         el.json.value = m.json;
@@ -286,47 +287,14 @@ function start() {
     coord().postMessage({ type: 'import', text, restored: !!restored });
   }
 
-  // --- watching a member ---------------------------------------------------------------
-
-  function watch(k) {
-    const view = ui.view;
-    if (!view || !view.members[k]) return;
-    const m = view.members[k];
-    const s = view.settings;
-    ui.selected = k;
-    el.member.value = String(k);
-    invalidate();
-    const label =
-      m.f1 >= 1000
-        ? `Evolved HLP (no invasion), ${caseLabel(s)}, seed ${s.seed}`
-        : `Evolved HLP: m = ${m.f1}, 1/d = ${m.f2.toFixed(4)}; ${caseLabel(s)}, seed ${s.seed}, generation ${view.generation}`;
-    const detail = { speeds: s.speeds, goal: s.goal, input: s.input, genes: m.genes, label, objectives: [m.f1, m.f2] };
-    watchCount++;
-    data.watchCount = String(watchCount);
-    window.dispatchEvent(new CustomEvent('feint:watch', { detail }));
-  }
-
-  el.front.addEventListener('click', (e) => {
-    const r = el.front.getBoundingClientRect();
-    const p = hit(display.hits(), e.clientX - r.left, e.clientY - r.top, 14);
-    if (p) watch(p.index);
-  });
-  el.front.addEventListener('pointermove', (e) => {
-    const r = el.front.getBoundingClientRect();
-    el.front.style.cursor = hit(display.hits(), e.clientX - r.left, e.clientY - r.top, 14) ? 'pointer' : '';
-  });
-  el.watch.addEventListener('click', () => watch(Number(el.member.value)));
-  el.member.addEventListener('change', () => {
-    ui.selected = Number(el.member.value);
-    invalidate();
-  });
+  createWatch(el, data, ui, { hits: () => display.hits(), invalidate });
 
   // --- controls ----------------------------------------------------------------------
 
   el.start.addEventListener('click', () => {
     const t = performance.now();
     onStart();
-    const slow = (window.__evMsgSlow = window.__evMsgSlow || {});
+    const slow = (hooks.evolveSlowest = hooks.evolveSlowest || {});
     slow.startClick = Math.round((performance.now() - t) * 10) / 10;
   });
   el.pause.addEventListener('click', () => coordinator && coordinator.postMessage({ type: 'pause' }));
