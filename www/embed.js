@@ -1,35 +1,61 @@
 // feint's embedding API for project sites: `mount(element, options)` and the
-// `<feint-playground>` custom element. Both put the playground in a lazy-loaded,
-// sandboxed iframe whose URL hash is the view state the page parses (src/viewstate.rs,
-// `#v=1&mode=…&speeds=…&goal=…&input=…&member=…&tier=…&seed=…&hide=…&show=…`); the page
-// validates every value and shows a notice for bad ones, so nothing here trusts its input.
+// `<feint-playground>` custom element. Both put the playground in a sandboxed iframe whose
+// URL hash is the view state the page parses (src/viewstate.rs), and both give the same
+// handle: `play()`, `pause()`, `restart()`, `setView(view)`, `destroy()`, and the DOM
+// events `feint-ready`, `feint-view`, `feint-outcome` and `feint-error` on the element.
+// docs/EMBED.md is the manual: installing, self-hosting, CSP, the sandbox, the messages.
 //
-//   import { mount } from 'https://example.org/feint/www/embed.js';
-//   mount(document.querySelector('#demo'), { mode: 'watch', speeds: 'superior-invader', goal: 2, input: 1 });
+//   import { mount } from './node_modules/feint-playground/embed.js';
+//   const demo = mount(document.querySelector('#demo'), { mode: 'watch', speeds: 'superior-invader', goal: 2, input: 1 });
+//   demo.element.addEventListener('feint-outcome', (e) => console.log(e.detail.outcome));
 //
-//   <script type="module" src="https://example.org/feint/www/embed.js"></script>
-//   <feint-playground mode="watch" speeds="equal" goal="1" input="0"></feint-playground>
+//   <script type="module" src="./node_modules/feint-playground/embed.js"></script>
+//   <feint-playground mode="watch" speeds="equal" goal="1" input="0" hide="page,controls"></feint-playground>
 //
-// `base` (the page's URL) is the one option that is not view state: it becomes the
-// iframe's address, so it must be an http(s) URL or a relative one (resolved against this
-// module's URL). Anything else (`javascript:`, `data:`, `blob:`, …) would run in, or
-// replace, the embedding page's context; it is refused with a console error and a
-// message in the element, and no iframe is made.
+// The view keys are the core's own list (www/lib/view-keys.js, tested against
+// src/viewstate.rs), so an embed accepts exactly what a link accepts; the page inside
+// validates every value with the core's parser and shows a notice for a bad one. Nothing
+// here puts a value into markup: values only ever travel in the iframe's URL hash or in
+// messages, so a hostile attribute cannot run script in the embedding page.
 //
-// What the sandbox isolates: `sandbox="allow-scripts allow-same-origin"` blocks popups,
-// forms, top-level navigation, pointer lock and modal dialogs in the playground. When the
-// playground is served from another origin than the embedding page, the browser's
-// same-origin policy also keeps it out of the embedding page's DOM, storage and cookies.
-// When it is served from the embedding page's own origin, it is not isolated: a
-// same-origin frame with scripts may reach `parent.document` and could even remove its own
-// sandbox, so serve it from its own origin (a subdomain is enough) if the embedding page
-// holds anything the playground's code should not reach.
+// Messages ({feint: 1, type, ...}, the table in docs/EMBED.md) are taken only from this
+// embed's own iframe window and only with the origin of its URL, and are sent only to that
+// origin, never to '*'. A message that fails a check is ignored and counted
+// (`handle.ignored`); nothing here throws on what a window sends.
+//
+// `base` (the page's URL) is the one option that becomes an address: it must be an http(s)
+// URL or a relative one (resolved against this module's URL). Anything else (`javascript:`,
+// `data:`, `blob:`, ...) would run in, or replace, the embedding page's context; it is
+// refused with a console error and a message in the element, and no iframe is made.
 
-/** The view-state keys an embed may set (the page's URL hash keys). */
-export const KEYS = ['learn', 'mode', 'speeds', 'goal', 'input', 'member', 'tier', 'seed'];
+import { VIEW_KEYS } from './lib/view-keys.js';
+
+/** The view-state keys an embed may set: the core's list, every key a link accepts. */
+export const KEYS = VIEW_KEYS;
+/** The message protocol's version, the `feint` field of every message. */
+export const PROTOCOL = 1;
 
 /** The schemes a `base` may have. */
 const SAFE_SCHEMES = ['http:', 'https:'];
+/** Longer values are refused here rather than sent: no view value is near this long. */
+const MAX_VALUE = 1000;
+/** Larger messages from the page are ignored (a game's replay text is far smaller). */
+const MAX_MESSAGE = 1 << 20;
+/** The messages the playground sends. */
+const FROM_PAGE = ['ready', 'view', 'outcome', 'resize', 'error'];
+/** The options that are not view state, with the attribute that sets each. */
+const OPTIONS = ['base', 'width', 'height', 'title', 'loading', 'clickToRun'];
+/** How often, and how many times, the handshake is offered until the page answers. */
+const HELLO_MS = 500;
+const HELLO_TRIES = 240;
+/** An iframe's height follows the page's, within these bounds (CSS pixels). */
+const MIN_HEIGHT = 100;
+const MAX_HEIGHT = 20000;
+const DEFAULT_HEIGHT = '900px';
+const TITLE = 'feint: deception in a pursuit game';
+
+/** Every embed's iframe window: a message from a sibling embed is not counted as foreign. */
+const frames = new WeakSet();
 
 /**
  * `base` resolved against this module's URL, or an Error saying why it is refused: only
@@ -40,89 +66,436 @@ export function checkBase(base) {
   try {
     url = new URL(String(base), import.meta.url);
   } catch {
-    return new Error(`feint embed: base ${JSON.stringify(String(base))} is not a URL`);
+    return new Error(`feint embed: base ${quote(base)} is not a URL`);
   }
   if (!SAFE_SCHEMES.includes(url.protocol)) {
-    return new Error(
-      `feint embed: base ${JSON.stringify(String(base))} was refused: it is a ${url.protocol} URL, and only http:, https: and relative URLs are allowed`,
-    );
+    return new Error(`feint embed: base ${quote(base)} was refused: it is a ${url.protocol} URL, and only http:, https: and relative URLs are allowed`);
   }
   return url;
+}
+
+/** A value in a message: its first 60 characters, as a JSON string. */
+function quote(v) {
+  let s;
+  try {
+    s = String(v);
+  } catch {
+    s = '(a value that cannot be read)';
+  }
+  return JSON.stringify(s.length > 60 ? `${s.slice(0, 60)}…` : s);
+}
+
+/**
+ * The text of view value `v` for the URL hash: arrays (for `hide` and `show`) joined with
+ * commas, anything else as a string; throws a sentence for a value too long or unreadable.
+ */
+function valueText(key, v) {
+  let s;
+  try {
+    s = Array.isArray(v) ? v.map(String).join(',') : String(v);
+  } catch {
+    throw new Error(`feint embed: the value of ${key} cannot be read as text`);
+  }
+  if (s.length > MAX_VALUE) throw new Error(`feint embed: ${key} is ${s.length} characters long, and a view value has at most ${MAX_VALUE}`);
+  return s;
+}
+
+/**
+ * The view keys of `options` as hash text (throws a sentence for an unknown option or a
+ * bad value). By default only the playground panel is shown: `hide` is `page`.
+ */
+function viewOf(options) {
+  const view = {};
+  for (const [k, v] of Object.entries(options)) {
+    if (OPTIONS.includes(k)) continue;
+    if (!KEYS.includes(k)) throw new Error(`feint embed: unknown option ${quote(k)} (the view keys are ${KEYS.join(', ')})`);
+    if (v !== undefined && v !== null) view[k] = valueText(k, v);
+  }
+  if (view.hide === undefined) view.hide = 'page';
+  return view;
 }
 
 /** The URL of the playground page an embed shows, with its view state; throws for a `base` that {@link checkBase} refuses. */
 export function embedUrl(options = {}) {
   const base = checkBase(options.base ?? '../index.html');
   if (base instanceof Error) throw base;
-  const params = new URLSearchParams();
-  params.set('v', '1');
-  for (const k of KEYS) {
-    if (options[k] !== undefined && options[k] !== null) params.set(k, String(options[k]));
-  }
-  // By default only the playground panel is shown (the rest of the page is hidden).
-  const hide = options.hide ?? ['page'];
-  if (hide.length) params.set('hide', Array.from(hide, String).join(','));
-  // Overlays: show = ['optimal', 'rules'] (or the attribute show="optimal,rules").
-  if (options.show && options.show.length) params.set('show', Array.from(options.show, String).join(','));
-  base.hash = params.toString();
+  base.hash = hashOf(viewOf(options));
   return base.href;
 }
 
+function hashOf(view) {
+  const params = new URLSearchParams();
+  params.set('v', '1');
+  for (const k of KEYS) if (view[k] !== undefined && view[k] !== '') params.set(k, view[k]);
+  return params.toString();
+}
+
+/** Whether `data` is a message of the protocol, of a known type, and not too large. */
+function isMessage(data) {
+  if (!data || typeof data !== 'object' || Array.isArray(data)) return false;
+  if (data.feint !== PROTOCOL || !FROM_PAGE.includes(data.type)) return false;
+  try {
+    return JSON.stringify(data).length <= MAX_MESSAGE;
+  } catch {
+    return false;
+  }
+}
+
 /**
- * Mount the playground into `element` (its children are replaced). Returns the iframe and
- * a `destroy()` that removes it. A refused `base` gives no iframe: the element shows why
- * (as does the console), and the result is `{ iframe: null, error, destroy }`.
+ * Mount the playground into `element` (its children are replaced). Returns the embed's
+ * handle: `element`, `iframe` (null until there is one), `error` (the refusal, if any),
+ * `ready` (the page has answered), `ignored` (messages refused), `play()`, `pause()`,
+ * `restart()`, `setView(view)` and `destroy()`. Events go to `element`. A refused option
+ * gives no iframe: the element shows why (as does the console), and `error` holds it.
+ *
+ * Options besides the view keys: `base`, `width`, `height` (a CSS length; without it the
+ * iframe follows the page's height), `title`, `loading` ('lazy', the default, or 'eager')
+ * and `clickToRun` (a poster and a Play button; nothing of the playground is fetched
+ * until it is pressed).
  */
 export function mount(element, options = {}) {
   if (!(element instanceof Element)) throw new TypeError('feint mount: element must be a DOM element');
-  let src;
+  const handle = {
+    element,
+    iframe: null,
+    error: null,
+    ready: false,
+    ignored: 0,
+    play: () => command({ type: 'play' }, true),
+    pause: () => command({ type: 'pause' }),
+    restart: () => command({ type: 'restart' }),
+    setView,
+    size,
+    destroy,
+  };
+  let view;
+  let base;
   try {
-    src = embedUrl(options);
+    if (!options || typeof options !== 'object') throw new Error('feint embed: options must be an object');
+    base = checkBase(options.base ?? '../index.html');
+    if (base instanceof Error) throw base;
+    view = viewOf(options);
   } catch (error) {
+    return refuse(error);
+  }
+  const origin = base.origin;
+  // A height the host set; without one the iframe follows the page's `resize`.
+  let fixedHeight = options.height === undefined || options.height === null ? null : String(options.height);
+  let width = options.width === undefined || options.width === null ? '100%' : String(options.width);
+  const queue = [];
+  let hello = null;
+  let poster = null;
+
+  function refuse(error) {
     console.error(error.message);
     const p = document.createElement('p');
     p.className = 'feint-embed-error';
     p.setAttribute('role', 'alert');
     p.textContent = `${error.message}.`;
     element.replaceChildren(p);
-    return { iframe: null, error, destroy: () => p.remove() };
+    handle.error = error;
+    handle.destroy = () => p.remove();
+    for (const k of ['play', 'pause', 'restart', 'setView']) handle[k] = () => false;
+    return handle;
   }
-  const iframe = document.createElement('iframe');
-  iframe.src = src;
-  iframe.title = options.title ?? 'feint: deception in a pursuit game';
-  iframe.loading = 'lazy';
-  iframe.setAttribute('sandbox', 'allow-scripts allow-same-origin');
-  iframe.referrerPolicy = 'no-referrer';
-  iframe.style.border = '0';
-  iframe.style.width = options.width ?? '100%';
-  iframe.style.maxWidth = '100%';
-  iframe.style.height = options.height ?? '900px';
-  element.replaceChildren(iframe);
-  return { iframe, destroy: () => iframe.remove() };
+
+  function emit(type, detail) {
+    element.dispatchEvent(new CustomEvent(`feint-${type}`, { detail, bubbles: true }));
+  }
+
+  function post(msg) {
+    const w = handle.iframe && handle.iframe.contentWindow;
+    if (w) w.postMessage({ feint: PROTOCOL, ...msg }, origin);
+  }
+
+  /** Send `msg` once the page has answered; `starts` runs a click-to-run embed first. */
+  function command(msg, starts = false) {
+    if (!handle.iframe) {
+      if (!starts || !poster) return false;
+      run();
+    }
+    if (handle.ready) post(msg);
+    else queue.push(msg);
+    return true;
+  }
+
+  /**
+   * Change the view in place: `changes` maps view keys to values (null returns a key to
+   * its default). Before the iframe exists the change goes into its URL; after, into a
+   * `set-view` message, which the page checks with the core's parser (a refusal comes
+   * back as `feint-error`). A key or value refused here gives `feint-error` and sends
+   * nothing; returns whether the change was taken.
+   */
+  function setView(changes) {
+    let msg;
+    try {
+      if (!changes || typeof changes !== 'object' || Array.isArray(changes)) throw new Error('feint embed: setView takes an object of view keys');
+      msg = {};
+      for (const [k, v] of Object.entries(changes)) {
+        if (!KEYS.includes(k)) throw new Error(`feint embed: unknown view key ${quote(k)} (the view keys are ${KEYS.join(', ')})`);
+        msg[k] = v === null || v === undefined ? null : valueText(k, v);
+      }
+    } catch (error) {
+      emit('error', { feint: PROTOCOL, type: 'error', message: `${error.message}.` });
+      return false;
+    }
+    for (const [k, v] of Object.entries(msg)) {
+      if (v === null) delete view[k];
+      else view[k] = v;
+    }
+    if (!handle.iframe) {
+      if (poster) poster.describe();
+      return true;
+    }
+    return command({ type: 'set-view', view: msg });
+  }
+
+  function onMessage(e) {
+    const frame = handle.iframe;
+    if (!frame || e.source !== frame.contentWindow) {
+      // A sibling embed's page talks to its own element; anything else is foreign.
+      if (!(e.source && frames.has(e.source))) handle.ignored++;
+      return;
+    }
+    if (e.origin !== origin || !isMessage(e.data)) {
+      handle.ignored++;
+      return;
+    }
+    const msg = e.data;
+    if (msg.type === 'ready') {
+      handle.ready = true;
+      clearInterval(hello);
+      hello = null;
+      for (const m of queue.splice(0)) post(m);
+      emit('ready', msg);
+      if (Array.isArray(msg.notices) && msg.notices.length) emit('error', { feint: PROTOCOL, type: 'error', message: msg.notices.map(String).join(' ') });
+    } else if (msg.type === 'resize') {
+      const h = Number(msg.height);
+      if (fixedHeight === null && Number.isFinite(h)) frame.style.height = `${Math.round(Math.min(Math.max(h, MIN_HEIGHT), MAX_HEIGHT))}px`;
+    } else emit(msg.type, msg);
+  }
+
+  // The handshake: the page learns this page's origin from it and answers `ready`.
+  function onLoad() {
+    handle.ready = false;
+    clearInterval(hello);
+    let tries = 0;
+    const offer = () => {
+      if (handle.ready || ++tries > HELLO_TRIES) {
+        clearInterval(hello);
+        hello = null;
+        return;
+      }
+      post({ type: 'hello' });
+    };
+    offer();
+    hello = setInterval(offer, HELLO_MS);
+  }
+
+  function makeFrame(eager) {
+    const iframe = document.createElement('iframe');
+    base.hash = hashOf(view);
+    iframe.src = base.href;
+    iframe.title = options.title === undefined ? TITLE : String(options.title);
+    iframe.loading = eager || options.loading === 'eager' ? 'eager' : 'lazy';
+    iframe.setAttribute('sandbox', 'allow-scripts allow-same-origin');
+    iframe.referrerPolicy = 'no-referrer';
+    iframe.style.border = '0';
+    iframe.style.display = 'block';
+    iframe.style.width = width;
+    iframe.style.maxWidth = '100%';
+    iframe.style.height = fixedHeight ?? DEFAULT_HEIGHT;
+    iframe.addEventListener('load', onLoad);
+    handle.iframe = iframe;
+    element.replaceChildren(iframe);
+    if (iframe.contentWindow) frames.add(iframe.contentWindow);
+    iframe.addEventListener('load', () => frames.add(iframe.contentWindow));
+  }
+
+  function run() {
+    poster = null;
+    makeFrame(true);
+    handle.iframe.focus();
+  }
+
+  /** A new `width` and `height` (CSS lengths; null: the full width, the page's height). */
+  function size(w, h) {
+    width = w === null || w === undefined ? '100%' : String(w);
+    fixedHeight = h === null || h === undefined ? null : String(h);
+    if (handle.iframe) {
+      handle.iframe.style.width = width;
+      if (fixedHeight !== null) handle.iframe.style.height = fixedHeight;
+    }
+  }
+
+  function destroy() {
+    window.removeEventListener('message', onMessage);
+    clearInterval(hello);
+    if (handle.iframe) handle.iframe.remove();
+    if (poster) poster.node.remove();
+    handle.iframe = null;
+    poster = null;
+  }
+
+  window.addEventListener('message', onMessage);
+  if (options.clickToRun) {
+    poster = makePoster(options, view, run);
+    element.replaceChildren(poster.node);
+  } else makeFrame(false);
+  return handle;
 }
 
-/** `<feint-playground mode="watch" speeds="equal" goal="1" input="1" hide="page,controls">` */
+/**
+ * A click-to-run embed's poster: the title, the view it will show, and a Play button.
+ * Built from DOM nodes and text only (no markup from values), styled through the style
+ * properties (which a host CSP without 'unsafe-inline' still allows).
+ */
+function makePoster(options, view, run) {
+  const node = document.createElement('div');
+  node.className = 'feint-embed-poster';
+  node.setAttribute('role', 'group');
+  node.setAttribute('aria-label', TITLE);
+  Object.assign(node.style, {
+    boxSizing: 'border-box',
+    width: options.width === undefined ? '100%' : String(options.width),
+    maxWidth: '100%',
+    minHeight: options.height === undefined ? '240px' : String(options.height),
+    display: 'flex',
+    flexDirection: 'column',
+    alignItems: 'center',
+    justifyContent: 'center',
+    gap: '0.75em',
+    padding: '1.5em',
+    background: '#0f1720',
+    color: '#e6edf3',
+    borderRadius: '6px',
+    font: '16px/1.4 system-ui, sans-serif',
+    textAlign: 'center',
+  });
+  const title = document.createElement('strong');
+  title.textContent = options.title === undefined ? TITLE : String(options.title);
+  const what = document.createElement('span');
+  what.className = 'feint-embed-view';
+  const button = document.createElement('button');
+  button.type = 'button';
+  button.className = 'feint-embed-run';
+  button.textContent = '▶ Play';
+  Object.assign(button.style, { font: 'inherit', padding: '0.5em 1.4em', borderRadius: '4px', border: '0', background: '#e69f00', color: '#000', cursor: 'pointer' });
+  button.addEventListener('click', () => run());
+  node.append(title, what, button);
+  const describe = () => {
+    const parts = [];
+    if (view.learn && view.learn !== '0' && view.learn !== 'sandbox') parts.push(`chapter ${view.learn}`);
+    else {
+      parts.push(view.mode || 'watch');
+      if (view.speeds) parts.push(`${view.speeds} speeds`);
+      if (view.goal) parts.push(`goal ${view.goal}`);
+      if (view.input) parts.push(`input set ${view.input}`);
+    }
+    what.textContent = `${parts.join(' · ')}. Runs in your browser once you press Play.`;
+  };
+  describe();
+  return { node, describe };
+}
+
+/** The attributes that change the view in place; `width` and `height` resize; the others rebuild the embed. */
+const VIEW_ATTRS = new Set(KEYS);
+const SIZE_ATTRS = new Set(['width', 'height']);
+
+/**
+ * `<feint-playground mode="watch" speeds="equal" goal="1" input="1" hide="page,controls">`:
+ * every view key as an attribute (a comma list for `hide` and `show`), and `base`,
+ * `width`, `height`, `loading`, `click-to-run`. It has the handle's methods and events.
+ */
 export class FeintPlayground extends HTMLElement {
   static get observedAttributes() {
-    return [...KEYS, 'hide', 'show', 'width', 'height', 'base'];
+    return [...KEYS, 'base', 'width', 'height', 'loading', 'click-to-run'];
   }
+
+  #handle = null;
+  /** View attributes changed since the last render: {key: value or null}. */
+  #pending = null;
+  #rebuild = false;
+  #scheduled = false;
+
   connectedCallback() {
-    this.render();
+    if (!this.#handle) this.#schedule();
   }
-  attributeChangedCallback() {
-    if (this.isConnected) this.render();
+
+  disconnectedCallback() {
+    // A moved element is disconnected and connected again in the same task.
+    queueMicrotask(() => {
+      if (!this.isConnected && this.#handle) {
+        this.#handle.destroy();
+        this.#handle = null;
+      }
+    });
   }
-  render() {
+
+  attributeChangedCallback(name, old, value) {
+    if (old === value) return;
+    if (this.#handle && !this.#handle.error && VIEW_ATTRS.has(name)) {
+      this.#pending = { ...this.#pending, [name]: value };
+    } else if (this.#handle && !this.#handle.error && SIZE_ATTRS.has(name)) {
+      this.#handle.size(this.getAttribute('width'), this.getAttribute('height'));
+      return;
+    } else if (this.#handle) this.#rebuild = true;
+    this.#schedule();
+  }
+
+  /** One render per task, however many attributes changed (an upgrade sets them all). */
+  #schedule() {
+    if (this.#scheduled) return;
+    this.#scheduled = true;
+    queueMicrotask(() => {
+      this.#scheduled = false;
+      if (!this.isConnected) return;
+      if (!this.#handle || this.#rebuild) {
+        this.#rebuild = false;
+        this.#pending = null;
+        if (this.#handle) this.#handle.destroy();
+        this.#handle = mount(this, this.#options());
+      } else if (this.#pending) {
+        const changes = this.#pending;
+        this.#pending = null;
+        this.#handle.setView(changes);
+      }
+    });
+  }
+
+  #options() {
     const options = {};
-    for (const k of [...KEYS, 'width', 'height', 'base']) {
+    for (const k of KEYS) {
       const v = this.getAttribute(k);
       if (v !== null) options[k] = v;
     }
-    const hide = this.getAttribute('hide');
-    if (hide !== null) options.hide = hide.split(',').map((s) => s.trim()).filter(Boolean);
-    const show = this.getAttribute('show');
-    if (show !== null) options.show = show.split(',').map((s) => s.trim()).filter(Boolean);
-    mount(this, options);
+    for (const [k, attr] of [['base', 'base'], ['width', 'width'], ['height', 'height'], ['loading', 'loading']]) {
+      const v = this.getAttribute(attr);
+      if (v !== null) options[k] = v;
+    }
+    if (this.hasAttribute('click-to-run')) options.clickToRun = true;
+    return options;
+  }
+
+  /** The embed's handle (see mount()), null before the element is connected. */
+  get handle() {
+    return this.#handle;
+  }
+  /** Messages refused by this embed (wrong window or origin, malformed, unknown, too large). */
+  get ignoredMessages() {
+    return this.#handle ? this.#handle.ignored : 0;
+  }
+  play() {
+    return !!this.#handle && this.#handle.play();
+  }
+  pause() {
+    return !!this.#handle && this.#handle.pause();
+  }
+  restart() {
+    return !!this.#handle && this.#handle.restart();
+  }
+  setView(view) {
+    return !!this.#handle && this.#handle.setView(view);
   }
 }
 

@@ -47,6 +47,8 @@ function drawWaitingField(info, rb) {
 
 async function main() {
   mark('main');
+  // Inside another page's <feint-playground> or mount(): answer it (www/play/embed-host.js).
+  const embedded = window.parent !== window ? import('./play/embed-host.js').then((m) => m.listen()) : null;
   const playground = import('./play/play.js');
   // A first visit opens chapter 1: its rule base is fetched and parsed as soon as the core
   // is there. A link's view is known only once the playground has read it. A failure is
@@ -63,6 +65,7 @@ async function main() {
     );
     const box = document.getElementById('pl-outcome');
     if (box) box.textContent = 'Not running: see the message above.';
+    if (embedded) embedded.then((h) => h.fail(`The playground could not load its WebAssembly core: ${errorText(e)}.`));
     return;
   }
   fillScenarioSelects(info);
@@ -80,7 +83,8 @@ async function main() {
   }
   try {
     const { startPlayground } = await playground;
-    startPlayground(info);
+    const controls = startPlayground(info);
+    if (embedded) embedded.then((h) => h.attach(info, controls));
   } catch (e) {
     reportError(`The playground failed to start: ${errorText(e)}`);
   }

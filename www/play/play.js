@@ -399,7 +399,7 @@ export function startPlayground(info) {
   }
   // An edited link (or back and forward) is a new view state. share.write uses
   // replaceState, which fires no hashchange, so this only hears the visitor.
-  window.addEventListener('hashchange', () => {
+  function followLink() {
     if (!location.hash || location.hash === '#' || location.hash === data.hash) return;
     state.custom = null;
     say(el.notice, []);
@@ -413,7 +413,8 @@ export function startPlayground(info) {
     updateHelp();
     if (n !== learn.current) learn.open(n);
     else restart();
-  });
+  }
+  window.addEventListener('hashchange', followLink);
   updateHelp();
   renderer.resize();
   // The chapter sets its view and starts its game; the sandbox starts the link's.
@@ -423,4 +424,7 @@ export function startPlayground(info) {
     restart();
   }
   requestAnimationFrame(tick);
+
+  // What a page embedding this one may ask for (www/play/embed-host.js).
+  return { state, setPlaying, begin, restart, followLink };
 }
