@@ -5,6 +5,8 @@
 //!   playground on http://127.0.0.1:P (default 8000).
 //! - `cargo xtask dist [--out DIR]`: a self-contained static folder (default `dist/`) with
 //!   relative paths only, for any static host under any subpath.
+//! - `cargo xtask package [--out DIR]`: the embeddable playground as an npm package,
+//!   `feint-playground-<version>.tgz` (default DIR `target/package/`; docs/EMBED.md).
 //! - `cargo xtask test [...]`: every check, in CI order; `.ci/run` runs exactly this.
 //!
 //! Each module does one thing: [`tools`] installs, [`wasm`] builds, [`serve`] serves,
@@ -15,6 +17,7 @@ mod bench_web;
 // session, removing its profile) untyped; until they name them, the two lints stop here.
 #[allow(clippy::let_underscore_untyped, clippy::let_underscore_must_use)]
 mod e2e;
+mod package;
 #[cfg(test)]
 mod preload;
 mod serve;
@@ -34,6 +37,7 @@ cargo xtask <command> [options]
 commands:
   serve [--port P]       build the wasm and serve the playground on http://127.0.0.1:P (default 8000)
   dist [--out DIR]       write a self-contained static site to DIR (default dist/)
+  package [--out DIR]    write the npm package feint-playground-<version>.tgz to DIR (default target/package/)
   test [options]         run every check, in order: fmt, clippy, clippy-wasm, native, wasm, e2e
     --only S1,S2         run only these stages
     --skip S1,S2         skip these stages
@@ -105,6 +109,22 @@ fn run() -> Result<()> {
             wasm::build(&root)?;
             wasm::dist(&root, &out)?;
             println!("wrote {}", out.display());
+            Ok(())
+        }
+        "package" => {
+            let mut out = wasm::target_dir(&root).join("package");
+            let mut it = args.into_iter();
+            while let Some(a) = it.next() {
+                match a.as_str() {
+                    "--out" | "-o" => {
+                        let v = it.next().context("--out needs a directory")?;
+                        out = std::env::current_dir()?.join(v);
+                    }
+                    other => bail!("package: unknown option {other:?} (see `cargo xtask help`)"),
+                }
+            }
+            let path = package::run(&root, &out)?;
+            println!("wrote {}", path.display());
             Ok(())
         }
         "test" => test::run(&root, test::Options::parse(args)?),
