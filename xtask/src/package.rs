@@ -213,17 +213,23 @@ pub fn file_name(meta: &Meta) -> String {
 /// The file is written beside its final name and renamed, so a failed run leaves no
 /// half-written package.
 pub fn run(root: &Path, out_dir: &Path) -> Result<PathBuf> {
-    let manifest =
-        std::fs::read_to_string(root.join("Cargo.toml")).context("reading Cargo.toml")?;
-    let meta = meta(&manifest)?;
-    let readme =
-        std::fs::read_to_string(root.join("docs/EMBED.md")).context("reading docs/EMBED.md")?;
     crate::tools::ensure_wasm_target()?;
     crate::tools::ensure_wasm_bindgen(root)?;
     crate::wasm::build(root)?;
     let site = crate::wasm::target_dir(root).join("package/site");
     crate::wasm::dist(root, &site)?;
-    let bytes = tarball(&meta, &site, &readme)?;
+    write(root, &site, out_dir)
+}
+
+/// Write the package whose playground is the dist folder `site` into `out_dir` (the
+/// e2e test packs the site it serves); returns the file written.
+pub fn write(root: &Path, site: &Path, out_dir: &Path) -> Result<PathBuf> {
+    let manifest =
+        std::fs::read_to_string(root.join("Cargo.toml")).context("reading Cargo.toml")?;
+    let meta = meta(&manifest)?;
+    let readme =
+        std::fs::read_to_string(root.join("docs/EMBED.md")).context("reading docs/EMBED.md")?;
+    let bytes = tarball(&meta, site, &readme)?;
     if out_dir.exists() && !out_dir.is_dir() {
         bail!("--out {} is a file, not a folder", out_dir.display());
     }
