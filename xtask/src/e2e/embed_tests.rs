@@ -890,6 +890,82 @@ async fn embed_hostile_values(h: &Harness) -> Result<()> {
     Ok(())
 }
 
+/// A playground that names the hosts it accepts (index.html's `feint-allow-origin`)
+/// answers no other: an embed on a host not on its list gets no `ready` while the page
+/// runs, and the page counts the refused handshake; the same host gets `ready` from a
+/// playground that names no hosts.
+async fn embed_allow_origin_refuses_hosts(h: &Harness) -> Result<()> {
+    h.set_viewport(1440, 1600).await?;
+    let site = crate::wasm::target_dir(&super::workspace_root()).join("e2e/site");
+    let dir = host_dir("allow")?;
+    let strict = dir.join("playground");
+    std::fs::create_dir_all(&strict)?;
+    let index = std::fs::read_to_string(site.join("index.html"))?;
+    let any = "<meta name=\"feint-allow-origin\" content=\"\">";
+    ensure!(index.contains(any), "index.html has no {any}");
+    std::fs::write(
+        strict.join("index.html"),
+        index.replace(
+            any,
+            "<meta name=\"feint-allow-origin\" content=\"http://example.invalid https://example.org\">",
+        ),
+    )?;
+    let addr = serve::spawn(
+        serve::bind(0)?,
+        vec![
+            Mount::new("/allow/", &strict, None)?,
+            Mount::new("/allow/www/", &site.join("www"), None)?,
+        ],
+        false,
+    )?;
+    let listed = format!("http://{addr}");
+    let host = other_origin(&dir)?;
+    host_page(
+        &dir,
+        "host.html",
+        &host_csp(&format!("{listed} {}", h.url_at(""))),
+        &format!("{SUBPATH}www"),
+        &format!(
+            r#"<feint-playground id="refused" base="{listed}/allow/index.html" mode="watch" speeds="equal" goal="1" input="0" height="700px"></feint-playground>
+<feint-playground id="open" base="{}" mode="watch" speeds="equal" goal="1" input="0" height="700px"></feint-playground>"#,
+            h.url("index.html")
+        ),
+    )?;
+    h.goto(&format!("{host}/host/host.html")).await?;
+    h.wait_for(
+        "window.__events.some((e) => e.type === 'feint-ready' && e.id === 'open')",
+        LOAD,
+    )
+    .await?;
+    let frame = "#refused iframe";
+    let mut page = Value::Null;
+    for _ in 0..100 {
+        page = in_frame(
+            h,
+            frame,
+            "const p = document.querySelector('#play-panel'); return [p && p.dataset.ready, Number(document.documentElement.dataset.embedIgnored || 0)];",
+        )
+        .await?;
+        if page[0] == "true" && page[1].as_u64() >= Some(1) {
+            break;
+        }
+        tokio::time::sleep(Duration::from_millis(200)).await;
+    }
+    ensure!(
+        page[0] == "true" && page[1].as_u64() >= Some(1),
+        "the listed-only playground runs and refuses the host's hello: {page}"
+    );
+    tokio::time::sleep(Duration::from_millis(1500)).await;
+    let refused = h
+        .js("return window.__events.filter((e) => e.id === 'refused').length;")
+        .await?;
+    ensure!(
+        refused == 0,
+        "a host not on the list heard {refused} messages"
+    );
+    h.assert_no_console_errors().await
+}
+
 /// The optimal-strategy overlay: ticking #pl-optimal draws the dominance boundary and the
 /// optimal capture point from the current positions (the core's `optimal::solve`).
 async fn optimal_overlay_draws(h: &Harness) -> Result<()> {
@@ -922,5 +998,6 @@ tests! {
     embed_click_to_run_fetches_nothing: 150,
     embed_every_view_key: 150,
     embed_hostile_values: 150,
+    embed_allow_origin_refuses_hosts: 150,
     optimal_overlay_draws: 120,
 }
