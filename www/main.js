@@ -48,7 +48,8 @@ function drawWaitingField(info, rb) {
 async function main() {
   mark('main');
   // Inside another page's <feint-playground> or mount(): answer it (www/play/embed-host.js).
-  const embedded = window.parent !== window ? import('./play/embed-host.js').then((m) => m.listen()) : null;
+  const link = location.hash;
+  const embedded = window.parent !== window ? import('./play/embed-host.js').then((m) => m.listen(link)) : null;
   const playground = import('./play/play.js');
   // A first visit opens chapter 1: its rule base is fetched and parsed as soon as the core
   // is there. A link's view is known only once the playground has read it. A failure is
@@ -87,6 +88,7 @@ async function main() {
     if (embedded) embedded.then((h) => h.attach(info, controls));
   } catch (e) {
     reportError(`The playground failed to start: ${errorText(e)}`);
+    if (embedded) embedded.then((h) => h.fail(`The playground failed to start: ${errorText(e)}.`));
   }
   // The panels below the field start once it is drawn (or, if it never is, soon after).
   const drawn = await Promise.race([whenMarked('first-frame').then(() => true), new Promise((r) => setTimeout(() => r(false), 3000))]);

@@ -42,15 +42,14 @@ function isCommand(data) {
 
 /**
  * Start listening (before the playground exists, so that the host's first `hello` is not
- * missed). Returns `{ attach(info, playground), fail(text) }`: `attach` once the playground
+ * missed); `openedWith` is the link the page was opened with, before the playground
+ * rewrote it. Returns `{ attach(info, playground), fail(text) }`: `attach` once the playground
  * runs (`playground` is what startPlayground returns: its state, setPlaying, begin, restart,
  * followLink), `fail` when it cannot start.
  */
-export function listen() {
+export function listen(openedWith) {
   const root = document.documentElement;
   const allowed = allowedOrigins();
-  // The link the page was opened with, before the playground rewrites it.
-  const openedWith = location.hash;
   let parentOrigin = null;
   let pg = null;
   let info = null;
