@@ -142,6 +142,21 @@ function isMessage(data) {
 }
 
 /**
+ * The handle of an embed refused for `error`: no iframe; the element and the console say
+ * why, and every method does nothing.
+ */
+function refused(element, error) {
+  console.error(error.message);
+  const p = document.createElement('p');
+  p.className = 'feint-embed-error';
+  p.setAttribute('role', 'alert');
+  p.textContent = `${error.message}.`;
+  element.replaceChildren(p);
+  const no = () => false;
+  return { element, iframe: null, error, ready: false, ignored: 0, play: no, pause: no, restart: no, setView: no, size: no, destroy: () => p.remove() };
+}
+
+/**
  * Mount the playground into `element` (its children are replaced). Returns the embed's
  * handle: `element`, `iframe` (null until there is one), `error` (the refusal, if any),
  * `ready` (the page has answered), `ignored` (messages refused), `play()`, `pause()`,
@@ -176,7 +191,7 @@ export function mount(element, options = {}) {
     if (base instanceof Error) throw base;
     view = viewOf(options);
   } catch (error) {
-    return refuse(error);
+    return refused(element, error);
   }
   const origin = base.origin;
   // A height the host set; without one the iframe follows the page's `resize`.
@@ -185,19 +200,6 @@ export function mount(element, options = {}) {
   const queue = [];
   let hello = null;
   let poster = null;
-
-  function refuse(error) {
-    console.error(error.message);
-    const p = document.createElement('p');
-    p.className = 'feint-embed-error';
-    p.setAttribute('role', 'alert');
-    p.textContent = `${error.message}.`;
-    element.replaceChildren(p);
-    handle.error = error;
-    handle.destroy = () => p.remove();
-    for (const k of ['play', 'pause', 'restart', 'setView']) handle[k] = () => false;
-    return handle;
-  }
 
   function emit(type, detail) {
     element.dispatchEvent(new CustomEvent(`feint-${type}`, { detail, bubbles: true }));
@@ -398,6 +400,12 @@ function makePoster(options, view, run) {
   return { node, describe };
 }
 
+/** The element's own attributes besides the view keys. */
+const ELEMENT_ATTRS = ['base', 'width', 'height', 'loading', 'click-to-run'];
+/** HTML's global attributes, which any element may carry (aria-*, data-* and on* too). */
+const GLOBAL_ATTRS = new Set('id class style title lang dir hidden tabindex slot part exportparts is role accesskey autofocus autocapitalize contenteditable draggable enterkeyhint inert inputmode nonce popover spellcheck translate itemid itemprop itemref itemscope itemtype writingsuggestions'.split(' '));
+const isGlobal = (name) => GLOBAL_ATTRS.has(name) || /^(aria-|data-|on)/.test(name);
+
 /** The attributes that change the view in place; `width` and `height` resize; the others rebuild the embed. */
 const VIEW_ATTRS = new Set(KEYS);
 const SIZE_ATTRS = new Set(['width', 'height']);
@@ -409,7 +417,7 @@ const SIZE_ATTRS = new Set(['width', 'height']);
  */
 export class FeintPlayground extends HTMLElement {
   static get observedAttributes() {
-    return [...KEYS, 'base', 'width', 'height', 'loading', 'click-to-run'];
+    return [...KEYS, ...ELEMENT_ATTRS];
   }
 
   #handle = null;
@@ -454,13 +462,22 @@ export class FeintPlayground extends HTMLElement {
         this.#rebuild = false;
         this.#pending = null;
         if (this.#handle) this.#handle.destroy();
-        this.#handle = mount(this, this.#options());
+        this.#handle = this.#mount();
       } else if (this.#pending) {
         const changes = this.#pending;
         this.#pending = null;
         this.#handle.setView(changes);
       }
     });
+  }
+
+  /** The embed the attributes describe; an unknown attribute (most likely a misspelt key) is refused. */
+  #mount() {
+    const unknown = this.getAttributeNames().find((n) => !KEYS.includes(n) && !ELEMENT_ATTRS.includes(n) && !isGlobal(n));
+    if (unknown !== undefined) {
+      return refused(this, new Error(`feint embed: unknown attribute ${quote(unknown)} (the view keys are ${KEYS.join(', ')}; also ${ELEMENT_ATTRS.join(', ')})`));
+    }
+    return mount(this, this.#options());
   }
 
   #options() {

@@ -811,6 +811,7 @@ async fn embed_hostile_values(h: &Harness) -> Result<()> {
         add('h2', {{ base: '{base}', height: '500px', mode: '"><img src=x onerror="window.top.__feintXss = 2">' }});
         add('h3', {{ base: '{base}', speeds: 'x'.repeat(100000) }});
         add('h4', {{ base: '{base}', height: '500px', start: '<script>window.top.__feintXss = 4</script>' }});
+        add('h5', {{ base: '{base}', colour: 'red' }});
         import(new URL('{SUBPATH}www/embed.js', location.href).href).then((m) => {{
           window.__unknown = m.mount(document.getElementById('m1'), {{ base: '{base}', onload: 'window.top.__feintXss = 5' }});
           window.__unreadable = m.mount(document.getElementById('m2'), {{ base: '{base}', mode: {{ toString() {{ throw new Error('no'); }} }} }});
@@ -830,8 +831,8 @@ async fn embed_hostile_values(h: &Harness) -> Result<()> {
               xss: window.__feintXss === undefined ? null : window.__feintXss,
               imgs: document.querySelectorAll('img').length,
               inlineScripts: Array.from(document.scripts).filter((s) => !s.src).length,
-              frames: ['h1', 'h2', 'h3', 'h4', 'm1', 'm2'].map(frames),
-              h1: text('h1'), h3: text('h3'), m1: text('m1'), m2: text('m2'),
+              frames: ['h1', 'h2', 'h3', 'h4', 'h5', 'm1', 'm2'].map(frames),
+              h1: text('h1'), h3: text('h3'), h5: text('h5'), m1: text('m1'), m2: text('m2'),
               errors: window.__events.filter((e) => e.type === 'feint-error').map((e) => [e.id, e.detail.message]),
             };"#)
         .await?;
@@ -841,12 +842,13 @@ async fn embed_hostile_values(h: &Harness) -> Result<()> {
         "a value became an element: {v}"
     );
     ensure!(
-        v["frames"] == serde_json::json!([0, 1, 0, 1, 0, 0]),
+        v["frames"] == serde_json::json!([0, 1, 0, 1, 0, 0, 0]),
         "iframes only for values the page refuses itself: {v}"
     );
     for (key, says) in [
         ("h1", "was refused"),
         ("h3", "100000 characters long"),
+        ("h5", "unknown attribute \"colour\""),
         ("m1", "unknown option \"onload\""),
         ("m2", "cannot be read as text"),
     ] {
