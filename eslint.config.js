@@ -37,6 +37,7 @@ const BROWSER = [
   'Worker',
   'IntersectionObserver',
   'ResizeObserver',
+  'MutationObserver',
   'PerformanceObserver',
   'Element',
   'HTMLElement',
