@@ -183,6 +183,19 @@ pub fn check_front(text: &str) -> Result<JsValue, JsError> {
     })
 }
 
+/// The settings [`WebEvolve::new`] reads from its one object.
+#[derive(Deserialize)]
+struct RunSettings {
+    speeds: String,
+    goal: u8,
+    input: u8,
+    pop: u32,
+    gens: u32,
+    crossover: f64,
+    mutation: f64,
+    seed: String,
+}
+
 /// One NSGA-II run of the deception problem, driven ask/tell by the page's coordinator
 /// worker while the pool evaluates.
 #[wasm_bindgen]
@@ -193,22 +206,25 @@ pub struct WebEvolve {
 #[wasm_bindgen]
 impl WebEvolve {
     /// A new run, exactly as `feint evolve --speeds S --goal G --input N --pop P --gens G
-    /// --crossover C --mutation M --seed S` with the same LLP file. `seed` is a decimal
-    /// string (a u64 does not fit a JS number).
+    /// --crossover C --mutation M --seed S` with the same LLP file: `settings` is
+    /// `{speeds, goal, input, pop, gens, crossover, mutation, seed}` (the Evolve form's, or
+    /// what [`WebEvolve::settings`] returns, whose other keys are ignored), `seed` a
+    /// decimal string (a u64 does not fit a JS number).
     #[wasm_bindgen(constructor)]
-    pub fn new(
-        speeds: &str,
-        goal: u8,
-        input: u8,
-        pop: u32,
-        gens: u32,
-        crossover: f64,
-        mutation: f64,
-        seed: &str,
-        llp_json: &str,
-    ) -> Result<WebEvolve, JsError> {
+    pub fn new(settings: JsValue, llp_json: &str) -> Result<WebEvolve, JsError> {
         install_panic_hook();
-        let speeds = Speeds::parse(speeds).map_err(js_error)?;
+        let RunSettings {
+            speeds,
+            goal,
+            input,
+            pop,
+            gens,
+            crossover,
+            mutation,
+            seed,
+        } = serde_wasm_bindgen::from_value(settings)
+            .map_err(|e| js_error(format!("evolve settings: {e}")))?;
+        let speeds = Speeds::parse(&speeds).map_err(js_error)?;
         let llp = parse_llp(llp_json, Some(speeds))?;
         let goal = Goal::from_number(u32::from(goal)).map_err(js_error)?;
         let settings = EvolveSettings {
@@ -219,7 +235,7 @@ impl WebEvolve {
             gens,
             crossover,
             mutation,
-            seed: parse_seed(seed)?,
+            seed: parse_seed(&seed)?,
             llp: llp_provenance(&llp),
             defender: crate::belief::Defender::default(),
             starts: Default::default(),

@@ -1,11 +1,12 @@
 //! Judging an invader on starts it never saw, for the watch panel (`www/play/heldout.js`
 //! through its worker, `www/play/heldout-worker.js`): the core's
 //! [`crate::experiment::robustness::judge`], the function `feint robustness` calls, so the
-//! page's invasion rate is the command line's bit for bit; and the shipped robust front
+//! page's invasion rate is the command line's bit for bit ([`WebJudge`], one per rule
+//! base, which parses it and each front once); and the shipped robust front
 //! of a case, checked by the core's parser. In the workers' module only: its thousand
 //! games run off the main thread, on the lanes engine the page's own module leaves out.
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 use wasm_bindgen::prelude::*;
 
 use super::starts::seed_of;
@@ -78,57 +79,125 @@ struct JudgementDto {
     defender: String,
 }
 
-/// An invader judged on `starts` held-out starts of `dist` (`box`, `field`, `paper`,
-/// `hard-box`, `hard-field`) for `seed`, against `defender` (canonical `NAME[:k=v,...]`),
-/// with the rule base `llp` (a `feint-llp` text) and true goal `goal` (1–3): member
-/// `member` of the front `front` (a `feint-front` text), or without a front the
-/// non-deceptive invader. The held-out starts are checked to avoid the front's training
-/// starts. `{games, invasions, invasion_rate, ci95, mean_goal_changes,
-/// mean_terminal_distance, start_dist, seed, member, defender}`.
-#[wasm_bindgen(js_name = judgeHeldOut)]
-#[allow(clippy::too_many_arguments)]
-pub fn judge_held_out(
-    llp: &str,
+/// What [`WebJudge::judge`] judges, one object: the invader (member `member` of `front`,
+/// a `feint-front` text, or without `front` the non-deceptive invader of true goal
+/// `goal`), the defender (canonical `NAME[:k=v,...]`; the paper's without it) and the
+/// held-out starts (`starts` of `dist` for `seed`; each one left out is
+/// [`HeldOut::DEFAULT`]'s, as `feint robustness` has it).
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct JudgeOptions {
     goal: u32,
+    #[serde(default)]
     front: Option<String>,
+    #[serde(default)]
     member: Option<u32>,
-    defender: &str,
-    starts: u32,
-    dist: &str,
-    seed: f64,
-) -> Result<JsValue, JsError> {
-    install_panic_hook();
-    let llp = RuleBaseFile::parse(llp).map_err(js_error)?;
-    let goal = Goal::from_number(goal).map_err(js_error)?;
-    let defender = Defender::parse(defender).map_err(js_error)?;
-    let spec = StartSpec::parse(dist).map_err(js_error)?;
-    let seed = seed_of(seed)?;
-    HeldOut::check_starts(starts).map_err(js_error)?;
-    let (hlp, trained_on) = match &front {
-        None => (InvaderHlp::NonDeceptive, Vec::new()),
-        Some(text) => {
-            let f = FrontFile::parse(text).map_err(js_error)?;
-            if f.settings.speeds != llp.speeds || f.settings.goal != goal {
-                return Err(js_error(format!(
-                    "the front is for {} G{}, the rule base and goal for {} G{}",
-                    f.settings.speeds, f.settings.goal, llp.speeds, goal
-                )));
+    #[serde(default)]
+    defender: Option<String>,
+    #[serde(default)]
+    starts: Option<u32>,
+    #[serde(default)]
+    dist: Option<String>,
+    #[serde(default)]
+    seed: Option<f64>,
+}
+
+/// How many parsed fronts a [`WebJudge`] keeps: a watched case has three input sets, and
+/// each its paper-start and robust front.
+const KEPT_FRONTS: usize = 8;
+
+/// The held-out judgement of the invaders that one rule base drives, for the watch
+/// panel's worker (`www/play/heldout-worker.js`): the `feint-llp` text is parsed once, when
+/// the handle is made, and each front text once, the first time it is judged.
+#[wasm_bindgen]
+pub struct WebJudge {
+    llp: RuleBaseFile,
+    fronts: Vec<(String, FrontFile)>,
+}
+
+#[wasm_bindgen]
+impl WebJudge {
+    /// A judge for the rule base `llp` (a `feint-llp` text); the error says what is wrong
+    /// with it.
+    #[wasm_bindgen(constructor)]
+    pub fn new(llp: &str) -> Result<WebJudge, JsError> {
+        install_panic_hook();
+        Ok(WebJudge {
+            llp: RuleBaseFile::parse(llp).map_err(js_error)?,
+            fronts: Vec::new(),
+        })
+    }
+
+    /// The front of text `text`, parsed the first time only.
+    fn front(&mut self, text: String) -> Result<&FrontFile, JsError> {
+        let at = match self.fronts.iter().position(|(t, _)| *t == text) {
+            Some(at) => at,
+            None => {
+                let f = FrontFile::parse(&text).map_err(js_error)?;
+                if self.fronts.len() == KEPT_FRONTS {
+                    self.fronts.remove(0);
+                }
+                self.fronts.push((text, f));
+                self.fronts.len() - 1
             }
-            let k = member.ok_or_else(|| js_error("an evolved invader needs its member"))?;
-            let input = InputSet::from_number(f.settings.input).map_err(js_error)?;
-            let hlp = InvaderHlp::fuzzy(input, f.genes(k as usize).map_err(js_error)?)
-                .map_err(js_error)?;
-            let trained = front_training_starts(&llp, goal, &f.settings).map_err(js_error)?;
-            (hlp, vec![trained])
-        }
-    };
-    let case = Case::from_rule_base(&llp, goal).with_defender(defender);
-    let judgement = judge(&case, &hlp, spec, seed, starts, &trained_on).map_err(js_error)?;
-    to_js(&JudgementDto {
-        judgement,
-        start_dist: spec.name(),
-        seed,
-        member: front.is_some().then_some(member).flatten(),
-        defender: defender.to_string(),
-    })
+        };
+        Ok(&self.fronts[at].1)
+    }
+
+    /// One invader judged on held-out starts, as [`JudgeOptions`] describes it (true goal
+    /// 1–3). The held-out starts are checked to avoid the front's training starts.
+    /// `{games, invasions, invasion_rate, ci95, mean_goal_changes,
+    /// mean_terminal_distance, start_dist, seed, member, defender}` (the keys of
+    /// `feint robustness --json`, with what was judged).
+    pub fn judge(&mut self, options: JsValue) -> Result<JsValue, JsError> {
+        let o: JudgeOptions = serde_wasm_bindgen::from_value(options)
+            .map_err(|e| js_error(format!("held-out judgement: {e}")))?;
+        let goal = Goal::from_number(o.goal).map_err(js_error)?;
+        let defender = match &o.defender {
+            Some(d) => Defender::parse(d).map_err(js_error)?,
+            None => Defender::default(),
+        };
+        let spec = match &o.dist {
+            Some(d) => StartSpec::parse(d).map_err(js_error)?,
+            None => HeldOut::DEFAULT.dist,
+        };
+        let seed = match o.seed {
+            Some(s) => seed_of(s)?,
+            None => HeldOut::DEFAULT.seed,
+        };
+        let starts = o.starts.unwrap_or(HeldOut::DEFAULT.starts);
+        HeldOut::check_starts(starts).map_err(js_error)?;
+        let speeds = self.llp.speeds;
+        let (hlp, trained_on) = match o.front {
+            None => (InvaderHlp::NonDeceptive, Vec::new()),
+            Some(text) => {
+                let member = o.member;
+                let f = self.front(text)?;
+                if f.settings.speeds != speeds || f.settings.goal != goal {
+                    return Err(js_error(format!(
+                        "the front is for {} G{}, the rule base and goal for {speeds} G{goal}",
+                        f.settings.speeds, f.settings.goal
+                    )));
+                }
+                let k = member.ok_or_else(|| js_error("an evolved invader needs its member"))?;
+                let input = InputSet::from_number(f.settings.input).map_err(js_error)?;
+                let hlp = InvaderHlp::fuzzy(input, f.genes(k as usize).map_err(js_error)?)
+                    .map_err(js_error)?;
+                let settings = f.settings.clone();
+                let trained =
+                    front_training_starts(&self.llp, goal, &settings).map_err(js_error)?;
+                (hlp, vec![trained])
+            }
+        };
+        let evolved = !trained_on.is_empty();
+        let case = Case::from_rule_base(&self.llp, goal).with_defender(defender);
+        let judgement = judge(&case, &hlp, spec, seed, starts, &trained_on).map_err(js_error)?;
+        to_js(&JudgementDto {
+            judgement,
+            start_dist: spec.name(),
+            seed,
+            member: if evolved { o.member } else { None },
+            defender: defender.to_string(),
+        })
+    }
 }

@@ -178,7 +178,7 @@ const handlers = {
     const s = m.settings;
     let ev;
     try {
-      ev = new WebEvolve(s.speeds, s.goal, s.input, s.pop, s.gens, s.crossover, s.mutation, String(s.seed), m.llp);
+      ev = new WebEvolve(s, m.llp);
     } catch (e) {
       post({ type: 'error', message: `Cannot start: ${errorMessage(e)}`, user: true });
       return;

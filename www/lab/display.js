@@ -4,6 +4,7 @@
 
 import { drawFront, drawLines, grouped } from '../lib/charts.js';
 import { PALETTE } from '../lib/palette.js';
+import { invades } from '../lib/core.js';
 
 /** "equal speeds, true goal G1, input set 1": a run's case in words. */
 export function caseLabel(s) {
@@ -13,7 +14,7 @@ export function caseLabel(s) {
 const capital = (t) => t.charAt(0).toUpperCase() + t.slice(1);
 
 function memberLabel(m, k) {
-  return m.f1 >= 1000 ? `#${k + 1}: no invasion (penalty)` : `#${k + 1}: m = ${m.f1}, 1/d = ${m.f2.toFixed(4)} (d = ${(1 / m.f2).toFixed(2)})`;
+  return !invades(m.f1) ? `#${k + 1}: no invasion (penalty)` : `#${k + 1}: m = ${m.f1}, 1/d = ${m.f2.toFixed(4)} (d = ${(1 / m.f2).toFixed(2)})`;
 }
 
 export function createDisplay(el, data, ui, unsaved = () => false) {
@@ -24,7 +25,7 @@ export function createDisplay(el, data, ui, unsaved = () => false) {
     const view = ui.view;
     if (!view) return 'Not started. Choose a case and press Start.';
     const s = view.settings;
-    const invading = view.members.filter((m) => m.f1 < 1000).length;
+    const invading = view.members.filter((m) => invades(m.f1)).length;
     const hv = view.hv.length ? view.hv[view.hv.length - 1] : 0;
     const base = `${capital(caseLabel(s))}: generation ${view.generation} of ${s.gens}, ${grouped(view.evaluations)} games; front of ${view.members.length} (${invading} invading), hypervolume ${hv.toFixed(4)}.`;
     switch (ui.status) {

@@ -5,6 +5,7 @@
 
 import { hit } from '../lib/charts.js';
 import { caseLabel } from './display.js';
+import { invades } from '../lib/core.js';
 
 /**
  * `el` holds the panel's controls, `data` its dataset, `ui` its state ({view, selected}); `hits()` the front
@@ -22,7 +23,7 @@ export function createWatch(el, data, ui, { hits, invalidate }) {
     el.member.value = String(k);
     invalidate();
     const label =
-      m.f1 >= 1000
+      !invades(m.f1)
         ? `Evolved HLP (no invasion), ${caseLabel(s)}, seed ${s.seed}`
         : `Evolved HLP: m = ${m.f1}, 1/d = ${m.f2.toFixed(4)}; ${caseLabel(s)}, seed ${s.seed}, generation ${view.generation}`;
     const detail = { speeds: s.speeds, goal: s.goal, input: s.input, genes: m.genes, label, objectives: [m.f1, m.f2] };

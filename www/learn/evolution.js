@@ -5,12 +5,13 @@
 // that invades with at least one goal change.
 
 import { drawFront, hit } from '../lib/charts.js';
+import { invades } from '../lib/core.js';
 
 const RUN = { speeds: 'superior-invader', goal: 2, input: 1, pop: 100, gens: 40, seed: 1 };
 
 export default {
   title: 'Evolution finds feints',
-  html: `<p>Nobody wrote a feint by hand. NSGA-II, a genetic algorithm with two objectives, evolves the higher-level policy: fewer goal changes <var>m</var> (left) and a larger final distance <var>d</var> (lower: it plots 1/<var>d</var>). A capture costs 1000 on both, so only invaders make the front.</p>
+  html: `<p>Nobody wrote a feint by hand. NSGA-II, a genetic algorithm with two objectives, evolves the higher-level policy: fewer goal changes <var>m</var> (left) and a larger final distance <var>d</var> (lower: it plots 1/<var>d</var>). A capture costs a penalty far above any invader's on both, so only invaders make the front.</p>
 <p>Each point is one policy. Run a short evolution (100 policies, 40 generations) right here and watch the front grow.</p>`,
   enter(ctx) {
     let members = [];
@@ -57,7 +58,7 @@ export default {
     };
     const fill = () => {
       const keep = select.value;
-      select.replaceChildren(straight(), ...members.map((m, k) => new Option(m.f1 >= 1000 ? `#${k}: no invasion` : `#${k}: m = ${m.f1}, 1/d = ${m.f2.toFixed(4)}`, String(k))));
+      select.replaceChildren(straight(), ...members.map((m, k) => new Option(!invades(m.f1) ? `#${k}: no invasion` : `#${k}: m = ${m.f1}, 1/d = ${m.f2.toFixed(4)}`, String(k))));
       if (keep === STRAIGHT || (keep && Number(keep) < members.length)) select.value = keep;
     };
     function watch(k) {
@@ -70,9 +71,9 @@ export default {
       if (!m) return;
       select.value = String(k);
       draw();
-      const label = m.f1 >= 1000 ? 'Evolved here (no invasion)' : `Evolved here: m = ${m.f1}, 1/d = ${m.f2.toFixed(4)}`;
+      const label = !invades(m.f1) ? 'Evolved here (no invasion)' : `Evolved here: m = ${m.f1}, 1/d = ${m.f2.toFixed(4)}`;
       window.dispatchEvent(new CustomEvent('feint:watch', { detail: { speeds: settings.speeds, goal: settings.goal, input: settings.input, genes: m.genes, label, chapter: true } }));
-      if (m.f1 >= 1000) ctx.judge(false, 'That policy is caught: it has no point on the front. Pick a point that is drawn.');
+      if (!invades(m.f1)) ctx.judge(false, 'That policy is caught: it has no point on the front. Pick a point that is drawn.');
       else if (m.f1 < 1) ctx.judge(false, 'That policy goes straight to G2 (m = 0): it invades by speed, not by a feint. Pick one with m ≥ 1.');
       else ctx.judge(true, `This policy changes goal ${m.f1} times and ends ${(1 / m.f2).toFixed(2)} from the defender. Evolution found that feint by itself.`);
     }
@@ -81,7 +82,7 @@ export default {
       settings = d.settings || settings;
       members = d.members || [];
       status = d.status || status;
-      line.textContent = `${status === 'done' ? 'Done' : status === 'running' ? 'Running' : status}: generation ${d.generation} of ${d.gens}, ${members.filter((m) => m.f1 < 1000).length} invading policies on the front.`;
+      line.textContent = `${status === 'done' ? 'Done' : status === 'running' ? 'Running' : status}: generation ${d.generation} of ${d.gens}, ${members.filter((m) => invades(m.f1)).length} invading policies on the front.`;
       fill();
       draw();
     }

@@ -6,6 +6,7 @@
 // Colours: www/lib/palette.js, shared with the field and the legends.
 
 import { PALETTE } from './palette.js';
+import { invades } from './core.js';
 
 // 1234567 -> "1,234,567" (rounded). Not toLocaleString: its first call loads locale data,
 // a 20-30 ms task on the main thread.
@@ -115,7 +116,7 @@ export function message(ctx, box, text, top = false) {
 }
 
 // The Pareto front: `fronts` oldest first, the last one current, each [{f1, f2}];
-// members with the penalty objectives (no invasion, f1 = 1000) are not drawn.
+// members with the penalty objectives (no invasion: www/lib/core.js invades) are not drawn.
 // Returns the current front's points on the canvas, [{x, y, index}], for hit testing.
 //
 // `opts` (all optional): `emptyText`, said when no member invades; `colours`, one colour
@@ -124,7 +125,7 @@ export function message(ctx, box, text, top = false) {
 // visitor's game), with `markMissing`, said when there is no mark to draw.
 export function drawFront(canvas, fronts, selected, opts = {}) {
   const { ctx, w, h } = prepare(canvas);
-  const invading = (m) => m.f1 < 1000;
+  const invading = (m) => invades(m.f1);
   const mark = opts.mark && invading(opts.mark) ? opts.mark : null;
   const all = fronts.flat().filter(invading).concat(mark ? [mark] : []);
   if (all.length === 0) {

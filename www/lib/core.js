@@ -9,6 +9,13 @@ import { shippedLlp } from './assets.js';
 import { mark, arrived } from './marks.js';
 
 let loading = null;
+let penalty = Infinity; // fieldInfo().penalty, once the core is loaded
+
+/**
+ * Whether objective `f` of a front member is an invading game's, that is below the capture
+ * penalty (`fieldInfo().penalty`, docs/MODEL.md); meaningful once loadCore() resolved.
+ */
+export const invades = (f) => f < penalty;
 
 /**
  * Resolves to the field info once the wasm is instantiated (one instantiation, whoever
@@ -22,6 +29,7 @@ export function loadCore() {
       const info = fieldInfo();
       mark('wasm-instantiated');
       info.ROW = rowLayout(info.row);
+      penalty = info.penalty;
       return info;
     });
   }

@@ -6,13 +6,12 @@
 //
 //   feint robustness --speeds S --goal G --input N [--member K] [--robust] [--defender D]
 //
-// with its default held-out set (HELD_OUT). Each judgement is computed once per page.
+// with its default held-out set, which the core holds (`runRules().heldOut`, the
+// worker's judge uses it). Each judgement is computed once per page.
 
+import { runRules } from '../pkg/feint.js';
 import { shippedText, frontPath, robustFrontPath, ROBUST_FRONT_SPEEDS } from '../lib/assets.js';
 import { errorText } from '../lib/dom.js';
-
-/** The held-out set: `feint robustness`'s defaults (--starts, --start-dist, --seed). */
-export const HELD_OUT = Object.freeze({ starts: 1000, dist: 'box', seed: 1 });
 
 const pct = (x) => `${(100 * x).toFixed(1)} %`;
 const num = (x) => (100 * x).toFixed(1);
@@ -93,7 +92,7 @@ export function createHeldOut(line, data) {
     const key = [llp.key, goal, defender, who.front, who.path, who.member].join('|');
     if (!judged.has(key)) {
       const p = Promise.all([llp.text, who.text]).then(([llpText, frontText]) =>
-        ask({ type: 'judge', llp: llpText, goal, front: frontText, member: who.member, defender, ...HELD_OUT })
+        ask({ type: 'judge', llpKey: llp.key, llp: llpText, options: { goal, front: frontText, member: who.member, defender } })
       );
       p.catch(() => judged.delete(key));
       judged.set(key, p);
@@ -142,7 +141,7 @@ export function createHeldOut(line, data) {
       const path = robustFrontPath(speeds, goal, input);
       rows.push({ front: 'robust', member, path, text: robustFront(speeds, goal, input).then((f) => f.text), name: `Robust front, member #${member}${member === best ? ' (best in training)' : ''}` });
     }
-    const { starts, dist, seed } = HELD_OUT;
+    const { starts, dist, seed } = runRules().heldOut;
     const head = `On ${starts} unseen ${dist} starts (held-out seed ${seed}, against ${defender}):`;
     last = [];
     say(`${head} judging…`);

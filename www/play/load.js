@@ -12,7 +12,7 @@
 import { watchGame, watchGameFrom, PlayGame, WebRuleBase } from '../pkg/feint.js';
 import { shippedLlp } from '../lib/assets.js';
 import { caseFronts } from '../lib/fronts.js';
-import { shippedRuleBase } from '../lib/core.js';
+import { shippedRuleBase, invades } from '../lib/core.js';
 import { errorText } from '../lib/dom.js';
 import { mark } from '../lib/marks.js';
 import { recordedSource, liveSource } from './source.js';
@@ -35,7 +35,7 @@ export function createLoader(el, state, deps) {
   const ruleBase = (speeds) => (llpOverride.has(speeds) ? Promise.resolve(llpOverride.get(speeds).rb) : shippedRuleBase(speeds));
 
   function fillMembers(objectives, selected) {
-    const label = ([m, d], k) => (m >= 1000 ? `#${k}: no invasion` : `#${k}: m = ${m}, 1/d = ${d.toFixed(4)}${k === selected ? ' (Table 3)' : ''}`);
+    const label = ([m, d], k) => (!invades(m) ? `#${k}: no invasion` : `#${k}: m = ${m}, 1/d = ${d.toFixed(4)}${k === selected ? ' (Table 3)' : ''}`);
     el.member.replaceChildren(...objectives.map((o, k) => new Option(label(o, k), String(k))));
   }
 
@@ -139,7 +139,7 @@ export function createLoader(el, state, deps) {
         el.member.value = String(k);
         genes = all.genes(input, k);
         const [m, d] = objectives[k];
-        label = `${speeds}, G${goal}, input set ${input}, member #${k}${k === selected ? ' (Table 3 selection)' : ''} of the front evolved against ${against.spec}: ${m >= 1000 ? 'evolved without invading' : `m = ${m}, 1/d = ${d.toFixed(4)}`}`;
+        label = `${speeds}, G${goal}, input set ${input}, member #${k}${k === selected ? ' (Table 3 selection)' : ''} of the front evolved against ${against.spec}: ${!invades(m) ? 'evolved without invading' : `m = ${m}, 1/d = ${d.toFixed(4)}`}`;
         note = against.note;
         data.member = String(k);
         data.evolvedAgainst = against.spec;

@@ -7,8 +7,8 @@
 
 import { prepare, axes, message, hit } from '../lib/charts.js';
 import { PALETTE } from '../lib/palette.js';
+import { invades } from '../lib/core.js';
 
-const PENALTY = 1000;
 
 const AXES = {
   paper: { x: 'f1: goal changes m', y: 'f2: 1 / terminal distance', xFmt: (v) => (Number.isInteger(v) ? String(v) : '') },
@@ -28,7 +28,7 @@ export function createWatchFront(figure, canvas, caption, pick) {
     if (!front || figure.hidden) return;
     const { ctx, w, h } = prepare(canvas);
     const ax = AXES[front.kind];
-    const pts = front.objectives.map((o, k) => ({ x: o[0], y: o[1], k })).filter((p) => p.x < (front.kind === 'robust' ? 1 : PENALTY) && p.y < PENALTY);
+    const pts = front.objectives.map((o, k) => ({ x: o[0], y: o[1], k })).filter((p) => (front.kind === 'robust' ? p.x < 1 : invades(p.x)) && invades(p.y));
     const span = (vs, floor) => {
       const lo = Math.min(...vs);
       const hi = Math.max(...vs);
