@@ -180,7 +180,7 @@ pub fn run(a: Args) -> Result<(), String> {
         format: LIMITS_FORMAT.into(),
         version: 1,
         held_out: a.held_out,
-        held_out_seed: held_out_seed,
+        held_out_seed,
         cases,
         sweep,
     };
