@@ -42,7 +42,7 @@ for (const t of ['feint-ready', 'feint-view', 'feint-outcome', 'feint-error']) {
 }\n";
 
 /// A host page: the page's error recorder (`www/errors.js` of the folder `www`, so
-/// `__feintErrors` is the host's too), the events recorder, the element module
+/// `window.__feint.errors` is the host's too), the events recorder, the element module
 /// (`{www}/embed.js`, on the host's own origin), and `body`.
 fn host_page(dir: &Path, name: &str, csp: &str, www: &str, body: &str) -> Result<()> {
     std::fs::write(dir.join("events.js"), EVENTS_JS)?;
@@ -111,7 +111,7 @@ async fn step(h: &Harness, frame: &str) -> Result<i64> {
 
 /// The errors the playground page inside `frame` recorded.
 async fn frame_errors(h: &Harness, frame: &str) -> Result<Value> {
-    in_frame(h, frame, "return (window.__feintErrors || []).map(String);").await
+    in_frame(h, frame, "return ((window.__feint || {}).errors || []).map(String);").await
 }
 
 /// Both embeds on the demo page load the playground in a lazy, sandboxed iframe with the
