@@ -11,6 +11,7 @@ pub mod explain;
 pub mod front;
 pub mod lanes;
 pub mod problem;
+pub mod replay;
 pub mod settings;
 pub mod starts;
 
@@ -400,16 +401,63 @@ impl DeceptionGame {
         if let Some(o) = self.game.outcome {
             return Some(o);
         }
-        let apparent = (0..self.game.goals.len())
-            .map(|k| (k, self.game.observe(k, 0).invader[3].abs()))
-            .fold(
-                (0, f64::INFINITY),
-                |best, (k, a)| if a < best.1 { (k, a) } else { best },
-            )
-            .0;
+        let apparent = apparent_goal(&self.game, Car::Invader);
         self.note_goal(apparent);
         let obs = self.game.observe(apparent, self.belief_goal);
         self.advance(steer, case.defender_llp.steer(&obs.defender))
+    }
+
+    /// One step in which the defender's higher-level policy is outside the game (a
+    /// visitor being the deceived): the invader heads for `choice` (0-based, its HLP's
+    /// pick) with its LLP, and the defender's LLP drives to guard `guard` (0-based), as
+    /// it drives to its belief in [`DeceptionGame::step_goal`]. `guard` becomes the
+    /// defender's belief; the case's belief model still watches, unused.
+    pub fn step_defend<S: Steer>(
+        &mut self,
+        case: &Case<S>,
+        choice: usize,
+        guard: usize,
+    ) -> Option<Outcome> {
+        if let Some(o) = self.game.outcome {
+            return Some(o);
+        }
+        let last = self.game.goals.len() - 1;
+        let (choice, guard) = (choice.min(last), guard.min(last));
+        self.note_goal(choice);
+        let d = self.distances();
+        let obs = self
+            .game
+            .observe_from(choice, guard, d.d_id, d.invader_goal(&self.game, choice));
+        let out = self.advance(
+            case.invader_llp.steer(&obs.invader),
+            case.defender_llp.steer(&obs.defender),
+        );
+        self.belief_goal = guard;
+        out
+    }
+
+    /// One step in which the defender is steered directly (a visitor at its wheel) while
+    /// the invader heads for `choice` with its LLP. The defender's "belief" is the goal
+    /// it appears to guard: the one its heading points closest to, before the move.
+    pub fn step_defend_steer<S: Steer>(
+        &mut self,
+        case: &Case<S>,
+        choice: usize,
+        steer: f64,
+    ) -> Option<Outcome> {
+        if let Some(o) = self.game.outcome {
+            return Some(o);
+        }
+        let choice = choice.min(self.game.goals.len() - 1);
+        let apparent = apparent_goal(&self.game, Car::Defender);
+        self.note_goal(choice);
+        let d = self.distances();
+        let obs =
+            self.game
+                .observe_from(choice, apparent, d.d_id, d.invader_goal(&self.game, choice));
+        let out = self.advance(case.invader_llp.steer(&obs.invader), steer);
+        self.belief_goal = apparent;
+        out
     }
 
     /// The trajectory row of the current state.
@@ -427,6 +475,31 @@ impl DeceptionGame {
             .outcome
             .map(|o| objectives(o, self.goal_changes, self.game.d_id()))
     }
+}
+
+/// One of the two cars.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Car {
+    Invader,
+    Defender,
+}
+
+/// The goal (0-based) a car's heading points closest to: what a steered car appears to
+/// head for (the invader) or to guard (the defender). The first goal wins ties.
+pub fn apparent_goal(g: &Game, car: Car) -> usize {
+    (0..g.goals.len())
+        .map(|k| {
+            let a = match car {
+                Car::Invader => g.observe(k, 0).invader[3],
+                Car::Defender => g.observe(0, k).defender[3],
+            };
+            (k, a.abs())
+        })
+        .fold(
+            (0, f64::INFINITY),
+            |best, (k, a)| if a < best.1 { (k, a) } else { best },
+        )
+        .0
 }
 
 /// [`play`] with any goal-choosing function of the game state.

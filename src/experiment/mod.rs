@@ -5,6 +5,7 @@ pub mod bench;
 pub mod capture;
 pub mod deceivability;
 pub mod evolve;
+pub mod game_figure;
 pub mod llp;
 pub mod narrated;
 pub mod paper;

@@ -5,23 +5,29 @@ use std::path::PathBuf;
 use feint::belief::Defender;
 use feint::deception::explain::{explain, ControllerFiring};
 use feint::deception::front::FrontFile;
-use feint::deception::starts::StartText;
-use feint::deception::{play_from, Case, InputSet, InvaderHlp};
+use feint::deception::replay::{
+    against_models, observe, play as play_replay, pretended_goals, summarise, FrontKind, Invader,
+    Mode, Replay, ReplayFile,
+};
+use feint::deception::starts::{StartSpec, StartText};
+use feint::deception::{play_from, Case, DeceptionResult, InputSet, InvaderHlp};
+use feint::experiment::game_figure::game_svg;
 use feint::experiment::select::select_members;
 use feint::game::{Goal, Speeds, Start};
 
+use crate::io::{check_out_file, read_text, write_atomic};
 use crate::policies::{load_front, load_front_for, load_llp, load_robust_front, DEFAULT_POLICIES};
 
-/// One game of the shipped policies: the case and the invader.
+/// One game of the shipped policies: the case and the invader, or a replay.
 #[derive(clap::Args)]
 pub struct GameArgs {
-    #[arg(long, value_parser = Speeds::parse)]
-    speeds: Speeds,
+    #[arg(long, value_parser = Speeds::parse, required_unless_present = "replay")]
+    speeds: Option<Speeds>,
     /// The invader's true goal: 1, 2 or 3.
-    #[arg(long, value_parser = Goal::parse)]
-    goal: Goal,
+    #[arg(long, value_parser = Goal::parse, required_unless_present = "replay")]
+    goal: Option<Goal>,
     /// HLP input set: 1, 2 or 3 (with the shipped front of that case).
-    #[arg(long, value_parser = clap::value_parser!(u8).range(1..=3), required_unless_present = "non_deceptive", conflicts_with = "non_deceptive")]
+    #[arg(long, value_parser = clap::value_parser!(u8).range(1..=3), required_unless_present_any = ["non_deceptive", "replay"], conflicts_with = "non_deceptive")]
     input: Option<u8>,
     /// Front member (0-based, as the front is sorted); default: the Table 3 selection.
     #[arg(long, requires = "input", conflicts_with = "non_deceptive")]
@@ -46,11 +52,119 @@ pub struct GameArgs {
     /// explicit, xI,yI,hI,xD,yD,hD (headings in radians); default: the paper's test start.
     #[arg(long, value_parser = StartText::parse, allow_hyphen_values = true)]
     start: Option<StartText>,
+    /// Replay a game instead (any mode: watched, steered, the HLP played, defended): its
+    /// text (R1_…, as the page's "Share this game" link carries it) or a file holding the
+    /// text or a feint-replay JSON file (the page's "Download replay").
+    #[arg(long, conflicts_with_all = ["speeds", "goal", "input", "member", "non_deceptive", "start", "robust", "defender", "evolved_against"])]
+    replay: Option<String>,
     #[arg(long, default_value = DEFAULT_POLICIES)]
     policies: PathBuf,
 }
 
+/// A game played to its end, with what it was played from.
+struct Played {
+    case: Case,
+    hlp: InvaderHlp,
+    replay: Replay,
+    result: DeceptionResult,
+    /// Whether it was replayed (`--replay`) rather than described by flags.
+    replayed: bool,
+}
+
 impl GameArgs {
+    /// The replay `--replay` gives: a text, or a file of a text or a feint-replay file
+    /// (whose recorded outcome is returned to be checked).
+    fn read_replay(text: &str) -> Result<(Replay, Option<ReplayFile>), String> {
+        let t = text.trim();
+        let looks_like_text = t.starts_with('R') && t.contains('_') && !t.contains('/');
+        let path = std::path::Path::new(t);
+        if looks_like_text || !path.exists() {
+            return Replay::decode(t).map(|r| (r, None)).map_err(|e| {
+                if looks_like_text {
+                    format!("--replay: {e}")
+                } else {
+                    format!("--replay: {t:?} is neither a file nor a replay text ({e})")
+                }
+            });
+        }
+        let content = read_text(path)?;
+        let in_file = |e: String| format!("{}: {e}", path.display());
+        if content.trim_start().starts_with('{') {
+            let (f, r) = ReplayFile::parse(&content).map_err(in_file)?;
+            Ok((r, Some(f)))
+        } else {
+            Ok((Replay::decode(&content).map_err(in_file)?, None))
+        }
+    }
+
+    /// The invader a replay names, loaded from the shipped fronts.
+    fn replay_invader(&self, r: &Replay) -> Result<InvaderHlp, String> {
+        match r.invader {
+            Invader::NonDeceptive => Ok(InvaderHlp::NonDeceptive),
+            Invader::Evolved {
+                input,
+                front,
+                member,
+                against,
+            } => {
+                let (goal, i) = (r.goal.number(), input.number());
+                let f = match front {
+                    FrontKind::Paper => load_front_for(&self.policies, against, r.speeds, goal, i)?,
+                    FrontKind::Robust => load_robust_front(&self.policies, r.speeds, goal, i)?,
+                };
+                let genes = f
+                    .genes(member as usize)
+                    .map_err(|e| format!("the replay's invader: {e}"))?;
+                InvaderHlp::fuzzy(input, genes)
+            }
+        }
+    }
+
+    /// Play the game: the one `--replay` holds, or the one the flags describe (a watched
+    /// game, whose replay is made from the flags).
+    fn play(&self) -> Result<Played, String> {
+        if let Some(text) = &self.replay {
+            let (replay, file) = Self::read_replay(text)?;
+            let llp = load_llp(&self.policies, replay.speeds)?;
+            let case = Case::from_rule_base(&llp, replay.goal).with_defender(replay.defender);
+            let hlp = self.replay_invader(&replay)?;
+            let rec = play_replay(&replay, case.clone(), hlp.clone())?;
+            let result = rec.result().ok_or("the replayed game did not end")?;
+            if let Some(f) = file {
+                f.check(&result)?;
+            }
+            return Ok(Played {
+                case,
+                hlp,
+                replay,
+                result,
+                replayed: true,
+            });
+        }
+        let (case, hlp, invader) = self.case_and_hlp()?;
+        let start = self.start(&case)?;
+        let result = play_from(&case, &start, &hlp, true);
+        let replay = Replay::new(
+            Mode::Watch,
+            case.speeds,
+            Goal::ALL[case.true_goal],
+            invader,
+            case.defender,
+            self.start.unwrap_or(StartText::Drawn {
+                spec: StartSpec::PAPER,
+                seed: 0,
+            }),
+            0,
+        );
+        Ok(Played {
+            case,
+            hlp,
+            replay,
+            result,
+            replayed: false,
+        })
+    }
+
     /// The start of this game in `case`.
     fn start(&self, case: &Case) -> Result<Start, String> {
         match self.start {
@@ -59,28 +173,43 @@ impl GameArgs {
         }
     }
 
-    fn case_and_hlp(&self) -> Result<(Case, InvaderHlp), String> {
-        let llp = load_llp(&self.policies, self.speeds)?;
-        let case = Case::from_rule_base(&llp, self.goal).with_defender(self.defender);
-        let hlp = match self.input {
-            None => InvaderHlp::NonDeceptive,
+    /// The case, the invader and how a replay names it.
+    fn case_and_hlp(&self) -> Result<(Case, InvaderHlp, Invader), String> {
+        let (Some(speeds), Some(goal)) = (self.speeds, self.goal) else {
+            return Err("a game needs --speeds and --goal, or --replay".into());
+        };
+        let llp = load_llp(&self.policies, speeds)?;
+        let case = Case::from_rule_base(&llp, goal).with_defender(self.defender);
+        let (hlp, invader) = match self.input {
+            None => (InvaderHlp::NonDeceptive, Invader::NonDeceptive),
             Some(input) => {
-                let goal = self.goal.number();
+                let g = goal.number();
                 let against = self.evolved_against;
                 let front = if self.robust {
-                    load_robust_front(&self.policies, self.speeds, goal, input)?
+                    load_robust_front(&self.policies, speeds, g, input)?
                 } else {
-                    load_front_for(&self.policies, against, self.speeds, goal, input)?
+                    load_front_for(&self.policies, against, speeds, g, input)?
                 };
                 let k = match self.member {
                     Some(k) => k,
                     None if self.robust => front.most_invading(),
-                    None => selected_member_for(&self.policies, against, self.speeds, goal, input)?,
+                    None => selected_member_for(&self.policies, against, speeds, g, input)?,
                 };
-                InvaderHlp::fuzzy(InputSet::from_number(input)?, front.genes(k)?)?
+                let set = InputSet::from_number(input)?;
+                let invader = Invader::Evolved {
+                    input: set,
+                    front: if self.robust {
+                        FrontKind::Robust
+                    } else {
+                        FrontKind::Paper
+                    },
+                    member: u32::try_from(k).map_err(|_| format!("--member {k} is too large"))?,
+                    against,
+                };
+                (InvaderHlp::fuzzy(set, front.genes(k)?)?, invader)
             }
         };
-        Ok((case, hlp))
+        Ok((case, hlp, invader))
     }
 }
 
@@ -90,6 +219,13 @@ pub struct PlayArgs {
     game: GameArgs,
     #[arg(long)]
     json: bool,
+    /// Write the game's replay to this file (feint-replay JSON, docs/FORMATS.md).
+    #[arg(long)]
+    save_replay: Option<PathBuf>,
+    /// Write the game's figure to this file: the paths and the goals over time, in the
+    /// style of the paper's Figs 8-13 (the page's "Download figure").
+    #[arg(long)]
+    svg: Option<PathBuf>,
 }
 
 /// The Table 3 selection of a case's front, from the three shipped fronts of its goal.
@@ -119,12 +255,43 @@ pub fn selected_member_for(
 }
 
 pub fn play_cmd(a: PlayArgs) -> Result<(), String> {
-    let (case, hlp) = a.game.case_and_hlp()?;
-    let start = a.game.start(&case)?;
-    let r = play_from(&case, &start, &hlp, true);
+    for path in [&a.save_replay, &a.svg].into_iter().flatten() {
+        check_out_file(path)?;
+    }
+    let p = a.game.play()?;
+    let r = &p.result;
+    let start = p.replay.start_in(&p.case)?;
+    let models = Defender::all_default();
+    let observers = observe(&r.trajectory, p.case.speeds, &models);
+    if let Some(path) = &a.save_replay {
+        write_atomic(path, ReplayFile::new(&p.replay, r).to_json().as_bytes())?;
+    }
+    if let Some(path) = &a.svg {
+        let named: Vec<(String, Vec<u8>)> = models
+            .iter()
+            .map(|d| d.to_string())
+            .zip(observers.iter().cloned())
+            .collect();
+        let mode = p.replay.mode;
+        let who = if mode.defends() {
+            "you".to_string()
+        } else {
+            p.case.defender.to_string()
+        };
+        let title = format!(
+            "{}, {} game: {} after {:.1} s, m = {}",
+            p.case.speeds,
+            mode.name(),
+            r.outcome.name(),
+            r.steps as f64 * feint::game::DT,
+            r.goal_changes
+        );
+        let svg = game_svg(&title, &r.trajectory, p.replay.goal.number(), &who, &named);
+        write_atomic(path, svg.as_bytes())?;
+    }
     if a.json {
-        let v = serde_json::json!({
-            "defender": case.defender.to_string(),
+        let mut v = serde_json::json!({
+            "defender": p.case.defender.to_string(),
             "start": start_array(&start),
             "outcome": r.outcome.name(),
             "time_s": r.steps as f64 * feint::game::DT,
@@ -135,10 +302,51 @@ pub fn play_cmd(a: PlayArgs) -> Result<(), String> {
             // One row per trajectory row for a defender that keeps a posterior (bayes).
             "posterior": (!r.posterior.is_empty()).then_some(&r.posterior),
         });
+        if p.replayed {
+            let goal = p.replay.goal;
+            let beliefs: Vec<u8> = r.trajectory.iter().map(|t| t[8] as u8).collect();
+            let summary = |b: &[u8]| {
+                let s = summarise(&r.trajectory, b, goal);
+                serde_json::json!({"settled_at_s": s.settled_at, "pretended_share": s.pretended_share})
+            };
+            let mut obs = serde_json::Map::new();
+            let mut sums = serde_json::Map::new();
+            sums.insert("game".into(), summary(&beliefs));
+            for (d, b) in models.iter().zip(&observers) {
+                obs.insert(d.to_string(), serde_json::json!(b));
+                sums.insert(d.to_string(), summary(b));
+            }
+            let extra = serde_json::json!({
+                "mode": p.replay.mode.name(),
+                "replay": p.replay.encode(),
+                "true_goal": goal.number(),
+                "pretended_goals": pretended_goals(&r.trajectory, goal),
+                "observers": obs,
+                "beliefs": sums,
+                // What the same invader does from the same start against each model
+                // defender, when the invader is not the human.
+                "against_models": (!matches!(p.replay.mode, Mode::Steer | Mode::Hlp)).then(|| {
+                    models.iter().zip(against_models(&p.case, &start, &p.hlp, &models)).map(|(d, g)| serde_json::json!({
+                        "defender": d.to_string(),
+                        "outcome": g.outcome.name(),
+                        "goal_changes": g.goal_changes,
+                        "terminal_distance": g.terminal_distance,
+                    })).collect::<Vec<_>>()
+                }),
+            });
+            if let (Some(v), serde_json::Value::Object(e)) = (v.as_object_mut(), extra) {
+                v.extend(e);
+            }
+        }
         println!("{v}");
     } else {
         println!(
-            "{} after {:.1} s; {} goal changes; terminal distance {:.3}; objectives [{}, {:.4}]",
+            "{}{} after {:.1} s; {} goal changes; terminal distance {:.3}; objectives [{}, {:.4}]",
+            if p.replayed {
+                format!("{} game: ", p.replay.mode.name())
+            } else {
+                String::new()
+            },
             r.outcome.name(),
             r.steps as f64 * feint::game::DT,
             r.goal_changes,
@@ -216,9 +424,12 @@ pub struct ExplainArgs {
 /// The fuzzy rules firing in every controller at one instant of a shipped game (the
 /// playground's rules overlay, natively): `deception::explain` at a trajectory row.
 pub fn explain_cmd(a: ExplainArgs) -> Result<(), String> {
-    let (case, hlp) = a.game.case_and_hlp()?;
-    let start = a.game.start(&case)?;
-    let r = play_from(&case, &start, &hlp, true);
+    let Played {
+        case,
+        hlp,
+        result: r,
+        ..
+    } = a.game.play()?;
     let last = r.trajectory.len() - 1;
     let end = last as f64 * feint::game::DT;
     if !(a.t.is_finite() && a.t >= 0.0 && a.t <= end + 1e-9) {
