@@ -182,6 +182,13 @@ pub fn defend_draw(seed: u64) -> (Goal, StartText) {
     (goal, start)
 }
 
+/// `body` with its checksum appended: the text [`Replay::encode`] writes for a body
+/// (everything up to the last `_`). Tools that edit a replay on purpose, and the fuzz
+/// test that reaches the field parsers past the checksum, seal their edits with it.
+pub fn seal(body: &str) -> String {
+    format!("{body}_{:08x}", checksum(body))
+}
+
 /// FNV-1a, 32 bits: enough to notice an edited or damaged text.
 fn checksum(text: &str) -> u32 {
     let mut h: u32 = 0x811c_9dc5;
@@ -205,7 +212,7 @@ fn defender_code(d: &Defender) -> String {
         Defender::DistanceDecrease => "d".into(),
         Defender::Guard => "g".into(),
         Defender::Smoothed { tau } => format!("s{tau}"),
-        Defender::Bayes { kappa, forget } if forget == 0.0 => format!("b{kappa}"),
+        Defender::Bayes { kappa, forget: 0.0 } => format!("b{kappa}"),
         Defender::Bayes { kappa, forget } => format!("b{kappa}f{forget}"),
     }
 }
@@ -430,7 +437,7 @@ impl Replay {
             inputs_code(&self.inputs),
             self.inputs.len(),
         );
-        format!("{body}_{:08x}", checksum(&body))
+        seal(&body)
     }
 
     /// The replay a text encodes; a sentence saying what is wrong otherwise. Never panics.
