@@ -41,17 +41,16 @@
 //   endCard: the outcome while the end card shows; learn: the chapter (0: the sandbox)
 //   learnTry: 'success' | 'failure' once the chapter's "try it" judged what was done
 //   document.body.dataset.firstFrameMs: the same first frame, for the page (www/main.js)
-//   window.__feintTrajectory() -> the watched game's rows, flat numbers (9 per row)
-//   window.__feintRules() -> the rules overlay's data at the instant drawn (RuleView.at)
-//   window.__feintPosterior() -> the game's posteriors so far, flat (3 per row; [] if none)
-//   window.__feintHeldOut() -> #pl-heldout's judgements, [{front, member, invasion_rate,
-//     ci95, mean_goal_changes, mean_terminal_distance, games, invasions, ...}] (the keys
-//     of `feint robustness --json`)
-// Events: listens for 'feint:watch' {speeds, goal, input, genes, label} (www/evolve/) and
+//   window.__feint (www/lib/hooks.js): trajectory() the watched game's rows, flat (9 per
+//   row); rules() the rules overlay's data at the instant drawn (RuleView.at); posterior()
+//   the posteriors so far, flat (3 per row; [] if none); heldOut() #pl-heldout's
+//   judgements, [{front, member, invasion_rate, ci95, ...}] (`feint robustness --json`'s keys)
+// Events: listens for 'feint:watch' {speeds, goal, input, genes, label} (www/lab/) and
 // 'feint:llp' {speeds, json, label} (the trained LLP replaces the shipped one).
 
 import { createRenderer } from '../draw.js';
 import { $, errorText, showError as say } from '../lib/dom.js';
+import { hooks } from '../lib/hooks.js';
 import { createState, current, atEnd } from './state.js';
 import { createLoader } from './load.js';
 import { createTimeline } from './timeline.js';
@@ -142,7 +141,7 @@ export function startPlayground(info) {
   const start = createStart(el, state, { restart: () => restart(), notify });
   // In the sandbox a car dropped while paused sets the next game's start.
   const sandboxDrag = () => state.learn === 0 && !!state.source && !state.waiting;
-  const drag = createDrag(el.field, renderer, info, {
+  createDrag(el.field, renderer, info, {
     enabled: () => (!!learn.dragging || sandboxDrag()) && !state.playing,
     pose: () => state.pose || poseOf(state.source ? state.source.row(current(state)) : null),
     moved(p) {
@@ -383,12 +382,12 @@ export function startPlayground(info) {
 
   listenForPanels(el, state, info, { learn, loader, restart, updateHelp, showError, reducedMotion });
 
-  window.__feintTrajectory = () => {
+  hooks.trajectory = () => {
     const src = state.source;
     return src ? Array.from(src.rows.subarray(0, src.count * info.ROW.LEN)) : [];
   };
-  window.__feintPosterior = () => (state.source ? Array.from(state.source.posteriors()) : []);
-  window.__feintHeldOut = () => heldOut.judgements();
+  hooks.posterior = () => (state.source ? Array.from(state.source.posteriors()) : []);
+  hooks.heldOut = () => heldOut.judgements();
 
   // A link's view, or (without one) a first visit: chapter 1.
   let chapter = 1;
@@ -399,7 +398,7 @@ export function startPlayground(info) {
   }
   // An edited link (or back and forward) is a new view state. share.write uses
   // replaceState, which fires no hashchange, so this only hears the visitor.
-  window.addEventListener('hashchange', () => {
+  function followLink() {
     if (!location.hash || location.hash === '#' || location.hash === data.hash) return;
     state.custom = null;
     say(el.notice, []);
@@ -413,7 +412,8 @@ export function startPlayground(info) {
     updateHelp();
     if (n !== learn.current) learn.open(n);
     else restart();
-  });
+  }
+  window.addEventListener('hashchange', followLink);
   updateHelp();
   renderer.resize();
   // The chapter sets its view and starts its game; the sandbox starts the link's.
@@ -423,4 +423,7 @@ export function startPlayground(info) {
     restart();
   }
   requestAnimationFrame(tick);
+
+  // What a page embedding this one may ask for (www/play/embed-host.js).
+  return { state, setPlaying, begin, restart, followLink };
 }
