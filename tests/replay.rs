@@ -501,3 +501,11 @@ fn mutated_replays_never_panic() {
         "{accepted} accepted, {played} played"
     );
 }
+
+mod replay_set;
+
+/// The fixed set of replays hashes to the pinned value the wasm build checks too.
+#[test]
+fn replay_set_matches_golden() {
+    assert_eq!(replay_set::hash(), replay_set::golden());
+}
