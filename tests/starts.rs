@@ -123,3 +123,112 @@ fn drawn_starts_match_the_golden_file() {
         "drawn starts differ from tests/golden/starts.json"
     );
 }
+
+/// A draw driven chunk by chunk is the whole draw, and a hopeless one gives up as soon
+/// as the candidates left cannot make up the count: the faster invader, G1, `guard`,
+/// where the non-deceptive invader is almost never captured from a box start.
+#[test]
+fn a_hard_draw_is_step_wise_and_gives_up_early() {
+    use feint::belief::Defender;
+    use feint::deception::starts::StartDraw;
+    let hard = StartSpec::parse("hard-box").expect("spec");
+    let case = Case::from_rule_base(&llp("equal"), Goal::from_number(2).expect("goal"));
+    let whole = hard.draw_set(&case, Stream::HeldOut, 3, 6).expect("whole");
+    let mut draw = StartDraw::new(hard, Stream::HeldOut, 3, 6).expect("draw");
+    let mut calls = 0;
+    while !draw.advance(&case, 3).expect("advance") {
+        calls += 1;
+        assert!(
+            draw.looked() <= 3 * calls,
+            "a call looks at 3 candidates at most"
+        );
+    }
+    assert_eq!(draw.into_set(), whole);
+
+    let case = Case::from_rule_base(&llp("superior-invader"), Goal::from_number(1).expect("g"))
+        .with_defender(Defender::Guard);
+    let mut draw = StartDraw::new(hard, Stream::HeldOut, 1, 2).expect("draw");
+    assert_eq!(draw.limit(), 400);
+    let e = loop {
+        match draw.advance(&case, 50) {
+            Ok(done) => assert!(!done, "this case should keep almost no start"),
+            Err(e) => break e,
+        }
+    };
+    let (kept, looked) = (draw.kept() as u64, draw.looked());
+    // It stopped at the first candidate after which the rest could not make up 2.
+    assert!(
+        kept + (400 - looked) < 2 && kept + (400 - looked) + 1 >= 2,
+        "{e}"
+    );
+    assert!(looked < 400, "{e}");
+    assert!(
+        e.contains(&format!("of the first {looked} box starts")),
+        "{e}"
+    );
+    assert!(e.contains("cannot make up the 2 asked for"), "{e}");
+}
+
+/// `hard-paper` speaks of the one start it holds, and the `paper` distribution's
+/// held-out refusal does not ask for another seed, which cannot help.
+#[test]
+fn paper_refusals_say_what_can_help() {
+    let hard = StartSpec::parse("hard-paper").expect("spec");
+    let case = Case::from_rule_base(&llp("superior-invader"), Goal::from_number(1).expect("g"))
+        .with_defender(feint::belief::Defender::Guard);
+    if let Err(e) = hard.draw_set(&case, Stream::HeldOut, 1, 1) {
+        assert!(!e.contains("200"), "{e}");
+        assert!(e.contains("of the 1 paper start(s)"), "{e}");
+    }
+    let e = fails_with(
+        &[
+            "robustness",
+            "--speeds",
+            "equal",
+            "--goal",
+            "1",
+            "--input",
+            "1",
+            "--start-dist",
+            "paper",
+            "--starts",
+            "1",
+        ],
+        "holds the test start alone",
+    );
+    assert!(!e.contains("another --seed"), "{e}");
+}
+
+/// `feint robustness` on a long hopeless `hard-box` draw says how far it is on stderr,
+/// then refuses in one sentence.
+#[test]
+fn a_long_hard_draw_reports_progress() {
+    let o = common::run(&[
+        "robustness",
+        "--speeds",
+        "superior-invader",
+        "--goal",
+        "1",
+        "--non-deceptive",
+        "--defender",
+        "guard",
+        "--start-dist",
+        "hard-box",
+        "--starts",
+        "60",
+    ]);
+    assert!(!o.status.success());
+    let e = common::stderr(&o);
+    let lines: Vec<&str> = e.lines().collect();
+    assert!(lines.len() >= 3, "{e}");
+    assert!(
+        lines[..lines.len() - 1]
+            .iter()
+            .all(|l| l.contains("chunks of candidates") && l.contains("of 60 starts kept")),
+        "{e}"
+    );
+    assert!(
+        lines[lines.len() - 1].contains("cannot make up the 60 asked for"),
+        "{e}"
+    );
+}

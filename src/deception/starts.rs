@@ -249,7 +249,8 @@ impl StartSpec {
 
     /// The first `n` starts of `stream` for `seed` in the case of `case`: the
     /// distribution's starts in index order, those the honest invader escapes from left
-    /// out when `hard`. Each start is returned with its index in the stream.
+    /// out when `hard`. Each start is returned with its index in the stream. The whole
+    /// of a [`StartDraw`]; a caller that reports progress drives one itself.
     pub fn draw_set<S: Steer>(
         self,
         case: &Case<S>,
@@ -257,40 +258,119 @@ impl StartSpec {
         seed: u64,
         n: u32,
     ) -> Result<Vec<(u64, Poses)>, String> {
-        if let Some(size) = self.dist.size() {
-            if u64::from(n) > size {
+        let mut draw = StartDraw::new(self, stream, seed, n)?;
+        while !draw.advance(case, u64::MAX)? {}
+        Ok(draw.into_set())
+    }
+}
+
+/// A draw of [`StartSpec::draw_set`], step by step: each [`StartDraw::advance`] looks at
+/// a bounded number of candidates, so a long `hard` draw can report its progress and be
+/// given up on. It looks at most at [`StartDraw::limit`] candidates, and gives up as soon
+/// as those left cannot make up the count asked for.
+#[derive(Clone, Debug)]
+pub struct StartDraw {
+    spec: StartSpec,
+    stream: Stream,
+    seed: u64,
+    n: u32,
+    limit: u64,
+    /// The index of the next candidate.
+    next: u64,
+    out: Vec<(u64, Poses)>,
+}
+
+impl StartDraw {
+    /// A draw of the first `n` starts of `spec`; refused at once when the distribution
+    /// holds fewer.
+    pub fn new(spec: StartSpec, stream: Stream, seed: u64, n: u32) -> Result<StartDraw, String> {
+        let wanted = u64::from(n);
+        if let Some(size) = spec.dist.size() {
+            if wanted > size {
                 return Err(format!(
                     "the {} distribution holds {size} start, so it cannot give {n}",
-                    self.dist.name()
+                    spec.dist.name()
                 ));
             }
         }
-        let mut out = Vec::with_capacity(n as usize);
-        let tries = if self.hard {
-            HARD_TRIES_PER_START * u64::from(n.max(1))
+        let tries = if spec.hard {
+            HARD_TRIES_PER_START * wanted.max(1)
         } else {
-            u64::from(n)
+            wanted
         };
-        for index in 0..tries {
-            if out.len() == n as usize {
-                break;
+        let limit = spec.dist.size().map_or(tries, |size| tries.min(size));
+        Ok(StartDraw {
+            spec,
+            stream,
+            seed,
+            n,
+            limit,
+            next: 0,
+            out: Vec::new(),
+        })
+    }
+
+    /// Look at up to `candidates` more starts; `true` once the `n` starts are there. The
+    /// error says how many were kept of how many looked at, as soon as the candidates
+    /// left cannot make up the count.
+    pub fn advance<S: Steer>(&mut self, case: &Case<S>, candidates: u64) -> Result<bool, String> {
+        let wanted = self.n as usize;
+        let stop = self.next.saturating_add(candidates).min(self.limit);
+        loop {
+            if self.out.len() == wanted {
+                return Ok(true);
             }
-            let p = self.dist.draw(stream, seed, index);
-            if !self.hard || honest_is_captured(case, p) {
-                out.push((index, p));
+            let left = self.limit - self.next;
+            if (self.out.len() as u64).saturating_add(left) < u64::from(self.n) {
+                return Err(self.shortfall());
             }
-            if self.dist.size() == Some(index + 1) {
-                break;
+            if self.next >= stop {
+                return Ok(false);
             }
+            let index = self.next;
+            let p = self.spec.dist.draw(self.stream, self.seed, index);
+            if !self.spec.hard || honest_is_captured(case, p) {
+                self.out.push((index, p));
+            }
+            self.next += 1;
         }
-        if out.len() < n as usize {
-            return Err(format!(
-                "only {} of the first {tries} {} starts capture the non-deceptive invader in this case, fewer than the {n} asked for",
-                out.len(),
-                self.dist.name()
-            ));
+    }
+
+    fn shortfall(&self) -> String {
+        let (kept, looked, n) = (self.out.len(), self.next, self.n);
+        let dist = self.spec.dist.name();
+        match self.spec.dist.size() {
+            Some(size) if self.next >= size => format!(
+                "{}: only {kept} of the {size} {dist} start(s) the distribution holds capture the non-deceptive invader in this case, fewer than the {n} asked for",
+                self.spec
+            ),
+            _ => format!(
+                "{}: only {kept} of the first {looked} {dist} starts capture the non-deceptive invader in this case, and the {} left of the {} it looks at cannot make up the {n} asked for",
+                self.spec,
+                self.limit - looked,
+                self.limit
+            ),
         }
-        Ok(out)
+    }
+
+    /// How many candidates the draw looks at, at most.
+    pub fn limit(&self) -> u64 {
+        self.limit
+    }
+
+    /// How many candidates it has looked at.
+    pub fn looked(&self) -> u64 {
+        self.next
+    }
+
+    /// How many starts it has kept, of the `n` asked for.
+    pub fn kept(&self) -> usize {
+        self.out.len()
+    }
+
+    /// The starts kept, each with its index in the stream.
+    pub fn into_set(self) -> Vec<(u64, Poses)> {
+        self.out
     }
 }
 

@@ -5,15 +5,16 @@ use std::path::PathBuf;
 
 use feint::belief::Defender;
 use feint::deception::front::FrontFile;
-use feint::deception::starts::{Poses, StartSpec};
+use feint::deception::starts::{Poses, StartDraw, StartSpec, Stream};
 use feint::deception::{Case, InputSet, InvaderHlp};
-use feint::experiment::robustness::{front_training_starts, judge};
+use feint::experiment::robustness::{front_training_starts, judge_drawn};
 use feint::experiment::select::select_members;
 use feint::game::{Goal, Speeds};
 
 use crate::io::read_text;
 use crate::play::selected_member;
 use crate::policies::{load_front, load_llp, load_robust_front, DEFAULT_POLICIES};
+use crate::progress::Progress;
 
 #[derive(clap::Args)]
 pub struct Args {
@@ -121,12 +122,13 @@ pub fn run(a: Args) -> Result<(), String> {
     let llp = load_llp(&a.policies, a.speeds)?;
     let case = Case::from_rule_base(&llp, a.goal).with_defender(a.defender);
     let inv = invader(&a, &llp)?;
-    let j = judge(
+    let starts = draw_held_out(&case, a.start_dist, a.seed, a.starts)?;
+    let j = judge_drawn(
         &case,
         &inv.hlp,
         a.start_dist,
         a.seed,
-        a.starts,
+        &starts,
         &inv.trained_on,
     )?;
     if a.json {
@@ -165,4 +167,41 @@ pub fn run(a: Args) -> Result<(), String> {
         );
     }
     Ok(())
+}
+
+/// Candidates a draw looks at between two progress reports.
+const DRAW_CHUNK: u64 = 256;
+
+/// A filter's draw looking at more candidates than this reports its progress on stderr.
+const DRAW_REPORT_FROM: u64 = 10_000;
+
+/// The `n` held-out starts of `spec` for `seed`. A `hard-` filter plays the non-deceptive
+/// invader from each candidate, which on a case where it is almost never captured is a
+/// long draw: it is driven here chunk by chunk so that it says how far it is, and it
+/// gives up as soon as the candidates left cannot make up the count.
+fn draw_held_out(case: &Case, spec: StartSpec, seed: u64, n: u32) -> Result<Vec<Poses>, String> {
+    let mut draw = StartDraw::new(spec, Stream::HeldOut, seed, n)?;
+    let steps = draw.limit().div_ceil(DRAW_CHUNK);
+    let progress = Progress::new(
+        steps,
+        "chunks of candidates",
+        draw.limit() < DRAW_REPORT_FROM,
+    )?;
+    loop {
+        match draw.advance(case, DRAW_CHUNK) {
+            Ok(true) => break,
+            Ok(false) => progress.inc(format!(
+                "{spec}: {} of {n} starts kept from {} candidates (at most {})",
+                draw.kept(),
+                draw.looked(),
+                draw.limit()
+            )),
+            Err(e) => {
+                progress.finish();
+                return Err(e);
+            }
+        }
+    }
+    progress.finish();
+    Ok(draw.into_set().into_iter().map(|(_, p)| p).collect())
 }

@@ -136,12 +136,31 @@ pub fn held_out(
         .into_iter()
         .map(|(_, p)| p)
         .collect();
-    if let Some(k) = trained_on.iter().position(|t| !disjoint(t, &starts)) {
-        return Err(format!(
-            "held-out starts of {spec} seed {seed} share a start with training set {k}; pick another --seed"
-        ));
-    }
+    check_held_out(spec, seed, &starts, trained_on)?;
     Ok(starts)
+}
+
+/// Refuse held-out `starts` (of `spec` for `seed`) that share a start with one of
+/// `trained_on`. The `paper` distribution holds the test start alone, so no seed helps
+/// there: the sentence says so rather than asking for another seed.
+pub fn check_held_out(
+    spec: StartSpec,
+    seed: u64,
+    starts: &[Poses],
+    trained_on: &[Vec<Poses>],
+) -> Result<(), String> {
+    let Some(k) = trained_on.iter().position(|t| !disjoint(t, starts)) else {
+        return Ok(());
+    };
+    Err(if spec.dist.size().is_some() {
+        format!(
+            "{spec} holds the test start alone, which the judged invader trained on (training set {k}), so no seed gives an unseen start; judge on box or field starts"
+        )
+    } else {
+        format!(
+            "held-out starts of {spec} seed {seed} share a start with training set {k}; pick another --seed"
+        )
+    })
 }
 
 /// The starts the members of a front trained on: its run's training set, drawn in the
@@ -169,6 +188,20 @@ pub fn judge(
 ) -> Result<Judgement, String> {
     let starts = held_out(case, spec, seed, n, trained_on)?;
     Ok(Judgement::of(&play_starts(case, hlp, &starts)))
+}
+
+/// [`judge`] on held-out `starts` already drawn (by a caller that reports the draw's
+/// progress): checked against `trained_on`, then played.
+pub fn judge_drawn(
+    case: &Case,
+    hlp: &InvaderHlp,
+    spec: StartSpec,
+    seed: u64,
+    starts: &[Poses],
+    trained_on: &[Vec<Poses>],
+) -> Result<Judgement, String> {
+    check_held_out(spec, seed, starts, trained_on)?;
+    Ok(Judgement::of(&play_starts(case, hlp, starts)))
 }
 
 /// The budget of a case's robust run in `feint repro --robust`: NSGA-II at the paper's
