@@ -7,16 +7,15 @@
 //! `FEINT_UPDATE_GOLDEN=1 cargo test --test determinism` and say why in the commit.
 #![cfg(not(target_arch = "wasm32"))]
 
+mod common;
+use common::golden::golden;
+
 use feint::experiment::trace::seeded_trajectory_hash;
 use serde_json::{json, Value};
 
 /// Seeds and game count of the golden file (the wasm test reads them from the file).
 const SEEDS: [u64; 5] = [0, 1, 42, 2024, u64::MAX];
 const GAMES: u32 = 30;
-
-fn golden_path() -> std::path::PathBuf {
-    std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/golden/trajectory_hash.json")
-}
 
 fn compute() -> Value {
     let hashes: Vec<Value> = SEEDS
@@ -33,20 +32,7 @@ fn compute() -> Value {
 #[test]
 fn trajectory_hash_matches_golden() {
     let now = compute();
-    let path = golden_path();
-    if std::env::var_os("FEINT_UPDATE_GOLDEN").is_some_and(|v| v == "1") {
-        let text = serde_json::to_string_pretty(&now).expect("serialise") + "\n";
-        std::fs::write(&path, text).expect("write golden file");
-        eprintln!("wrote {}", path.display());
-        return;
-    }
-    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| {
-        panic!(
-            "{}: {e}; create it with FEINT_UPDATE_GOLDEN=1",
-            path.display()
-        )
-    });
-    let golden: Value = serde_json::from_str(&text).expect("golden file is JSON");
+    let golden = golden("trajectory_hash.json", &now);
     assert_eq!(
         golden["games"], now["games"],
         "game count differs from the golden file"

@@ -4,6 +4,9 @@
 // Tests may unwrap: a panic is a failure, with its message.
 #![allow(clippy::unwrap_used)]
 
+mod common;
+use common::golden::golden;
+
 use feint::moo::operators::{
     Crossover, InsertionMutation, Mutation, RandomResetting, Tournament, UniformCrossover,
 };
@@ -63,14 +66,7 @@ fn seeded_zdt1_run_matches_the_golden_file() {
         "objectives": (0..pop.len()).map(|i| pop.objectives(i).to_vec()).collect::<Vec<_>>(),
         "genomes": (0..pop.len()).map(|i| pop.genome(i).to_vec()).collect::<Vec<_>>(),
     });
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/golden/moo_zdt1.json");
-    if std::env::var("FEINT_UPDATE_GOLDEN").is_ok_and(|v| v == "1") {
-        std::fs::write(path, serde_json::to_string_pretty(&got).unwrap() + "\n").unwrap();
-    }
-    let want: serde_json::Value = serde_json::from_str(
-        &std::fs::read_to_string(path).expect("golden file; regenerate with FEINT_UPDATE_GOLDEN=1"),
-    )
-    .unwrap();
+    let want = golden("moo_zdt1.json", &got);
     assert_eq!(
         got, want,
         "the seeded run changed; if intended, regenerate with FEINT_UPDATE_GOLDEN=1"

@@ -111,13 +111,8 @@ fn start_hashes() -> serde_json::Value {
 
 #[test]
 fn drawn_starts_match_the_golden_file() {
-    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/golden/starts.json");
     let got = start_hashes();
-    if std::env::var_os("FEINT_UPDATE_GOLDEN").is_some() {
-        std::fs::write(&path, format!("{got:#}\n")).expect("write golden");
-    }
-    let want: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(&path).expect("golden file")).expect("json");
+    let want = common::golden::golden("starts.json", &got);
     assert_eq!(
         got, want,
         "drawn starts differ from tests/golden/starts.json"

@@ -53,7 +53,6 @@ pub(super) fn move_car(p: &mut Pose, v: f64, steer: f64) {
 /// [`wrap_angle_select`] in a loop over lanes: the same bits). The one place the motion's
 /// arithmetic lives (the lane-parallel game of `deception::lanes` calls it too).
 #[inline(always)]
-#[allow(clippy::too_many_arguments)]
 pub fn car_step(
     x: f64,
     y: f64,

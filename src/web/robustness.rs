@@ -86,7 +86,6 @@ struct JudgementDto {
 /// starts. `{games, invasions, invasion_rate, ci95, mean_goal_changes,
 /// mean_terminal_distance, start_dist, seed, member, defender}`.
 #[wasm_bindgen(js_name = judgeHeldOut)]
-#[allow(clippy::too_many_arguments)]
 pub fn judge_held_out(
     llp: &str,
     goal: u32,

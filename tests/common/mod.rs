@@ -3,6 +3,8 @@
 //! Each test target uses its own part of it.
 #![allow(dead_code)]
 
+pub mod golden;
+
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 

@@ -1,7 +1,8 @@
 //! The native `feint` command line: train, evolve, play, reproduce, benchmark.
 //!
 //! Each subcommand lives in its own module; this file only parses and dispatches.
-//! Errors are printed as one sentence and exit with status 2 (bad input) or 1 (failure).
+//! Errors are printed as one sentence: a command line clap refuses (an unknown flag, a
+//! value out of its range) exits with status 2, every other error with status 1.
 
 use clap::{CommandFactory, FromArgMatches, Parser, Subcommand};
 

@@ -9,7 +9,7 @@ use feint::experiment::report::inputs;
 use feint::game::Speeds;
 use feint::learn::file::RuleBaseFile;
 
-pub use inputs::{front_path as front_path_for, robust_front_path};
+pub use inputs::front_path as front_path_for;
 
 /// The shipped policies (LLP rule bases and evolved fronts).
 pub const DEFAULT_POLICIES: &str = inputs::SHIPPED_POLICIES;

@@ -9,6 +9,7 @@
 pub mod figures;
 pub mod inputs;
 pub mod paper;
+pub mod plan;
 
 use serde::Serialize;
 

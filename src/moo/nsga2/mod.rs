@@ -77,7 +77,8 @@ struct State<G> {
 /// assert!(!front.is_empty());
 /// ```
 pub struct Nsga2<G: Gene> {
-    s: State<G>,
+    /// What a checkpoint holds: configuration, space, seed, generation, population.
+    state: State<G>,
     mating: Mating,
     survival: Survival<G>,
     /// The objectives buffer of [`Nsga2::next_generation`] and the last batch's genomes,
@@ -100,7 +101,7 @@ impl<G: Gene> Nsga2<G> {
         }
         let population = Population::empty(space.n_var(), n_obj);
         Ok(Nsga2 {
-            s: State {
+            state: State {
                 config,
                 space,
                 n_obj,
@@ -162,7 +163,7 @@ impl<G: Gene> Nsga2<G> {
             }
         }
         Ok(Nsga2 {
-            s,
+            state: s,
             mating: Mating::default(),
             survival: Survival::default(),
             off_obj: Vec::new(),
@@ -172,53 +173,53 @@ impl<G: Gene> Nsga2<G> {
 
     /// The settings.
     pub fn config(&self) -> &Nsga2Config {
-        &self.s.config
+        &self.state.config
     }
 
     /// The decision space.
     pub fn space(&self) -> &Space<G> {
-        &self.s.space
+        &self.state.space
     }
 
     /// The number of objectives.
     pub fn n_obj(&self) -> usize {
-        self.s.n_obj
+        self.state.n_obj
     }
 
     /// The seed of the run.
     pub fn seed(&self) -> u64 {
-        self.s.seed
+        self.state.seed
     }
 
     /// Completed generations (the initial population is generation 1).
     pub fn generation(&self) -> usize {
-        self.s.generation as usize
+        self.state.generation as usize
     }
 
     /// Evaluations told so far.
     pub fn evaluations(&self) -> u64 {
-        self.s.evaluations
+        self.state.evaluations
     }
 
     /// Whether the configured number of generations is complete.
     pub fn is_done(&self) -> bool {
-        self.generation() >= self.s.config.generations
+        self.generation() >= self.state.config.generations
     }
 
     /// The current population (empty before the first generation is told).
     pub fn population(&self) -> &Population<G> {
-        &self.s.population
+        &self.state.population
     }
 
     /// The non-dominated members of the population.
     pub fn pareto_front(&self) -> Vec<Individual<'_, G>> {
-        self.s.population.pareto_front().collect()
+        self.state.population.pareto_front().collect()
     }
 
     /// The hypervolume of the population's non-dominated members.
     pub fn hypervolume(&self, reference: &[f64]) -> Result<f64, String> {
         let f: Vec<&[f64]> = self
-            .s
+            .state
             .population
             .pareto_front()
             .map(|m| m.objectives)
@@ -230,16 +231,16 @@ impl<G: Gene> Nsga2<G> {
     /// population, then each generation's offspring. Asking again before telling returns
     /// the same genomes.
     pub fn ask_flat(&mut self) -> &[G] {
-        if self.s.pending.is_none() {
+        if self.state.pending.is_none() {
             let batch = self.make_batch();
-            self.s.pending = Some(batch);
+            self.state.pending = Some(batch);
         }
-        self.s.pending.as_deref().unwrap_or(&[])
+        self.state.pending.as_deref().unwrap_or(&[])
     }
 
     /// The genomes to evaluate next, one `Vec` each (see [`Nsga2::ask_flat`]).
     pub fn ask(&mut self) -> Vec<Vec<G>> {
-        let n_var = self.s.space.n_var();
+        let n_var = self.state.space.n_var();
         self.ask_flat()
             .chunks_exact(n_var)
             .map(<[G]>::to_vec)
@@ -248,7 +249,7 @@ impl<G: Gene> Nsga2<G> {
 
     /// Takes the objectives of the asked genomes, in order, and completes the generation.
     pub fn tell(&mut self, objectives: Vec<Vec<f64>>) -> Result<(), String> {
-        let n_obj = self.s.n_obj;
+        let n_obj = self.state.n_obj;
         if let Some((i, f)) = objectives
             .iter()
             .enumerate()
@@ -266,22 +267,22 @@ impl<G: Gene> Nsga2<G> {
     /// Takes the objectives of the asked genomes, row-major (`n_obj` per genome), and
     /// completes the generation. Objective values must not be NaN.
     pub fn tell_flat(&mut self, objectives: &[f64]) -> Result<(), String> {
-        let n_var = self.s.space.n_var();
-        let n_obj = self.s.n_obj;
-        let Some(batch) = self.s.pending.take() else {
+        let n_var = self.state.space.n_var();
+        let n_obj = self.state.n_obj;
+        let Some(batch) = self.state.pending.take() else {
             return Err("Nsga2::tell: there is nothing to tell, call ask first".into());
         };
         let n_off = batch.len() / n_var;
         if objectives.len() != n_off * n_obj {
             let got = objectives.len();
-            self.s.pending = Some(batch);
+            self.state.pending = Some(batch);
             return Err(format!(
                 "Nsga2::tell: expected {n_off} individuals x {n_obj} objectives = {} values, got {got}",
                 n_off * n_obj
             ));
         }
         if let Some(k) = objectives.iter().position(|v| v.is_nan()) {
-            self.s.pending = Some(batch);
+            self.state.pending = Some(batch);
             return Err(format!(
                 "Nsga2::tell: objective {} of individual {} is NaN",
                 k % n_obj,
@@ -290,18 +291,18 @@ impl<G: Gene> Nsga2<G> {
         }
         self.survive(&batch, objectives);
         self.spare = batch;
-        self.s.generation += 1;
-        self.s.evaluations += n_off as u64;
+        self.state.generation += 1;
+        self.state.evaluations += n_off as u64;
         Ok(())
     }
 
     /// Runs one generation: asks, evaluates with `eval`, tells.
     pub fn next_generation<E: Evaluator<Gene = G>>(&mut self, eval: &E) -> Result<(), String> {
-        let n_var = self.s.space.n_var();
-        let n_obj = self.s.n_obj;
+        let n_var = self.state.space.n_var();
+        let n_obj = self.state.n_obj;
         self.ask_flat();
         let mut obj = std::mem::take(&mut self.off_obj);
-        let batch = self.s.pending.as_deref().unwrap_or(&[]);
+        let batch = self.state.pending.as_deref().unwrap_or(&[]);
         obj.clear();
         obj.resize(batch.len() / n_var * n_obj, 0.0);
         eval.evaluate_batch(batch, n_var, &mut obj);
@@ -321,7 +322,7 @@ impl<G: Gene> Nsga2<G> {
     /// The next batch to evaluate: the initial population or the offspring
     /// ([`Mating`], with the generator of this generation's mating).
     fn make_batch(&mut self) -> Vec<G> {
-        let s = &self.s;
+        let s = &self.state;
         let generation = s.generation + 1;
         let mut rng: Rng = rng_from_seed(child_seed(s.seed, 2 * generation));
         let target = if s.population.is_empty() {
@@ -345,7 +346,7 @@ impl<G: Gene> Nsga2<G> {
     /// the generator of this generation's survival); the survivors keep their
     /// fingerprints for the next mating.
     fn survive(&mut self, batch: &[G], batch_obj: &[f64]) {
-        let s = &mut self.s;
+        let s = &mut self.state;
         let mut rng: Rng = rng_from_seed(child_seed(s.seed, 2 * (s.generation + 1) + 1));
         let n_pop = s.population.len();
         let n_off = batch.len() / s.space.n_var();
@@ -363,7 +364,7 @@ impl<G: Gene> Nsga2<G> {
 
 impl<G: Gene> Serialize for Nsga2<G> {
     fn serialize<S: Serializer>(&self, ser: S) -> Result<S::Ok, S::Error> {
-        self.s.serialize(ser)
+        self.state.serialize(ser)
     }
 }
 
@@ -377,7 +378,7 @@ impl<'de, G: Gene> Deserialize<'de> for Nsga2<G> {
 impl<G: Gene> Clone for Nsga2<G> {
     fn clone(&self) -> Self {
         Nsga2 {
-            s: self.s.clone(),
+            state: self.state.clone(),
             mating: Mating::default(),
             survival: Survival::default(),
             off_obj: Vec::new(),
@@ -389,12 +390,12 @@ impl<G: Gene> Clone for Nsga2<G> {
 impl<G: Gene> std::fmt::Debug for Nsga2<G> {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         f.debug_struct("Nsga2")
-            .field("config", &self.s.config)
-            .field("n_var", &self.s.space.n_var())
-            .field("n_obj", &self.s.n_obj)
-            .field("seed", &self.s.seed)
-            .field("generation", &self.s.generation)
-            .field("evaluations", &self.s.evaluations)
+            .field("config", &self.state.config)
+            .field("n_var", &self.state.space.n_var())
+            .field("n_obj", &self.state.n_obj)
+            .field("seed", &self.state.seed)
+            .field("generation", &self.state.generation)
+            .field("evaluations", &self.state.evaluations)
             .finish()
     }
 }
@@ -402,6 +403,6 @@ impl<G: Gene> std::fmt::Debug for Nsga2<G> {
 impl<G: Gene> PartialEq for Nsga2<G> {
     /// Two runs are equal when their serialisable states are.
     fn eq(&self, o: &Self) -> bool {
-        self.s == o.s
+        self.state == o.state
     }
 }

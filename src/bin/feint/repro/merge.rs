@@ -6,7 +6,9 @@ use std::time::Instant;
 use feint::deception::front::FrontFile;
 use feint::experiment::report::{build, ReportInputs};
 
-use super::plan::{ShardFile, SHARD_FILE, SHARD_FORMAT};
+use feint::experiment::report::plan::{ShardFile, SHARD_FILE, SHARD_FORMAT};
+
+use super::plan;
 use super::{print_times, write_report, Args};
 use crate::io::write_atomic;
 use crate::policies::Disk;
@@ -110,7 +112,7 @@ pub(super) fn merge(a: &Args, t0: Instant, c0: crate::cpu::Reading) -> Result<()
         evolved.push((*r, f));
         texts.push((r.path(&a.out, plan.defender), text));
     }
-    let inputs = ReportInputs::load(plan.setup(a), plan.evolved(evolved), &Disk)?;
+    let inputs = ReportInputs::load(plan::setup(&plan, a), plan.evolved(evolved), &Disk)?;
     let report = build(&inputs)?;
     for (p, text) in &texts {
         write_atomic(p, text.as_bytes())?;

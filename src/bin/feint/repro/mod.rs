@@ -22,8 +22,7 @@ use feint::experiment::robustness::HeldOut;
 use feint::game::{Goal, Speeds};
 use feint::learn::file::RuleBaseFile;
 
-pub use plan::{Plan, RunId, Shard};
-use plan::{ShardFile, SHARD_FILE, SHARD_FORMAT};
+use feint::experiment::report::plan::{Plan, RunId, Shard, ShardFile, SHARD_FILE, SHARD_FORMAT};
 
 use crate::evolve::{evolve, Args as EvolveArgs};
 use crate::io::write_atomic;
@@ -105,7 +104,7 @@ pub fn run(a: Args) -> Result<(), String> {
     if !a.merge.is_empty() {
         return merge::merge(&a, t0, c0);
     }
-    let plan = Plan::of(&a)?;
+    let plan = plan::of(&a)?;
     let llps = Speeds::ALL
         .iter()
         .map(|&s| load_llp(&a.policies, s))
@@ -157,7 +156,7 @@ pub fn run(a: Args) -> Result<(), String> {
     for r in &runs {
         evolved.push((*r, evolve_run(&plan, *r, &llps[r.si], &a.policies, &a.out)?));
     }
-    let inputs = ReportInputs::load(plan.setup(&a), plan.evolved(evolved), &Disk)?;
+    let inputs = ReportInputs::load(plan::setup(&plan, &a), plan.evolved(evolved), &Disk)?;
     write_report(&a.out, &build(&inputs)?)?;
     print_times(
         &format!("wrote {}", a.out.join("REPORT.md").display()),

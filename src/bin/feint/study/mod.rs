@@ -2,6 +2,7 @@
 //! per study (threads, progress, resume and writes), its parts in `experiment::study`.
 
 pub mod arms_race;
+pub mod calibrate;
 pub mod deceivability;
 pub mod robust_limits;
 pub mod transfer;
@@ -17,7 +18,7 @@ enum Command {
     /// Train, capture-test and deceive every LLP setting of a grid: DIR/deceivability.json and .svg.
     Deceivability(deceivability::Args),
     /// The paper-calibrated LLPs: re-evolve the best passing settings of a study at the paper's budget.
-    Calibrate(deceivability::CalibrateArgs),
+    Calibrate(calibrate::CalibrateArgs),
     /// Invasions and hypervolume of fronts evolved against one defender when they play
     /// another: rows = the defender evolved against, columns = the defender played.
     Transfer(transfer::Args),
@@ -35,6 +36,6 @@ pub fn run(a: Args) -> Result<(), String> {
         Command::ArmsRace(r) => arms_race::run(r),
         Command::RobustLimits(r) => robust_limits::run(r),
         Command::Deceivability(d) => deceivability::deceivability(d),
-        Command::Calibrate(c) => deceivability::calibrate(c),
+        Command::Calibrate(c) => calibrate::calibrate(c),
     }
 }
