@@ -7,7 +7,7 @@
 
 use std::f64::consts::PI;
 
-use crate::fuzzy::{Firing, Grid};
+use crate::fuzzy::{ConstGrid4, Firing, Grid};
 use crate::game::{clip_steer, MAX_DIST};
 
 /// Number of triangles per LLP input (docs/MODEL.md, "Fuzzy inference": K = 5, 625 rules).
@@ -17,15 +17,14 @@ pub const LLP_RULES: usize = 625;
 
 /// The LLP's input partition: `[d_ID, d_G, alpha, beta]` with distances in
 /// `[0, 50 sqrt 2]` and angles in `[-pi, pi]`, five triangles each.
+const LLP_GRID: ConstGrid4 = ConstGrid4::uniform(
+    [(0.0, MAX_DIST), (0.0, MAX_DIST), (-PI, PI), (-PI, PI)],
+    LLP_K,
+);
+
+/// The LLP's rule grid ([`LLP_GRID`]).
 pub fn llp_grid() -> Grid {
-    // The ranges are constants that satisfy Grid::new's checks; a failure here is a bug.
-    match Grid::uniform(
-        &[(0.0, MAX_DIST), (0.0, MAX_DIST), (-PI, PI), (-PI, PI)],
-        LLP_K,
-    ) {
-        Ok(g) => g,
-        Err(e) => panic!("llp_grid: {e}"),
-    }
+    Grid::of(LLP_GRID)
 }
 
 /// Something that steers one car from its LLP inputs.
@@ -74,6 +73,14 @@ impl FuzzyController {
             ));
         }
         Ok(FuzzyController { grid, weights })
+    }
+
+    /// A controller over [`llp_grid`] with one consequent per rule: it cannot fail.
+    pub fn of(weights: [f64; LLP_RULES]) -> Self {
+        FuzzyController {
+            grid: llp_grid(),
+            weights: weights.to_vec(),
+        }
     }
 
     /// The unclipped output and the rules that fired.

@@ -33,7 +33,7 @@ use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 
 use crate::belief::{Belief, Defender, Model, Scene};
-use crate::fuzzy::Grid;
+use crate::fuzzy::{ConstGrid4, Grid};
 use crate::game::{
     bearing, dist, Distances, Game, Goal, Outcome, Point, Speeds, Start, FIELD, MAX_DIST,
 };
@@ -62,7 +62,7 @@ impl InputSet {
     pub const ALL: [InputSet; 3] = [InputSet::One, InputSet::Two, InputSet::Three];
 
     /// 1, 2 or 3.
-    pub fn number(self) -> u8 {
+    pub const fn number(self) -> u8 {
         match self {
             InputSet::One => 1,
             InputSet::Two => 2,
@@ -80,7 +80,7 @@ impl InputSet {
     }
 
     /// Each input's range.
-    pub fn ranges(self) -> [(f64, f64); 4] {
+    pub const fn ranges(self) -> [(f64, f64); 4] {
         let off = (-FIELD, FIELD);
         let ang = (-PI, PI);
         let d = (0.0, MAX_DIST);
@@ -93,10 +93,12 @@ impl InputSet {
 
     /// The HLP's input partition for this set.
     pub fn grid(self) -> Grid {
-        match Grid::uniform(&self.ranges(), HLP_K) {
-            Ok(g) => g,
-            Err(e) => panic!("InputSet::grid: {e}"),
-        }
+        const GRIDS: [ConstGrid4; 3] = [
+            ConstGrid4::uniform(InputSet::One.ranges(), HLP_K),
+            ConstGrid4::uniform(InputSet::Two.ranges(), HLP_K),
+            ConstGrid4::uniform(InputSet::Three.ranges(), HLP_K),
+        ];
+        Grid::of(GRIDS[self.number() as usize - 1])
     }
 
     /// The inputs in the state of `g` with respect to its true goal.

@@ -8,7 +8,7 @@ use super::settings::Objectives;
 use super::{choose_fuzzy, play_from_with, Case, InputSet, HLP_RULES, PENALTY};
 use crate::fuzzy::Grid;
 use crate::game::{Outcome, Start};
-use crate::moo::{normalised_hypervolume, Problem, Space};
+use crate::moo::{normalised_hypervolume, ConstBounds, Problem, Space};
 
 /// The hypervolume reference point of the deception problem in `(f1, f2)`: 40 goal
 /// changes and `1/d` = 1 (docs/MODEL.md, "Evolving the HLP").
@@ -38,8 +38,11 @@ pub fn objectives_hypervolume<P: AsRef<[f64]>>(
 }
 
 /// The decision space: one gene in `{1, 2, 3}` per HLP rule.
-pub fn hlp_space() -> Result<Space<u8>, String> {
-    Space::uniform(HLP_RULES, 1, 3)
+pub fn hlp_space() -> Space<u8> {
+    const LOWER: [u8; HLP_RULES] = [1; HLP_RULES];
+    const UPPER: [u8; HLP_RULES] = [3; HLP_RULES];
+    const BOUNDS: ConstBounds<u8> = ConstBounds::<u8>::new(&LOWER, &UPPER);
+    Space::of(BOUNDS)
 }
 
 /// The objectives of one chromosome from its games, one per start, in start order.
@@ -154,10 +157,7 @@ impl Problem for DeceptionProblem {
     type Gene = u8;
 
     fn space(&self) -> Space<u8> {
-        match hlp_space() {
-            Ok(s) => s,
-            Err(e) => panic!("DeceptionProblem::space: {e}"),
-        }
+        hlp_space()
     }
 
     fn n_obj(&self) -> usize {

@@ -39,16 +39,11 @@ impl BenchWorkload {
     pub fn new() -> Self {
         let mut r = rng_from_seed(2024);
         let mut w = || {
-            (0..LLP_RULES)
-                .map(|_| uniform(&mut r, -0.8, 0.8))
-                .collect::<Vec<_>>()
+            FuzzyController::of(std::array::from_fn::<_, LLP_RULES, _>(|_| {
+                uniform(&mut r, -0.8, 0.8)
+            }))
         };
-        let (wi, wd) = (w(), w());
-        let (Ok(invader_llp), Ok(defender_llp)) =
-            (FuzzyController::new(wi), FuzzyController::new(wd))
-        else {
-            unreachable!("625 weights always make a controller")
-        };
+        let (invader_llp, defender_llp) = (w(), w());
         Self::with_llps(Case {
             speeds: Speeds::Equal,
             true_goal: 0,

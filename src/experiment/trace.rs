@@ -35,14 +35,11 @@ impl TraceHash {
 pub fn seeded_trajectory_hash(seed: u64, games: u32) -> u64 {
     let mut rng = rng_from_seed(seed);
     let w = |r: &mut crate::rng::Rng| {
-        (0..LLP_RULES)
-            .map(|_| uniform(r, -1.0, 1.0))
-            .collect::<Vec<_>>()
+        FuzzyController::of(std::array::from_fn::<_, LLP_RULES, _>(|_| {
+            uniform(r, -1.0, 1.0)
+        }))
     };
-    let (wi, wd) = (w(&mut rng), w(&mut rng));
-    let (Ok(inv), Ok(def)) = (FuzzyController::new(wi), FuzzyController::new(wd)) else {
-        unreachable!("625 weights always make a controller")
-    };
+    let (inv, def) = (w(&mut rng), w(&mut rng));
     let mut h = TraceHash::default();
     for k in 0..games {
         let speeds = Speeds::ALL[(k % 3) as usize];

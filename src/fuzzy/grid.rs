@@ -56,6 +56,35 @@ impl Firing {
     }
 }
 
+/// The bounds of a grid of four inputs with `k` triangles each, for grids of constants:
+/// [`ConstGrid4::uniform`] asserts the rules of [`Partition::new`] and [`Grid::new`], so
+/// made in a `const` item a bad constant fails to compile, and [`Grid::of`] cannot fail.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ConstGrid4 {
+    ranges: [(f64, f64); 4],
+    k: u32,
+}
+
+impl ConstGrid4 {
+    /// Finite, ordered bounds and 2 to 215 triangles (at most 2^31 rules).
+    pub const fn uniform(ranges: [(f64, f64); 4], k: u32) -> ConstGrid4 {
+        let mut i = 0;
+        while i < ranges.len() {
+            let (lo, hi) = ranges[i];
+            assert!(
+                lo.is_finite() && hi.is_finite() && lo < hi,
+                "a grid input's bounds must be finite, min < max"
+            );
+            i += 1;
+        }
+        assert!(
+            k >= 2 && (k as u64).pow(4) <= 1 << 31,
+            "a grid of four inputs needs 2 to 215 triangles each"
+        );
+        ConstGrid4 { ranges, k }
+    }
+}
+
 /// The full rule grid over up to [`MAX_INPUTS`] inputs.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Grid {
@@ -87,6 +116,21 @@ impl Grid {
         if count > (1u64 << 31) {
             return Err(format!("Grid: {count} rules is too many"));
         }
+        Ok(Grid::build(inputs))
+    }
+
+    /// The grid of constant bounds `c`, checked when `c` was made.
+    pub fn of(c: ConstGrid4) -> Grid {
+        Grid::build(
+            c.ranges
+                .iter()
+                .map(|&(min, max)| Partition { min, max, k: c.k })
+                .collect(),
+        )
+    }
+
+    /// The grid of partitions that obey [`Grid::new`]'s rules.
+    fn build(inputs: Vec<Partition>) -> Grid {
         let mut strides = vec![1u32; inputs.len()];
         for j in (0..inputs.len().saturating_sub(1)).rev() {
             strides[j] = strides[j + 1] * inputs[j + 1].k;
@@ -96,12 +140,12 @@ impl Grid {
             .map(|p| (p.k - 1) as f64 / (p.max - p.min))
             .collect();
         let kernel = Kernel4::of(&inputs, &strides);
-        Ok(Grid {
+        Grid {
             inputs,
             strides,
             scales,
             kernel,
-        })
+        }
     }
 
     /// A grid with `n` inputs sharing `k` triangles but each with its own range.

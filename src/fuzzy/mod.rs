@@ -18,7 +18,7 @@ mod grid;
 mod kernel;
 mod partition;
 
-pub use grid::{Firing, Grid, MAX_FIRING, MAX_INPUTS};
+pub use grid::{ConstGrid4, Firing, Grid, MAX_FIRING, MAX_INPUTS};
 pub use kernel::Consequent;
 pub use partition::Partition;
 

@@ -66,6 +66,8 @@ pub use operators::{
 pub use population::{Individual, Population};
 #[cfg(not(target_arch = "wasm32"))]
 pub use problem::Parallel;
-pub use problem::{dominates, in_order, par_map, Evaluator, Gene, PackedGenes, Problem, Space};
+pub use problem::{
+    dominates, in_order, par_map, ConstBounds, Evaluator, Gene, PackedGenes, Problem, Space,
+};
 pub use problems::{Dtlz2, Zdt, ZdtKind};
 pub use sort::{non_dominated_brute_force, non_dominated_sort, Fronts, Sorter};

@@ -299,7 +299,53 @@ pub struct Space<G> {
     upper: Vec<G>,
 }
 
+/// The bounds of a space of constants: [`ConstBounds::new`] asserts [`Space::new`]'s
+/// rules, so made in a `const` item a bad constant fails to compile, and [`Space::of`]
+/// cannot fail.
+#[derive(Clone, Copy, Debug)]
+pub struct ConstBounds<G: 'static> {
+    lower: &'static [G],
+    upper: &'static [G],
+}
+
+impl ConstBounds<u8> {
+    /// At least one variable, as many lower as upper bounds, `lower[i] <= upper[i]`.
+    pub const fn new(lower: &'static [u8], upper: &'static [u8]) -> Self {
+        assert!(!lower.is_empty() && lower.len() == upper.len());
+        let mut i = 0;
+        while i < lower.len() {
+            assert!(lower[i] <= upper[i], "a space's bounds must be ordered");
+            i += 1;
+        }
+        ConstBounds { lower, upper }
+    }
+}
+
+impl ConstBounds<f64> {
+    /// At least one variable, as many lower as upper bounds, finite, `lower[i] <= upper[i]`.
+    pub const fn new(lower: &'static [f64], upper: &'static [f64]) -> Self {
+        assert!(!lower.is_empty() && lower.len() == upper.len());
+        let mut i = 0;
+        while i < lower.len() {
+            assert!(
+                lower[i].is_finite() && upper[i].is_finite() && lower[i] <= upper[i],
+                "a space's bounds must be finite and ordered"
+            );
+            i += 1;
+        }
+        ConstBounds { lower, upper }
+    }
+}
+
 impl<G: Gene> Space<G> {
+    /// The space of constant bounds `b`, checked when `b` was made.
+    pub fn of(b: ConstBounds<G>) -> Self {
+        Space {
+            lower: b.lower.to_vec(),
+            upper: b.upper.to_vec(),
+        }
+    }
+
     /// A space with per-variable bounds; needs at least one variable, `lower[i] <= upper[i]`
     /// and finite real bounds.
     pub fn new(lower: Vec<G>, upper: Vec<G>) -> Result<Self, String> {

@@ -44,7 +44,7 @@ impl EvolveState {
         settings.validate()?;
         let nsga = Nsga2::new(
             settings.nsga_config(),
-            crate::deception::problem::hlp_space()?,
+            crate::deception::problem::hlp_space(),
             settings.starts.objectives.count(),
             settings.seed,
         )?;
@@ -174,7 +174,7 @@ impl EvolveState {
             ));
         }
         let n_obj = s.starts.objectives.count();
-        if *n.space() != crate::deception::problem::hlp_space()? || n.n_obj() != n_obj {
+        if *n.space() != crate::deception::problem::hlp_space() || n.n_obj() != n_obj {
             return Err(format!(
                 "the optimiser does not search the HLP's 2401 genes in {{1, 2, 3}} for {n_obj} objectives"
             ));

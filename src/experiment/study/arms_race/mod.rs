@@ -35,7 +35,7 @@ use crate::deception::{play, play_from, Case, InputSet, InvaderHlp};
 use crate::experiment::paper::evolve::{front_members, invaded, EvolveState};
 use crate::game::{Goal, Outcome, Speeds, Start};
 use crate::learn::file::RuleBaseFile;
-use crate::moo::{Nsga2, Nsga2Config, Population, Problem, Space};
+use crate::moo::{ConstBounds, Nsga2, Nsga2Config, Population, Problem, Space};
 use crate::rng::child_seed;
 
 /// The file's `format`.
@@ -149,7 +149,7 @@ impl ArmsRaceSettings {
             .validate()?;
         self.honest_starts.validate()?;
         self.tuning_config()
-            .validate(&defender_space()?)
+            .validate(&defender_space())
             .map_err(|e| format!("defender tuning: {e}"))?;
         Ok(())
     }
@@ -218,8 +218,9 @@ impl ArmsRaceSettings {
 }
 
 /// The tuned family's decision space: `[kappa, forget]`.
-pub fn defender_space() -> Result<Space<f64>, String> {
-    Space::new(vec![0.0, 0.0], vec![KAPPA_MAX, 1.0])
+pub fn defender_space() -> Space<f64> {
+    const BOUNDS: ConstBounds<f64> = ConstBounds::<f64>::new(&[0.0, 0.0], &[KAPPA_MAX, 1.0]);
+    Space::of(BOUNDS)
 }
 
 /// The defender of the tuned family at `genes = [kappa, forget]` (clamped to the space).
@@ -367,10 +368,7 @@ impl Problem for DefenderProblem {
     type Gene = f64;
 
     fn space(&self) -> Space<f64> {
-        match defender_space() {
-            Ok(s) => s,
-            Err(e) => panic!("DefenderProblem::space: {e}"),
-        }
+        defender_space()
     }
 
     fn n_obj(&self) -> usize {
@@ -388,7 +386,7 @@ impl Problem for DefenderProblem {
 pub fn tuning_run(settings: &ArmsRaceSettings, round: u32) -> Result<Nsga2<f64>, String> {
     Nsga2::new(
         settings.tuning_config(),
-        defender_space()?,
+        defender_space(),
         2,
         settings.tuning_seed(round),
     )
