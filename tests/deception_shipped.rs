@@ -108,7 +108,7 @@ fn shipped_members_replay_to_their_objectives() {
             (
                 fr.settings.speeds,
                 fr.settings.goal.number(),
-                fr.settings.input
+                fr.settings.input.number()
             ),
             (s, g, i)
         );

@@ -25,7 +25,11 @@ fn every_shipped_robust_front_loads_with_its_best_member_first() {
                         .unwrap_or_else(|e| panic!("{p}: {e}"));
                 assert_eq!(f.version, 2, "{p}");
                 assert_eq!(f.settings.speeds.name(), s, "{p}");
-                assert_eq!((f.settings.goal.number(), f.settings.input), (g, i), "{p}");
+                assert_eq!(
+                    (f.settings.goal.number(), f.settings.input.number()),
+                    (g, i),
+                    "{p}"
+                );
                 assert_eq!(f.settings.starts.objectives, Objectives::Robust, "{p}");
                 assert!(f.settings.starts.n > 1, "{p}: one training start");
                 let best = training_rate(&f, 0).expect("three objectives");

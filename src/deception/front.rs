@@ -78,7 +78,7 @@ impl FrontFile {
 
     /// Refuses a front of another case than (`speeds`, `goal`, `input`) in a sentence
     /// that names both, for the caller to prefix with where the front came from.
-    pub fn expect_case(&self, speeds: Speeds, goal: Goal, input: u8) -> Result<(), String> {
+    pub fn expect_case(&self, speeds: Speeds, goal: Goal, input: InputSet) -> Result<(), String> {
         let s = &self.settings;
         if s.speeds == speeds && s.goal == goal && s.input == input {
             return Ok(());
@@ -240,7 +240,7 @@ impl FrontFile {
     }
 
     pub fn input_set(&self) -> InputSet {
-        self.settings.input_set().unwrap_or(InputSet::One)
+        self.settings.input
     }
 
     /// The genes of member `k`.

@@ -48,7 +48,9 @@ pub const HLP_RULES: usize = 2401;
 pub const PENALTY: f64 = 1000.0;
 
 /// The three HLP input sets, all about the true goal (docs/MODEL.md, "Higher-level policy").
+/// Files, links and the command line write one as its number, 1, 2 or 3.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(try_from = "u8", into = "u8")]
 pub enum InputSet {
     /// `[X_IG, Y_IG, X_ID, Y_ID]`, offsets goal − invader and defender − invader.
     One,
@@ -56,6 +58,25 @@ pub enum InputSet {
     Two,
     /// `[X_IG, Y_IG, d_ID, heading_D]`.
     Three,
+}
+
+impl TryFrom<u8> for InputSet {
+    type Error = String;
+    fn try_from(n: u8) -> Result<InputSet, String> {
+        InputSet::from_number(n)
+    }
+}
+
+impl From<InputSet> for u8 {
+    fn from(i: InputSet) -> u8 {
+        i.number()
+    }
+}
+
+impl std::fmt::Display for InputSet {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{}", self.number())
+    }
 }
 
 impl InputSet {
@@ -70,13 +91,31 @@ impl InputSet {
         }
     }
 
-    pub fn from_number(n: u8) -> Result<InputSet, String> {
+    pub fn from_number(n: impl Into<u32>) -> Result<InputSet, String> {
+        let n: u32 = n.into();
         match n {
             1 => Ok(InputSet::One),
             2 => Ok(InputSet::Two),
             3 => Ok(InputSet::Three),
-            _ => Err(format!("input set must be 1, 2 or 3, got {n}")),
+            _ => Err(InputSet::refusal(n)),
         }
+    }
+
+    /// The one parser of an input set's text (`1`, `2` or `3`), for the command line.
+    pub fn parse(s: &str) -> Result<InputSet, String> {
+        match s.trim().parse::<u8>() {
+            Ok(n) => InputSet::from_number(n),
+            Err(_) => Err(InputSet::refusal(format!("{s:?}"))),
+        }
+    }
+
+    fn refusal(got: impl std::fmt::Display) -> String {
+        format!("input set must be 1, 2 or 3, got {got}")
+    }
+
+    /// The index of the set in [`InputSet::ALL`].
+    pub const fn index(self) -> usize {
+        self.number() as usize - 1
     }
 
     /// Each input's range.
@@ -98,7 +137,7 @@ impl InputSet {
             ConstGrid4::uniform(InputSet::Two.ranges(), HLP_K),
             ConstGrid4::uniform(InputSet::Three.ranges(), HLP_K),
         ];
-        Grid::of(GRIDS[self.number() as usize - 1])
+        Grid::of(GRIDS[self.index()])
     }
 
     /// The inputs in the state of `g` with respect to its true goal.

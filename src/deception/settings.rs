@@ -186,8 +186,8 @@ pub struct EvolveSettings {
     pub speeds: Speeds,
     /// The invader's true goal.
     pub goal: Goal,
-    /// The HLP input set, 1, 2 or 3 ([`InputSet::number`]).
-    pub input: u8,
+    /// The HLP input set (its number in files).
+    pub input: InputSet,
     pub pop: u32,
     pub gens: u32,
     pub crossover: f64,
@@ -212,7 +212,7 @@ impl EvolveSettings {
         EvolveSettings {
             speeds,
             goal,
-            input: input.number(),
+            input,
             pop: p.pop,
             gens: p.gens,
             crossover: p.crossover,
@@ -227,7 +227,6 @@ impl EvolveSettings {
     /// Checks every setting against [`LIMITS`]; the message names the setting and its
     /// bounds.
     pub fn validate(&self) -> Result<(), String> {
-        self.input_set()?;
         self.starts.validate()?;
         LIMITS.pop.check("population", self.pop)?;
         LIMITS.gens.check("generations", self.gens)?;
@@ -240,11 +239,6 @@ impl EvolveSettings {
                 .check(&format!("{name} probability"), p)?;
         }
         Ok(())
-    }
-
-    /// The HLP input set.
-    pub fn input_set(&self) -> Result<InputSet, String> {
-        InputSet::from_number(self.input)
     }
 
     /// The optimiser these settings make: the paper's integer-coded NSGA-II
@@ -271,7 +265,7 @@ mod tests {
     fn the_paper_preset_is_valid_and_the_bounds_are_enforced() {
         assert_eq!(settings().validate(), Ok(()));
         type Edit = fn(&mut EvolveSettings);
-        let cases: [(Edit, &str); 9] = [
+        let cases: [(Edit, &str); 8] = [
             (|s| s.pop = 3, "population must be from 4 to 20000, got 3"),
             (
                 |s| s.pop = 100_000_000,
@@ -289,7 +283,6 @@ mod tests {
                 |s| s.mutation = f64::NAN,
                 "mutation probability must be a number, got NaN",
             ),
-            (|s| s.input = 4, "input set must be 1, 2 or 3, got 4"),
             (|s| s.starts.n = 0, "starts must be from 1 to 1024, got 0"),
             (
                 |s| s.starts.n = 2,

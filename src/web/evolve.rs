@@ -214,7 +214,7 @@ impl WebEvolve {
         let settings = EvolveSettings {
             speeds,
             goal,
-            input,
+            input: InputSet::from_number(input).map_err(js_error)?,
             pop,
             gens,
             crossover,

@@ -107,7 +107,7 @@ impl WebFronts {
         }
         for (k, f) in files.iter().enumerate() {
             let (s, first) = (&f.settings, &files[0].settings);
-            if usize::from(s.input) != k + 1 || s.speeds != first.speeds || s.goal != first.goal {
+            if s.input.index() != k || s.speeds != first.speeds || s.goal != first.goal {
                 return Err(js_error(format!(
                     "fronts: the front for input set {} is for {} speeds, goal {}, input set {}; \
                      the three fronts must be one case's input sets 1, 2 and 3",

@@ -48,7 +48,7 @@ pub fn robust_front(text: &str, speeds: &str, goal: u32, input: u32) -> Result<J
     let s = &f.settings;
     let speeds = Speeds::parse(speeds).map_err(js_error)?;
     let goal = Goal::from_number(goal).map_err(js_error)?;
-    let input = u8::try_from(input).map_err(|_| js_error(format!("no input set {input}")))?;
+    let input = InputSet::from_number(input).map_err(js_error)?;
     f.expect_case(speeds, goal, input)
         .map_err(|e| js_error(format!("the robust front {e}")))?;
     if s.starts.objectives != Objectives::Robust {
@@ -114,7 +114,7 @@ pub fn judge_held_out(
                 )));
             }
             let k = member.ok_or_else(|| js_error("an evolved invader needs its member"))?;
-            let input = InputSet::from_number(f.settings.input).map_err(js_error)?;
+            let input = f.settings.input;
             let hlp = InvaderHlp::fuzzy(input, f.genes(k as usize).map_err(js_error)?)
                 .map_err(js_error)?;
             let trained = front_training_starts(&llp, goal, &f.settings).map_err(js_error)?;

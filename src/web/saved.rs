@@ -10,6 +10,7 @@ use wasm_bindgen::prelude::*;
 use super::{install_panic_hook, js_error, to_js};
 use crate::belief::Defender;
 use crate::deception::settings::EvolveSettings;
+use crate::deception::InputSet;
 use crate::game::{Goal, Speeds};
 
 /// A run's settings as the page holds them (`WebEvolve::settings`; the seed is a string,
@@ -60,7 +61,7 @@ fn check(text: &str) -> Result<SavedMeta, String> {
     let settings = EvolveSettings {
         speeds: s.speeds,
         goal: s.goal,
-        input: s.input,
+        input: InputSet::from_number(s.input).map_err(|e| format!("saved run: {e}"))?,
         pop: s.pop,
         gens: s.gens,
         crossover: s.crossover,

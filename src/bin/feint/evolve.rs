@@ -9,6 +9,7 @@ use feint::belief::Defender;
 use feint::deception::front::FrontFile;
 use feint::deception::settings::{EvolveSettings, Objectives, Preset, StartSettings};
 use feint::deception::starts::StartSpec;
+use feint::deception::InputSet;
 use feint::experiment::evolve::{llp_provenance, EvolveState, Termination};
 use feint::game::{Goal, Speeds};
 use feint::learn::file::RuleBaseFile;
@@ -25,8 +26,8 @@ pub struct Args {
     #[arg(long, value_parser = Goal::parse)]
     pub goal: Goal,
     /// HLP input set: 1, 2 or 3.
-    #[arg(long, value_parser = clap::value_parser!(u8).range(1..=3))]
-    pub input: u8,
+    #[arg(long, value_parser = InputSet::parse)]
+    pub input: InputSet,
     /// Population (and offspring per generation).
     #[arg(long, default_value_t = Preset::PAPER.pop)]
     pub pop: u32,

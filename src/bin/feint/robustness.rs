@@ -23,8 +23,8 @@ pub struct Args {
     #[arg(long, value_parser = Goal::parse)]
     goal: Goal,
     /// HLP input set: 1, 2 or 3.
-    #[arg(long, value_parser = clap::value_parser!(u8).range(1..=3), required_unless_present = "non_deceptive", conflicts_with = "non_deceptive")]
-    input: Option<u8>,
+    #[arg(long, value_parser = InputSet::parse, required_unless_present = "non_deceptive", conflicts_with = "non_deceptive")]
+    input: Option<InputSet>,
     /// Front member (0-based); default: the Table 3 selection of the paper-start front,
     /// or the member with the highest training invasion rate of a robust front.
     #[arg(long, requires = "input")]
@@ -84,21 +84,21 @@ fn invader(a: &Args, llp: &feint::learn::file::RuleBaseFile) -> Result<Invader, 
             (f, p.display().to_string())
         }
         (None, true) => (
-            load_robust_front(&a.policies, a.speeds, goal, input)?,
+            load_robust_front(&a.policies, a.speeds, goal, input.number())?,
             "shipped robust front".into(),
         ),
         (None, false) => (
-            load_front(&a.policies, a.speeds, goal, input)?,
+            load_front(&a.policies, a.speeds, goal, input.number())?,
             "paper-start front".into(),
         ),
     };
     let k = match a.member {
         Some(k) => k,
         None if !front.settings.starts.is_paper() => front.most_invading(),
-        None if a.front.is_none() => selected_member(&a.policies, a.speeds, goal, input)?,
+        None if a.front.is_none() => selected_member(&a.policies, a.speeds, goal, input.number())?,
         None => select_members(&[front.members.as_slice()])[0],
     };
-    let hlp = InvaderHlp::fuzzy(InputSet::from_number(input)?, front.genes(k)?)?;
+    let hlp = InvaderHlp::fuzzy(input, front.genes(k)?)?;
     let trained_on = vec![front_training_starts(llp, a.goal, &front.settings)?];
     Ok(Invader {
         hlp,

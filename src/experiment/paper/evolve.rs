@@ -60,7 +60,7 @@ impl EvolveState {
     /// run's training starts.
     pub fn problem(&self, llp: &RuleBaseFile) -> Result<DeceptionProblem, String> {
         let s = &self.settings;
-        let input = s.input_set()?;
+        let input = s.input;
         let case = Case::from_rule_base(llp, s.goal).with_defender(s.defender);
         if s.starts.is_paper() {
             return Ok(DeceptionProblem::new(case, input));

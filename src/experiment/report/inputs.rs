@@ -97,7 +97,7 @@ fn load_case(
     input: u8,
 ) -> Result<FrontFile, String> {
     let f = FrontFile::parse(&files.read(p)?).map_err(|e| format!("{}: {e}", p.display()))?;
-    f.expect_case(speeds, Goal::try_from(goal)?, input)
+    f.expect_case(speeds, Goal::try_from(goal)?, InputSet::from_number(input)?)
         .map_err(|e| format!("{}: {e}", p.display()))?;
     Ok(f)
 }

@@ -80,7 +80,7 @@ pub(super) fn front(fronts: &[FrontFile], si: usize, goal: u8, input: u8) -> &Fr
 
 /// The fuzzy invader of a front's member `k`.
 fn member(f: &FrontFile, k: usize) -> Result<InvaderHlp, String> {
-    InvaderHlp::fuzzy(InputSet::from_number(f.settings.input)?, f.genes(k)?)
+    InvaderHlp::fuzzy(f.settings.input, f.genes(k)?)
 }
 
 /// The header: budget, sources, defender.

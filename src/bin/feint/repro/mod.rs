@@ -16,6 +16,7 @@ use feint::belief::Defender;
 use feint::deception::front::FrontFile;
 use feint::deception::settings::{Objectives, Preset};
 use feint::deception::starts::StartSpec;
+use feint::deception::InputSet;
 use feint::experiment::report::inputs::{SHIPPED_ARMS_RACE, SHIPPED_ROBUST_LIMITS, SHIPPED_STUDY};
 use feint::experiment::report::{build, Report, ReportInputs};
 use feint::experiment::robustness::HeldOut;
@@ -197,7 +198,7 @@ fn evolve_run(
     let ea = EvolveArgs {
         speeds,
         goal: Goal::try_from(run.goal)?,
-        input: run.input,
+        input: InputSet::from_number(run.input)?,
         pop,
         gens,
         seed: plan.seed,

@@ -10,6 +10,7 @@ use indicatif::ProgressBar;
 
 use feint::deception::front::FrontFile;
 use feint::deception::settings::Preset;
+use feint::deception::InputSet;
 use feint::experiment::deceivability::{
     table2_shortfall, train, CalibrationBudget, CalibrationLog, Candidate, Shipped, StudyFile,
 };
@@ -169,7 +170,7 @@ pub fn calibrate(a: CalibrateArgs) -> Result<(), String> {
                 let ea = EvolveArgs {
                     speeds: a.speeds,
                     goal: Goal::try_from(g)?,
-                    input: i,
+                    input: InputSet::from_number(i)?,
                     pop: a.pop,
                     gens: a.gens,
                     seed: 1,

@@ -127,7 +127,7 @@ pub fn run(a: Args) -> Result<(), String> {
         let ea = EvolveArgs {
             speeds: s,
             goal: Goal::try_from(goal)?,
-            input,
+            input: InputSet::from_number(input)?,
             pop,
             gens,
             seed: 1,

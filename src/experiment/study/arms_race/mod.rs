@@ -187,7 +187,7 @@ impl ArmsRaceSettings {
         Ok(EvolveSettings {
             speeds: key.speeds,
             goal: key.goal,
-            input: key.input.number(),
+            input: key.input,
             pop: self.pop,
             gens: self.gens,
             crossover: crate::deception::settings::Preset::PAPER.crossover,

@@ -62,7 +62,7 @@ pub fn evolve_case(
     let mut st = EvolveState::new(EvolveSettings {
         speeds: llp.speeds,
         goal: Goal::try_from(goal)?,
-        input,
+        input: InputSet::from_number(input)?,
         pop,
         gens,
         crossover: 0.8,

@@ -6,7 +6,7 @@ use serde::{Deserialize, Serialize};
 use super::{held_out, play_starts, training_rate, training_starts, Judgement};
 use crate::deception::front::FrontFile;
 use crate::deception::starts::StartSpec;
-use crate::deception::{Case, InputSet, InvaderHlp};
+use crate::deception::{Case, InvaderHlp};
 use crate::game::{Outcome, Speeds};
 
 /// What limits a robust front in one case, on the held-out starts: how far member 0's
@@ -51,7 +51,7 @@ pub fn limits_case(
         training_starts(&robust.settings, case)?,
     ];
     let starts = held_out(case, spec, seed, n, &trained_on)?;
-    let input = InputSet::from_number(robust.settings.input)?;
+    let input = robust.settings.input;
     let invaded = |f: &FrontFile, k: usize| -> Result<Vec<bool>, String> {
         let hlp = InvaderHlp::fuzzy(input, f.genes(k)?)?;
         Ok(play_starts(case, &hlp, &starts)

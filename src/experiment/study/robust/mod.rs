@@ -18,7 +18,7 @@ use crate::deception::front::FrontFile;
 use crate::deception::lanes::{play_jobs_from, GameSummary, Rows};
 use crate::deception::settings::EvolveSettings;
 use crate::deception::starts::{disjoint, Poses, StartDist, StartSpec, Stream};
-use crate::deception::{play_from, Case, InputSet, InvaderHlp};
+use crate::deception::{play_from, Case, InvaderHlp};
 use crate::game::{Goal, Outcome, Speeds};
 use crate::learn::file::RuleBaseFile;
 use crate::moo::in_order;
@@ -263,14 +263,14 @@ pub fn held_out_rows(
         .map(|(paper, k, robust)| {
             let input = paper.settings.input;
             let judge = |f: &FrontFile, k: usize| -> Result<Judgement, String> {
-                let hlp = InvaderHlp::fuzzy(InputSet::from_number(input)?, f.genes(k)?)?;
+                let hlp = InvaderHlp::fuzzy(input, f.genes(k)?)?;
                 Ok(Judgement::of(&play_starts(case, &hlp, &starts)))
             };
             let r = robust.most_invading();
             Ok(HeldOutRow {
                 speeds,
                 goal,
-                input,
+                input: input.number(),
                 non_deceptive: non_deceptive.clone(),
                 paper_member: *k,
                 paper: judge(paper, *k)?,

@@ -46,7 +46,7 @@ pub struct Replay {
 /// Every member of `front` played in `case` against `defender`.
 pub fn replay(case: &Case, front: &FrontFile, defender: Defender) -> Result<Replay, String> {
     let case = case.clone().with_defender(defender);
-    let input = front.settings.input_set()?;
+    let input = front.settings.input;
     let mut objectives = Vec::with_capacity(front.members.len());
     for k in 0..front.members.len() {
         let hlp = InvaderHlp::fuzzy(input, front.genes(k)?)?;
