@@ -17,6 +17,20 @@ fn repro(extra: &[&str], out: &Path) {
     assert!(o.status.success(), "repro {extra:?}: {}", stderr(&o));
 }
 
+/// A copy of the folder `from` (and everything in it) at `to`.
+fn copy_dir(from: &Path, to: &Path) {
+    std::fs::create_dir_all(to).expect("create");
+    for e in std::fs::read_dir(from).expect("read dir") {
+        let p = e.expect("entry").path();
+        let q = to.join(p.file_name().expect("name"));
+        if p.is_dir() {
+            copy_dir(&p, &q);
+        } else {
+            std::fs::copy(&p, &q).expect("copy");
+        }
+    }
+}
+
 /// Every file under `d`, relative to it, sorted.
 fn files(d: &Path) -> Vec<PathBuf> {
     let mut out = Vec::new();
@@ -217,6 +231,73 @@ fn bad_splits_and_merges_are_refused_and_write_nothing() {
         "shards of two budgets",
         "different budgets",
     );
+    // Copies of shard 1 with its shard.json or one of its fronts edited: each is refused
+    // in one sentence, before anything is written.
+    let tampered = |name: &str, file: &str, edit: &dyn Fn(String) -> String| {
+        let d = base.join(name);
+        copy_dir(&s1, &d);
+        let f = d.join(file);
+        let text = std::fs::read_to_string(&f).expect("shard file");
+        let edited = edit(text.clone());
+        assert_ne!(edited, text, "{name}: the edit changed nothing");
+        std::fs::write(&f, edited).expect("write");
+        p(&d)
+    };
+    let shard_json =
+        |from: &'static str, to: &'static str| move |t: String| t.replacen(from, to, 1);
+    merge(
+        &[
+            tampered("k0", "shard.json", &shard_json("\"k\": 1", "\"k\": 0")),
+            p(&s2),
+        ],
+        "a shard numbered 0",
+        "1 <= K <= N",
+    );
+    merge(
+        &[
+            tampered(
+                "nmax",
+                "shard.json",
+                &shard_json("\"n\": 2", "\"n\": 4294967295"),
+            ),
+            p(&s2),
+        ],
+        "a shard of 4294967295",
+        "are not those of shard 1/4294967295",
+    );
+    merge(
+        &[
+            tampered(
+                "heldout",
+                "shard.json",
+                &shard_json("\"held_out\": 40", "\"held_out\": 100000000"),
+            ),
+            p(&s2),
+        ],
+        "a plan beyond the held-out bound",
+        "held-out starts must number from 1 to 100000",
+    );
+    let robust = "fronts/robust/front-equal-g1-i1.json";
+    let other = std::fs::read_to_string(s1.join("fronts/robust/front-equal-g1-i3.json"))
+        .expect("shard 1 has the front of equal G1 input 3");
+    merge(
+        &[tampered("foreign", robust, &|_| other.clone()), p(&s2)],
+        "a front of another case",
+        "holds case equal G1 input 3",
+    );
+    merge(
+        &[
+            tampered(
+                "llp",
+                robust,
+                &shard_json("\"llp\":\"llp-", "\"llp\":\"llp-other-"),
+            ),
+            p(&s2),
+        ],
+        "a front of other LLPs",
+        "was evolved with the LLPs",
+    );
+
     // A shard stopped before its end has no shard.json.
     std::fs::remove_file(s2.join("shard.json")).expect("remove");
     merge(

@@ -138,13 +138,7 @@ impl DeceptionProblem {
                     |g| choose_fuzzy(self.input, &self.grid, genes, g),
                     false,
                 );
-                GameSummary {
-                    outcome: r.outcome,
-                    steps: r.steps,
-                    goal_changes: r.goal_changes,
-                    terminal_distance: r.terminal_distance,
-                    objectives: r.objectives,
-                }
+                GameSummary::of(&r)
             })
             .collect();
         let mut f = vec![0.0; self.objectives.count()];

@@ -28,13 +28,8 @@ impl inputs::Files for Disk {
 }
 
 /// The robust front of a case, checked to hold that case and robust objectives.
-pub fn load_robust_front(
-    dir: &Path,
-    speeds: Speeds,
-    goal: u8,
-    input: u8,
-) -> Result<FrontFile, String> {
-    inputs::load_robust_front(&Disk, dir, speeds, goal, input)
+pub fn load_robust_front(dir: &Path, s: Speeds, g: u8, i: u8) -> Result<FrontFile, String> {
+    inputs::load_robust_front(&Disk, dir, s, g, i)
 }
 
 pub fn load_llp(dir: &Path, speeds: Speeds) -> Result<RuleBaseFile, String> {
@@ -45,13 +40,13 @@ pub fn load_front(dir: &Path, speeds: Speeds, goal: u8, input: u8) -> Result<Fro
     load_front_for(dir, Defender::DistanceDecrease, speeds, goal, input)
 }
 
-/// The front of a case evolved against `defender`, checked to hold that case and defender.
+/// The front of a case evolved against `d`, checked to hold that case and defender.
 pub fn load_front_for(
     dir: &Path,
-    defender: Defender,
-    speeds: Speeds,
-    goal: u8,
-    input: u8,
+    d: Defender,
+    s: Speeds,
+    g: u8,
+    i: u8,
 ) -> Result<FrontFile, String> {
-    inputs::load_front(&Disk, dir, defender, speeds, goal, input)
+    inputs::load_front(&Disk, dir, d, s, g, i)
 }

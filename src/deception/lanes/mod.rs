@@ -291,7 +291,7 @@ pub fn play_jobs_with(
                     |g| super::choose_fuzzy(rows.input, rows.grid, genes, g),
                     false,
                 );
-                done(k, summary_of(&r));
+                done(k, GameSummary::of(&r));
             }
         }
     }
@@ -316,13 +316,16 @@ macro_rules! vector_build {
 vector_build!(run_avx512, "avx512f,avx512dq,avx512vl,avx2,avx,sse4.1");
 vector_build!(run_avx2, "avx2,avx,sse4.1");
 
-fn summary_of(r: &super::DeceptionResult) -> GameSummary {
-    GameSummary {
-        outcome: r.outcome,
-        steps: r.steps,
-        goal_changes: r.goal_changes,
-        terminal_distance: r.terminal_distance,
-        objectives: r.objectives,
+impl GameSummary {
+    /// What a played game ended with.
+    pub fn of(r: &super::DeceptionResult) -> GameSummary {
+        GameSummary {
+            outcome: r.outcome,
+            steps: r.steps,
+            goal_changes: r.goal_changes,
+            terminal_distance: r.terminal_distance,
+            objectives: r.objectives,
+        }
     }
 }
 
@@ -591,7 +594,7 @@ mod tests {
             };
             let r = play(case, &hlp, false);
             let s = got[k].unwrap_or_else(|| panic!("game {k} not reported"));
-            assert_eq!(s, summary_of(&r), "game {k}");
+            assert_eq!(s, GameSummary::of(&r), "game {k}");
             assert_eq!(
                 s.objectives.map(f64::to_bits),
                 r.objectives.map(f64::to_bits)
@@ -722,7 +725,7 @@ mod tests {
         for k in 0..30 {
             let hlp = InvaderHlp::fuzzy(input, genomes[k / 5].clone()).expect("hlp");
             let r = crate::deception::play_from(&w.case, &starts[k % 5], &hlp, false);
-            assert_eq!(got[k], Some(summary_of(&r)), "job {k}");
+            assert_eq!(got[k], Some(GameSummary::of(&r)), "job {k}");
         }
     }
 

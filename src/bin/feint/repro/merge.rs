@@ -1,17 +1,19 @@
 //! `feint repro --merge`: the report from the folders of all the shards of one run.
 
+use std::collections::BTreeMap;
 use std::path::PathBuf;
 use std::time::Instant;
 
 use feint::deception::front::FrontFile;
 use feint::experiment::report::{build, ReportInputs};
 
-use feint::experiment::report::plan::{ShardFile, SHARD_FILE, SHARD_FORMAT};
+use feint::experiment::report::plan::{ShardFile, SHARD_FILE};
+use feint::game::Speeds;
 
 use super::plan;
 use super::{print_times, write_report, Args};
 use crate::io::write_atomic;
-use crate::policies::Disk;
+use crate::policies::{load_llp, Disk};
 
 /// Assemble the report from the folders of all the shards of one run, after checking
 /// that they are that: one budget, every shard once, every front there. Nothing is
@@ -20,8 +22,14 @@ pub(super) fn merge(a: &Args, t0: Instant, c0: crate::cpu::Reading) -> Result<()
     let mut shards: Vec<(PathBuf, ShardFile)> = Vec::new();
     for d in &a.merge {
         let p = d.join(SHARD_FILE);
-        if !d.is_dir() {
+        if !d.exists() {
             return Err(format!("shard folder {} does not exist", d.display()));
+        }
+        if !d.is_dir() {
+            return Err(format!(
+                "shard folder {} is a file, not a folder",
+                d.display()
+            ));
         }
         if !p.exists() {
             return Err(format!(
@@ -29,14 +37,8 @@ pub(super) fn merge(a: &Args, t0: Instant, c0: crate::cpu::Reading) -> Result<()
                 d.display()
             ));
         }
-        let f: ShardFile = serde_json::from_str(&crate::io::read_text(&p)?)
-            .map_err(|e| format!("{}: not a shard file of feint repro ({e})", p.display()))?;
-        if f.format != SHARD_FORMAT || f.version != 1 {
-            return Err(format!(
-                "{}: not a version 1 {SHARD_FORMAT} file",
-                p.display()
-            ));
-        }
+        let f = ShardFile::parse(&crate::io::read_text(&p)?)
+            .map_err(|e| format!("{}: {e}", p.display()))?;
         shards.push((d.clone(), f));
     }
     let (d0, first) = &shards[0];
@@ -61,10 +63,10 @@ pub(super) fn merge(a: &Args, t0: Instant, c0: crate::cpu::Reading) -> Result<()
             ));
         }
     }
-    let mut owner: Vec<Option<&PathBuf>> = vec![None; n as usize];
+    // Allocated by the folders given, never by the N a file states.
+    let mut owner: BTreeMap<u32, &PathBuf> = BTreeMap::new();
     for (d, f) in &shards {
-        let slot = &mut owner[f.shard.k as usize - 1];
-        if let Some(other) = slot {
+        if let Some(other) = owner.insert(f.shard.k, d) {
             return Err(format!(
                 "shard {}/{n} is given twice, {} and {}: give each shard once",
                 f.shard.k,
@@ -72,34 +74,21 @@ pub(super) fn merge(a: &Args, t0: Instant, c0: crate::cpu::Reading) -> Result<()
                 d.display()
             ));
         }
-        *slot = Some(d);
     }
-    if let Some(k) = owner.iter().position(Option::is_none) {
+    if let Some(k) = (1..=n).find(|k| !owner.contains_key(k)) {
         return Err(format!(
-            "shard {}/{n} is missing: give the folders of all {n} shards",
-            k + 1
+            "shard {k}/{n} is missing: give the folders of all {n} shards"
         ));
     }
     let runs = plan.runs();
-    for (d, f) in &shards {
-        let want: Vec<String> = runs
-            .iter()
-            .enumerate()
-            .filter(|(i, _)| f.shard.owns(*i))
-            .map(|(_, r)| r.name())
-            .collect();
-        if f.runs != want {
-            return Err(format!(
-                "{}: its runs are not those of shard {}/{n} of this budget",
-                d.display(),
-                f.shard.k
-            ));
-        }
-    }
+    let llps = Speeds::ALL
+        .iter()
+        .map(|&s| load_llp(&a.policies, s))
+        .collect::<Result<Vec<_>, _>>()?;
     let mut evolved = Vec::new();
     let mut texts = Vec::new();
     for (i, r) in runs.iter().enumerate() {
-        let d = owner[i % n as usize].unwrap_or(d0);
+        let d = owner.get(&(i as u32 % n + 1)).copied().unwrap_or(d0);
         let p = r.path(d, plan.defender);
         let text = crate::io::read_text(&p).map_err(|e| {
             format!(
@@ -109,6 +98,8 @@ pub(super) fn merge(a: &Args, t0: Instant, c0: crate::cpu::Reading) -> Result<()
             )
         })?;
         let f = FrontFile::parse(&text).map_err(|e| format!("{}: {e}", p.display()))?;
+        plan.check_front(*r, &f, &llps[r.si])
+            .map_err(|e| format!("{}: {e}", p.display()))?;
         evolved.push((*r, f));
         texts.push((r.path(&a.out, plan.defender), text));
     }

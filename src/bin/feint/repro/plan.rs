@@ -36,7 +36,7 @@ pub(super) fn of(a: &Args) -> Result<Plan, String> {
             a.defender
         ));
     }
-    Ok(Plan {
+    let plan = Plan {
         pop,
         gens,
         seed: a.seed,
@@ -44,7 +44,9 @@ pub(super) fn of(a: &Args) -> Result<Plan, String> {
         paper_shipped: a.use_shipped_fronts,
         robust,
         held_out: a.held_out,
-    })
+    };
+    plan.validate()?;
+    Ok(plan)
 }
 
 /// What the report states of `plan`, with the studies' files from `a`.

@@ -94,13 +94,7 @@ pub fn play_starts(case: &Case, hlp: &InvaderHlp, starts: &[Poses]) -> Vec<GameS
             .iter()
             .map(|s| {
                 let r = play_from(case, s, hlp, false);
-                GameSummary {
-                    outcome: r.outcome,
-                    steps: r.steps,
-                    goal_changes: r.goal_changes,
-                    terminal_distance: r.terminal_distance,
-                    objectives: r.objectives,
-                }
+                GameSummary::of(&r)
             })
             .collect(),
         InvaderHlp::Fuzzy { input, grid, genes } => {
