@@ -28,7 +28,7 @@ impl Budget {
     /// The study's default: the paper's 20,000 training games, and a reduced evolve
     /// budget (population 200 for 60 generations, input set 1) so a grid of hundreds of
     /// settings fits in an hour; `feint repro` on the shipped LLPs measures how close it
-    /// comes to the paper's budget (README).
+    /// comes to the paper's budget (docs/RESULTS.md, "How deceivable is the defender").
     pub fn reduced() -> Self {
         Budget {
             epochs: 20_000,

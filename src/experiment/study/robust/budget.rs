@@ -24,7 +24,7 @@ pub struct RobustBudget {
 impl RobustBudget {
     /// The shipped robust fronts' budget. Chosen by measuring held-out rates against
     /// population, generations and training starts, within what lets all 27 runs finish
-    /// in half an hour on two cores (README, "Robust fronts").
+    /// in half an hour on two cores (docs/RESULTS.md, "Robust fronts").
     pub const SHIPPED: RobustBudget = RobustBudget {
         pop: 200,
         gens: 80,
