@@ -4,6 +4,7 @@
 //! (its run, its file, its report section), and `report/` the report made of both.
 
 pub mod bench;
+pub mod game_figure;
 pub mod llp;
 pub mod paper;
 pub mod report;
