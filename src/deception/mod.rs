@@ -20,7 +20,9 @@
 //!   `Rows`, the chromosomes a call plays and where); `lanes/math.rs` computes libm's
 //!   `atan2` and `sincos` per lane with the same bits, `lanes/simd128.rs` is its
 //!   WebAssembly build for the workers' module;
-//! - [`explain`]: the rules firing at one instant.
+//! - [`explain`]: the rules firing at one instant;
+//! - [`replay`]: replays (the `R1_…` text, the `feint-replay` file, [`replay::Recorder`]
+//!   stepping any mode, the belief models observing any game).
 
 pub mod explain;
 pub mod front;
