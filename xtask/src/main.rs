@@ -1,8 +1,8 @@
 //! `cargo xtask`: feint's build, serve, dist and test tasks, in Rust so that they run the
 //! same on every machine (the alias lives in `.cargo/config.toml`).
 //!
-//! - `cargo xtask serve [--port P]`: install what is missing, build the wasm, serve the
-//!   playground on http://127.0.0.1:P (default 8000).
+//! - `cargo xtask serve [--port P] [--dist]`: install what is missing, build the wasm, serve
+//!   the playground on http://127.0.0.1:P (default 8000); with `--dist`, the dist folder.
 //! - `cargo xtask dist [--out DIR]`: a self-contained static folder (default `dist/`) with
 //!   relative paths only, for any static host under any subpath.
 //! - `cargo xtask test [...]`: every check, in CI order; `.ci/run` runs exactly this.
@@ -10,6 +10,7 @@
 //! Each module does one thing: [`tools`] installs, [`wasm`] builds, [`serve`] serves,
 //! [`test`] sequences the stages, [`e2e`] drives a real Chromium.
 
+mod assets;
 mod bench_web;
 // The browser helpers still drop their cleanup results (killing Chromium, closing the
 // session, removing its profile) untyped; until they name them, the two lints stop here.
@@ -33,6 +34,7 @@ cargo xtask <command> [options]
 
 commands:
   serve [--port P]       build the wasm and serve the playground on http://127.0.0.1:P (default 8000)
+    --dist               write dist/ first and serve it (hashed names, pre-compressed copies)
   dist [--out DIR]       write a self-contained static site to DIR (default dist/)
   test [options]         run every check, in order: fmt, clippy, clippy-wasm, native, wasm, e2e
     --only S1,S2         run only these stages
@@ -71,9 +73,11 @@ fn run() -> Result<()> {
     match command.as_str() {
         "serve" => {
             let mut port = 8000u16;
+            let mut dist = false;
             let mut it = args.into_iter();
             while let Some(a) = it.next() {
                 match a.as_str() {
+                    "--dist" => dist = true,
                     "--port" | "-p" => {
                         let v = it.next().context("--port needs a number")?;
                         port = v
@@ -86,7 +90,12 @@ fn run() -> Result<()> {
             tools::ensure_wasm_target()?;
             tools::ensure_wasm_bindgen(&root)?;
             wasm::build(&root)?;
-            serve::serve_playground(&root, port)
+            if dist {
+                let out = root.join("dist");
+                wasm::dist(&root, &out)?;
+                return serve::serve_playground(&root, port, Some(&out));
+            }
+            serve::serve_playground(&root, port, None)
         }
         "dist" => {
             let mut out = root.join("dist");

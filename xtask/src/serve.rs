@@ -2,6 +2,13 @@
 //! `application/wasm`, which `WebAssembly.instantiateStreaming` requires), directory
 //! index, and nothing outside its roots (no `..`, no dotfiles, no symlink escapes).
 //!
+//! It sends what a good static host sends for a dist folder (docs/SERVING.md): the
+//! pre-compressed `<file>.br` or `<file>.gz` beside a file when the request's
+//! `Accept-Encoding` allows it, with `Content-Encoding` and `Vary: Accept-Encoding`;
+//! `Cache-Control: immutable` for a year for the files named after their content
+//! ([`crate::assets::is_hashed`]) and `no-cache` with an `ETag` (answered by
+//! `304 Not Modified`) for the rest, so that `index.html` is revalidated on each visit.
+//!
 //! It serves one or more [`Mount`]s: the playground (`cargo xtask serve`) mounts the repo
 //! root at `/` restricted to `index.html` and `www/`; the end-to-end tests mount a dist
 //! folder under a subpath to prove the page needs no particular base URL.
@@ -13,6 +20,8 @@ use std::sync::Arc;
 use std::time::Duration;
 
 use anyhow::{Context, Result};
+
+use crate::assets;
 
 /// A folder served under a URL prefix.
 #[derive(Clone, Debug)]
@@ -158,8 +167,29 @@ pub fn bind(port: u16) -> Result<TcpListener> {
         .with_context(|| format!("cannot listen on 127.0.0.1:{port}"))
 }
 
-/// Accept connections on a background thread, one short-lived thread per connection.
+/// The cache headers a server sends.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Caching {
+    /// As a static host should: hashed files immutable, the rest revalidated.
+    Headers,
+    /// `no-store` on everything, so that each visit fetches every file again (the
+    /// end-to-end tests and their timings want every load to be a first visit).
+    NoStore,
+}
+
+/// Accept connections on a background thread, one short-lived thread per connection,
+/// sending the cache headers of [`Caching::Headers`].
 pub fn spawn(listener: TcpListener, mounts: Vec<Mount>, log: bool) -> Result<SocketAddr> {
+    spawn_caching(listener, mounts, log, Caching::Headers)
+}
+
+/// [`spawn`] with the given cache headers.
+pub fn spawn_caching(
+    listener: TcpListener,
+    mounts: Vec<Mount>,
+    log: bool,
+    caching: Caching,
+) -> Result<SocketAddr> {
     let addr = listener.local_addr()?;
     let mounts = Arc::new(mounts);
     std::thread::Builder::new()
@@ -168,7 +198,7 @@ pub fn spawn(listener: TcpListener, mounts: Vec<Mount>, log: bool) -> Result<Soc
             for stream in listener.incoming().flatten() {
                 let mounts = Arc::clone(&mounts);
                 let spawned = std::thread::Builder::new().spawn(move || {
-                    if let Err(e) = handle(stream, &mounts, log) {
+                    if let Err(e) = handle(stream, &mounts, log, caching) {
                         if log {
                             eprintln!("serve: {e:#}");
                         }
@@ -185,7 +215,14 @@ pub fn spawn(listener: TcpListener, mounts: Vec<Mount>, log: bool) -> Result<Soc
     Ok(addr)
 }
 
-fn handle(stream: TcpStream, mounts: &[Mount], log: bool) -> Result<()> {
+/// The request headers the server acts on.
+#[derive(Default)]
+struct Headers {
+    accept_encoding: String,
+    if_none_match: Option<String>,
+}
+
+fn handle(stream: TcpStream, mounts: &[Mount], log: bool, caching: Caching) -> Result<()> {
     stream.set_read_timeout(Some(Duration::from_secs(10)))?;
     let mut reader = BufReader::new(stream.try_clone()?);
     // Keep-alive: serve requests on this connection until the client closes it.
@@ -209,6 +246,7 @@ fn handle(stream: TcpStream, mounts: &[Mount], log: bool) -> Result<()> {
         }
         let mut headers_len = 0usize;
         let mut close = false;
+        let mut headers = Headers::default();
         loop {
             let mut h = String::new();
             let n = reader.by_ref().take(8192).read_line(&mut h)?;
@@ -216,10 +254,15 @@ fn handle(stream: TcpStream, mounts: &[Mount], log: bool) -> Result<()> {
             if n == 0 || h == "\r\n" || h == "\n" || headers_len > 65536 {
                 break;
             }
-            if h.to_ascii_lowercase().starts_with("connection:")
-                && h.to_ascii_lowercase().contains("close")
-            {
-                close = true;
+            let Some((name, value)) = h.split_once(':') else {
+                continue;
+            };
+            let value = value.trim();
+            match name.trim().to_ascii_lowercase().as_str() {
+                "connection" if value.to_ascii_lowercase().contains("close") => close = true,
+                "accept-encoding" => headers.accept_encoding = value.to_string(),
+                "if-none-match" => headers.if_none_match = Some(value.to_string()),
+                _ => {}
             }
         }
         let mut parts = line.split_whitespace();
@@ -231,7 +274,7 @@ fn handle(stream: TcpStream, mounts: &[Mount], log: bool) -> Result<()> {
         if version == "HTTP/1.0" {
             close = true;
         }
-        let status = respond(&stream, mounts, method, target)?;
+        let status = respond(&stream, mounts, method, target, &headers, caching)?;
         if log {
             eprintln!("{status} {method} {target}");
         }
@@ -241,7 +284,80 @@ fn handle(stream: TcpStream, mounts: &[Mount], log: bool) -> Result<()> {
     }
 }
 
-fn respond(mut stream: &TcpStream, mounts: &[Mount], method: &str, target: &str) -> Result<u16> {
+/// Whether an `Accept-Encoding` value allows `coding` (by name or `*`, with a nonzero
+/// q-value).
+pub fn accepts(accept_encoding: &str, coding: &str) -> bool {
+    let mut by_name = None;
+    let mut star = None;
+    for item in accept_encoding.split(',') {
+        let mut params = item.split(';');
+        let name = params.next().unwrap_or("").trim().to_ascii_lowercase();
+        let q = params
+            .filter_map(|p| p.trim().strip_prefix("q="))
+            .filter_map(|q| q.trim().parse::<f64>().ok())
+            .next()
+            .unwrap_or(1.0);
+        if name == coding {
+            by_name = Some(q > 0.0);
+        } else if name == "*" {
+            star = Some(q > 0.0);
+        }
+    }
+    by_name.or(star).unwrap_or(false)
+}
+
+/// The representation of `path` to send: the pre-compressed copy the request accepts
+/// (brotli before gzip), else the file itself; with its `Content-Encoding`, if any.
+fn representation(path: &Path, accept_encoding: &str) -> (PathBuf, Option<&'static str>) {
+    for (suffix, coding) in [("br", "br"), ("gz", "gzip")] {
+        if !accepts(accept_encoding, coding) {
+            continue;
+        }
+        let mut name = path.as_os_str().to_owned();
+        name.push(format!(".{suffix}"));
+        let packed = PathBuf::from(name);
+        // The copy sits beside a file that [`resolve`] has already checked, and must
+        // itself be a plain file in the same folder (not a symlink leading elsewhere).
+        if std::fs::symlink_metadata(&packed).is_ok_and(|m| m.is_file()) {
+            return (packed, Some(coding));
+        }
+    }
+    (path.to_path_buf(), None)
+}
+
+/// The `Cache-Control` value for a file.
+fn cache_control(path: &Path, caching: Caching) -> &'static str {
+    let name = path.file_name().and_then(|n| n.to_str()).unwrap_or("");
+    match caching {
+        Caching::NoStore => "no-store",
+        Caching::Headers if assets::is_hashed(name) => "public, max-age=31536000, immutable",
+        Caching::Headers => "no-cache",
+    }
+}
+
+/// A validator for the bytes sent: their length and modification time, and the coding
+/// (each representation needs its own tag).
+fn etag(meta: &std::fs::Metadata, coding: Option<&str>) -> String {
+    let mtime = meta
+        .modified()
+        .ok()
+        .and_then(|t| t.duration_since(std::time::UNIX_EPOCH).ok())
+        .map_or(0, |d| d.as_nanos());
+    format!(
+        "\"{:x}-{mtime:x}{}\"",
+        meta.len(),
+        coding.map_or(String::new(), |c| format!("-{c}"))
+    )
+}
+
+fn respond(
+    mut stream: &TcpStream,
+    mounts: &[Mount],
+    method: &str,
+    target: &str,
+    headers: &Headers,
+    caching: Caching,
+) -> Result<u16> {
     let head = method == "HEAD";
     let simple = |mut s: &TcpStream, code: u16, reason: &str, extra: &str| -> Result<u16> {
         let body = format!("{code} {reason}\n");
@@ -269,11 +385,33 @@ fn respond(mut stream: &TcpStream, mounts: &[Mount], method: &str, target: &str)
             &format!("Location: {to}\r\n"),
         ),
         Resolved::File(path) => {
-            let body = std::fs::read(&path)?;
+            let (send, coding) = representation(&path, &headers.accept_encoding);
+            let meta = std::fs::metadata(&send)?;
+            let mut common = format!(
+                "Content-Type: {}\r\nCache-Control: {}\r\nVary: Accept-Encoding\r\nX-Content-Type-Options: nosniff\r\n",
+                mime(&path),
+                cache_control(&path, caching),
+            );
+            if let Some(coding) = coding {
+                common.push_str(&format!("Content-Encoding: {coding}\r\n"));
+            }
+            if caching == Caching::Headers {
+                let tag = etag(&meta, coding);
+                let matches = headers
+                    .if_none_match
+                    .as_deref()
+                    .is_some_and(|v| v.trim() == "*" || v.split(',').any(|t| t.trim() == tag));
+                common.push_str(&format!("ETag: {tag}\r\n"));
+                if matches {
+                    write!(stream, "HTTP/1.1 304 Not Modified\r\n{common}\r\n")?;
+                    stream.flush()?;
+                    return Ok(304);
+                }
+            }
+            let body = std::fs::read(&send)?;
             write!(
                 stream,
-                "HTTP/1.1 200 OK\r\nContent-Type: {}\r\nContent-Length: {}\r\nCache-Control: no-store\r\nX-Content-Type-Options: nosniff\r\n\r\n",
-                mime(&path),
+                "HTTP/1.1 200 OK\r\n{common}Content-Length: {}\r\n\r\n",
                 body.len()
             )?;
             if !head {
@@ -285,9 +423,14 @@ fn respond(mut stream: &TcpStream, mounts: &[Mount], method: &str, target: &str)
     }
 }
 
-/// `cargo xtask serve`: the repo's `index.html` and `www/` on `/`, until interrupted.
-pub fn serve_playground(root: &Path, port: u16) -> Result<()> {
-    let mounts = vec![Mount::new("/", root, Some(&["index.html", "www"]))?];
+/// `cargo xtask serve`: the repo's `index.html` and `www/` on `/` (or, with `--dist`, a
+/// dist folder: the hashed and pre-compressed files a host would serve), until
+/// interrupted.
+pub fn serve_playground(root: &Path, port: u16, dist: Option<&Path>) -> Result<()> {
+    let mounts = match dist {
+        Some(dir) => vec![Mount::new("/", dir, None)?],
+        None => vec![Mount::new("/", root, Some(&["index.html", "www"]))?],
+    };
     let listener = bind(port)?;
     let addr = spawn(listener, mounts, true)?;
     println!("\nfeint playground: http://{addr}/  (Ctrl-C to stop)\n");
@@ -399,5 +542,85 @@ mod tests {
             "{post}"
         );
         std::fs::remove_dir_all(dir).ok();
+    }
+
+    #[test]
+    fn accept_encoding_is_read_with_its_q_values() {
+        assert!(accepts("gzip, deflate, br, zstd", "br"));
+        assert!(accepts("gzip, deflate, br, zstd", "gzip"));
+        assert!(!accepts("gzip, deflate", "br"));
+        assert!(!accepts("br;q=0, gzip", "br"));
+        assert!(accepts("BR;q=0.5", "br"));
+        assert!(accepts("*", "br"));
+        assert!(!accepts("*, br;q=0", "br"));
+        assert!(!accepts("", "gzip"));
+    }
+
+    fn header<'a>(response: &'a str, name: &str) -> Option<&'a str> {
+        let head = response.split("\r\n\r\n").next()?;
+        head.lines().find_map(|l| {
+            let (n, v) = l.split_once(':')?;
+            n.eq_ignore_ascii_case(name).then(|| v.trim())
+        })
+    }
+
+    #[test]
+    fn sends_the_precompressed_wasm_with_its_encoding_type_and_cache_headers() {
+        let (dir, m) = site("encoding");
+        let pkg = dir.join("site/www/pkg");
+        let wasm = "feint_bg.0123456789abcdef.wasm";
+        std::fs::write(pkg.join(wasm), b"\0asm raw bytes").expect("write");
+        std::fs::write(pkg.join(format!("{wasm}.br")), b"BR").expect("write");
+        std::fs::write(pkg.join(format!("{wasm}.gz")), b"GZIP").expect("write");
+        let addr = spawn(bind(0).expect("bind"), m, false).expect("spawn");
+        let get = |encoding: &str| {
+            request(
+                addr,
+                &format!("GET /www/pkg/{wasm} HTTP/1.1\r\nHost: x\r\nAccept-Encoding: {encoding}\r\nConnection: close\r\n\r\n"),
+            )
+        };
+        let br = get("br");
+        assert!(br.starts_with("HTTP/1.1 200 OK"), "{br}");
+        assert_eq!(header(&br, "Content-Encoding"), Some("br"), "{br}");
+        assert_eq!(
+            header(&br, "Content-Type"),
+            Some("application/wasm"),
+            "{br}"
+        );
+        assert_eq!(header(&br, "Content-Length"), Some("2"), "{br}");
+        assert_eq!(header(&br, "Vary"), Some("Accept-Encoding"), "{br}");
+        assert_eq!(
+            header(&br, "Cache-Control"),
+            Some("public, max-age=31536000, immutable"),
+            "{br}"
+        );
+        assert!(br.ends_with("\r\n\r\nBR"), "{br}");
+        let gz = get("gzip, deflate");
+        assert_eq!(header(&gz, "Content-Encoding"), Some("gzip"), "{gz}");
+        assert!(gz.ends_with("GZIP"), "{gz}");
+        let plain = get("identity");
+        assert_eq!(header(&plain, "Content-Encoding"), None, "{plain}");
+        assert_eq!(header(&plain, "Content-Length"), Some("14"), "{plain}");
+        assert_ne!(header(&plain, "ETag"), header(&br, "ETag"));
+        // index.html is revalidated: no-cache, and its tag answered by 304.
+        let index = request(addr, "GET / HTTP/1.0\r\nAccept-Encoding: br\r\n\r\n");
+        assert_eq!(header(&index, "Cache-Control"), Some("no-cache"), "{index}");
+        assert_eq!(header(&index, "Content-Encoding"), None, "{index}");
+        let tag = header(&index, "ETag").expect("an ETag").to_string();
+        let again = request(
+            addr,
+            &format!("GET /index.html HTTP/1.0\r\nIf-None-Match: {tag}\r\n\r\n"),
+        );
+        assert!(again.starts_with("HTTP/1.1 304 Not Modified"), "{again}");
+        assert!(again.ends_with("\r\n\r\n"), "{again}");
+        // The test harness's server stores nothing.
+        let (dir2, m) = site("no-store");
+        let addr =
+            spawn_caching(bind(0).expect("bind"), m, false, Caching::NoStore).expect("spawn");
+        let r = request(addr, "GET / HTTP/1.0\r\n\r\n");
+        assert_eq!(header(&r, "Cache-Control"), Some("no-store"), "{r}");
+        assert_eq!(header(&r, "ETag"), None, "{r}");
+        std::fs::remove_dir_all(dir).ok();
+        std::fs::remove_dir_all(dir2).ok();
     }
 }

@@ -1,11 +1,12 @@
 //! Building the wasm and its JS glue into `www/pkg/`, and writing the static dist folder.
 
+use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
 use anyhow::{bail, Context, Result};
 
-use crate::{sh, tools};
+use crate::{assets, sh, tools};
 
 /// The cargo target directory (honours `CARGO_TARGET_DIR`).
 pub fn target_dir(root: &Path) -> PathBuf {
@@ -175,9 +176,29 @@ pub fn sizes(path: &Path) -> Result<(u64, Option<u64>)> {
 /// The file a dist folder carries so that `dist` only ever deletes its own output.
 const MARKER: &str = ".feint-dist";
 
+/// What [`dist`] wrote: the files it renamed after their content.
+pub struct Dist {
+    /// Paths relative to the folder, from the built name (`www/pkg/feint_bg.wasm`) to the
+    /// hashed one.
+    pub renamed: BTreeMap<String, String>,
+}
+
+impl Dist {
+    /// Where the built file `rel` (a path relative to the folder) is in the folder.
+    pub fn path(&self, rel: &str) -> String {
+        self.renamed
+            .get(rel)
+            .cloned()
+            .unwrap_or_else(|| rel.to_string())
+    }
+}
+
 /// Copy the page into `out`: `index.html` and `www/` (with the built `www/pkg/`), nothing
-/// else. Every reference inside is relative, so the folder works under any subpath.
-pub fn dist(root: &Path, out: &Path) -> Result<()> {
+/// else. Every reference inside is relative, so the folder works under any subpath. The
+/// wasm modules and their glue are then renamed after their content and every text and
+/// wasm file gets `.br` and `.gz` copies ([`assets`]; docs/SERVING.md says how a host
+/// uses them).
+pub fn dist(root: &Path, out: &Path) -> Result<Dist> {
     if out.exists() {
         let ours = out.join(MARKER).is_file() || std::fs::read_dir(out)?.next().is_none();
         if !ours {
@@ -201,7 +222,10 @@ pub fn dist(root: &Path, out: &Path) -> Result<()> {
             out.display()
         );
     }
-    check_relative(out)
+    let renamed = assets::hash_names(out)?;
+    check_relative(out)?;
+    assets::precompress(out, &target_dir(root).join("precompressed"))?;
+    Ok(Dist { renamed })
 }
 
 fn copy_tree(from: &Path, to: &Path) -> Result<()> {

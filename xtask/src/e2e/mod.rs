@@ -887,9 +887,9 @@ pub fn run_selected(root: &Path, selected: &[&Test]) -> Result<()> {
     let mut mounts = Vec::new();
     for (prefix, dir, remove) in variants {
         let site = out.join(dir);
-        wasm::dist(root, &site)?;
+        let written = wasm::dist(root, &site)?;
         if !remove.is_empty() {
-            let victim = site.join(remove);
+            let victim = site.join(written.path(remove));
             if victim.is_dir() {
                 std::fs::remove_dir_all(&victim)?;
             } else {
@@ -905,7 +905,8 @@ pub fn run_selected(root: &Path, selected: &[&Test]) -> Result<()> {
     } else {
         None
     };
-    let addr = serve::spawn(serve::bind(0)?, mounts, false)?;
+    // no-store: every load in a test is a first visit, as the tests and timings expect.
+    let addr = serve::spawn_caching(serve::bind(0)?, mounts, false, serve::Caching::NoStore)?;
     let driver = Chromedriver::start(&out.join("chromedriver.log"))?;
     let rt = tokio::runtime::Builder::new_current_thread()
         .enable_all()
