@@ -3,7 +3,8 @@
 //! paper-scale evolve run (population 1000, 400 generations) in the page's worker pool,
 //! timed beside `feint evolve` of the same case in the same run, with the ratio, whether
 //! the two fronts are the same and where the coordinator's time went per generation; and
-//! the first load's steps up to the drawn field (the `feint:*` marks of `www/lib/marks.js`).
+//! the first load's steps up to the drawn field (the `feint:*` marks of `www/lib/marks.js`);
+//! and Lighthouse's mobile and desktop scores of the first visit ([`crate::lighthouse`]).
 //!
 //! The browser half reuses the end-to-end harness ([`crate::e2e::run_selected`]: the
 //! served dist site, chromedriver, session cleanup) with one [`Test`] per part. In the
@@ -31,7 +32,7 @@ use anyhow::{bail, ensure, Context, Result};
 use serde_json::{json, Value};
 
 use crate::e2e::{self, Harness, Test, TestFuture};
-use crate::{sh, tools, wasm};
+use crate::{lighthouse, sh, tools, wasm};
 
 /// What the browser tests measured (a test is a plain `fn`, so results travel here).
 struct Measured {
@@ -57,12 +58,15 @@ struct Options {
     repeats: u32,
     /// The parts to run, from [`PARTS`] (`--only`; `--no-evolve` drops `evolve`).
     parts: Vec<&'static str>,
+    /// Lighthouse runs per preset (`--lighthouse-runs`).
+    lighthouse_runs: usize,
 }
 
 /// The parts of the bench, in the order they run: the `feint bench` workload natively and
 /// in one worker, the page's evaluation both ways, the paper-scale evolve run (with the
-/// native run of the same case), and the first load's breakdown up to the drawn field.
-const PARTS: [&str; 4] = ["workload", "evaluate", "evolve", "first-draw"];
+/// native run of the same case), the first load's breakdown up to the drawn field, and
+/// Lighthouse's scores of the first visit.
+const PARTS: [&str; 5] = ["workload", "evaluate", "evolve", "first-draw", "lighthouse"];
 
 impl Options {
     fn has(&self, part: &str) -> bool {
@@ -77,6 +81,7 @@ impl Options {
             steps: 2_000_000,
             repeats: 7,
             parts: PARTS.to_vec(),
+            lighthouse_runs: 3,
         };
         let mut it = args.into_iter();
         while let Some(a) = it.next() {
@@ -96,6 +101,12 @@ impl Options {
                         .with_context(|| format!("--repeats: {v:?} is not a number"))?;
                 }
                 "--no-evolve" => o.parts.retain(|p| *p != "evolve"),
+                "--lighthouse-runs" => {
+                    let v = value("--lighthouse-runs")?;
+                    o.lighthouse_runs = v.parse().ok().filter(|n| *n >= 1).with_context(|| {
+                        format!("--lighthouse-runs: {v:?} is not a number of runs (1 or more)")
+                    })?;
+                }
                 "--only" => {
                     let v = value("--only")?;
                     let mut parts = Vec::new();
@@ -134,13 +145,16 @@ pub fn run(root: &Path, args: Vec<String>) -> Result<()> {
     let lab = wasm::sizes(&root.join("www/pkg/feint_lab_bg.wasm"))?;
     let page = wasm::sizes(&root.join("www/pkg/feint_bg.wasm"))?;
 
-    // Native: the release binary with the crate's own release profile (fat LTO).
-    sh::run(
-        sh::cargo()
-            .current_dir(root)
-            .args(["build", "--release", "--bin", "feint"]),
-    )?;
+    // Native: the release binary with the crate's own release profile (fat LTO), for the
+    // parts that compare with it.
     let feint = wasm::target_dir(root).join("release/feint");
+    if o.has("workload") || o.has("evolve") {
+        sh::run(
+            sh::cargo()
+                .current_dir(root)
+                .args(["build", "--release", "--bin", "feint"]),
+        )?;
+    }
     let native = if o.has("workload") {
         Some(native_bench(root, &feint, &o)?)
     } else {
@@ -166,7 +180,14 @@ pub fn run(root: &Path, args: Vec<String>) -> Result<()> {
             tests.push(test);
         }
     }
-    e2e::run_selected(root, &tests)?;
+    if !tests.is_empty() {
+        e2e::run_selected(root, &tests)?;
+    }
+    let lighthouse = if o.has("lighthouse") {
+        Some(lighthouse::run(root, &lighthouse::Runs(o.lighthouse_runs))?)
+    } else {
+        None
+    };
     let m = MEASURED
         .lock()
         .map_err(|_| anyhow::anyhow!("a browser test panicked"))?;
@@ -356,6 +377,10 @@ pub fn run(root: &Path, args: Vec<String>) -> Result<()> {
             fd["median_ms"]["interactive_after_wasm"].clone(),
         );
         summary.insert("first_draw_ms".into(), fd["median_ms"].clone());
+    }
+
+    if let Some(Value::Object(figures)) = lighthouse {
+        summary.extend(figures);
     }
 
     if o.json {

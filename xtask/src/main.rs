@@ -16,6 +16,7 @@ mod bench_web;
 // session, removing its profile) untyped; until they name them, the two lints stop here.
 #[allow(clippy::let_underscore_untyped, clippy::let_underscore_must_use)]
 mod e2e;
+mod lighthouse;
 #[cfg(test)]
 mod preload;
 mod serve;
@@ -45,9 +46,11 @@ commands:
   bench-web [--json]     the `feint bench` workload natively and in headless Chromium, their ratio,
                          the page's evaluation (lanes against one game at a time), one paper-scale
                          evolve run (1000 x 400) in the browser's worker pool beside the native run
-                         of the same case, and the first load's steps to the drawn field
+                         of the same case, the first load's steps to the drawn field, and
+                         Lighthouse's mobile and desktop scores of the first visit
     --steps N, --repeats N   the workload size (default 2000000 steps, 7 repeats, as feint bench)
-    --only P1,P2         run only these parts: workload, evaluate, evolve, first-draw
+    --only P1,P2         run only these parts: workload, evaluate, evolve, first-draw, lighthouse
+    --lighthouse-runs N  Lighthouse runs per preset, the median kept (default 3)
     --no-evolve          skip the paper-scale evolve run
   help                   this text
 ";

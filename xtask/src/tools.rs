@@ -1,7 +1,8 @@
 //! Installing what the tasks need when it is missing: the wasm32 target, rustfmt and
 //! clippy, the wasm-bindgen CLI at the version `Cargo.lock` pins, Node.js for the wasm
 //! tests, Chromium and chromedriver for the end-to-end tests, binaryen's `wasm-opt`
-//! (from npm) for the page's wasm, and axe-core (from npm) for the e2e accessibility checks.
+//! (from npm) for the page's wasm, axe-core (from npm) for the e2e accessibility checks, and
+//! Lighthouse (from npm) for the first-visit bench.
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -228,4 +229,24 @@ pub fn ensure_axe(dir: &Path) -> Result<PathBuf> {
         );
     }
     Ok(bundle)
+}
+
+/// The Lighthouse release `cargo xtask bench-web --only lighthouse` runs: its scores and
+/// audits change between releases, so a version change is a deliberate edit here (the
+/// 12 line is the last to run on Node.js 20).
+pub const LIGHTHOUSE: &str = "12.2.3";
+
+/// Lighthouse's command-line entry at [`LIGHTHOUSE`], installed with npm under `dir` when
+/// it is missing or another version.
+pub fn ensure_lighthouse(dir: &Path) -> Result<PathBuf> {
+    let pkg = npm_package(dir, "lighthouse", LIGHTHOUSE, "the Lighthouse bench")?;
+    let cli = pkg.join("cli/index.js");
+    if !cli.is_file() {
+        bail!(
+            "lighthouse@{LIGHTHOUSE} is installed under {}, but {} is missing",
+            dir.display(),
+            cli.display()
+        );
+    }
+    Ok(cli)
 }
