@@ -11,7 +11,8 @@ import { loadCore } from '../lib/core.js';
 
 // One message to a fresh worker, resolved with its answer of type `answer`.
 async function inWorker(message, answer) {
-  const w = new Worker(new URL('./worker.js', import.meta.url), { type: 'module' });
+  // From www/ down, so that it also holds from dist's bundle (xtask/src/bundle.rs).
+  const w = new Worker(new URL('../evolve/worker.js', import.meta.url), { type: 'module' });
   try {
     return await new Promise((resolve, reject) => {
       w.onerror = (e) => reject(new Error(e.message || 'the bench worker failed'));

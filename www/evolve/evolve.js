@@ -104,7 +104,8 @@ function start() {
 
   function coord() {
     if (coordinator) return coordinator;
-    coordinator = new Worker(new URL('./coordinator.js', import.meta.url), { type: 'module' });
+    // From www/ down, so that it also holds from dist's bundle (xtask/src/bundle.rs).
+    coordinator = new Worker(new URL('../evolve/coordinator.js', import.meta.url), { type: 'module' });
     coordinator.onmessage = (e) => {
       const t = performance.now();
       onMessage(e.data);

@@ -26,7 +26,8 @@ export class Pool {
   // worker, a worker that crashed).
   constructor(genes, onFatal) {
     this.genes = genes;
-    this.url = new URL('./worker.js', import.meta.url);
+    // From www/ down, so that it also holds from dist's bundle (xtask/src/bundle.rs).
+    this.url = new URL('../evolve/worker.js', import.meta.url);
     this.slots = [];
     this.config = null; // {llp, goal, input}: what every worker must evaluate
     this.configVersion = 0;

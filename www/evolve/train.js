@@ -225,7 +225,8 @@ export function startTrainPanel(info) {
 
   function ensureWorker() {
     if (worker) return worker;
-    worker = new Worker(new URL('./train-worker.js', import.meta.url), { type: 'module' });
+    // From www/ down, so that it also holds from dist's bundle (xtask/src/bundle.rs).
+    worker = new Worker(new URL('../evolve/train-worker.js', import.meta.url), { type: 'module' });
     worker.onmessage = (e) => onMessage(e.data);
     worker.onerror = (e) => {
       e.preventDefault();

@@ -33,7 +33,8 @@ export function createHeldOut(line, data) {
 
   function ask(message) {
     if (!worker) {
-      worker = new Worker(new URL('./heldout-worker.js', import.meta.url), { type: 'module' });
+      // From www/ down, so that it also holds from dist's bundle (xtask/src/bundle.rs).
+      worker = new Worker(new URL('../play/heldout-worker.js', import.meta.url), { type: 'module' });
       worker.onmessage = ({ data: r }) => {
         const w = waiting.get(r.id);
         waiting.delete(r.id);

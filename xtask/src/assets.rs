@@ -31,7 +31,7 @@ const COMPRESSIBLE: [&str; 9] = [
 const MIN_COMPRESS: u64 = 512;
 
 /// The first [`HASH_HEX`] hex digits of the SHA-256 of `bytes`.
-fn short_hash(bytes: &[u8]) -> String {
+pub fn short_hash(bytes: &[u8]) -> String {
     Sha256::digest(bytes)
         .iter()
         .take(HASH_HEX / 2)
@@ -39,20 +39,25 @@ fn short_hash(bytes: &[u8]) -> String {
         .collect()
 }
 
-/// Whether a file name carries a content hash as [`hash_names`] writes it
-/// (`stem.<16 lowercase hex>.ext`, maybe followed by `.br` or `.gz`): such a file never
-/// changes under its name, so it may be cached for good.
+/// Whether a file name carries a content hash: `stem.<16 lowercase hex>.ext` as
+/// [`hash_names`] writes it, or `stem.<8 of A–Z, 2–7>.ext` as esbuild names the bundle's
+/// chunks ([`crate::bundle`]), maybe followed by `.map`, `.br` or `.gz`. Such a file
+/// never changes under its name, so it may be cached for good.
 pub fn is_hashed(name: &str) -> bool {
-    let name = name
-        .strip_suffix(".br")
-        .or_else(|| name.strip_suffix(".gz"))
-        .unwrap_or(name);
+    let mut name = name;
+    for suffix in [".br", ".gz", ".map"] {
+        name = name.strip_suffix(suffix).unwrap_or(name);
+    }
     let parts: Vec<&str> = name.split('.').collect();
     parts.len() >= 3 && {
         let h = parts[parts.len() - 2];
-        h.len() == HASH_HEX
+        let ours = h.len() == HASH_HEX
             && h.bytes()
-                .all(|b| b.is_ascii_digit() || (b'a'..=b'f').contains(&b))
+                .all(|b| b.is_ascii_digit() || (b'a'..=b'f').contains(&b));
+        let esbuild = h.len() == 8
+            && h.bytes()
+                .all(|b| b.is_ascii_uppercase() || (b'2'..=b'7').contains(&b));
+        ours || esbuild
     }
 }
 
@@ -84,7 +89,8 @@ pub fn hash_names(out: &Path) -> Result<BTreeMap<String, String>> {
             )
         })?;
         // wasm-bindgen's `--target web` glue finds its wasm with
-        // `new URL('<module>_bg.wasm', import.meta.url)`: exactly one quoted name.
+        // `new URL('<module>_bg.wasm', import.meta.url)`: exactly one quoted name. It is
+        // written from www/ down, so that it also holds from the bundle's folder.
         let quoted = format!("'{module}_bg.wasm'");
         if text.matches(&quoted).count() != 1 {
             bail!(
@@ -92,7 +98,7 @@ pub fn hash_names(out: &Path) -> Result<BTreeMap<String, String>> {
                 glue.display()
             );
         }
-        let text = text.replace(&quoted, &format!("'{wasm_name}'"));
+        let text = text.replace(&quoted, &format!("'../pkg/{wasm_name}'"));
         let glue_name = format!("{module}.{}.js", short_hash(text.as_bytes()));
         std::fs::write(pkg.join(&glue_name), &text)
             .with_context(|| format!("writing {glue_name}"))?;
@@ -283,6 +289,10 @@ mod tests {
         assert!(!is_hashed("main.js"));
         assert!(!is_hashed("feint.0123456789ABCDEF.js"));
         assert!(!is_hashed("0123456789abcdef.js"));
+        assert!(is_hashed("main.2KMFIMDY.js"));
+        assert!(is_hashed("main.2KMFIMDY.js.map.br"));
+        assert!(!is_hashed("main.2KMFIMD1.js"));
+        assert!(!is_hashed("main.AbCDEFGH.js"));
     }
 
     #[test]
@@ -323,7 +333,10 @@ mod tests {
         assert!(!pkg.join("feint.js").exists() && !pkg.join("feint_bg.wasm").exists());
         let glue_text = std::fs::read_to_string(dir.join(glue)).expect("glue");
         let wasm_file = wasm.trim_start_matches("www/pkg/");
-        assert!(glue_text.contains(&format!("'{wasm_file}'")), "{glue_text}");
+        assert!(
+            glue_text.contains(&format!("'../pkg/{wasm_file}'")),
+            "{glue_text}"
+        );
         let html = std::fs::read_to_string(dir.join("index.html")).expect("html");
         assert_eq!(
             html,

@@ -12,6 +12,7 @@
 
 mod assets;
 mod bench_web;
+mod bundle;
 // The browser helpers still drop their cleanup results (killing Chromium, closing the
 // session, removing its profile) untyped; until they name them, the two lints stop here.
 #[allow(clippy::let_underscore_untyped, clippy::let_underscore_must_use)]

@@ -11,8 +11,9 @@ use std::path::{Component, Path, PathBuf};
 
 use anyhow::{Context, Result};
 
-/// Where the first view's graph starts, relative to the repository root.
-pub const FIRST_VIEW: [&str; 2] = ["www/main.js", "www/play/play.js"];
+/// Where the first view's graph starts, relative to the repository root (the same modules
+/// whose chunks the dist folder's `index.html` preloads).
+pub const FIRST_VIEW: [&str; 2] = crate::bundle::FIRST_VIEW;
 
 /// The modules `index.html` preloads, as paths relative to the repository root.
 pub fn preloaded(root: &Path) -> Result<BTreeSet<String>> {

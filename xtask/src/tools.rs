@@ -2,7 +2,8 @@
 //! clippy, the wasm-bindgen CLI at the version `Cargo.lock` pins, Node.js for the wasm
 //! tests, Chromium and chromedriver for the end-to-end tests, binaryen's `wasm-opt`
 //! (from npm) for the page's wasm, axe-core (from npm) for the e2e accessibility checks, and
-//! Lighthouse (from npm) for the first-visit bench.
+//! Lighthouse (from npm) for the first-visit bench; esbuild (from npm, `bundle.rs`) bundles
+//! the dist folder.
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -250,3 +251,7 @@ pub fn ensure_lighthouse(dir: &Path) -> Result<PathBuf> {
     }
     Ok(cli)
 }
+
+/// The esbuild release that bundles the dist folder's page scripts: its output is what
+/// visitors run, so a version change is a deliberate edit here.
+pub const ESBUILD: &str = "0.28.2";

@@ -6,7 +6,7 @@ use std::process::Command;
 
 use anyhow::{bail, Context, Result};
 
-use crate::{assets, sh, tools};
+use crate::{assets, bundle, sh, tools};
 
 /// The cargo target directory (honours `CARGO_TARGET_DIR`).
 pub fn target_dir(root: &Path) -> PathBuf {
@@ -195,9 +195,9 @@ impl Dist {
 
 /// Copy the page into `out`: `index.html` and `www/` (with the built `www/pkg/`), nothing
 /// else. Every reference inside is relative, so the folder works under any subpath. The
-/// wasm modules and their glue are then renamed after their content and every text and
-/// wasm file gets `.br` and `.gz` copies ([`assets`]; docs/SERVING.md says how a host
-/// uses them).
+/// wasm modules and their glue are then renamed after their content, the page's scripts
+/// and styles bundled into few files ([`bundle`]), and every text and wasm file gets
+/// `.br` and `.gz` copies ([`assets`]; docs/SERVING.md says how a host uses them).
 pub fn dist(root: &Path, out: &Path) -> Result<Dist> {
     if out.exists() {
         let ours = out.join(MARKER).is_file() || std::fs::read_dir(out)?.next().is_none();
@@ -223,6 +223,9 @@ pub fn dist(root: &Path, out: &Path) -> Result<Dist> {
         );
     }
     let renamed = assets::hash_names(out)?;
+    // Its own npm folder: an install with --no-save prunes what else a folder holds.
+    let esbuild = bundle::ensure_esbuild(&target_dir(root).join("esbuild"))?;
+    bundle::bundle(out, &esbuild)?;
     check_relative(out)?;
     assets::precompress(out, &target_dir(root).join("precompressed"))?;
     Ok(Dist { renamed })
