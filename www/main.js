@@ -4,12 +4,14 @@
 //
 // The first drawn field waits only for what it needs: the wasm and chapter 1's rule base.
 // The playground's modules (index.html preloads them) are imported here rather than
-// statically, so the wasm compiles and the field is drawn while they arrive; the panels
-// below the field, which nobody sees at first, load after the playground's first frame.
+// statically, so the wasm compiles and the field is drawn while they arrive. The lab
+// panels below the field (Evolve, Train: their modules, workers and charts), which nobody
+// sees at first, load when they are scrolled near or first used (focused, or a chapter
+// asking them to evolve); index.html and style.css reserve their space, so nothing jumps.
 //
 // Contract with the e2e tests (xtask/src/e2e/tests.rs), kept in sync on both sides:
-//   document.body.dataset.ready         'true' once the wasm is loaded, the field drawn
-//                                       and the evolve and train panels started
+//   document.body.dataset.ready         'true' once the wasm is loaded and the field drawn
+//   document.body.dataset.lab           'loading', then 'ready' once the lab panels started
 //   document.body.dataset.firstFrameMs  when that first frame was drawn (since navigation)
 //   #error   the page's error box (www/errors.js)
 //   performance marks feint:* of the start-up's steps (www/lib/marks.js; cargo xtask bench-web)
@@ -45,8 +47,47 @@ function drawWaitingField(info, rb) {
   }
 }
 
+/** How far below the screen the lab panels start to load: half a screen. */
+const LAB_MARGIN = '0px 0px 50% 0px';
+
+/**
+ * `wanted` resolves once the lab panels are scrolled near or first used; a `feint:evolve`
+ * asked of them before they started (chapter 5's Evolve button) is asked again by
+ * `replay()` once they have.
+ */
+function whenLabWanted() {
+  const panels = ['evolve-panel', 'train-panel'].map((id) => document.getElementById(id)).filter(Boolean);
+  const asked = [];
+  let onAsk = null;
+  const wanted = new Promise((resolve) => {
+    const io = new IntersectionObserver(
+      (entries) => {
+        if (!entries.some((e) => e.isIntersecting)) return;
+        io.disconnect();
+        resolve();
+      },
+      { rootMargin: LAB_MARGIN }
+    );
+    for (const p of panels) {
+      io.observe(p);
+      p.addEventListener('focusin', () => resolve(), { once: true });
+    }
+    onAsk = (e) => {
+      asked.push(e.detail);
+      resolve();
+    };
+    window.addEventListener('feint:evolve', onAsk);
+  });
+  const replay = () => {
+    window.removeEventListener('feint:evolve', onAsk);
+    for (const detail of asked.splice(0)) window.dispatchEvent(new CustomEvent('feint:evolve', { detail }));
+  };
+  return { wanted, replay };
+}
+
 async function main() {
   mark('main');
+  const lab = whenLabWanted();
   // Inside another page's <feint-playground> or mount(): answer it (www/play/embed-host.js).
   const link = location.hash;
   const embedded = window.parent !== window ? import('./play/embed-host.js').then((m) => m.listen(link)) : null;
@@ -90,15 +131,22 @@ async function main() {
     reportError(`The playground failed to start: ${errorText(e)}`);
     if (embedded) embedded.then((h) => h.fail(`The playground failed to start: ${errorText(e)}.`));
   }
-  // The panels below the field start once it is drawn (or, if it never is, soon after).
-  const drawn = await Promise.race([whenMarked('first-frame').then(() => true), new Promise((r) => setTimeout(() => r(false), 3000))]);
+  whenMarked('first-frame').then(() => {
+    document.body.dataset.ready = 'true';
+  });
+  // The lab panels start once wanted, and never before the field is drawn (or, if it
+  // never is, soon after).
+  await lab.wanted;
+  await Promise.race([whenMarked('first-frame'), new Promise((r) => setTimeout(r, 3000))]);
+  document.body.dataset.lab = 'loading';
   try {
     const { startPanels } = await import('./lab/evolve.js');
     startPanels(info);
+    document.body.dataset.lab = 'ready';
   } catch (e) {
     reportError(`The evolve and train panels failed to load: ${errorText(e)}`);
   }
-  if (drawn) document.body.dataset.ready = 'true';
+  lab.replay();
 }
 
 main();

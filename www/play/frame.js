@@ -43,6 +43,7 @@ export function createFrame(el, state, renderer, info, parts) {
   function render() {
     const t0 = performance.now();
     const src = state.source;
+    if (state.loadFronts && !state.waiting) state.loadFronts();
     const k = current(state);
     const row = posed(src.row(k));
     const end = atEnd(state);

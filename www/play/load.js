@@ -187,12 +187,19 @@ export function createLoader(el, state, deps) {
     delete data.front;
     deps.watchFront.hide();
     deps.heldOut.hide();
-    // The fronts the visitor's game is drawn on at its end.
-    caseFronts(speeds, goal, against.slug)
-      .then((x) => {
-        if (mine === request) state.fronts = [1, 2, 3].map((i) => x.objectives(i));
-      })
-      .catch(() => {});
+    // The fronts the visitor's game is drawn on at its end, fetched once the game is under
+    // way (www/play/frame.js asks): a first visit does not wait for them.
+    state.fronts = null;
+    state.loadFronts = () => {
+      state.loadFronts = null;
+      caseFronts(speeds, goal, against.slug)
+        .then((x) => {
+          if (mine !== request) return;
+          state.fronts = [1, 2, 3].map((i) => x.objectives(i));
+          state.dirty = true;
+        })
+        .catch(() => {});
+    };
     return { source: liveSource(state.info, game, next), goal, input: 0 };
   }
 
@@ -227,6 +234,7 @@ export function createLoader(el, state, deps) {
   /** Start the game the controls describe; a newer call supersedes one still loading. */
   async function load() {
     const mine = ++request;
+    state.loadFronts = null;
     const mode = el.mode.value;
     const speeds = el.speeds.value;
     const goal = el.goal.value === 'random' ? 1 + (state.seed % 3) : Number(el.goal.value);

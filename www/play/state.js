@@ -35,6 +35,8 @@ export function createState(info) {
     custom: null,
     /** The case's shipped fronts, objectives per input set, for the front figure. */
     fronts: null,
+    /** Fetches `fronts` for the game on screen, until called (www/play/load.js). */
+    loadFronts: null,
     /** The game's start as `feint play --start` reads it; null: the paper's test start. */
     start: null,
     /** The cars where the visitor is dragging them, {xI, yI, xD, yD}; null when not. */

@@ -503,6 +503,8 @@ const PAPER_EVOLVE: Test = Test {
 
 async fn open(h: &Harness) -> Result<()> {
     h.goto(&h.url("")).await?;
+    // The lab panels, which define the bench's entry points, load when scrolled near.
+    h.scroll_to("#evolve-panel", "start").await?;
     h.wait_for(
         "document.body.dataset.ready === 'true' && typeof window.feintBenchWeb === 'function'",
         Duration::from_secs(30),

@@ -612,10 +612,16 @@ async fn embed_npm_package_installs(h: &Harness) -> Result<()> {
         pj["name"] == "feint-playground" && pj["version"] == crate_version()?.as_str(),
         "installed package.json: {pj}"
     );
-    ensure!(
-        installed.join("playground/www/pkg/feint_bg.wasm").is_file(),
-        "the packaged playground has its wasm"
-    );
+    // The dist folder names its wasm after its content (feint_bg.<hash>.wasm).
+    let has_wasm = std::fs::read_dir(installed.join("playground/www/pkg"))
+        .map(|d| {
+            d.flatten().any(|e| {
+                let n = e.file_name().to_string_lossy().to_string();
+                n.starts_with("feint_bg.") && n.ends_with(".wasm")
+            })
+        })
+        .unwrap_or(false);
+    ensure!(has_wasm, "the packaged playground has its wasm");
     host_page(
         &project,
         "index.html",

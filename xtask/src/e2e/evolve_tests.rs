@@ -76,6 +76,8 @@ async fn open(h: &Harness) -> Result<()> {
         LOAD,
     )
     .await?;
+    // The lab panels load when scrolled near (www/main.js).
+    h.scroll_to("#evolve-panel", "start").await?;
     h.wait_for(
         "(() => { const p = document.querySelector('#evolve-panel'); return p && p.dataset.status && p.dataset.status !== 'starting'; })()",
         LOAD,
@@ -825,6 +827,7 @@ async fn evolve_layouts(h: &Harness) -> Result<()> {
 /// A run that cannot start (the site has no shipped LLPs) says why on the panel.
 async fn evolve_error_is_visible(h: &Harness) -> Result<()> {
     h.goto(&h.url_at(NO_POLICIES_SUBPATH)).await?;
+    h.scroll_to("#evolve-panel", "start").await?;
     h.wait_for_allowing_errors(
         "(() => { const p = document.querySelector('#evolve-panel'); return p && p.dataset.status === 'idle'; })()",
         LOAD,

@@ -25,6 +25,8 @@ const FRONT: &str = "feint.evolve.v1.front";
 /// evolve panel has started.
 async fn load_with(h: &Harness, entries: &[(&str, String)]) -> Result<()> {
     h.goto(&h.url("")).await?;
+    // The lab panels load when scrolled near (www/main.js).
+    h.scroll_to("#evolve-panel", "start").await?;
     h.wait_for(&format!("!!{EVOLVE}.status"), LOAD).await?;
     let set: Vec<Value> = entries.iter().map(|(k, v)| json!([k, v])).collect();
     h.js(&format!(
@@ -34,6 +36,7 @@ async fn load_with(h: &Harness, entries: &[(&str, String)]) -> Result<()> {
     .await?;
     h.goto("about:blank").await?;
     h.goto(&h.url("")).await?;
+    h.scroll_to("#evolve-panel", "start").await?;
     h.wait_for(
         &format!("{EVOLVE}.status && {EVOLVE}.status !== 'starting'"),
         LOAD,
