@@ -47,8 +47,8 @@ function drawWaitingField(info, rb) {
   }
 }
 
-/** How far below the screen the lab panels start to load: half a screen. */
-const LAB_MARGIN = '0px 0px 50% 0px';
+/** How far below the screen the lab panels start to load: a quarter of a screen. */
+const LAB_MARGIN = '0px 0px 25% 0px';
 
 /**
  * `wanted` resolves once the lab panels are scrolled near or first used; a `feint:evolve`

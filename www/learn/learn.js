@@ -118,6 +118,7 @@ export function createLearn(api) {
       return;
     }
     box.hidden = false;
+    box.classList.remove('learn-waiting');
     const c = CHAPTERS[n - 1];
     title.textContent = `${n}. ${c.title}`;
     body.innerHTML = c.html;
