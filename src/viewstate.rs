@@ -1,10 +1,11 @@
 //! The playground's view state in the URL hash, version 1:
-//! `#v=1&learn=N&mode=watch&speeds=equal&goal=2&input=1&member=K&tier=4&seed=S&defender=bayes:kappa=1&start=box:7&front=robust&hide=controls,legend&show=optimal,rules`.
+//! `#v=1&learn=N&mode=watch&speeds=equal&goal=2&input=1&member=K&tier=4&seed=S&defender=bayes:kappa=1&start=box:7&front=robust&hide=controls,legend&show=optimal,rules&lang=de`.
 //!
 //! `learn=N` opens chapter N (1–[`CHAPTERS`]) of the guided explanation; without it the
 //! view is the sandbox. An empty hash is a first visit, which opens chapter 1; any other
 //! link without `learn=` shows the link's own view. A playing mode without `tier=` plays
-//! at 1×, a game a person plays in real time; watching defaults to 4×.
+//! at 1×, a game a person plays in real time; watching defaults to 4×. Without `lang=`
+//! the page speaks the visitor's browser language if it ships it, else English.
 //!
 //! [`parse`] is total: any string gives a valid [`ViewState`] and a list of notices, one
 //! sentence per value it could not use (which then keeps its default). [`ViewState::to_hash`]
@@ -32,6 +33,12 @@ pub const MAX_MEMBER: u32 = 9999;
 /// start, or over many starts with the robust objectives (docs/MODEL.md, "Evolving over
 /// many starts"). The first is the default.
 pub const FRONTS: [&str; 2] = ["paper", "robust"];
+/// The languages the page ships a catalog for (`www/i18n/<code>.json`), English first:
+/// the one list of them. Adding a language adds its code here.
+pub const LANGUAGES: [&str; 3] = ["en", "de", "es"];
+/// The pseudo-locale `lang=` also accepts: generated from English by the page (wrapped,
+/// accented, longer) to show strings that bypass the catalog and layouts that break.
+pub const PSEUDO_LANG: &str = "qps";
 
 /// One view of the watch and play panel.
 #[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -68,6 +75,9 @@ pub struct ViewState {
     /// The chapter shown, 1–[`CHAPTERS`], or 0 for the sandbox.
     #[serde(default)]
     pub learn: u8,
+    /// One of [`LANGUAGES`] or [`PSEUDO_LANG`]; `None` leaves the choice to the browser.
+    #[serde(default)]
+    pub lang: Option<String>,
 }
 
 impl Default for ViewState {
@@ -86,6 +96,7 @@ impl Default for ViewState {
             hide: Vec::new(),
             show: Vec::new(),
             learn: 0,
+            lang: None,
         }
     }
 }
@@ -247,6 +258,18 @@ pub fn parse(hash: &str) -> Parsed {
                 )
             }
             "show" => st.show = subset(&v, &SHOW, "show", "an overlay", &mut notices),
+            "lang" => {
+                if is_language(&v) {
+                    st.lang = Some(v);
+                } else {
+                    notices.push(format!(
+                        "Link: language {} is not one this page speaks ({}); showing English.",
+                        quote(&v),
+                        LANGUAGES.join(", ")
+                    ));
+                    st.lang = Some(LANGUAGES[0].into());
+                }
+            }
             _ => notices.push(format!("Link: unknown setting {}; ignored.", quote(&k))),
         }
     }
@@ -301,6 +324,11 @@ fn subset(
         .collect()
 }
 
+/// Whether `lang=` may name `code`: a shipped language or the pseudo-locale.
+pub fn is_language(code: &str) -> bool {
+    LANGUAGES.contains(&code) || code == PSEUDO_LANG
+}
+
 /// Whether `v` is a subset of `allowed` in its order without repeats.
 fn is_ordered_subset(v: &[String], allowed: &[&str]) -> bool {
     allowed
@@ -332,6 +360,7 @@ impl ViewState {
             && is_ordered_subset(&self.hide, &HIDE)
             && is_ordered_subset(&self.show, &SHOW)
             && self.learn <= CHAPTERS
+            && self.lang.as_deref().is_none_or(is_language)
     }
 
     /// The hash for this state, `#v=1&...`; [`parse`] of it gives the state back.
@@ -370,6 +399,9 @@ impl ViewState {
         }
         if !self.show.is_empty() {
             s.push_str(&format!("&show={}", self.show.join(",")));
+        }
+        if let Some(lang) = &self.lang {
+            s.push_str(&format!("&lang={lang}"));
         }
         s
     }
@@ -512,6 +544,31 @@ mod tests {
         assert_eq!(parse(&p.state.to_hash()).state, p.state);
         let mut st = p.state;
         st.show = vec!["rules".into(), "optimal".into()];
+        assert!(!st.is_valid());
+    }
+
+    #[test]
+    fn language_in_the_link() {
+        for code in ["en", "de", "es", "qps"] {
+            let p = parse(&format!("#v=1&learn=1&lang={code}"));
+            assert!(p.notices.is_empty(), "{code}: {:?}", p.notices);
+            assert_eq!(p.state.lang.as_deref(), Some(code));
+            assert!(p.state.to_hash().ends_with(&format!("&lang={code}")));
+            assert_eq!(parse(&p.state.to_hash()).state, p.state);
+            assert!(p.state.is_valid());
+        }
+        assert_eq!(parse("#v=1").state.lang, None, "no lang= leaves it to the browser");
+        assert!(!ViewState::default().to_hash().contains("lang"));
+        for bad in ["fr", "DE", "de-AT", "", "qps-ploc"] {
+            let p = parse(&format!("#v=1&lang={bad}"));
+            assert_eq!(p.state.lang.as_deref(), Some("en"), "{bad}: English");
+            assert_eq!(p.notices.len(), 1, "{bad}: {:?}", p.notices);
+            assert!(p.notices[0].starts_with("Link: language"), "{:?}", p.notices);
+        }
+        let st = ViewState {
+            lang: Some("fr".into()),
+            ..ViewState::default()
+        };
         assert!(!st.is_valid());
     }
 }

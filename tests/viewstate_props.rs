@@ -1,7 +1,9 @@
 //! The URL-state parser (`feint::viewstate`): arbitrary strings never panic and always
 //! give a valid state; valid states survive `to_hash` then `parse` unchanged.
 
-use feint::viewstate::{parse, ViewState, CHAPTERS, FRONTS, HIDE, SHOW, TIERS};
+use feint::viewstate::{
+    parse, ViewState, CHAPTERS, FRONTS, HIDE, LANGUAGES, PSEUDO_LANG, SHOW, TIERS,
+};
 use proptest::prelude::*;
 
 fn state() -> impl Strategy<Value = ViewState> {
@@ -16,7 +18,7 @@ fn state() -> impl Strategy<Value = ViewState> {
         prop::sample::subsequence(HIDE.to_vec(), 0..=HIDE.len()),
         prop::sample::subsequence(SHOW.to_vec(), 0..=SHOW.len()),
         defender(),
-        (start(), prop::sample::select(FRONTS.to_vec())),
+        (start(), prop::sample::select(FRONTS.to_vec()), lang()),
         0u8..=CHAPTERS,
     )
         .prop_map(
@@ -31,7 +33,7 @@ fn state() -> impl Strategy<Value = ViewState> {
                 hide,
                 show,
                 defender,
-                (start, front),
+                (start, front, lang),
                 learn,
             )| {
                 let goal = if mode == "watch" && goal == 0 {
@@ -54,9 +56,17 @@ fn state() -> impl Strategy<Value = ViewState> {
                     hide: hide.into_iter().map(String::from).collect(),
                     show: show.into_iter().map(String::from).collect(),
                     learn,
+                    lang,
                 }
             },
         )
+}
+
+/// No language (the browser's), a shipped one or the pseudo-locale.
+fn lang() -> impl Strategy<Value = Option<String>> {
+    let mut codes = LANGUAGES.to_vec();
+    codes.push(PSEUDO_LANG);
+    prop::option::of(prop::sample::select(codes).prop_map(String::from))
 }
 
 /// A defender in its canonical form, default parameters or any.

@@ -5,6 +5,7 @@
 // Colours: www/lib/palette.js, shared with the charts and the legends.
 
 import { PALETTE } from './lib/palette.js';
+import { t, num } from './lib/i18n.js';
 
 // Room around the field for the axis labels, CSS px; toField() inverts the mapping. It
 // stays here rather than in the core's fieldInfo(): it is a fact of this drawing, not of
@@ -157,7 +158,7 @@ function drawGoals(ctx, scene, X, Y, s, lw, unit) {
     ctx.font = `600 ${Math.round(12 * unit)}px system-ui, sans-serif`;
     ctx.textAlign = 'left';
     ctx.textBaseline = 'bottom';
-    ctx.fillText(isTrue ? `G${i + 1} true goal` : `G${i + 1}`, X(gx) + r + lw(6), Y(gy) - lw(2));
+    ctx.fillText(isTrue ? t('field.trueGoal', { goal: `G${i + 1}` }) : `G${i + 1}`, X(gx) + r + lw(6), Y(gy) - lw(2));
   });
 }
 
@@ -304,9 +305,9 @@ function drawOutcome(ctx, scene, X, Y, s, lw, unit, px) {
   const f = scene.row;
   const R = scene.info.ROW;
   const label = {
-    capture: `Captured at t = ${scene.time.toFixed(1)} s`,
-    invasion: `Invasion of G${scene.trueGoal} at t = ${scene.time.toFixed(1)} s`,
-    timeout: `Timeout at t = ${scene.time.toFixed(1)} s`,
+    capture: t('field.end.capture', { time: num(scene.time, 1) }),
+    invasion: t('field.end.invasion', { goal: `G${scene.trueGoal}`, time: num(scene.time, 1) }),
+    timeout: t('field.end.timeout', { time: num(scene.time, 1) }),
   }[scene.outcome];
   if (scene.outcome === 'capture') {
     // Mark the capture point (midway between the cars).

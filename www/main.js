@@ -18,8 +18,49 @@
 import { errorText, reportError } from './lib/dom.js';
 import { loadCore, fillScenarioSelects, shippedRuleBase } from './lib/core.js';
 import { mark, whenMarked } from './lib/marks.js';
-import { PlayGame } from './pkg/feint.js';
+import { PlayGame, parseViewState } from './pkg/feint.js';
 import { createRenderer } from './draw.js';
+import { fetchCatalog, useLanguage, chooseLanguage, applyCatalog, t } from './lib/i18n.js';
+
+/**
+ * The page's language, once the core says which ones it ships: the link's `lang=` (the
+ * core checks it), else the browser's, else English; its catalog written into the page.
+ * A catalog that cannot be loaded leaves the page in English and says why.
+ */
+async function speak(info) {
+  let linked = null;
+  try {
+    linked = parseViewState(location.hash).state.lang ?? null;
+  } catch {
+    linked = null;
+  }
+  const code = chooseLanguage(linked, info.languages);
+  try {
+    await useLanguage(code);
+  } catch (e) {
+    await useLanguage('en');
+    reportError(t('error.catalog', { code, reason: errorText(e) }));
+  }
+  applyCatalog();
+}
+
+/**
+ * Before the core is there: if the visitor will most likely read English (no `lang=` in
+ * the link and an English browser), write the English catalog into the page as soon as it
+ * arrives rather than after the wasm, so the page is not wordless meanwhile.
+ */
+function speakEnglishEarly() {
+  const linked = /[#&]lang=([^&]*)/.exec(location.hash);
+  const browser = (navigator.languages && navigator.languages[0]) || navigator.language || 'en';
+  const guess = linked ? linked[1] : String(browser).toLowerCase().split('-')[0];
+  const english = fetchCatalog('en');
+  if (guess === 'en')
+    english.then(
+      () => useLanguage('en').then(() => applyCatalog()),
+      () => undefined
+    );
+  else english.catch(() => {});
+}
 
 // Chapter 1's game (www/learn/race.js): steering at equal speeds to G1 from the paper's
 // start, against the paper's defender.
@@ -47,6 +88,7 @@ function drawWaitingField(info, rb) {
 
 async function main() {
   mark('main');
+  speakEnglishEarly();
   const playground = import('./play/play.js');
   // A first visit opens chapter 1: its rule base is fetched and parsed as soon as the core
   // is there. A link's view is known only once the playground has read it. A failure is
@@ -57,14 +99,13 @@ async function main() {
   try {
     info = await loadCore();
   } catch (e) {
-    reportError(
-      `Could not load the WebAssembly core (www/pkg/feint_bg.wasm): ${errorText(e)}. ` +
-        'If you serve the page yourself, build it first with `cargo xtask serve` or `cargo xtask dist`.'
-    );
+    await useLanguage('en').then(applyCatalog, () => undefined);
+    reportError(t('error.core', { reason: errorText(e) }));
     const box = document.getElementById('pl-outcome');
-    if (box) box.textContent = 'Not running: see the message above.';
+    if (box) box.textContent = t('status.notRunning');
     return;
   }
+  await speak(info);
   fillScenarioSelects(info);
   if (firstRuleBase) {
     firstRuleBase.then(
@@ -72,7 +113,7 @@ async function main() {
         try {
           drawWaitingField(info, rb);
         } catch (e) {
-          reportError(`The field could not be drawn: ${errorText(e)}`);
+          reportError(t('error.draw', { reason: errorText(e) }));
         }
       },
       () => undefined
@@ -82,7 +123,7 @@ async function main() {
     const { startPlayground } = await playground;
     startPlayground(info);
   } catch (e) {
-    reportError(`The playground failed to start: ${errorText(e)}`);
+    reportError(t('error.playground', { reason: errorText(e) }));
   }
   // The panels below the field start once it is drawn (or, if it never is, soon after).
   const drawn = await Promise.race([whenMarked('first-frame').then(() => true), new Promise((r) => setTimeout(() => r(false), 3000))]);
@@ -90,7 +131,7 @@ async function main() {
     const { startPanels } = await import('./evolve/evolve.js');
     startPanels(info);
   } catch (e) {
-    reportError(`The evolve and train panels failed to load: ${errorText(e)}`);
+    reportError(t('error.panels', { reason: errorText(e) }));
   }
   if (drawn) document.body.dataset.ready = 'true';
 }

@@ -107,6 +107,9 @@ struct FieldDto {
     speed_scenarios: Vec<SpeedsDto>,
     /// Each belief model with its default parameters, the paper's first.
     defenders: Vec<DefenderDto>,
+    /// The shipped languages, English first, and the pseudo-locale (`lang=` of the view).
+    languages: &'static [&'static str],
+    pseudo_lang: &'static str,
     version: &'static str,
 }
 
@@ -163,6 +166,8 @@ pub fn field_info() -> Result<JsValue, JsError> {
                 posterior: d.model(Speeds::Equal).posterior().is_some(),
             })
             .collect(),
+        languages: &crate::viewstate::LANGUAGES,
+        pseudo_lang: crate::viewstate::PSEUDO_LANG,
         version: env!("CARGO_PKG_VERSION"),
     })
 }

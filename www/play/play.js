@@ -70,6 +70,7 @@ import { createFrame } from './frame.js';
 import { createHeldOut } from './heldout.js';
 import { createWatchFront } from './watchfront.js';
 import { listenForPanels } from './events.js';
+import { t, language } from '../lib/i18n.js';
 
 const HELP = {
   watch:
@@ -115,7 +116,7 @@ export function startPlayground(info) {
   const notify = (lines) => {
     if (!lines.length) return;
     const shown = lines.slice(0, MAX_NOTICES);
-    if (lines.length > MAX_NOTICES) shown.push(`… and ${lines.length - MAX_NOTICES} more problems with the link.`);
+    if (lines.length > MAX_NOTICES) shown.push(t('notice.more', { count: lines.length - MAX_NOTICES }));
     say(el.notice, shown);
   };
   const redraw = () => {
@@ -127,6 +128,7 @@ export function startPlayground(info) {
   const defender = createDefender(el.defender, info);
   const posterior = createPosteriorBars($('pl-posterior'), data);
   const share = createShare(el, state, { notify, showError, defender });
+  share.languagePicker($('lang-picker'), info);
   const overlays = createOverlays(el, state, { showError, changed: redraw });
   const front = createFrontFigure(el.frontFig, el.front);
   const heldOut = createHeldOut($('pl-heldout'), data);
@@ -395,7 +397,7 @@ export function startPlayground(info) {
   try {
     chapter = share.read();
   } catch (e) {
-    showError(`Could not read the link: ${errorText(e)}`);
+    showError(t('share.readError', { reason: errorText(e) }));
   }
   // An edited link (or back and forward) is a new view state. share.write uses
   // replaceState, which fires no hashchange, so this only hears the visitor.
@@ -407,7 +409,12 @@ export function startPlayground(info) {
     try {
       n = share.read();
     } catch (e) {
-      showError(`Could not read the link: ${errorText(e)}`);
+      showError(t('share.readError', { reason: errorText(e) }));
+    }
+    // Another language: the page's words are written once, so it loads again in it.
+    if (state.lang && state.lang !== language()) {
+      location.reload();
+      return;
     }
     data.hashChanges = String(Number(data.hashChanges || 0) + 1);
     updateHelp();

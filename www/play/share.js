@@ -6,6 +6,7 @@
 
 import { parseViewState, viewStateHash } from '../pkg/feint.js';
 import { errorText } from '../lib/dom.js';
+import { t, language, languageName, PSEUDO } from '../lib/i18n.js';
 
 const OVERLAYS = ['optimal', 'rules'];
 const PANEL_PARTS = ['controls', 'legend', 'timeline', 'info'];
@@ -38,6 +39,7 @@ export function createShare(el, state, { notify, showError, defender }) {
         return b && b.checked;
       }),
       learn: state.learn,
+      lang: state.lang,
     };
   }
 
@@ -49,7 +51,7 @@ export function createShare(el, state, { notify, showError, defender }) {
       if (location.hash !== h) history.replaceState(null, '', h);
       data.hash = h;
     } catch (e) {
-      showError(`Could not write the link: ${errorText(e)}`);
+      showError(t('share.error', { reason: errorText(e) }));
     }
   }
 
@@ -72,12 +74,14 @@ export function createShare(el, state, { notify, showError, defender }) {
     state.start = v.start === undefined ? null : v.start;
     state.seed = v.seed;
     state.explicitMember = v.member === undefined ? null : v.member;
+    state.lang = v.lang ?? null;
     applyHide(v.hide);
     for (const n of OVERLAYS) {
       const b = overlayBox(n);
       if (b) b.checked = v.show.includes(n);
     }
-    notify(notices);
+    // The core's notices are English sentences; the frame around them is the page's.
+    notify(notices.map((text) => t('notice.link', { text })));
     data.notices = String(notices.length);
     return v.learn;
   }
@@ -106,9 +110,36 @@ export function createShare(el, state, { notify, showError, defender }) {
     v.hide = [...PANEL_PARTS, 'page'].filter((h) => hide.has(h));
     url.hash = viewStateHash(v);
     share(
-      `<iframe src="${url.href}" title="feint: deception in a pursuit game" width="760" height="900" loading="lazy" sandbox="allow-scripts allow-same-origin" referrerpolicy="no-referrer" style="border:0;max-width:100%"></iframe>`
+      `<iframe src="${url.href}" title="${t('page.title').replace(/[&"<>]/g, (c) => `&#${c.charCodeAt(0)};`)}" width="760" height="900" loading="lazy" sandbox="allow-scripts allow-same-origin" referrerpolicy="no-referrer" style="border:0;max-width:100%"></iframe>`
     );
   });
 
-  return { read, write };
+  /**
+   * The language picker (#lang-picker): the shipped languages, each in its own words (and
+   * the pseudo-locale while it is spoken). Choosing one keeps it in the link and reloads
+   * the page in it.
+   */
+  function languagePicker(select, info) {
+    const codes = info.languages.includes(language()) ? info.languages : [...info.languages, PSEUDO];
+    select.replaceChildren(
+      ...codes.map((code) => {
+        const o = new Option(languageName(code), code);
+        o.lang = code;
+        return o;
+      })
+    );
+    select.value = language();
+    select.addEventListener('change', () => {
+      state.lang = select.value;
+      try {
+        history.replaceState(null, '', viewStateHash(view()));
+      } catch (e) {
+        showError(t('share.error', { reason: errorText(e) }));
+        return;
+      }
+      location.reload();
+    });
+  }
+
+  return { read, write, languagePicker };
 }

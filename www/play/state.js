@@ -45,6 +45,8 @@ export function createState(info) {
     holdPaused: false,
     /** The chapter on screen (www/learn/), 0 for the sandbox. */
     learn: 0,
+    /** The link's or the picker's language (lang=); null: the browser's. */
+    lang: null,
     /** Games started (the e2e contract's dataset.games). */
     games: 0,
   };
