@@ -4,16 +4,20 @@
 // judged from the games shown.
 
 import { watchGame } from '../pkg/feint.js';
-import { shippedRuleBase } from '../lib/core.js';
+import { shippedRuleBase, defenderLabel } from '../lib/core.js';
 import { errorText } from '../lib/dom.js';
 import { caseFronts } from '../play/load.js';
+import { t, num } from '../lib/i18n.js';
 
 const CASE = { speeds: 'superior-invader', goal: 2, input: 1 };
 
 export default {
-  title: 'Beyond the paper',
-  html: `<p>The paper's defender believes whatever you approached fastest. Smarter defenders read intent differently: <em>smoothed</em> averages the approach over time, <em>Bayesian</em> keeps a probability for each goal, and <em>guard</em> reads no intent at all: it defends the goal it is closest to losing the race for.</p>
-<p>Here is the feint evolved against the paper's defender (faster invader, true goal G2), played against each of them. Watch any of them on the field.</p>`,
+  get title() {
+    return t('learn.beyond.title');
+  },
+  get html() {
+    return t('learn.beyond.html');
+  },
   enter(ctx) {
     const { info, el } = ctx;
     const list = document.createElement('ul');
@@ -21,12 +25,12 @@ export default {
     const ask = document.createElement('fieldset');
     ask.className = 'learn-choices';
     const legend = document.createElement('legend');
-    legend.textContent = 'Which defender does the feint fail against?';
+    legend.textContent = t('learn.beyond.ask');
     ask.append(legend);
     const results = new Map();
     let genes = null;
     const watch = (d) =>
-      ctx.setView({ mode: 'watch', ...CASE, tier: '4', defender: d.spec, custom: { ...CASE, genes, label: `The paper's feint against ${d.label}` } });
+      ctx.setView({ mode: 'watch', ...CASE, tier: '4', defender: d.spec, custom: { ...CASE, genes, label: t('learn.beyond.label', { defender: defenderLabel(d) }) } });
     const ready = Promise.all([shippedRuleBase(CASE.speeds), caseFronts(CASE.speeds, CASE.goal)]).then(([rb, fronts]) => {
       genes = fronts.genes(CASE.input, fronts.selected(CASE.input));
       return rb;
@@ -35,40 +39,40 @@ export default {
       const item = document.createElement('li');
       const text = document.createElement('span');
       text.className = 'learn-defender-result';
-      text.textContent = `${d.label}: …`;
+      text.textContent = t('learn.beyond.pending', { defender: defenderLabel(d) });
       const watchBtn = document.createElement('button');
       watchBtn.type = 'button';
       watchBtn.className = 'secondary';
-      watchBtn.textContent = 'Watch';
-      watchBtn.setAttribute('aria-label', `Watch the feint against ${d.label}`);
+      watchBtn.textContent = t('lab.watch');
+      watchBtn.setAttribute('aria-label', t('learn.beyond.watch.aria', { defender: defenderLabel(d) }));
       watchBtn.addEventListener('click', () => genes && watch(d));
       item.append(text, watchBtn);
       list.append(item);
       const answer = document.createElement('button');
       answer.type = 'button';
       answer.className = 'secondary';
-      answer.textContent = d.label;
+      answer.textContent = defenderLabel(d);
       answer.addEventListener('click', () => {
         const r = results.get(d.spec);
         if (!r) return;
-        if (r.outcome !== 'invasion') ctx.judge(true, `Against ${d.label} the feint is ${r.outcome === 'capture' ? 'caught' : 'stopped'}: a defender that reads intent differently is not fooled the same way.`);
-        else ctx.judge(false, `Against ${d.label} the feint still gets through (m = ${r.m}, d = ${r.d.toFixed(2)}). Look at the results above.`);
+        if (r.outcome !== 'invasion') ctx.judge(true, t(r.outcome === 'capture' ? 'learn.beyond.yes.caught' : 'learn.beyond.yes.stopped', { defender: defenderLabel(d) }));
+        else ctx.judge(false, t('learn.beyond.no', { defender: defenderLabel(d), m: r.m, d: num(r.d, 2) }));
       });
       ask.append(answer);
       ready.then(
         (rb) => {
           const r = watchGame(rb, CASE.goal, CASE.input, genes, d.spec);
           results.set(d.spec, { outcome: r.outcome, m: r.goalChanges, d: r.terminalDistance });
-          text.textContent = `${d.label}: ${r.outcome === 'invasion' ? 'fooled, the invader gets through' : r.outcome === 'capture' ? 'not fooled, it catches the invader' : 'nobody wins'} (m = ${r.goalChanges}, d = ${r.terminalDistance.toFixed(2)})`;
+          text.textContent = t(`learn.beyond.result.${r.outcome}`, { defender: defenderLabel(d), m: r.goalChanges, d: num(r.terminalDistance, 2) });
           item.dataset.outcome = r.outcome;
         },
         (e) => {
-          text.textContent = `${d.label}: could not load (${errorText(e)})`;
+          text.textContent = t('learn.beyond.error', { defender: defenderLabel(d), reason: errorText(e) });
         }
       );
     }
     ctx.control.append(list, ask);
-    ctx.task('Try it: compare the games and answer below.');
+    ctx.task(t('learn.beyond.task'));
     ctx.setView({ mode: 'watch', ...CASE, tier: '4', defender: el.defender.options[0].value });
     return {};
   },

@@ -5,59 +5,63 @@
 // that invades with at least one goal change.
 
 import { drawFront, hit } from '../evolve/charts.js';
+import { t, num } from '../lib/i18n.js';
 
 const RUN = { speeds: 'superior-invader', goal: 2, input: 1, pop: 100, gens: 40, seed: 1 };
 
 export default {
-  title: 'Evolution finds feints',
-  html: `<p>Nobody wrote a feint by hand. NSGA-II, a genetic algorithm with two objectives, evolves the higher-level policy: fewer goal changes <var>m</var> (left) and a larger final distance <var>d</var> (lower: it plots 1/<var>d</var>). A capture costs 1000 on both, so only invaders make the front.</p>
-<p>Each point is one policy. Run a short evolution (100 policies, 40 generations) right here and watch the front grow.</p>`,
+  get title() {
+    return t('learn.evolution.title');
+  },
+  get html() {
+    return t('learn.evolution.html');
+  },
   enter(ctx) {
     let members = [];
     let status = 'idle';
     const button = document.createElement('button');
     button.type = 'button';
     button.id = 'learn-evolve';
-    button.textContent = 'Evolve (100 × 40)';
+    button.textContent = t('learn.evolution.button', { pop: RUN.pop, gens: RUN.gens });
     const line = document.createElement('p');
     line.className = 'learn-status';
     line.id = 'learn-evolve-status';
-    line.textContent = 'Not started.';
+    line.textContent = t('common.notStarted');
     const canvas = document.createElement('canvas');
     canvas.id = 'learn-front';
     canvas.className = 'learn-front-chart';
     canvas.setAttribute('role', 'img');
-    canvas.setAttribute('aria-label', 'The front of the run: goal changes m against 1 / d; click a point to watch it');
+    canvas.setAttribute('aria-label', t('learn.evolution.chart.aria'));
     const pick = document.createElement('label');
     pick.className = 'learn-pick';
-    pick.textContent = 'Policy ';
+    pick.textContent = `${t('learn.evolution.policy')} `;
     const select = document.createElement('select');
     select.id = 'learn-member';
     pick.append(select);
     const watchBtn = document.createElement('button');
     watchBtn.type = 'button';
     watchBtn.id = 'learn-watch';
-    watchBtn.textContent = 'Watch';
+    watchBtn.textContent = t('lab.watch');
     // The invader that goes straight to its goal, watchable before any run: no feint.
     const STRAIGHT = 'straight';
-    const straight = () => new Option(`Straight to G${RUN.goal} (no feint)`, STRAIGHT);
+    const straight = () => new Option(t('learn.evolution.straight', { goal: `G${RUN.goal}` }), STRAIGHT);
     select.append(straight());
     let judgeStraight = false;
     const row = document.createElement('div');
     row.className = 'learn-row';
     row.append(pick, watchBtn);
     ctx.control.append(button, line, canvas, row);
-    ctx.task(`Try it: evolve, then click a point of the front (or pick a policy and press Watch) whose policy invades with at least one goal change. Compare it with the invader that goes straight to G${RUN.goal}.`);
+    ctx.task(t('learn.evolution.task', { goal: `G${RUN.goal}` }));
     ctx.setView({ mode: 'watch', speeds: RUN.speeds, goal: RUN.goal, input: RUN.input, tier: '4' });
 
     let hits = [];
     let settings = RUN;
     const draw = () => {
-      hits = drawFront(canvas, [members.map((m) => ({ f1: m.f1, f2: m.f2 }))], Number(select.value), { emptyText: status === 'idle' ? 'Press Evolve to start.' : 'No policy invades yet.' });
+      hits = drawFront(canvas, [members.map((m) => ({ f1: m.f1, f2: m.f2 }))], Number(select.value), { emptyText: status === 'idle' ? t('learn.evolution.empty.idle') : t('learn.evolution.empty.none') });
     };
     const fill = () => {
       const keep = select.value;
-      select.replaceChildren(straight(), ...members.map((m, k) => new Option(m.f1 >= 1000 ? `#${k}: no invasion` : `#${k}: m = ${m.f1}, 1/d = ${m.f2.toFixed(4)}`, String(k))));
+      select.replaceChildren(straight(), ...members.map((m, k) => new Option(m.f1 >= 1000 ? t('learn.evolution.member.none', { k }) : t('learn.evolution.member', { k, m: m.f1, inverse: num(m.f2, 4) }), String(k))));
       if (keep === STRAIGHT || (keep && Number(keep) < members.length)) select.value = keep;
     };
     function watch(k) {
@@ -70,25 +74,25 @@ export default {
       if (!m) return;
       select.value = String(k);
       draw();
-      const label = m.f1 >= 1000 ? 'Evolved here (no invasion)' : `Evolved here: m = ${m.f1}, 1/d = ${m.f2.toFixed(4)}`;
+      const label = m.f1 >= 1000 ? t('learn.evolution.label.none') : t('learn.evolution.label', { m: m.f1, inverse: num(m.f2, 4) });
       window.dispatchEvent(new CustomEvent('feint:watch', { detail: { speeds: settings.speeds, goal: settings.goal, input: settings.input, genes: m.genes, label, chapter: true } }));
-      if (m.f1 >= 1000) ctx.judge(false, 'That policy is caught: it has no point on the front. Pick a point that is drawn.');
-      else if (m.f1 < 1) ctx.judge(false, 'That policy goes straight to G2 (m = 0): it invades by speed, not by a feint. Pick one with m ≥ 1.');
-      else ctx.judge(true, `This policy changes goal ${m.f1} times and ends ${(1 / m.f2).toFixed(2)} from the defender. Evolution found that feint by itself.`);
+      if (m.f1 >= 1000) ctx.judge(false, t('learn.evolution.caught'));
+      else if (m.f1 < 1) ctx.judge(false, t('learn.evolution.speed'));
+      else ctx.judge(true, t('learn.evolution.yes', { count: m.f1, distance: num(1 / m.f2, 2) }));
     }
     function onFront(e) {
       const d = e.detail || {};
       settings = d.settings || settings;
       members = d.members || [];
       status = d.status || status;
-      line.textContent = `${status === 'done' ? 'Done' : status === 'running' ? 'Running' : status}: generation ${d.generation} of ${d.gens}, ${members.filter((m) => m.f1 < 1000).length} invading policies on the front.`;
+      line.textContent = t(`learn.evolution.status.${status === 'done' || status === 'running' ? status : 'other'}`, { status, generation: d.generation, gens: d.gens, count: members.filter((m) => m.f1 < 1000).length });
       fill();
       draw();
     }
     window.addEventListener('feint:front', onFront);
     button.addEventListener('click', () => {
       status = 'starting';
-      line.textContent = 'Starting…';
+      line.textContent = t('learn.evolution.starting');
       window.dispatchEvent(new CustomEvent('feint:evolve', { detail: RUN }));
     });
     canvas.addEventListener('click', (e) => {
@@ -103,8 +107,8 @@ export default {
       started(src) {
         if (!judgeStraight) return;
         judgeStraight = false;
-        if (src.outcome === 'invasion') ctx.judge(false, `Going straight to G${RUN.goal} invades by speed alone (m = 0): no feint. Pick a point of the front with m ≥ 1.`);
-        else ctx.judge(false, `Going straight to G${RUN.goal}, the invader is caught: the defender reads where it heads. Evolve, then pick a point of the front with m ≥ 1.`);
+        if (src.outcome === 'invasion') ctx.judge(false, t('learn.evolution.straight.invades', { goal: `G${RUN.goal}` }));
+        else ctx.judge(false, t('learn.evolution.straight.caught', { goal: `G${RUN.goal}` }));
       },
       leave() {
         window.removeEventListener('feint:front', onFront);

@@ -13,6 +13,7 @@ import belief from './belief.js';
 import feint from './feint.js';
 import evolution from './evolution.js';
 import beyond from './beyond.js';
+import { t, num } from '../lib/i18n.js';
 
 export const CHAPTERS = [race, whoWins, belief, feint, evolution, beyond];
 
@@ -35,7 +36,7 @@ export function createLearn(api) {
   const back = $('learn-back');
   let hooks = {};
 
-  const dots = [...CHAPTERS.map((c, i) => [i + 1, `${i + 1}`, `Chapter ${i + 1}: ${c.title}`]), [0, 'Sandbox', 'The sandbox: watch, play, evolve and train']].map(([n, text, label]) => {
+  const dots = [...CHAPTERS.map((c, i) => [i + 1, num(i + 1), t('learn.dot.aria', { n: i + 1, title: c.title })]), [0, t('sandbox.title'), t('learn.dot.sandbox.aria')]].map(([n, text, label]) => {
     const b = document.createElement('button');
     b.type = 'button';
     b.className = n ? 'learn-dot' : 'learn-dot learn-dot-sandbox';
@@ -63,7 +64,7 @@ export function createLearn(api) {
   /** Show the chapter's verdict on what the visitor did. */
   function judge(ok, text) {
     data.learnTry = ok ? 'success' : 'failure';
-    tryLine.textContent = `${ok ? 'Yes!' : 'Not yet.'} ${text}`;
+    tryLine.textContent = t(ok ? 'learn.verdict.yes' : 'learn.verdict.no', { text });
     tryLine.className = `learn-try ${ok ? 'learn-ok' : 'learn-no'}`;
   }
 
@@ -107,8 +108,8 @@ export function createLearn(api) {
     });
     prev.disabled = n <= 1;
     next.disabled = n === 0;
-    next.textContent = n === CHAPTERS.length ? 'Sandbox →' : '→';
-    next.setAttribute('aria-label', n === CHAPTERS.length ? 'On to the sandbox' : 'Next chapter');
+    next.textContent = n === CHAPTERS.length ? t('learn.next.sandbox') : '→';
+    next.setAttribute('aria-label', n === CHAPTERS.length ? t('learn.next.sandbox.aria') : t('learn.next.aria'));
     control.replaceChildren();
     if (n === 0) {
       title.textContent = '';
@@ -119,7 +120,7 @@ export function createLearn(api) {
     }
     box.hidden = false;
     const c = CHAPTERS[n - 1];
-    title.textContent = `${n}. ${c.title}`;
+    title.textContent = t('learn.heading', { n, title: c.title });
     body.innerHTML = c.html;
     const ctx = {
       ...api,

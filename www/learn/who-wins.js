@@ -3,17 +3,17 @@
 // the optimal capture point, computed by the core) follows, for each speed scenario.
 
 import { optimalOverlay } from '../pkg/feint.js';
+import { t } from '../lib/i18n.js';
 
-const SCENARIOS = [
-  ['equal', 'Equal speeds: the boundary is the bisector'],
-  ['superior-invader', 'Faster invader: a Cartesian oval'],
-  ['superior-defender', 'Faster defender: an Apollonius circle'],
-];
+const SCENARIOS = ['equal', 'superior-invader', 'superior-defender'];
 
 export default {
-  title: 'Who can win',
-  html: `<p>With both cars playing perfectly, the race is decided at the start. The <strong>dominance boundary</strong> splits the field: the invader reaches every point on its side first, the defender every point on the other. The <strong>⊗</strong> marks the optimal capture point: where a perfect defender catches an invader heading for G1.</p>
-<p>If G1 lies on the invader's side, the invader wins. The boundary's shape depends on the speeds.</p>`,
+  get title() {
+    return t('learn.whoWins.title');
+  },
+  get html() {
+    return t('learn.whoWins.html');
+  },
   enter(ctx) {
     const { el, state, info } = ctx;
     let speeds = 'equal';
@@ -21,9 +21,10 @@ export default {
     const group = document.createElement('fieldset');
     group.className = 'learn-choices';
     const legend = document.createElement('legend');
-    legend.textContent = 'Speeds';
+    legend.textContent = t('common.speeds');
     group.append(legend);
-    for (const [value, text] of SCENARIOS) {
+    for (const value of SCENARIOS) {
+      const text = t(`learn.whoWins.${value}`);
       const label = document.createElement('label');
       const radio = document.createElement('input');
       radio.type = 'radio';
@@ -39,7 +40,7 @@ export default {
       group.append(label);
     }
     ctx.control.append(group);
-    ctx.task('Try it: drag the invader (vermilion) or the defender (blue), or focus the field and use the arrow keys (Shift moves the defender), until the invader wins the race to G1.');
+    ctx.task(t('learn.whoWins.task'));
     ctx.drag(true);
     const show = () => ctx.setView({ mode: 'watch', speeds, goal: 1, input: 0, tier: '1', show: ['optimal'] });
     show();
@@ -57,8 +58,8 @@ export default {
         } catch {
           return;
         }
-        if (wins) ctx.judge(true, 'From here the invader wins: G1 is on its side of the boundary, so it reaches G1 before any defender can cut it off.');
-        else ctx.judge(false, 'The defender still wins from here: G1 is on its side of the boundary. Move the invader closer to G1, or the defender away.');
+        if (wins) ctx.judge(true, t('learn.whoWins.yes'));
+        else ctx.judge(false, t('learn.whoWins.no'));
       },
     };
   },

@@ -7,6 +7,7 @@
 import init, { fieldInfo, WebRuleBase } from '../pkg/feint.js';
 import { shippedLlp } from './assets.js';
 import { mark, arrived } from './marks.js';
+import { t, num } from './i18n.js';
 
 let loading = null;
 
@@ -38,9 +39,14 @@ function rowLayout(columns) {
   return Object.freeze(layout);
 }
 
-/** "Equal (1.0 / 1.0)": a speed scenario of `info.speedScenarios` in words. */
+/** "Equal (1.0 / 1.0)": a speed scenario of `info.speedScenarios` in the page's words. */
 export function speedsLabel(s) {
-  return `${s.label} (${s.invader.toFixed(1)} / ${s.defender.toFixed(1)})`;
+  return t('speeds.label', { name: t(`speeds.${s.name}`), invader: num(s.invader, 1), defender: num(s.defender, 1) });
+}
+
+/** "Bayesian": a defender of `info.defenders` in the page's words (by its model's name). */
+export function defenderLabel(d) {
+  return t(`defender.${d.spec.split(':')[0]}`);
 }
 
 /**
@@ -51,7 +57,7 @@ export function speedsLabel(s) {
 export function fillScenarioSelects(info) {
   const choices = {
     speeds: info.speedScenarios.map((s) => [s.name, speedsLabel(s)]),
-    goals: info.goals.map(([x, y], k) => [String(k + 1), `G${k + 1} (${x}, ${y})`]),
+    goals: info.goals.map(([x, y], k) => [String(k + 1), `G${k + 1} (${num(x)}, ${num(y)})`]),
   };
   for (const select of document.querySelectorAll('select[data-fill]')) {
     const list = choices[select.dataset.fill];

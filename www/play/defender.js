@@ -6,6 +6,8 @@
 // passed to watchGame and PlayGame as they are.
 
 import { DEFENDER_FRONT_SPEEDS } from '../lib/assets.js';
+import { defenderLabel } from '../lib/core.js';
+import { t } from '../lib/i18n.js';
 
 /**
  * `select` is #pl-defender, `info` the core's field info. Returns the panel's defender
@@ -14,7 +16,7 @@ import { DEFENDER_FRONT_SPEEDS } from '../lib/assets.js';
 export function createDefender(select, info) {
   const known = info.defenders;
   const paper = known[0].spec;
-  select.replaceChildren(...known.map((d) => new Option(`${d.label}: ${d.spec}`, d.spec)));
+  select.replaceChildren(...known.map((d) => new Option(t('defender.option', { label: defenderLabel(d), spec: d.spec }), d.spec)));
   select.value = paper;
 
   const find = (spec) => known.find((d) => d.spec === spec);
@@ -22,7 +24,7 @@ export function createDefender(select, info) {
   /** Select `spec` (canonical), adding an option for parameters the list does not have. */
   function set(spec) {
     if (!Array.from(select.options).some((o) => o.value === spec)) {
-      select.append(new Option(`${spec} (from the link)`, spec));
+      select.append(new Option(t('defender.fromLink', { spec }), spec));
     }
     select.value = spec;
   }
@@ -38,11 +40,10 @@ export function createDefender(select, info) {
     const d = find(spec);
     if (spec === paper) return { slug: '', spec: paper, note: '' };
     if (d && DEFENDER_FRONT_SPEEDS.includes(speeds)) return { slug: d.slug, spec, note: '' };
-    const why = d ? `with ${speeds} speeds` : `with these parameters`;
     return {
       slug: '',
       spec: paper,
-      note: ` No fronts evolved against ${spec} ${why} are shipped: this invader was evolved against the paper's defender.`,
+      note: t(d ? 'defender.noFronts.speeds' : 'defender.noFronts.params', { spec, speeds: t(`speeds.${speeds}`) }),
     };
   }
 
