@@ -4,6 +4,8 @@
 // ignored with a notice and replaced by the next best; without storage (a sandboxed
 // embed) nothing is kept.
 
+import { t } from '../lib/i18n.js';
+
 const KEY = 'feint-best';
 const FORMAT = 'feint-best';
 const VERSION = 1;
@@ -47,7 +49,7 @@ export function createBest(notify) {
     const r = read();
     if (r.problem && !told) {
       told = true;
-      notify([`Your stored best games could not be read (${r.problem}); they are ignored, and your next invasion starts a new record.`]);
+      notify([t('best.unreadable', { reason: r.problem })]);
     }
     return r;
   }

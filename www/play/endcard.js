@@ -2,6 +2,8 @@
 // the goal changes m, the terminal distance d, the time, the case's best (best.js), and
 // a way to watch the evolved invader play the same case.
 
+import { t, num } from '../lib/i18n.js';
+
 export function createEndCard(el, { again, watch }) {
   const card = document.getElementById('pl-end');
   const title = document.getElementById('pl-end-title');
@@ -14,14 +16,14 @@ export function createEndCard(el, { again, watch }) {
 
   /** `game` {outcome, m, d, t}; `best` the case's best invasion or null; `isNew`. */
   function show(game, best, isNew) {
-    title.textContent = { invasion: 'Invaded! You reached your true goal.', capture: 'Caught: the defender got you.', timeout: 'Time is up: nobody won.' }[game.outcome];
+    title.textContent = t(`end.title.${game.outcome}`);
     card.dataset.outcome = game.outcome;
-    stats.textContent = `Goal changes m = ${game.m} · terminal distance d = ${game.d.toFixed(2)} · time ${game.t.toFixed(1)} s`;
+    stats.textContent = t('end.stats', { m: game.m, d: num(game.d, 2), time: num(game.t, 1) });
     bestLine.textContent = isNew
-      ? 'A new best for this case (fewest goal changes, then the largest distance).'
+      ? t('end.best.new')
       : best
-        ? `Your best invasion of this case: m = ${best.m}, d = ${best.d.toFixed(2)}.`
-        : 'No invasion of this case yet: your best will be kept here.';
+        ? t('end.best', { m: best.m, d: num(best.d, 2) })
+        : t('end.best.none');
     card.hidden = false;
     el.panel.dataset.endCard = game.outcome;
   }

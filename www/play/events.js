@@ -2,6 +2,7 @@
 // label, chapter} (the Evolve panel or a chapter: watch that member) and 'feint:llp'
 // {speeds, json, label} (a rule base from Train drives the cars).
 import { errorText } from '../lib/dom.js';
+import { t } from '../lib/i18n.js';
 
 export function listenForPanels(el, state, info, { learn, loader, restart, updateHelp, showError, reducedMotion }) {
   // From the evolve panel: watch that member.
@@ -11,12 +12,12 @@ export function listenForPanels(el, state, info, { learn, loader, restart, updat
     const goal = Number(d.goal);
     const input = Number(d.input);
     if (!speedNames.includes(d.speeds) || ![1, 2, 3].includes(goal) || ![1, 2, 3].includes(input) || typeof d.genes !== 'string') {
-      showError('feint:watch: the event does not name a valid case and member.');
+      showError(t('events.badWatch'));
       return;
     }
     // A chapter that sent it keeps its view; from the Evolve panel it is the sandbox's.
     if (!d.chapter) learn.open(0, { keep: true });
-    state.custom = { speeds: d.speeds, goal, input, genes: d.genes, label: typeof d.label === 'string' ? d.label : 'from Evolve' };
+    state.custom = { speeds: d.speeds, goal, input, genes: d.genes, label: typeof d.label === 'string' ? d.label : t('events.fromEvolve') };
     el.mode.value = 'watch';
     el.speeds.value = d.speeds;
     el.goal.value = String(goal);
@@ -31,7 +32,7 @@ export function listenForPanels(el, state, info, { learn, loader, restart, updat
     try {
       loader.useLlp(d.speeds, d.json, d.label);
     } catch (e) {
-      showError(`The rule base sent to the panel is not usable: ${errorText(e)}`);
+      showError(t('events.badLlp', { reason: errorText(e) }));
       return;
     }
     if (d.speeds === el.speeds.value) restart();

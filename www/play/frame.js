@@ -4,6 +4,7 @@
 // dataset (drawMs, firstFrameMs, ready). play.js decides when a frame is due.
 import { current, atEnd } from './state.js';
 import { mark } from '../lib/marks.js';
+import { t, num } from '../lib/i18n.js';
 
 // The line for screen readers (#pl-live) changes at most this often while a game runs.
 const LIVE_MS = 3000;
@@ -27,17 +28,13 @@ export function createFrame(el, state, renderer, info, parts) {
   }
 
   function outcomeText(src, k) {
-    const t = src.at(k, 't');
-    if (state.waiting) return `t = 0.0 s · waiting for your first move · defender believes G${src.at(k, 'belief')}`;
-    if (state.pose) return `Dragged: the invader at (${state.pose.xI.toFixed(1)}, ${state.pose.yI.toFixed(1)}), the defender at (${state.pose.xD.toFixed(1)}, ${state.pose.yD.toFixed(1)})`;
-    if (!atEnd(state)) return `t = ${t.toFixed(1)} s · pretends G${src.at(k, 'goal')} · defender believes G${src.at(k, 'belief')}${state.playing ? '' : ' · paused'}`;
+    const time = src.at(k, 't');
+    const f1 = (x) => num(x, 1);
+    if (state.waiting) return t('status.waiting', { time: f1(0), belief: `G${src.at(k, 'belief')}` });
+    if (state.pose) return t('status.dragged', { xI: f1(state.pose.xI), yI: f1(state.pose.yI), xD: f1(state.pose.xD), yD: f1(state.pose.yD) });
+    if (!atEnd(state)) return t(state.playing ? 'status.playing' : 'status.paused', { time: f1(time), goal: `G${src.at(k, 'goal')}`, belief: `G${src.at(k, 'belief')}` });
     const s = src.summary;
-    const what = {
-      invasion: `Invasion: the invader reached its true goal G${state.trueGoal}`,
-      capture: 'Capture: the defender caught the invader',
-      timeout: 'Timeout: nobody won',
-    }[src.outcome];
-    return `${what} at t = ${t.toFixed(1)} s. Goal changes m = ${s.goalChanges}, terminal distance ${s.terminalDistance.toFixed(3)} (1/d = ${(1 / s.terminalDistance).toFixed(4)}).`;
+    return t(`status.end.${src.outcome}`, { goal: `G${state.trueGoal}`, time: f1(time), m: s.goalChanges, d: num(s.terminalDistance, 3), inverse: num(1 / s.terminalDistance, 4) });
   }
 
   function render() {

@@ -4,6 +4,7 @@
 
 import { drawFront } from '../evolve/charts.js';
 import { PALETTE } from '../lib/palette.js';
+import { t } from '../lib/i18n.js';
 
 // Input sets 1, 2, 3 (the figure's caption in index.html names these colours).
 const COLOURS = [PALETTE.defender, PALETTE.trueGoal, PALETTE.fakeGoal];
@@ -20,8 +21,8 @@ export function createFrontFigure(figure, canvas) {
     drawFront(canvas, series, -1, {
       colours: COLOURS,
       mark: o ? { f1: o[0], f2: o[1] } : null,
-      markMissing: 'You did not invade: no point on the front',
-      emptyText: 'You did not invade: no point on the front',
+      markMissing: t('front.missing'),
+      emptyText: t('front.missing'),
     });
   }
   function hide() {

@@ -10,12 +10,13 @@
 
 import { shippedText, frontPath, robustFrontPath, ROBUST_FRONT_SPEEDS } from '../lib/assets.js';
 import { errorText } from '../lib/dom.js';
+import { t, num } from '../lib/i18n.js';
 
 /** The held-out set: `feint robustness`'s defaults (--starts, --start-dist, --seed). */
 export const HELD_OUT = Object.freeze({ starts: 1000, dist: 'box', seed: 1 });
 
-const pct = (x) => `${(100 * x).toFixed(1)} %`;
-const num = (x) => (100 * x).toFixed(1);
+const pct = (x) => t('common.percent', { value: num(100 * x, 1) });
+const pctNumber = (x) => num(100 * x, 1);
 
 /**
  * `line` is #pl-heldout, `data` #play-panel's dataset (`heldOut`: 'pending', 'done' or
@@ -131,21 +132,21 @@ export function createHeldOut(line, data) {
     const robust = await what.robust;
     if (mine !== shown) return;
     const rows = [];
-    if (input === 0) rows.push({ front: 'none', member: null, text: null, path: '', name: 'Non-deceptive invader' });
+    if (input === 0) rows.push({ front: 'none', member: null, text: null, path: '', name: t('heldout.none') });
     if (what.paper) {
       const { member, table3, slug } = what.paper;
       const path = frontPath(speeds, goal, input, slug);
-      rows.push({ front: 'paper', member, path, text: shippedText(path), name: `Paper's-start front, member #${member}${member === table3 ? ' (Table 3)' : ''}` });
+      rows.push({ front: 'paper', member, path, text: shippedText(path), name: t(member === table3 ? 'heldout.paper.table3' : 'heldout.paper', { member }) });
     }
     if (robust && robust !== 'missing') {
       const { member, best } = robust;
       const path = robustFrontPath(speeds, goal, input);
-      rows.push({ front: 'robust', member, path, text: robustFront(speeds, goal, input).then((f) => f.text), name: `Robust front, member #${member}${member === best ? ' (best in training)' : ''}` });
+      rows.push({ front: 'robust', member, path, text: robustFront(speeds, goal, input).then((f) => f.text), name: t(member === best ? 'heldout.robust.best' : 'heldout.robust', { member }) });
     }
     const { starts, dist, seed } = HELD_OUT;
-    const head = `On ${starts} unseen ${dist} starts (held-out seed ${seed}, against ${defender}):`;
+    const head = t('heldout.head', { starts, dist, seed, defender });
     last = [];
-    say(`${head} judging…`);
+    say(t('heldout.judging', { head }));
     let results;
     const t0 = performance.now();
     try {
@@ -153,17 +154,17 @@ export function createHeldOut(line, data) {
     } catch (e) {
       if (mine !== shown) return;
       data.heldOut = 'error';
-      say(`Could not judge the invaders on unseen starts: ${errorText(e)}`);
+      say(t('heldout.error', { reason: errorText(e) }));
       return;
     }
     if (mine !== shown) return;
     data.heldOutMs = (performance.now() - t0).toFixed(0);
     last = results.map((j, k) => ({ front: rows[k].front, ...j }));
     const items = results.map((j, k) => {
-      const watched = rows.length > 1 && rows[k].front === what.watching ? ', watched' : '';
-      return `${rows[k].name}${watched}: invades from ${pct(j.invasion_rate)} (95 % interval ${num(j.ci95[0])}–${pct(j.ci95[1])}).`;
+      const watched = rows.length > 1 && rows[k].front === what.watching;
+      return t(watched ? 'heldout.line.watched' : 'heldout.line', { name: rows[k].name, rate: pct(j.invasion_rate), low: pctNumber(j.ci95[0]), high: pct(j.ci95[1]) });
     });
-    if (robust === 'missing') items.push('No robust front is shipped for this case.');
+    if (robust === 'missing') items.push(t('heldout.missing'));
     say(head, items);
     data.heldOut = 'done';
   }

@@ -14,6 +14,7 @@ import { shippedRuleBase } from '../lib/core.js';
 import { errorText } from '../lib/dom.js';
 import { mark } from '../lib/marks.js';
 import { recordedSource, liveSource } from './source.js';
+import { t, num } from '../lib/i18n.js';
 
 const casesLoaded = new Map(); // "against/speeds-goal" -> Promise<WebFronts>
 
@@ -42,7 +43,7 @@ export function createLoader(el, state, deps) {
   const llpOverride = new Map(); // speeds -> {rb: WebRuleBase, label, json, key} from 'feint:llp'
   let request = 0;
   let overrides = 0;
-  const pct = (x) => `${Math.round(100 * x)} %`;
+  const pct = (x) => t('common.percent', { value: Math.round(100 * x) });
 
   // The scenario's rule base, parsed once: one from Train, or the shipped one.
   const ruleBase = (speeds) => (llpOverride.has(speeds) ? Promise.resolve(llpOverride.get(speeds).rb) : shippedRuleBase(speeds));
@@ -50,13 +51,13 @@ export function createLoader(el, state, deps) {
   const fronts = caseFronts;
 
   function fillMembers(objectives, selected) {
-    const label = ([m, d], k) => (m >= 1000 ? `#${k}: no invasion` : `#${k}: m = ${m}, 1/d = ${d.toFixed(4)}${k === selected ? ' (Table 3)' : ''}`);
+    const label = ([m, d], k) => (m >= 1000 ? t('learn.evolution.member.none', { k }) : t(k === selected ? 'member.table3' : 'learn.evolution.member', { k, m, inverse: num(d, 4) }));
     el.member.replaceChildren(...objectives.map((o, k) => new Option(label(o, k), String(k))));
   }
 
   // A robust front's members: [share of training starts not invaded, mean m, mean 1/d].
   function fillRobustMembers(objectives, best, starts) {
-    const label = ([f1, f2], k) => `#${k}: ${f1 >= 1 ? `no invasion in ${starts} starts` : `invades ${pct(1 - f1)}, mean m = ${f2.toFixed(2)}`}${k === best ? ' (best)' : ''}`;
+    const label = ([f1, f2], k) => t(`member.robust${f1 >= 1 ? '.none' : ''}${k === best ? '.best' : ''}`, { k, starts, rate: pct(1 - f1), m: num(f2, 2) });
     el.member.replaceChildren(...objectives.map((o, k) => new Option(label(o, k), String(k))));
   }
 
@@ -76,7 +77,7 @@ export function createLoader(el, state, deps) {
       f = await deps.heldOut.robustFront(speeds, goal, input);
     } catch (e) {
       if (mine === request) {
-        deps.notify([`No robust front could be loaded for ${speeds} speeds, G${goal}, input set ${input} (${errorText(e)}); watching the paper's-start front.`]);
+        deps.notify([t('robust.unloadable', { speeds: t(`speeds.${speeds}`), goal: `G${goal}`, input, reason: errorText(e) })]);
         el.frontKind.value = 'paper';
       }
       return null;
@@ -84,25 +85,25 @@ export function createLoader(el, state, deps) {
     if (mine !== request) return null;
     fillRobustMembers(f.objectives, f.best, f.starts);
     if (state.explicitMember !== null && state.explicitMember >= f.objectives.length) {
-      deps.notify([`Link: member ${state.explicitMember} is out of range (this robust front has ${f.objectives.length}); showing its best in training.`]);
+      deps.notify([t('member.outOfRange.robust', { member: state.explicitMember, count: f.objectives.length })]);
       state.explicitMember = null;
     }
     const k = state.explicitMember === null ? f.best : state.explicitMember;
     const [f1, f2, f3] = f.objectives[k];
-    const trained = `${f.starts} ${f.startDist} starts (seed ${f.startSeed})`;
-    const how = f1 >= 1 ? 'invades from none of them' : `invades from ${pct(1 - f1)} of them, mean m = ${f2.toFixed(2)}, mean 1/d = ${f3.toFixed(4)}`;
+    const trained = t('robust.trained', { starts: f.starts, dist: f.startDist, seed: f.startSeed });
+    const how = f1 >= 1 ? t('robust.how.none') : t('robust.how', { rate: pct(1 - f1), m: num(f2, 2), inverse: num(f3, 4) });
     return {
       k,
       genes: f.genes[k],
       defender: f.defender,
-      label: `${speeds}, G${goal}, input set ${input}, member #${k}${k === f.best ? ' (best in training)' : ''} of the robust front, evolved over ${trained} against ${f.defender}: ${how}`,
-      note: spec === f.defender ? '' : ` This invader was evolved against ${f.defender}.`,
+      label: t(k === f.best ? 'robust.label.best' : 'robust.label', { speeds: t(`speeds.${speeds}`), goal: `G${goal}`, input, k, trained, defender: f.defender, how }),
+      note: spec === f.defender ? '' : t('robust.note', { defender: f.defender }),
       held: { member: k, best: f.best },
       chart: {
         kind: 'robust',
         objectives: f.objectives,
         selected: k,
-        caption: `Robust front, input set ${input}, evolved over ${trained}. Of its three objectives (all minimised) the chart draws the first two: f1, the share of its training starts not invaded, across; f2, the mean goal changes m of its invading games, up. Not drawn: f3, their mean 1 / terminal distance. Ringed: the member watched; click a point to watch another.`,
+        caption: t('robust.caption', { input, trained }),
       },
     };
   }
@@ -111,7 +112,7 @@ export function createLoader(el, state, deps) {
   function llpNote(speeds, fromFront) {
     const o = llpOverride.get(speeds);
     if (!o) return '';
-    return ` Both cars use the ${o.label} rule base${fromFront ? ' (this front was evolved with the shipped one)' : ''}.`;
+    return t(fromFront ? 'llp.note.front' : 'llp.note', { label: o.label });
   }
 
   /** Watch mode: the member to replay and its whole game. */
@@ -127,7 +128,7 @@ export function createLoader(el, state, deps) {
       input = custom.input;
       genes = custom.genes;
       label = custom.label;
-      el.member.replaceChildren(new Option(custom.label || 'from Evolve', 'custom'));
+      el.member.replaceChildren(new Option(custom.label || t('events.fromEvolve'), 'custom'));
     } else if (input > 0) {
       const robust = frontKind() === 'robust' ? await robustMember(mine, speeds, goal, input, spec) : null;
       const all = await casesP;
@@ -145,14 +146,14 @@ export function createLoader(el, state, deps) {
         const objectives = all.objectives(input);
         fillMembers(objectives, selected);
         if (state.explicitMember !== null && state.explicitMember >= objectives.length) {
-          deps.notify([`Link: member ${state.explicitMember} is out of range (this front has ${objectives.length}); showing the Table 3 selection.`]);
+          deps.notify([t('member.outOfRange', { member: state.explicitMember, count: objectives.length })]);
           state.explicitMember = null;
         }
         const k = state.explicitMember === null ? selected : state.explicitMember;
         el.member.value = String(k);
         genes = all.genes(input, k);
         const [m, d] = objectives[k];
-        label = `${speeds}, G${goal}, input set ${input}, member #${k}${k === selected ? ' (Table 3 selection)' : ''} of the front evolved against ${against.spec}: ${m >= 1000 ? 'evolved without invading' : `m = ${m}, 1/d = ${d.toFixed(4)}`}`;
+        label = t(k === selected ? 'watch.label.table3' : 'watch.label', { speeds: t(`speeds.${speeds}`), goal: `G${goal}`, input, k, defender: against.spec, result: m >= 1000 ? t('watch.noInvasion') : t('watch.result', { m, inverse: num(d, 4) }) });
         note = against.note;
         data.member = String(k);
         data.evolvedAgainst = against.spec;
@@ -161,7 +162,7 @@ export function createLoader(el, state, deps) {
           kind: 'paper',
           objectives,
           selected: k,
-          caption: `Paper's-start front, input set ${input}, evolved against ${against.spec}: goal changes m across, 1 / terminal distance up, both minimised. Ringed: the member watched; click a point to watch another.`,
+          caption: t('watch.caption', { input, defender: against.spec }),
         };
         // The robust front's best member beside it, when the case is known to have one.
         const known = deps.heldOut.knownRobustFront(speeds, goal, input);
@@ -170,7 +171,7 @@ export function createLoader(el, state, deps) {
       }
     } else {
       el.member.replaceChildren(new Option('—', ''));
-      label = `${speeds}, G${goal}: non-deceptive invader`;
+      label = t('watch.label.none', { speeds: t(`speeds.${speeds}`), goal: `G${goal}` });
       delete data.member;
     }
     if (custom || input === 0) {
@@ -183,7 +184,7 @@ export function createLoader(el, state, deps) {
     const r = poses ? watchGameFrom(rb, goal, input, genes, poses, spec) : watchGame(rb, goal, input, genes, spec);
     data.computeMs = (performance.now() - t0).toFixed(2);
     deps.overlays.setGame({ rb, goal, input, genes, steer: false });
-    el.info.textContent = `${label}. Defender: ${r.defender}. ${r.steps} steps, m = ${r.goalChanges} goal changes, terminal distance ${r.terminalDistance.toFixed(3)}. ${deps.start.label(poses)}${note}${llpNote(speeds, input > 0 && !custom)}`;
+    el.info.textContent = [t('watch.info', { label, defender: r.defender, steps: r.steps, m: r.goalChanges, d: num(r.terminalDistance, 3) }), deps.start.label(poses), note, llpNote(speeds, input > 0 && !custom)].filter(Boolean).join(' ');
     if (chart) deps.watchFront.show(chart);
     else deps.watchFront.hide();
     // The held-out line is the sandbox's (the chapters hide it).
@@ -198,7 +199,7 @@ export function createLoader(el, state, deps) {
     deps.overlays.setGame(rb ? { rb, goal, input: 0, genes: '', steer: mode === 'steer' } : null);
     deps.input.pretend = goal;
     const next = mode === 'hlp' ? (g) => g.stepGoal(deps.input.pretend) : (g, src) => g.stepSteer(deps.input.steer(src.row(src.count - 1)));
-    el.info.textContent = `You are the invader (vermillion). Your true goal is G${goal}; the defender (${spec}) does not know it. ${deps.start.label(poses)}${llpNote(speeds, false)}`;
+    el.info.textContent = [t('play.info', { goal: `G${goal}`, defender: spec }), deps.start.label(poses), llpNote(speeds, false)].filter(Boolean).join(' ');
     data.member = '';
     delete data.evolvedAgainst;
     delete data.front;
@@ -218,7 +219,7 @@ export function createLoader(el, state, deps) {
     const game = PlayGame.baseline(speeds, goal);
     deps.overlays.setGame(null);
     el.member.replaceChildren(new Option('—', ''));
-    el.info.textContent = `${speeds}, G${goal}: the greedy baselines, not deceptive.`;
+    el.info.textContent = t('watch.baseline', { speeds: t(`speeds.${speeds}`), goal: `G${goal}` });
     delete data.member;
     delete data.evolvedAgainst;
     delete data.front;
@@ -233,12 +234,9 @@ export function createLoader(el, state, deps) {
   // while the greedy baselines drive.
   function policyNote(info) {
     if (info) {
-      return (
-        `Trained policies in use: both cars are driven by FACL-trained LLPs (${info.epochs} epochs, seed ${info.seed}, W_I = ${info.wi}, W_D = ${info.wd}); ` +
-        'the defender steers to defend the goal it believes in.'
-      );
+      return t('policy.trained', { epochs: info.epochs, seed: info.seed, wi: num(info.wi), wd: num(info.wd) });
     }
-    return 'Baseline policies in use. Invader: greedy baseline: steers straight at its goal. Defender: greedy baseline: steers straight at the invader. No trained rule base is loaded, so no learned or deceptive play is shown.';
+    return t('policy.baseline');
   }
 
   /** Start the game the controls describe; a newer call supersedes one still loading. */
@@ -289,14 +287,14 @@ export function createLoader(el, state, deps) {
       } catch {
         /* no info: the note names no numbers */
       }
-      el.policyNote.textContent = rb && !rbInfo ? 'Trained policies in use.' : policyNote(rbInfo);
+      el.policyNote.textContent = rb && !rbInfo ? t('policy.trained.short') : policyNote(rbInfo);
       deps.started();
       mark('game-ready');
-      if (failure !== null) deps.showError(`Could not load the trained policies for ${speeds} speeds: ${failure}. The greedy baselines drive instead.`);
+      if (failure !== null) deps.showError(t('policy.error', { speeds: t(`speeds.${speeds}`), reason: failure }));
     } catch (e) {
       if (mine === request) {
-        deps.showError(`Could not start the game: ${errorText(e)}`);
-        el.outcome.textContent = 'Not running: see the message above.';
+        deps.showError(t('play.error', { reason: errorText(e) }));
+        el.outcome.textContent = t('status.notRunning');
       }
     }
   }

@@ -7,6 +7,7 @@
 import { optimalOverlay, RuleView } from '../pkg/feint.js';
 import { errorText } from '../lib/dom.js';
 import { createRulesDrawer, parseFiring } from './rules.js';
+import { t } from '../lib/i18n.js';
 
 export function createOverlays(el, state, { showError, changed }) {
   const data = el.panel.dataset;
@@ -60,15 +61,15 @@ export function createOverlays(el, state, { showError, changed }) {
       last = view.at(row);
       const ctrls = parseFiring(last);
       const panels = [
-        { title: 'Invader LLP', kind: 'llp', k: state.info.llpK, table: tables[0], firing: ctrls[0], note: spec.steer ? 'not driving: you steer' : 'steers toward the pretended goal' },
-        { title: 'Defender LLP', kind: 'llp', k: state.info.llpK, table: tables[1], firing: ctrls[1], note: 'steers to defend the believed goal' },
+        { title: t('rules.invader'), kind: 'llp', k: state.info.llpK, table: tables[0], firing: ctrls[0], note: t(spec.steer ? 'rules.invader.you' : 'rules.invader.note') },
+        { title: t('rules.defender'), kind: 'llp', k: state.info.llpK, table: tables[1], firing: ctrls[1], note: t('rules.defender.note') },
       ];
-      if (ctrls[2]) panels.push({ title: `HLP (input set ${spec.input})`, kind: 'hlp', input: spec.input, k: state.info.hlpK, table: tables[2], firing: ctrls[2], note: 'picks the goal to pretend' });
+      if (ctrls[2]) panels.push({ title: t('rules.hlp', { input: spec.input }), kind: 'hlp', input: spec.input, k: state.info.hlpK, table: tables[2], firing: ctrls[2], note: t('rules.hlp.note') });
       rulesDrawer.draw(panels);
       data.rules = ctrls.map((c) => c.rules.length).join(',');
     } catch (e) {
       data.rules = 'error';
-      showError(`Could not explain the rules: ${errorText(e)}`);
+      showError(t('rules.error', { reason: errorText(e) }));
     }
   }
 

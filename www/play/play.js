@@ -72,12 +72,6 @@ import { createWatchFront } from './watchfront.js';
 import { listenForPanels } from './events.js';
 import { t, language } from '../lib/i18n.js';
 
-const HELP = {
-  watch:
-    "Watch: the invader (vermillion) pretends to head for the goal at the end of its dashed line; the defender (blue) defends the goal ringed in purple, the one it believes in (the paper's defender: the goal the invader has most recently approached fastest). Drag the timeline to scrub.",
-  steer: 'Steer the invader: ← → or A / D, or hold the pointer (or a finger) on the field to steer toward it. Reach your true goal without being caught. The game starts on your first input; Space pauses.',
-  hlp: 'Be the higher-level policy: press 1, 2 or 3 (or tap a goal) to choose the goal you pretend to head for; the learned controller drives there. The game starts on your first input; Space pauses.',
-};
 
 const reducedMotion = () => !!(window.matchMedia && window.matchMedia('(prefers-reduced-motion: reduce)').matches);
 
@@ -98,8 +92,6 @@ export function startPlayground(info) {
     policyNote: $('policy-note'),
   });
   const data = el.panel.dataset;
-  // The waiting game's prompt names the mode's own first input (index.html's: steering).
-  const steerPrompt = el.prompt.textContent;
   const state = createState(info);
   const renderer = createRenderer(el.field);
   const stepsPerSecond = 1 / info.dt;
@@ -248,13 +240,14 @@ export function startPlayground(info) {
   });
   function updateHelp() {
     el.panel.classList.toggle('pl-playing-mode', el.mode.value !== 'watch');
-    el.help.textContent = HELP[el.mode.value];
-    el.prompt.textContent = el.mode.value === 'hlp' ? 'Press 1, 2, 3 or tap a goal to start' : steerPrompt;
+    el.help.textContent = t(`help.mode.${el.mode.value}`);
+    // The waiting game's prompt names the mode's own first input.
+    el.prompt.textContent = t(el.mode.value === 'hlp' ? 'play.prompt.hlp' : 'play.prompt');
   }
 
   function setPlaying(p) {
     state.playing = p;
-    el.play.textContent = p ? 'Pause' : 'Play';
+    el.play.textContent = t(p ? 'play.pause' : 'play.play');
   }
 
   // Playing moves the row on screen at the tier's pace; a live source takes the steps
@@ -301,7 +294,7 @@ export function startPlayground(info) {
         render();
       }
     } catch (e) {
-      showError(`The watch/play panel stopped: ${errorText(e)}`);
+      showError(t('error.panelStopped', { reason: errorText(e) }));
       return;
     }
     requestAnimationFrame(tick);

@@ -5,6 +5,7 @@
 // explain.rs): no game logic here.
 
 import { PALETTE, RGB, GOAL_COLOURS } from '../lib/palette.js';
+import { t, num } from '../lib/i18n.js';
 
 const INPUTS = {
   llp: ['d_ID', 'd_G', 'α', 'β'],
@@ -122,7 +123,7 @@ export function createRulesDrawer(canvas) {
     ctx.font = '600 12px system-ui, sans-serif';
     ctx.textAlign = 'left';
     ctx.textBaseline = 'top';
-    const out = p.kind === 'llp' ? `steer ${f.output.toFixed(3)} rad` : `output ${f.output.toFixed(2)} → G${f.output < 5 / 3 ? 1 : f.output < 7 / 3 ? 2 : 3}`;
+    const out = p.kind === 'llp' ? t('rules.steer.rad', { value: num(f.output, 3) }) : t('rules.output', { value: num(f.output, 2), goal: `G${f.output < 5 / 3 ? 1 : f.output < 7 / 3 ? 2 : 3}` });
     ctx.fillText(`${p.title} · ${out}`, x0 - 14, y0 + 4, size + 14);
     const top = y0 + 22;
     ctx.drawImage(heat(p, Math.round(size * dpr)), x0, top, size, size);
@@ -169,7 +170,7 @@ export function createRulesDrawer(canvas) {
     const y = top + size + 16;
     const left = x0 - 14;
     const room = size + 14;
-    ctx.fillText(`now: ${names.map((nm, j) => `${nm} ${f.inputs[j].toFixed(2)}`).join(' · ')}`, left, y, room);
+    ctx.fillText(t('rules.now', { inputs: names.map((nm, j) => `${nm} ${num(f.inputs[j], 2)}`).join(' · ') }), left, y, room);
     if (best) {
       const cellIdx = [];
       let rest = best.rule;
@@ -177,9 +178,9 @@ export function createRulesDrawer(canvas) {
         cellIdx[j] = rest % p.k;
         rest = Math.floor(rest / p.k);
       }
-      const then = p.kind === 'llp' ? `steer ${best.w.toFixed(3)}` : `G${best.w}`;
-      ctx.fillText(`strongest of ${f.rules.length} firing (φ ${best.phi.toFixed(2)}): if`, left, y + 13, room);
-      ctx.fillText(`${cellIdx.map((c, j) => `${names[j]} is T${c + 1}`).join(', ')} then ${then}`, left, y + 26, room);
+      const then = p.kind === 'llp' ? t('rules.steer', { value: num(best.w, 3) }) : `G${best.w}`;
+      ctx.fillText(t('rules.strongest', { count: f.rules.length, phi: num(best.phi, 2) }), left, y + 13, room);
+      ctx.fillText(t('rules.then', { conditions: cellIdx.map((c, j) => t('rules.is', { input: names[j], triangle: `T${c + 1}` })).join(', '), then }), left, y + 26, room);
     }
     if (p.note) {
       ctx.fillStyle = PALETTE.muted;

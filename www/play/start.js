@@ -6,6 +6,7 @@
 
 import { resolveStart } from '../pkg/feint.js';
 import { errorText } from '../lib/dom.js';
+import { t, num } from '../lib/i18n.js';
 
 /** The distribution "New start" draws from. */
 const NEW_START_DIST = 'box';
@@ -39,7 +40,7 @@ export function createStart(el, state, { restart, notify }) {
     try {
       return resolveStart(text, rb, goal, defender);
     } catch (e) {
-      notify([`The start ${text} cannot be used (${errorText(e)}); starting from the paper's start.`]);
+      notify([t('start.bad', { start: text, reason: errorText(e) })]);
       state.start = null;
       data.start = 'paper';
       el.paperStart.disabled = true;
@@ -49,9 +50,9 @@ export function createStart(el, state, { restart, notify }) {
 
   /** The start in words, for the panel's info line. */
   function label(p) {
-    if (!p) return 'From the paper\u2019s test start.';
-    const f = (x) => x.toFixed(1);
-    return `From the start ${state.start}: the invader at (${f(p[0])}, ${f(p[1])}), the defender at (${f(p[3])}, ${f(p[4])}).`;
+    if (!p) return t('start.label.paper');
+    const f = (x) => num(x, 1);
+    return t('start.label', { start: state.start, xI: f(p[0]), yI: f(p[1]), xD: f(p[3]), yD: f(p[4]) });
   }
 
   /**

@@ -7,12 +7,8 @@
 
 import { PALETTE } from '../lib/palette.js';
 import { drawPosteriorBand } from './posterior.js';
+import { t, num } from '../lib/i18n.js';
 
-const OUTCOME_WORDS = {
-  capture: 'Captured',
-  invasion: 'Invasion',
-  timeout: 'Timeout',
-};
 
 /**
  * `state.source` is the game on screen (www/play/source.js); `seek(k)` shows row k.
@@ -95,12 +91,12 @@ export function createTimeline(canvas, state, seek) {
     tl.fillStyle = PALETTE.muted;
     tl.textAlign = 'left';
     tl.textBaseline = 'bottom';
-    tl.fillText('0 s', left, h - 2 * u);
+    tl.fillText(t('timeline.zero', { time: num(0) }), left, h - 2 * u);
     tl.textAlign = 'right';
     if (src.outcome) {
       tl.fillStyle = PALETTE.ink;
       tl.font = `600 ${Math.round(11 * u)}px system-ui, sans-serif`;
-      tl.fillText(`${OUTCOME_WORDS[src.outcome]} at ${tLast.toFixed(1)} s`, right, h - 2 * u);
+      tl.fillText(t(`timeline.end.${src.outcome}`, { time: num(tLast, 1) }), right, h - 2 * u);
       tl.strokeStyle = PALETTE.ink;
       tl.lineWidth = 2 * u;
       tl.beginPath();

@@ -7,13 +7,14 @@
 
 import { prepare, ticks } from '../evolve/charts.js';
 import { PALETTE } from '../lib/palette.js';
+import { t, num } from '../lib/i18n.js';
 
 const PENALTY = 1000;
 const PAD = { l: 46, r: 20, t: 10, b: 32 };
 
 const AXES = {
-  paper: { x: 'f1: goal changes m', y: 'f2: 1 / terminal distance', xFmt: (v) => (Number.isInteger(v) ? String(v) : '') },
-  robust: { x: 'f1: training starts not invaded', y: 'f2: mean m', xFmt: (v) => `${Math.round(100 * v)}%` },
+  paper: { x: 'watchfront.paper.x', y: 'watchfront.paper.y', xFmt: (v) => (Number.isInteger(v) ? num(v) : '') },
+  robust: { x: 'watchfront.robust.x', y: 'watchfront.robust.y', xFmt: (v) => t('common.percent', { value: Math.round(100 * v) }) },
 };
 
 /**
@@ -69,17 +70,17 @@ export function createWatchFront(figure, canvas, caption, pick) {
     ctx.fillStyle = PALETTE.ink;
     ctx.textAlign = 'center';
     ctx.textBaseline = 'bottom';
-    ctx.fillText(ax.x, box.x + box.w / 2, h - 1);
+    ctx.fillText(t(ax.x), box.x + box.w / 2, h - 1);
     ctx.save();
     ctx.translate(10, box.y + box.h / 2);
     ctx.rotate(-Math.PI / 2);
     ctx.textBaseline = 'middle';
-    ctx.fillText(ax.y, 0, 0);
+    ctx.fillText(t(ax.y), 0, 0);
     ctx.restore();
     if (!pts.length) {
       ctx.fillStyle = PALETTE.muted;
       ctx.textBaseline = 'middle';
-      ctx.fillText('No member of this front invades.', box.x + box.w / 2, box.y + box.h / 2);
+      ctx.fillText(t('watchfront.none'), box.x + box.w / 2, box.y + box.h / 2);
     }
     const colour = front.kind === 'robust' ? PALETTE.trueGoal : PALETTE.invader;
     ctx.fillStyle = colour;
