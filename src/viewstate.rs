@@ -557,13 +557,21 @@ mod tests {
             assert_eq!(parse(&p.state.to_hash()).state, p.state);
             assert!(p.state.is_valid());
         }
-        assert_eq!(parse("#v=1").state.lang, None, "no lang= leaves it to the browser");
+        assert_eq!(
+            parse("#v=1").state.lang,
+            None,
+            "no lang= leaves it to the browser"
+        );
         assert!(!ViewState::default().to_hash().contains("lang"));
         for bad in ["fr", "DE", "de-AT", "", "qps-ploc"] {
             let p = parse(&format!("#v=1&lang={bad}"));
             assert_eq!(p.state.lang.as_deref(), Some("en"), "{bad}: English");
             assert_eq!(p.notices.len(), 1, "{bad}: {:?}", p.notices);
-            assert!(p.notices[0].starts_with("Link: language"), "{:?}", p.notices);
+            assert!(
+                p.notices[0].starts_with("Link: language"),
+                "{:?}",
+                p.notices
+            );
         }
         let st = ViewState {
             lang: Some("fr".into()),
