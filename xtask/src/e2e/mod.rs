@@ -30,6 +30,7 @@ macro_rules! tests {
 mod defender_tests;
 mod embed_tests;
 mod evolve_tests;
+mod i18n_tests;
 mod learn_tests;
 mod play_tests;
 mod reliability_tests;
@@ -69,6 +70,7 @@ pub fn all_tests() -> impl Iterator<Item = &'static Test> {
         .chain(embed_tests::TESTS)
         .chain(learn_tests::TESTS)
         .chain(reliability_tests::TESTS)
+        .chain(i18n_tests::TESTS)
 }
 
 /// The URL prefix the page is served under in the tests: not `/`, so any absolute path
