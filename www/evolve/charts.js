@@ -6,6 +6,7 @@
 // Colours: www/lib/palette.js, shared with the field and the legends.
 
 import { PALETTE } from '../lib/palette.js';
+import { t, num } from '../lib/i18n.js';
 
 // 1234567 -> "1,234,567" (rounded). Not toLocaleString: its first call loads locale data,
 // a 20-30 ms task on the main thread.
@@ -49,7 +50,7 @@ export function ticks(lo, hi, count) {
 function fmt(v) {
   if (v === 0) return '0';
   const a = Math.abs(v);
-  if (a >= 1000) return `${+(v / 1000).toPrecision(3)}k`;
+  if (a >= 1000) return t('charts.thousands', { value: num(+(v / 1000).toPrecision(3)) });
   if (a < 0.01) return v.toExponential(0);
   return String(+v.toPrecision(3));
 }
@@ -128,8 +129,8 @@ export function drawFront(canvas, fronts, selected, opts = {}) {
   const mark = opts.mark && invading(opts.mark) ? opts.mark : null;
   const all = fronts.flat().filter(invading).concat(mark ? [mark] : []);
   if (all.length === 0) {
-    const { box } = axes(ctx, w, h, [0, 10], [0, 0.2], { xLabel: 'f1: goal changes m', yLabel: 'f2: 1 / terminal distance' });
-    message(ctx, box, opts.emptyText || 'No member invades yet.');
+    const { box } = axes(ctx, w, h, [0, 10], [0, 0.2], { xLabel: t('watchfront.paper.x'), yLabel: t('watchfront.paper.y') });
+    message(ctx, box, opts.emptyText || t('charts.noMember'));
     return [];
   }
   const xmax = Math.max(4, ...all.map((m) => m.f1)) * 1.08;
@@ -138,8 +139,8 @@ export function drawFront(canvas, fronts, selected, opts = {}) {
   const hi = Math.max(...all.map((m) => m.f2));
   const pad = 0.2 * Math.max(hi - lo, 0.05);
   const { X, Y, box } = axes(ctx, w, h, [0, xmax], [Math.max(0, lo - pad), hi + pad], {
-    xLabel: 'f1: goal changes m',
-    yLabel: 'f2: 1 / terminal distance',
+    xLabel: t('watchfront.paper.x'),
+    yLabel: t('watchfront.paper.y'),
     xFormat: (v) => (Number.isInteger(v) ? String(v) : ''),
   });
   const n = fronts.length;
@@ -219,7 +220,7 @@ export function drawLines(canvas, series, xr, yr, opts) {
   const any = series.some((s) => s.points.length > 0);
   const { X, Y, box } = axes(ctx, w, h, xr, yr, opts);
   if (!any) {
-    message(ctx, box, opts.emptyText || 'No data yet.');
+    message(ctx, box, opts.emptyText || t('charts.noData'));
     return;
   }
   ctx.save();
@@ -290,7 +291,7 @@ export function drawHeatmap(canvas, values, nx, ny, xr, yr, vmax, opts) {
   const { ctx, w, h } = prepare(canvas);
   const { X, Y, box } = axes(ctx, w, h, xr, yr, opts);
   if (!values) {
-    message(ctx, box, opts.emptyText || 'No rule base yet.');
+    message(ctx, box, opts.emptyText || t('charts.noRuleBase'));
     return;
   }
   const img = new ImageData(nx, ny);

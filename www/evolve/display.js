@@ -4,16 +4,15 @@
 
 import { drawFront, drawLines, grouped } from './charts.js';
 import { PALETTE } from '../lib/palette.js';
+import { t, num } from '../lib/i18n.js';
 
-/** "equal speeds, true goal G1, input set 1": a run's case in words. */
+/** "Equal, true goal G1, input set 1": a run's case in words. */
 export function caseLabel(s) {
-  return `${s.speeds} speeds, true goal G${s.goal}, input set ${s.input}`;
+  return t('lab.case', { speeds: t(`speeds.${s.speeds}`), goal: `G${s.goal}`, input: s.input });
 }
 
-const capital = (t) => t.charAt(0).toUpperCase() + t.slice(1);
-
 function memberLabel(m, k) {
-  return m.f1 >= 1000 ? `#${k + 1}: no invasion (penalty)` : `#${k + 1}: m = ${m.f1}, 1/d = ${m.f2.toFixed(4)} (d = ${(1 / m.f2).toFixed(2)})`;
+  return m.f1 >= 1000 ? t('lab.member.none', { k: k + 1 }) : t('lab.member', { k: k + 1, m: m.f1, inverse: num(m.f2, 4), d: num(1 / m.f2, 2) });
 }
 
 export function createDisplay(el, data, ui, unsaved = () => false) {
@@ -22,24 +21,20 @@ export function createDisplay(el, data, ui, unsaved = () => false) {
 
   function describe() {
     const view = ui.view;
-    if (!view) return 'Not started. Choose a case and press Start.';
+    if (!view) return t('lab.status.idle');
     const s = view.settings;
     const invading = view.members.filter((m) => m.f1 < 1000).length;
     const hv = view.hv.length ? view.hv[view.hv.length - 1] : 0;
-    const base = `${capital(caseLabel(s))}: generation ${view.generation} of ${s.gens}, ${grouped(view.evaluations)} games; front of ${view.members.length} (${invading} invading), hypervolume ${hv.toFixed(4)}.`;
+    const base = t('lab.status.base', { case: caseLabel(s), generation: view.generation, gens: s.gens, games: grouped(view.evaluations), size: view.members.length, invading, hv: num(hv, 4) });
     switch (ui.status) {
       case 'running':
-        return `Evolving. ${base}`;
       case 'paused':
-        return `Paused. ${base}`;
-      case 'done':
-        return `Done in ${view.wallS.toFixed(1)} s (${grouped(view.evaluations / Math.max(view.wallS, 1e-9))} games/s). ${base}`;
       case 'stopped':
-        return `Stopped. ${base}`;
       case 'imported':
-        return `Imported front. ${base}`;
       case 'restored':
-        return `Last finished run (restored). ${base}`;
+        return t(`lab.status.${ui.status}`, { base });
+      case 'done':
+        return t('lab.status.done', { base, time: num(view.wallS, 1), rate: grouped(view.evaluations / Math.max(view.wallS, 1e-9)) });
       default:
         return base;
     }
@@ -53,11 +48,16 @@ export function createDisplay(el, data, ui, unsaved = () => false) {
     el.progress.max = view.settings.gens;
     el.progress.value = view.generation;
     el.stats.textContent =
-      (ui.status === 'running' || ui.status === 'paused'
-        ? `${grouped(view.evalsPerS)} games/s on ${view.workers} workers · ${view.wallS.toFixed(1)} s of evaluation`
-        : view.wallS
-          ? `${view.wallS.toFixed(1)} s of evaluation`
-          : '') + (unsaved() ? ' · this run is not saved: the browser’s storage refused it' : '');
+      [
+        ui.status === 'running' || ui.status === 'paused'
+          ? t('lab.stats.running', { rate: grouped(view.evalsPerS), workers: view.workers, time: num(view.wallS, 1) })
+          : view.wallS
+            ? t('lab.stats', { time: num(view.wallS, 1) })
+            : '',
+        unsaved() ? t('lab.stats.unsaved') : '',
+      ]
+        .filter(Boolean)
+        .join(' · ');
     Object.assign(data, {
       generation: String(view.generation),
       gens: String(view.settings.gens),
@@ -83,16 +83,16 @@ export function createDisplay(el, data, ui, unsaved = () => false) {
     if (view) view.hvDrawn = view.hv.length;
     const fronts = view ? [...view.history, view.members] : [];
     hits = drawFront(el.front, fronts, ui.selected, {
-      emptyText: view ? 'No member invades yet: every game so far ended in a capture or a timeout.' : 'Start a run to see its front.',
+      emptyText: view ? t('lab.front.none') : t('lab.front.idle'),
     });
     // The clickable points, [x, y, member] in CSS px of the canvas (for the e2e tests).
     el.front.dataset.points = JSON.stringify(hits.map((p) => [Math.round(p.x), Math.round(p.y), p.index]));
     const hv = view ? view.hv : [];
     const gens = view ? view.settings.gens : 10;
     drawLines(el.hv, [{ color: PALETTE.defender, points: hv.map((v, i) => [i + 1, v]) }], [1, Math.max(2, gens)], [0, Math.max(0.1, Math.min(1, Math.max(0, ...hv) * 1.15))], {
-      xLabel: 'generation',
-      yLabel: 'hypervolume',
-      emptyText: 'Normalised hypervolume per generation.',
+      xLabel: t('lab.hv.x'),
+      yLabel: t('lab.hv.y'),
+      emptyText: t('lab.hv.aria'),
     });
     chartFrames++;
     data.chartFrames = String(chartFrames);

@@ -39,6 +39,7 @@ import { createSaved, KEYS } from './saved.js';
 import './bench.js';
 import { $, errorText, showError as say, reportError, download } from '../lib/dom.js';
 import { fillScenarioSelects } from '../lib/core.js';
+import { t as tr, num } from '../lib/i18n.js';
 
 // How many earlier fronts fade behind the current one.
 const HISTORY = 8;
@@ -115,7 +116,7 @@ function start() {
     };
     coordinator.onerror = (e) => {
       e.preventDefault();
-      fatal(`The evolve worker failed: ${e.message || 'its script could not run'}`);
+      fatal(tr('lab.error.worker', { reason: e.message || tr('lab.error.script') }));
       coordinator = null;
     };
     return coordinator;
@@ -214,7 +215,7 @@ function start() {
       }
       case 'import-error':
         if (m.restored) saved.discard(m.message, KEYS.front);
-        else showError(`Import failed: ${m.message}`);
+        else showError(tr('lab.error.import', { reason: m.message }));
         break;
       case 'error':
         if (m.saved) {
@@ -255,7 +256,7 @@ function start() {
     try {
       currentLlp = await llpFor(settings.speeds);
     } catch (e) {
-      showError(`Cannot start: ${errorText(e)}`);
+      showError(tr('lab.error.start', { reason: errorText(e) }));
       setStatus(ui.view ? 'stopped' : 'idle');
       return;
     }
@@ -298,8 +299,8 @@ function start() {
     invalidate();
     const label =
       m.f1 >= 1000
-        ? `Evolved HLP (no invasion), ${caseLabel(s)}, seed ${s.seed}`
-        : `Evolved HLP: m = ${m.f1}, 1/d = ${m.f2.toFixed(4)}; ${caseLabel(s)}, seed ${s.seed}, generation ${view.generation}`;
+        ? tr('lab.watch.none', { case: caseLabel(s), seed: s.seed })
+        : tr('lab.watch.label', { m: m.f1, inverse: num(m.f2, 4), case: caseLabel(s), seed: s.seed, generation: view.generation });
     const detail = { speeds: s.speeds, goal: s.goal, input: s.input, genes: m.genes, label, objectives: [m.f1, m.f2] };
     watchCount++;
     data.watchCount = String(watchCount);
@@ -369,7 +370,7 @@ function start() {
       el.json.value = text;
       importText(text, false);
     } catch (e) {
-      showError(`Import failed: could not read ${f.name} (${errorText(e)}).`);
+      showError(tr('lab.error.read', { name: f.name, reason: errorText(e) }));
     }
     el.importFile.value = '';
   });
@@ -391,11 +392,11 @@ export function startPanels(info) {
   try {
     start();
   } catch (e) {
-    reportError(`The evolve panel failed to start: ${errorText(e)}`);
+    reportError(tr('lab.error.panel', { reason: errorText(e) }));
   }
   try {
     startTrainPanel(info);
   } catch (e) {
-    reportError(`The train panel failed to start: ${errorText(e)}`);
+    reportError(tr('train.error.panel', { reason: errorText(e) }));
   }
 }

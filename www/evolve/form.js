@@ -6,6 +6,7 @@
 
 import { runRules } from '../pkg/feint.js';
 import { shippedLlp } from '../lib/assets.js';
+import { t as tr } from '../lib/i18n.js';
 
 /**
  * The core's rules of a run, `{paper: {pop, gens, crossover, mutation}, limits}`, shown on
@@ -24,7 +25,7 @@ export function formRules(el) {
     input.min = String(b.min);
     input.max = String(b.max);
   }
-  el.paper.textContent = `Paper budget (${paper.pop} × ${paper.gens})`;
+  el.paper.textContent = tr('lab.paper.budget', { pop: paper.pop, gens: paper.gens });
   return rules;
 }
 
@@ -92,7 +93,7 @@ export function createLlpChoice(el, active) {
       el.llp.append(opt);
     }
     const names = [...trained.entries()].map(([s, t]) => `${s}: ${t.label}`).join('; ');
-    opt.textContent = `trained in this page (${names})`;
+    opt.textContent = tr('lab.llp.trained', { names });
     if (!active()) {
       el.llp.value = 'trained';
       el.speeds.value = d.speeds;
@@ -101,7 +102,7 @@ export function createLlpChoice(el, active) {
   return async function llpFor(speeds) {
     if (el.llp.value !== 'trained') return shippedLlp(speeds);
     const t = trained.get(speeds);
-    if (!t) throw new Error(`No trained rule base for ${speeds} speeds in this page: train one below, or choose the shipped one.`);
+    if (!t) throw new Error(tr('lab.llp.missing', { speeds: tr(`speeds.${speeds}`) }));
     return t.json;
   };
 }

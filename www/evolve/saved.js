@@ -6,6 +6,7 @@
 import { errorText } from '../lib/dom.js';
 import { checkSavedMeta } from '../pkg/feint.js';
 import { caseLabel } from './display.js';
+import { t as tr } from '../lib/i18n.js';
 
 export const KEYS = {
   checkpoint: 'feint.evolve.v1.checkpoint',
@@ -65,7 +66,7 @@ export function createSaved(el, data, notice) {
       }
     } else forget();
     data.savedDiscarded = errorText(e);
-    notice(`A saved run could not be read and was discarded: ${errorText(e)}`);
+    notice(tr('lab.saved.damaged', { reason: errorText(e) }));
   }
 
   function forget() {
@@ -103,7 +104,7 @@ export function createSaved(el, data, notice) {
       broken = true;
       data.saveRefused = errorText(e);
       forget();
-      el.stats.textContent = `This run is not saved: the browser's storage refused it (${errorText(e)}).`;
+      el.stats.textContent = tr('lab.saved.refused', { reason: errorText(e) });
     }
   }
 
@@ -111,7 +112,7 @@ export function createSaved(el, data, notice) {
   function offer() {
     const m = meta();
     el.offer.hidden = !m;
-    if (m) el.offerText.textContent = `A run was saved at generation ${m.generation} of ${m.gens} (${caseLabel(m.settings)}, population ${m.settings.pop}, seed ${m.settings.seed}).`;
+    if (m) el.offerText.textContent = tr('lab.saved.offer', { generation: m.generation, gens: m.gens, case: caseLabel(m.settings), pop: m.settings.pop, seed: m.settings.seed });
   }
 
   /** The saved run to resume: {checkpoint, llp}, or null. */

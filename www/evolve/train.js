@@ -17,16 +17,17 @@ import { drawLines, drawHeatmap, drawColorBar, grouped } from './charts.js';
 import { PALETTE } from '../lib/palette.js';
 import { WebRuleBase } from '../pkg/feint.js';
 import { $, errorText, showError as say, reportError, download } from '../lib/dom.js';
+import { t as tr, num } from '../lib/i18n.js';
 
 // The LLP inputs, in the order of src/web/train.rs (INPUT_RANGES) and eq. 11: distances
 // up to the field's diagonal, angles in [-π, π]; `value` is where a slider starts.
 function llpInputs(info) {
   const diagonal = info.size * Math.SQRT2;
   return [
-    { name: 'd_ID, distance to the opponent', short: 'd_ID', min: 0, max: diagonal, value: 15 },
-    { name: 'd_G, distance to the goal', short: 'd_G', min: 0, max: diagonal, value: 20 },
-    { name: 'α, angle to the opponent', short: 'α', min: -Math.PI, max: Math.PI, value: 0 },
-    { name: 'β, angle to the goal', short: 'β', min: -Math.PI, max: Math.PI, value: 0 },
+    { name: tr('train.input.dID'), short: 'd_ID', min: 0, max: diagonal, value: 15 },
+    { name: tr('train.input.dG'), short: 'd_G', min: 0, max: diagonal, value: 20 },
+    { name: tr('train.input.alpha'), short: 'α', min: -Math.PI, max: Math.PI, value: 0 },
+    { name: tr('train.input.beta'), short: 'β', min: -Math.PI, max: Math.PI, value: 0 },
   ];
 }
 const CELLS = 64;
@@ -34,7 +35,7 @@ const CELLS = 64;
 // π/4 as the axis says it: a simple fraction of π, else radians.
 function angleText(a) {
   const k = Math.PI / a;
-  return Number.isInteger(Math.round(k * 1e9) / 1e9) ? `π/${Math.round(k)}` : `${a.toFixed(3)} rad`;
+  return Number.isInteger(Math.round(k * 1e9) / 1e9) ? `π/${Math.round(k)}` : `${num(a, 3)} rad`;
 }
 
 // `info` is the core's fieldInfo() (www/lib/core.js): the steering limit scales the heat map.
@@ -95,7 +96,7 @@ export function startTrainPanel(info) {
     el.fixed.append(label);
     const show = () => {
       text.textContent = `${inp.short} = `;
-      out.textContent = Number(range.value).toFixed(2);
+      out.textContent = num(Number(range.value), 2);
     };
     show();
     range.addEventListener('input', () => {
@@ -159,10 +160,10 @@ export function startTrainPanel(info) {
 
   function captureText(t) {
     const goals = t.cases
-      .map((c) => (c.outcome === 'capture' ? `G${c.goal} ${c.distanceToOptimal == null ? '?' : c.distanceToOptimal.toFixed(2)}` : `G${c.goal} not captured (${c.outcome})`))
+      .map((c) => (c.outcome === 'capture' ? `G${c.goal} ${c.distanceToOptimal == null ? '?' : num(c.distanceToOptimal, 2)}` : tr(`train.notCaptured.${c.outcome}`, { goal: `G${c.goal}` })))
       .join(', ');
-    const worst = t.worst == null ? 'not every goal was captured' : `worst ${t.worst.toFixed(2)}`;
-    return `Capture error against the optimal capture point at epoch ${t.epoch}: ${worst} (${goals}).`;
+    const worst = t.worst == null ? tr('train.worst.none') : tr('train.worst', { value: num(t.worst, 2) });
+    return tr('train.captureText', { epoch: t.epoch, worst, goals });
   }
 
   function onMessage(m) {
@@ -186,7 +187,7 @@ export function startTrainPanel(info) {
         data.epochs = String(m.epochs);
         el.progress.max = m.epochs;
         el.progress.value = m.epoch;
-        el.status.textContent = `Training ${run.settings.speeds}: epoch ${m.epoch} of ${m.epochs}, ${grouped(m.epochsPerS)} epochs/s.`;
+        el.status.textContent = tr('train.status.running', { speeds: tr(`speeds.${run.settings.speeds}`), epoch: m.epoch, epochs: m.epochs, rate: grouped(m.epochsPerS) });
         if (performance.now() - (run.lastSurface || 0) > 700) {
           run.lastSurface = performance.now();
           askSurface();
@@ -198,7 +199,7 @@ export function startTrainPanel(info) {
         run.json = m.json;
         el.json.value = m.json;
         setStatus(m.stopped ? 'stopped' : 'done');
-        el.status.textContent = `${m.stopped ? 'Stopped' : 'Done'}: ${run.epoch} epochs of ${run.settings.speeds} in ${((performance.now() - run.t0) / 1000).toFixed(1)} s. Export the rule base, or use it in Play and Evolve.`;
+        el.status.textContent = tr(m.stopped ? 'train.status.stopped' : 'train.status.done', { epochs: run.epoch, speeds: tr(`speeds.${run.settings.speeds}`), time: num((performance.now() - run.t0) / 1000, 1) });
         askSurface();
         dirty = true;
         break;
@@ -265,7 +266,7 @@ export function startTrainPanel(info) {
     }
     run = { settings: s, rates: [], tests: [], epoch: 0, epochs: s.epochs, json: null, t0: performance.now() };
     surface = null;
-    el.capture.textContent = 'The capture test runs every ' + s.every + ' epochs.';
+    el.capture.textContent = tr('train.every.says', { count: s.every });
     delete data.captureError;
     data.captureTests = '0';
     setStatus('running');
@@ -280,9 +281,9 @@ export function startTrainPanel(info) {
   el.use.addEventListener('click', () => {
     if (!run || !run.json) return;
     const s = run.settings;
-    const label = `${run.epoch} epochs, seed ${s.seed}, W_I ${s.wi}, W_D ${s.wd}`;
+    const label = tr('train.label', { epochs: run.epoch, seed: s.seed, wi: num(s.wi), wd: num(s.wd) });
     window.dispatchEvent(new CustomEvent('feint:llp', { detail: { speeds: s.speeds, json: run.json, label } }));
-    el.status.textContent = `The ${s.speeds} rule base (${label}) is now offered to Play and Evolve.`;
+    el.status.textContent = tr('train.offered', { speeds: tr(`speeds.${s.speeds}`), label });
   });
   for (const sel of [el.agent, el.x, el.y]) sel.addEventListener('change', askSurface);
 
@@ -303,18 +304,18 @@ export function startTrainPanel(info) {
       const rb = new WebRuleBase(text);
       const f = rb.info();
       rb.free();
-      const label = `imported from ${source}: ${f.epochs} epochs, seed ${f.seed}, W_I ${f.wi}, W_D ${f.wd}`;
+      const label = tr('train.imported.label', { source, epochs: f.epochs, seed: f.seed, wi: num(f.wi), wd: num(f.wd) });
       window.dispatchEvent(new CustomEvent('feint:llp', { detail: { speeds: f.speeds, json: text, label } }));
-      const said = `The ${f.speeds} rule base (${label}) is now used in Play and Evolve.`;
+      const said = tr('train.imported', { speeds: tr(`speeds.${f.speeds}`), label });
       el.status.textContent = said;
       importSays('', said);
       data.imported = f.speeds;
     } catch (e) {
       data.importError = errorText(e);
-      importSays(`Not imported: the rule base in ${source} is not usable. ${errorText(e)}`, '');
+      importSays(tr('train.import.bad', { source, reason: errorText(e) }), '');
     }
   }
-  $('tr-import-text').addEventListener('click', () => importRuleBase(el.json.value, 'the text box'));
+  $('tr-import-text').addEventListener('click', () => importRuleBase(el.json.value, tr('train.textBox')));
   const importFile = $('tr-import-file');
   importFile.addEventListener('change', async () => {
     const f = importFile.files && importFile.files[0];
@@ -323,7 +324,7 @@ export function startTrainPanel(info) {
     try {
       text = await f.text();
     } catch (e) {
-      importSays(`Could not read ${f.name}: ${errorText(e)}`, '');
+      importSays(tr('train.readError', { name: f.name, reason: errorText(e) }), '');
       return;
     }
     el.json.value = text;
@@ -339,29 +340,29 @@ export function startTrainPanel(info) {
       drawLines(
         el.curve,
         [
-          { label: 'capture', color: PALETTE.defender, points: rates.map((r) => [r[0], r[1]]) },
-          { label: 'invasion', color: PALETTE.invader, points: rates.map((r) => [r[0], r[2]]), dash: [6, 3] },
-          { label: 'timeout', color: PALETTE.muted, points: rates.map((r) => [r[0], r[3]]), dash: [2, 3] },
+          { label: tr('train.rate.capture'), color: PALETTE.defender, points: rates.map((r) => [r[0], r[1]]) },
+          { label: tr('train.rate.invasion'), color: PALETTE.invader, points: rates.map((r) => [r[0], r[2]]), dash: [6, 3] },
+          { label: tr('train.rate.timeout'), color: PALETTE.muted, points: rates.map((r) => [r[0], r[3]]), dash: [2, 3] },
         ],
         [0, epochs],
         [0, 1],
-        { xLabel: 'epoch', yLabel: run && run.window ? `rate (last ${run.window})` : 'rate', emptyText: 'Outcome rates of the training games.' }
+        { xLabel: tr('train.epoch'), yLabel: run && run.window ? tr('train.rate.window', { window: run.window }) : tr('train.rate'), emptyText: tr('train.curve.empty') }
       );
       const tests = run ? run.tests.filter((t) => t.worst != null) : [];
       const ymax = Math.max(1, ...tests.map((t) => t.worst)) * 1.1;
       drawLines(el.errorChart, [{ color: PALETTE.trueGoal, points: tests.map((t) => [t.epoch, t.worst]), dots: true }], [0, epochs], [0, ymax], {
-        xLabel: 'epoch',
-        yLabel: 'capture error',
-        emptyText: run && run.tests.length ? 'No capture of every goal yet.' : 'Worst distance to the optimal capture point.',
+        xLabel: tr('train.epoch'),
+        yLabel: tr('train.error.y'),
+        emptyText: run && run.tests.length ? tr('train.error.none') : tr('train.error.empty'),
       });
       const x = Number(el.x.value);
       const y = Number(el.y.value);
       drawHeatmap(el.heat, surface && surface.x === x && surface.y === y ? surface.values : null, CELLS, CELLS, [INPUTS[x].min, INPUTS[x].max], [INPUTS[y].min, INPUTS[y].max], MAX_STEER, {
         xLabel: INPUTS[x].name,
         yLabel: INPUTS[y].short,
-        emptyText: x === y ? 'Choose two different inputs.' : 'Train to see the steering surface.',
+        emptyText: x === y ? tr('train.heat.same') : tr('train.heat.empty'),
       });
-      drawColorBar(el.bar, MAX_STEER, `steer −${angleText(MAX_STEER)} (right)`, `steer +${angleText(MAX_STEER)} (left)`);
+      drawColorBar(el.bar, MAX_STEER, tr('train.bar.right', { angle: angleText(MAX_STEER) }), tr('train.bar.left', { angle: angleText(MAX_STEER) }));
       heatFrames++;
       data.heatFrames = String(heatFrames);
     }
