@@ -121,14 +121,15 @@ export function t(key, params = {}) {
 
 /**
  * `x` in the page's language: `digits` fixed decimals, or without it up to three
- * (Intl.NumberFormat; grouping separators only from five digits on, as in prose).
+ * (Intl.NumberFormat: the language's decimal sign; no grouping, so that seeds, counts and
+ * members read as the numbers a link or a file holds).
  */
 export function num(x, digits) {
   const key = digits === undefined ? '' : String(digits);
   let f = numberFormats.get(key);
   if (!f) {
     const opts = digits === undefined ? { maximumFractionDigits: 3 } : { minimumFractionDigits: digits, maximumFractionDigits: digits };
-    f = new Intl.NumberFormat(numberLocale, { ...opts, useGrouping: 'min2' });
+    f = new Intl.NumberFormat(numberLocale, { ...opts, useGrouping: false });
     numberFormats.set(key, f);
   }
   return f.format(x);

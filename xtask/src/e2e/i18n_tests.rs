@@ -23,7 +23,7 @@ tests! {
 }
 
 /// Proper names and symbols that stay as they are in every language, the pseudo-locale too.
-const NAMES: [&str; 16] = [
+const NAMES: [&str; 21] = [
     "feint",
     "NSGA-II",
     "WebAssembly",
@@ -40,6 +40,11 @@ const NAMES: [&str; 16] = [
     "I",
     "D",
     "φ",
+    "α",
+    "β",
+    "d_ID",
+    "d_G",
+    "ID",
 ];
 
 /// Words a shipped language may share with English (the same word, or a proper name).
@@ -58,10 +63,12 @@ const GAME: Duration = Duration::from_secs(120);
 /// buttons whose text is wider than their box.
 const WALK: &str = r#"
 const names = __NAMES__;
+const esc = (n) => n.replace(/[.*+?^${}()|[\]\\]/g, '\\$&');
+const whole = names.map((n) => new RegExp(`(?<![\\p{L}\\p{N}_])${esc(n)}(?![\\p{L}\\p{N}_])`, 'gu'));
 const strip = (s) => {
   let r = ' ' + s + ' ';
-  for (const n of names) r = r.split(n).join(' ');
-  return r.replace(/\bG[123]\b/g, ' ').replace(/\bT\d+\b/g, ' ');
+  for (const re of whole) r = r.replace(re, ' ');
+  return r.replace(/(?<![\p{L}\p{N}_])[GT]\d+(?![\p{L}\p{N}_])/gu, ' ');
 };
 const hasLetters = (s) => /\p{L}/u.test(strip(s));
 const shown = (el) => el && el.checkVisibility({ checkOpacity: true, checkVisibilityCSS: true }) && el.getClientRects().length > 0;
@@ -275,7 +282,8 @@ async fn i18n_link_and_picker(h: &Harness) -> Result<()> {
 /// Whether `text` holds a word a translation changes: not a proper name, one of
 /// [`SAME_WORDS`], a goal (G1) or triangle (T3) name, a single letter or a number.
 fn has_words(text: &str) -> bool {
-    text.split(|c: char| !c.is_alphanumeric())
+    text.split(|c: char| !(c.is_alphanumeric() || c == '_' || c == '-'))
+        .map(|w| w.trim_matches('-'))
         .filter(|w| w.chars().count() > 1 && w.chars().any(char::is_alphabetic))
         .any(|w| {
             let code = w.len() > 1
