@@ -238,7 +238,7 @@ async fn i18n_link_and_picker(h: &Harness) -> Result<()> {
     let hash = hash.as_str().unwrap_or_default().to_string();
     ensure!(hash.ends_with("&lang=de"), "the link of the view is {hash}");
     h.ensure_copy_link(&hash).await?;
-    h.click("#pl-copy-embed").await?;
+    h.js("document.querySelector('#pl-copy-embed').click();").await?;
     let embed = h.js(&format!("return {PANEL}.shared;")).await?;
     ensure!(
         embed.as_str().is_some_and(|s| s.contains("lang=de")),
