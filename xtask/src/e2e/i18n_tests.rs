@@ -232,13 +232,17 @@ async fn i18n_link_and_picker(h: &Harness) -> Result<()> {
         .js("return document.querySelector('#lang-picker').value;")
         .await?;
     ensure!(picker == "de", "the language picker shows {picker}");
-    let hash = h
-        .js(&format!("return {PANEL}.hash || location.hash;"))
+    // The chapters hide the sandbox's buttons: the page's own click, as the embed API's.
+    h.js("document.querySelector('#pl-copy-link').click();")
         .await?;
-    let hash = hash.as_str().unwrap_or_default().to_string();
-    ensure!(hash.ends_with("&lang=de"), "the link of the view is {hash}");
-    h.ensure_copy_link(&hash).await?;
-    h.js("document.querySelector('#pl-copy-embed').click();").await?;
+    let link = h.js(&format!("return {PANEL}.shared;")).await?;
+    ensure!(
+        link.as_str()
+            .is_some_and(|s| s.contains("#v=1&learn=1&") && s.ends_with("&lang=de")),
+        "Copy link loses lang=de: {link}"
+    );
+    h.js("document.querySelector('#pl-copy-embed').click();")
+        .await?;
     let embed = h.js(&format!("return {PANEL}.shared;")).await?;
     ensure!(
         embed.as_str().is_some_and(|s| s.contains("lang=de")),
