@@ -50,6 +50,9 @@ const NAMES: [&str; 21] = [
 /// Words a shipped language may share with English (the same word, or a proper name).
 const SAME_WORDS: [&str; 6] = ["Front", "Population", "Agent", "Workers", "Start", "Pause"];
 
+/// Whole texts every language shows as they are: the paper's title, cited in the footer.
+const PROPER_TEXTS: [&str; 1] = ["Learning multi-objective deception in a two-player differential game using reinforcement learning and multi-objective genetic algorithm"];
+
 /// A played game to its end at the fastest speed.
 const GAME: Duration = Duration::from_secs(120);
 
@@ -360,7 +363,7 @@ async fn i18n_languages_walk(h: &Harness) -> Result<()> {
                     .filter(|t| has_words(t))
                     .collect();
                 for t in seen.texts.iter().chain(&seen.labels) {
-                    if same.contains(t) {
+                    if same.contains(t) && !PROPER_TEXTS.contains(&t.as_str()) {
                         problems.push(format!("{lang}, {view}: English text {t:?}"));
                     }
                 }
