@@ -109,6 +109,9 @@ struct FieldDto {
     defenders: Vec<DefenderDto>,
     /// The objectives of a game without invasion (docs/MODEL.md, "Evolving the HLP").
     penalty: f64,
+    /// The shipped languages, English first, and the pseudo-locale (`lang=` of the view).
+    languages: &'static [&'static str],
+    pseudo_lang: &'static str,
     version: &'static str,
 }
 
@@ -166,6 +169,8 @@ pub fn field_info() -> Result<JsValue, JsError> {
             })
             .collect(),
         penalty: crate::deception::PENALTY,
+        languages: &crate::viewstate::LANGUAGES,
+        pseudo_lang: crate::viewstate::PSEUDO_LANG,
         version: env!("CARGO_PKG_VERSION"),
     })
 }

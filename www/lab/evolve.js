@@ -41,6 +41,7 @@ import './bench.js';
 import { $, errorText, showError as say, reportError, download } from '../lib/dom.js';
 import { fillScenarioSelects } from '../lib/core.js';
 import { hooks } from '../lib/hooks.js';
+import { t as tr } from '../lib/i18n.js';
 
 // How many earlier fronts fade behind the current one.
 const HISTORY = 8;
@@ -117,7 +118,7 @@ function start() {
     };
     coordinator.onerror = (e) => {
       e.preventDefault();
-      fatal(`The evolve worker failed: ${e.message || 'its script could not run'}`);
+      fatal(tr('lab.error.worker', { reason: e.message || tr('lab.error.script') }));
       coordinator = null;
     };
     return coordinator;
@@ -216,7 +217,7 @@ function start() {
       }
       case 'import-error':
         if (m.restored) saved.discard(m.message, KEYS.front);
-        else showError(`Import failed: ${m.message}`);
+        else showError(tr('lab.error.import', { reason: m.message }));
         break;
       case 'error':
         if (m.saved) {
@@ -257,7 +258,7 @@ function start() {
     try {
       currentLlp = await llpFor(settings.speeds);
     } catch (e) {
-      showError(`Cannot start: ${errorText(e)}`);
+      showError(tr('lab.error.start', { reason: errorText(e) }));
       setStatus(ui.view ? 'stopped' : 'idle');
       return;
     }
@@ -338,7 +339,7 @@ function start() {
       el.json.value = text;
       importText(text, false);
     } catch (e) {
-      showError(`Import failed: could not read ${f.name} (${errorText(e)}).`);
+      showError(tr('lab.error.read', { name: f.name, reason: errorText(e) }));
     }
     el.importFile.value = '';
   });
@@ -360,11 +361,11 @@ export function startPanels(info) {
   try {
     start();
   } catch (e) {
-    reportError(`The evolve panel failed to start: ${errorText(e)}`);
+    reportError(tr('lab.error.panel', { reason: errorText(e) }));
   }
   try {
     startTrainPanel(info);
   } catch (e) {
-    reportError(`The train panel failed to start: ${errorText(e)}`);
+    reportError(tr('train.error.panel', { reason: errorText(e) }));
   }
 }

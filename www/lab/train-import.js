@@ -7,6 +7,7 @@
 
 import { WebRuleBase } from '../pkg/feint.js';
 import { $, errorText, showError as say } from '../lib/dom.js';
+import { t as tr, num } from '../lib/i18n.js';
 
 /** Wire the import controls; `el` holds #tr-json and #tr-status, `data` the panel's dataset. */
 export function createImport(el, data) {
@@ -24,18 +25,18 @@ export function createImport(el, data) {
       const rb = new WebRuleBase(text);
       const f = rb.info();
       rb.free();
-      const label = `imported from ${source}: ${f.epochs} epochs, seed ${f.seed}, W_I ${f.wi}, W_D ${f.wd}`;
+      const label = tr('train.imported.label', { source, epochs: f.epochs, seed: f.seed, wi: num(f.wi), wd: num(f.wd) });
       window.dispatchEvent(new CustomEvent('feint:llp', { detail: { speeds: f.speeds, json: text, label } }));
-      const said = `The ${f.speeds} rule base (${label}) is now used in Play and Evolve.`;
+      const said = tr('train.imported', { speeds: tr(`speeds.${f.speeds}`), label });
       el.status.textContent = said;
       importSays('', said);
       data.imported = f.speeds;
     } catch (e) {
       data.importError = errorText(e);
-      importSays(`Not imported: the rule base in ${source} is not usable. ${errorText(e)}`, '');
+      importSays(tr('train.import.bad', { source, reason: errorText(e) }), '');
     }
   }
-  $('tr-import-text').addEventListener('click', () => importRuleBase(el.json.value, 'the text box'));
+  $('tr-import-text').addEventListener('click', () => importRuleBase(el.json.value, tr('train.textBox')));
   const importFile = $('tr-import-file');
   importFile.addEventListener('change', async () => {
     const f = importFile.files && importFile.files[0];
@@ -44,7 +45,7 @@ export function createImport(el, data) {
     try {
       text = await f.text();
     } catch (e) {
-      importSays(`Could not read ${f.name}: ${errorText(e)}`, '');
+      importSays(tr('train.readError', { name: f.name, reason: errorText(e) }), '');
       return;
     }
     el.json.value = text;

@@ -18,6 +18,7 @@ import { $, errorText, showError as say, reportError, download } from '../lib/do
 import { llpInputs, CELLS, drawTrainCharts } from './train-display.js';
 import { readTrainForm } from './train-form.js';
 import { createImport } from './train-import.js';
+import { t as tr, num } from '../lib/i18n.js';
 
 // `info` is the core's fieldInfo() (www/lib/core.js): the steering limit scales the heat map.
 export function startTrainPanel(info) {
@@ -76,7 +77,7 @@ export function startTrainPanel(info) {
     el.fixed.append(label);
     const show = () => {
       text.textContent = `${inp.short} = `;
-      out.textContent = Number(range.value).toFixed(2);
+      out.textContent = num(Number(range.value), 2);
     };
     show();
     range.addEventListener('input', () => {
@@ -139,10 +140,10 @@ export function startTrainPanel(info) {
 
   function captureText(t) {
     const goals = t.cases
-      .map((c) => (c.outcome === 'capture' ? `G${c.goal} ${c.distanceToOptimal == null ? '?' : c.distanceToOptimal.toFixed(2)}` : `G${c.goal} not captured (${c.outcome})`))
+      .map((c) => (c.outcome === 'capture' ? `G${c.goal} ${c.distanceToOptimal == null ? '?' : num(c.distanceToOptimal, 2)}` : tr(`train.notCaptured.${c.outcome}`, { goal: `G${c.goal}` })))
       .join(', ');
-    const worst = t.worst == null ? 'not every goal was captured' : `worst ${t.worst.toFixed(2)}`;
-    return `Capture error against the optimal capture point at epoch ${t.epoch}: ${worst} (${goals}).`;
+    const worst = t.worst == null ? tr('train.worst.none') : tr('train.worst', { value: num(t.worst, 2) });
+    return tr('train.captureText', { epoch: t.epoch, worst, goals });
   }
 
   function onMessage(m) {
@@ -166,7 +167,7 @@ export function startTrainPanel(info) {
         data.epochs = String(m.epochs);
         el.progress.max = m.epochs;
         el.progress.value = m.epoch;
-        el.status.textContent = `Training ${run.settings.speeds}: epoch ${m.epoch} of ${m.epochs}, ${grouped(m.epochsPerS)} epochs/s.`;
+        el.status.textContent = tr('train.status.running', { speeds: tr(`speeds.${run.settings.speeds}`), epoch: m.epoch, epochs: m.epochs, rate: grouped(m.epochsPerS) });
         if (performance.now() - (run.lastSurface || 0) > 700) {
           run.lastSurface = performance.now();
           askSurface();
@@ -178,7 +179,7 @@ export function startTrainPanel(info) {
         run.json = m.json;
         el.json.value = m.json;
         setStatus(m.stopped ? 'stopped' : 'done');
-        el.status.textContent = `${m.stopped ? 'Stopped' : 'Done'}: ${run.epoch} epochs of ${run.settings.speeds} in ${((performance.now() - run.t0) / 1000).toFixed(1)} s. Export the rule base, or use it in Play and Evolve.`;
+        el.status.textContent = tr(m.stopped ? 'train.status.stopped' : 'train.status.done', { epochs: run.epoch, speeds: tr(`speeds.${run.settings.speeds}`), time: num((performance.now() - run.t0) / 1000, 1) });
         askSurface();
         dirty = true;
         break;
@@ -230,7 +231,7 @@ export function startTrainPanel(info) {
     }
     run = { settings: s, rates: [], tests: [], epoch: 0, epochs: s.epochs, json: null, t0: performance.now() };
     surface = null;
-    el.capture.textContent = 'The capture test runs every ' + s.every + ' epochs.';
+    el.capture.textContent = tr('train.every.says', { count: s.every });
     delete data.captureError;
     data.captureTests = '0';
     setStatus('running');
@@ -245,9 +246,9 @@ export function startTrainPanel(info) {
   el.use.addEventListener('click', () => {
     if (!run || !run.json) return;
     const s = run.settings;
-    const label = `${run.epoch} epochs, seed ${s.seed}, W_I ${s.wi}, W_D ${s.wd}`;
+    const label = tr('train.label', { epochs: run.epoch, seed: s.seed, wi: num(s.wi), wd: num(s.wd) });
     window.dispatchEvent(new CustomEvent('feint:llp', { detail: { speeds: s.speeds, json: run.json, label } }));
-    el.status.textContent = `The ${s.speeds} rule base (${label}) is now offered to Play and Evolve.`;
+    el.status.textContent = tr('train.offered', { speeds: tr(`speeds.${s.speeds}`), label });
   });
   for (const sel of [el.agent, el.x, el.y]) sel.addEventListener('change', askSurface);
 

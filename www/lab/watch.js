@@ -6,6 +6,7 @@
 import { hit } from '../lib/charts.js';
 import { caseLabel } from './display.js';
 import { invades } from '../lib/core.js';
+import { t, num } from '../lib/i18n.js';
 
 /**
  * `el` holds the panel's controls, `data` its dataset, `ui` its state ({view, selected}); `hits()` the front
@@ -24,8 +25,8 @@ export function createWatch(el, data, ui, { hits, invalidate }) {
     invalidate();
     const label =
       !invades(m.f1)
-        ? `Evolved HLP (no invasion), ${caseLabel(s)}, seed ${s.seed}`
-        : `Evolved HLP: m = ${m.f1}, 1/d = ${m.f2.toFixed(4)}; ${caseLabel(s)}, seed ${s.seed}, generation ${view.generation}`;
+        ? t('lab.watch.none', { case: caseLabel(s), seed: s.seed })
+        : t('lab.watch.label', { m: m.f1, inverse: num(m.f2, 4), case: caseLabel(s), seed: s.seed, generation: view.generation });
     const detail = { speeds: s.speeds, goal: s.goal, input: s.input, genes: m.genes, label, objectives: [m.f1, m.f2] };
     watchCount++;
     data.watchCount = String(watchCount);

@@ -17,4 +17,5 @@ export const VIEW_KEYS = Object.freeze([
   'front',
   'hide',
   'show',
+  'lang',
 ]);

@@ -73,13 +73,8 @@ import { createHeldOut } from './heldout.js';
 import { createWatchFront } from './watchfront.js';
 import { listenForPanels } from './events.js';
 import { wireControls } from './controls.js';
+import { t, language } from '../lib/i18n.js';
 
-const HELP = {
-  watch:
-    "Watch: the invader (vermillion) pretends to head for the goal at the end of its dashed line; the defender (blue) defends the goal ringed in purple, the one it believes in (the paper's defender: the goal the invader has most recently approached fastest). Drag the timeline to scrub.",
-  steer: 'Steer the invader: ← → or A / D, or hold the pointer (or a finger) on the field to steer toward it. Reach your true goal without being caught. The game starts on your first input; Space pauses.',
-  hlp: 'Be the higher-level policy: press 1, 2 or 3 (or tap a goal) to choose the goal you pretend to head for; the learned controller drives there. The game starts on your first input; Space pauses.',
-};
 
 const reducedMotion = () => !!(window.matchMedia && window.matchMedia('(prefers-reduced-motion: reduce)').matches);
 
@@ -100,8 +95,6 @@ export function startPlayground(info) {
     policyNote: $('policy-note'),
   });
   const data = el.panel.dataset;
-  // The waiting game's prompt names the mode's own first input (index.html's: steering).
-  const steerPrompt = el.prompt.textContent;
   const state = createState(info);
   const renderer = createRenderer(el.field);
   const stepsPerSecond = 1 / info.dt;
@@ -118,7 +111,7 @@ export function startPlayground(info) {
   const notify = (lines) => {
     if (!lines.length) return;
     const shown = lines.slice(0, MAX_NOTICES);
-    if (lines.length > MAX_NOTICES) shown.push(`… and ${lines.length - MAX_NOTICES} more problems with the link.`);
+    if (lines.length > MAX_NOTICES) shown.push(t('notice.more', { count: lines.length - MAX_NOTICES }));
     say(el.notice, shown);
   };
   const redraw = () => {
@@ -135,6 +128,7 @@ export function startPlayground(info) {
   const posterior = createPosteriorBars($('pl-posterior'), data);
   const view = createView(el, state, defender);
   const share = createShare(el, state, view, { notify, showError });
+  share.languagePicker($('lang-picker'), info);
   const overlays = createOverlays(el, state, { showError, changed: redraw });
   const front = createFrontFigure(el.frontFig, el.front);
   const heldOut = createHeldOut($('pl-heldout'), data);
@@ -252,13 +246,14 @@ export function startPlayground(info) {
   function updateHelp() {
     const mode = state.view.mode;
     el.panel.classList.toggle('pl-playing-mode', mode !== 'watch');
-    el.help.textContent = HELP[mode];
-    el.prompt.textContent = mode === 'hlp' ? 'Press 1, 2, 3 or tap a goal to start' : steerPrompt;
+    el.help.textContent = t(`help.mode.${mode}`);
+    // The waiting game's prompt names the mode's own first input.
+    el.prompt.textContent = t(mode === 'hlp' ? 'play.prompt.hlp' : 'play.prompt');
   }
 
   function setPlaying(p) {
     state.playing = p;
-    el.play.textContent = p ? 'Pause' : 'Play';
+    el.play.textContent = t(p ? 'play.pause' : 'play.play');
   }
 
   // Playing moves the row on screen at the tier's pace; a live source takes the steps
@@ -305,7 +300,7 @@ export function startPlayground(info) {
         render();
       }
     } catch (e) {
-      showError(`The watch/play panel stopped: ${errorText(e)}`);
+      showError(t('error.panelStopped', { reason: errorText(e) }));
       return;
     }
     requestAnimationFrame(tick);
@@ -338,7 +333,7 @@ export function startPlayground(info) {
   try {
     chapter = share.read();
   } catch (e) {
-    showError(`Could not read the link: ${errorText(e)}`);
+    showError(t('share.readError', { reason: errorText(e) }));
   }
   // An edited link (or back and forward) is a new view state. share.write uses
   // replaceState, which fires no hashchange, so this only hears the visitor.
@@ -350,7 +345,12 @@ export function startPlayground(info) {
     try {
       n = share.read();
     } catch (e) {
-      showError(`Could not read the link: ${errorText(e)}`);
+      showError(t('share.readError', { reason: errorText(e) }));
+    }
+    // Another language: the page's words are written once, so it loads again in it.
+    if (state.view.lang && state.view.lang !== language()) {
+      location.reload();
+      return;
     }
     data.hashChanges = String(Number(data.hashChanges || 0) + 1);
     updateHelp();

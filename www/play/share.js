@@ -6,6 +6,7 @@
 import { parseViewState, viewStateHash } from '../pkg/feint.js';
 import { errorText } from '../lib/dom.js';
 import { PANEL_PARTS } from './view.js';
+import { t, language, languageName, PSEUDO } from '../lib/i18n.js';
 
 /**
  * `el` holds the panel's controls, `state.view` the view (www/play/view.js), `view` its
@@ -29,7 +30,7 @@ export function createShare(el, state, view, { notify, showError }) {
       if (location.hash !== h) history.replaceState(null, '', h);
       data.hash = h;
     } catch (e) {
-      showError(`Could not write the link: ${errorText(e)}`);
+      showError(t('share.error', { reason: errorText(e) }));
     }
   }
 
@@ -37,7 +38,8 @@ export function createShare(el, state, view, { notify, showError }) {
   function read() {
     const { state: v, notices } = parseViewState(location.hash);
     view.set({ ...v, member: v.member ?? null, start: v.start ?? null });
-    notify(notices);
+    // The core's notices are English sentences; the frame around them is the page's.
+    notify(notices.map((text) => t('notice.link', { text })));
     data.notices = String(notices.length);
     return v.learn;
   }
@@ -66,9 +68,36 @@ export function createShare(el, state, view, { notify, showError }) {
     v.hide = [...PANEL_PARTS, 'page'].filter((h) => hide.has(h));
     url.hash = viewStateHash(v);
     share(
-      `<iframe src="${url.href}" title="feint: deception in a pursuit game" width="760" height="900" loading="lazy" sandbox="allow-scripts allow-same-origin" referrerpolicy="no-referrer" style="border:0;max-width:100%"></iframe>`
+      `<iframe src="${url.href}" title="${t('page.title').replace(/[&"<>]/g, (c) => `&#${c.charCodeAt(0)};`)}" width="760" height="900" loading="lazy" sandbox="allow-scripts allow-same-origin" referrerpolicy="no-referrer" style="border:0;max-width:100%"></iframe>`
     );
   });
 
-  return { read, write };
+  /**
+   * The language picker (#lang-picker): the shipped languages, each in its own words (and
+   * the pseudo-locale while it is spoken). Choosing one keeps it in the link and reloads
+   * the page in it.
+   */
+  function languagePicker(select, info) {
+    const codes = info.languages.includes(language()) ? info.languages : [...info.languages, PSEUDO];
+    select.replaceChildren(
+      ...codes.map((code) => {
+        const o = new Option(languageName(code), code);
+        o.lang = code;
+        return o;
+      })
+    );
+    select.value = language();
+    select.addEventListener('change', () => {
+      state.view.lang = select.value;
+      try {
+        history.replaceState(null, '', viewStateHash(linkView()));
+      } catch (e) {
+        showError(t('share.error', { reason: errorText(e) }));
+        return;
+      }
+      location.reload();
+    });
+  }
+
+  return { read, write, languagePicker };
 }

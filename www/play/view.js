@@ -1,6 +1,6 @@
 // The playground's view, `state.view`: the core's ViewState (src/viewstate.rs) as the
 // page holds it, {learn, mode, speeds, goal, input, member, tier, seed, defender, start,
-// front, hide, show}, with `goal` 0 for a random goal and `member`, `start` null when
+// front, hide, show, lang}, with `goal` 0 for a random goal and `member`, `start` null when
 // unset. The link (share.js), the chapters (www/learn/), the end card and the loader read
 // and write it, never a control.
 //
@@ -68,6 +68,7 @@ export function createView(el, state, defender) {
         for (const b of boxes) b.checked = names.includes(b.id.slice(3));
       },
     },
+    lang: null, // the language picker (share.js), which loads the page again in the new language
   };
   // The table binds exactly the keys the core's view state has.
   const keys = viewInfo().keys;

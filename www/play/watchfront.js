@@ -8,11 +8,12 @@
 import { prepare, axes, message, hit } from '../lib/charts.js';
 import { PALETTE } from '../lib/palette.js';
 import { invades } from '../lib/core.js';
+import { t, num } from '../lib/i18n.js';
 
 
 const AXES = {
-  paper: { x: 'f1: goal changes m', y: 'f2: 1 / terminal distance', xFmt: (v) => (Number.isInteger(v) ? String(v) : '') },
-  robust: { x: 'f1: training starts not invaded', y: 'f2: mean m', xFmt: (v) => `${Math.round(100 * v)}%` },
+  paper: { x: 'watchfront.paper.x', y: 'watchfront.paper.y', xFmt: (v) => (Number.isInteger(v) ? num(v) : '') },
+  robust: { x: 'watchfront.robust.x', y: 'watchfront.robust.y', xFmt: (v) => t('common.percent', { value: Math.round(100 * v) }) },
 };
 
 /**
@@ -37,8 +38,8 @@ export function createWatchFront(figure, canvas, caption, pick) {
     };
     const xr = pts.length ? (front.kind === 'robust' ? span(pts.map((p) => p.x), 0.1) : [0, Math.max(4, ...pts.map((p) => p.x)) * 1.08]) : [0, 1];
     const yr = pts.length ? span(pts.map((p) => p.y), 0.05) : [0, 1];
-    const { X, Y, box } = axes(ctx, w, h, xr, yr, { xLabel: ax.x, yLabel: ax.y, xFormat: ax.xFmt });
-    if (!pts.length) message(ctx, box, 'No member of this front invades.');
+    const { X, Y, box } = axes(ctx, w, h, xr, yr, { xLabel: t(ax.x), yLabel: t(ax.y), xFormat: ax.xFmt });
+    if (!pts.length) message(ctx, box, t('watchfront.none'));
     const colour = front.kind === 'robust' ? PALETTE.trueGoal : PALETTE.invader;
     ctx.fillStyle = colour;
     hits = pts.map((p) => ({ x: X(p.x), y: Y(p.y), k: p.k }));
