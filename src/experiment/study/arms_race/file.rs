@@ -85,6 +85,16 @@ impl ArmsRaceFile {
                     r.round, r.defender
                 ));
             }
+            for t in r.tuning_front.iter().chain([&r.tuned]) {
+                t.check()
+                    .map_err(|e| format!("arms-race file: round {}: {e}", r.round))?;
+            }
+            if !r.tuning_front.contains(&r.tuned) {
+                return Err(format!(
+                    "arms-race file: round {}: its tuned defender is not on its tuning front",
+                    r.round
+                ));
+            }
             defender = r.tuned.defender;
         }
         Ok(f)

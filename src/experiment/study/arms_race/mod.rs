@@ -403,6 +403,29 @@ pub struct Tuned {
     pub score: Score,
 }
 
+impl Tuned {
+    /// Refuses a tuned defender outside the tuned family and its range, or whose
+    /// parameters or scores disagree with it.
+    pub fn check(&self) -> Result<(), String> {
+        let want = defender_of(&[self.kappa, self.forget]);
+        if self.defender != want || !(self.kappa.is_finite() && self.forget.is_finite()) {
+            return Err(format!(
+                "the tuned defender {} is not the tuned family's {want} (kappa from 0 to {KAPPA_MAX}, forget from 0 to 1)",
+                self.defender
+            ));
+        }
+        for (name, x) in [
+            ("deceptive_stopped", self.score.deceptive_stopped),
+            ("honest_stopped", self.score.honest_stopped),
+        ] {
+            if !(0.0..=1.0).contains(&x) {
+                return Err(format!("{name} must be a fraction from 0 to 1, got {x}"));
+            }
+        }
+        Ok(())
+    }
+}
+
 /// The first front of a finished tuning run, one member per distinct objective vector
 /// (the first in population order), in population order.
 pub fn tuning_front(pop: &Population<f64>) -> Vec<Tuned> {
@@ -516,6 +539,37 @@ mod tests {
         let g = [tuned(0.5, 1.0, 3.0, 0.2), tuned(0.5, 1.0, 3.0, 0.1)];
         assert_eq!(choose(&g), Some(1));
         assert_eq!(choose(&[]), None);
+    }
+
+    #[test]
+    fn an_arms_race_file_resumes_only_the_tuned_family() {
+        let text = include_str!("../../../../docs/repro/arms-race.json");
+        let f = ArmsRaceFile::parse(text).expect("the shipped arms race");
+        let refused = |edit: &dyn Fn(&mut ArmsRaceFile), part: &str| {
+            let mut g = f.clone();
+            edit(&mut g);
+            let e = ArmsRaceFile::parse(&g.to_json()).expect_err(part);
+            assert!(e.contains(part), "{e}");
+        };
+        refused(
+            &|g| g.rounds[0].tuned.defender = Defender::Guard,
+            "not the tuned family's",
+        );
+        refused(
+            &|g| {
+                let t = &mut g.rounds[0].tuned;
+                t.kappa = KAPPA_MAX * 2.0;
+                t.defender = Defender::Bayes {
+                    kappa: t.kappa,
+                    forget: t.forget,
+                };
+            },
+            "not the tuned family's",
+        );
+        refused(
+            &|g| g.rounds[0].tuned.score.honest_stopped = 1.5,
+            "must be a fraction",
+        );
     }
 
     #[test]

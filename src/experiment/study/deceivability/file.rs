@@ -4,6 +4,8 @@
 
 use serde::{Deserialize, Serialize};
 
+use super::table2_shortfall;
+use crate::deception::settings::LIMITS;
 use crate::game::Speeds;
 
 pub const FORMAT: &str = "feint-deceivability";
@@ -277,8 +279,47 @@ impl CalibrationLog {
         format!("calibration-{}.json", speeds.name())
     }
 
+    /// A log held to its values: a scenario of the paper's Table 2, a budget the evolve
+    /// runs accept, counts that agree, one candidate per setting, and every shortfall the
+    /// one its hypervolumes give.
     pub fn parse(text: &str) -> Result<CalibrationLog, String> {
-        serde_json::from_str(text).map_err(|e| format!("not a calibration file ({e})"))
+        crate::format::check_size(text.len(), "calibration file")?;
+        let f: CalibrationLog =
+            serde_json::from_str(text).map_err(|e| format!("not a calibration file ({e})"))?;
+        let shortfall = |hv: &[[f64; 3]; 3]| {
+            table2_shortfall(f.speeds, hv)
+                .ok_or_else(|| format!("the paper reports no Table 2 for {}", f.speeds))
+        };
+        LIMITS.pop.check("population", f.budget.pop)?;
+        LIMITS.gens.check("generations", f.budget.gens)?;
+        if f.re_evolved > f.passing_settings || f.candidates.len() > f.re_evolved {
+            return Err(format!(
+                "{} candidates of {} re-evolved of {} passing settings do not add up",
+                f.candidates.len(),
+                f.re_evolved,
+                f.passing_settings
+            ));
+        }
+        if shortfall(&f.shipped.hypervolume)? != f.shipped.shortfall {
+            return Err("the shipped LLPs' shortfall is not their hypervolumes'".into());
+        }
+        for (k, c) in f.candidates.iter().enumerate() {
+            if shortfall(&c.hypervolume)? != c.shortfall {
+                return Err(format!(
+                    "candidate {k}'s shortfall is not its hypervolumes'"
+                ));
+            }
+            if f.candidates[..k]
+                .iter()
+                .any(|o| (o.wi, o.wd, o.seed) == (c.wi, c.wd, c.seed))
+            {
+                return Err(format!(
+                    "candidate {k} (W_I {}, W_D {}, seed {}) is there twice",
+                    c.wi, c.wd, c.seed
+                ));
+            }
+        }
+        Ok(f)
     }
 
     /// The log as written: its keys in alphabetical order, pretty-printed.
@@ -292,5 +333,39 @@ impl CalibrationLog {
         self.candidates
             .iter()
             .min_by(|a, b| a.shortfall.total_cmp(&b.shortfall))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const SHIPPED: &str = include_str!("../../../../docs/repro/calibration-equal.json");
+
+    #[test]
+    fn a_calibration_log_is_held_to_its_values() {
+        let log = CalibrationLog::parse(SHIPPED).expect("the shipped log");
+        let refused = |edit: &dyn Fn(&mut CalibrationLog), part: &str| {
+            let mut l = log.clone();
+            edit(&mut l);
+            let e = CalibrationLog::parse(&l.to_json().expect("json")).expect_err(part);
+            assert!(e.contains(part), "{e}");
+        };
+        refused(&|l| l.shipped.shortfall = 7.0, "shipped LLPs' shortfall");
+        refused(
+            &|l| l.candidates[0].shortfall = 0.0,
+            "candidate 0's shortfall",
+        );
+        refused(&|l| l.budget.pop = 3, "population must be");
+        refused(&|l| l.re_evolved = l.passing_settings + 1, "do not add up");
+        refused(
+            &|l| {
+                let c = l.candidates[0].clone();
+                l.candidates.push(c);
+                l.re_evolved = l.candidates.len();
+                l.passing_settings = l.re_evolved;
+            },
+            "there twice",
+        );
     }
 }
