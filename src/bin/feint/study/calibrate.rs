@@ -9,7 +9,7 @@ use std::time::Instant;
 use indicatif::ProgressBar;
 
 use feint::deception::front::FrontFile;
-use feint::deception::settings::Preset;
+use feint::deception::settings::{Preset, LIMITS};
 use feint::deception::InputSet;
 use feint::experiment::deceivability::{
     table2_shortfall, train, CalibrationBudget, CalibrationLog, Candidate, Shipped, StudyFile,
@@ -34,9 +34,9 @@ pub struct CalibrateArgs {
     #[arg(long)]
     top: Option<usize>,
     /// The paper's budget.
-    #[arg(long, default_value_t = 1000)]
+    #[arg(long, default_value_t = Preset::PAPER.pop)]
     pop: u32,
-    #[arg(long, default_value_t = 400)]
+    #[arg(long, default_value_t = Preset::PAPER.gens)]
     gens: u32,
     /// The shipped LLPs and fronts to compare with.
     #[arg(long, default_value = DEFAULT_POLICIES)]
@@ -74,6 +74,9 @@ fn check_budget(made: &CalibrationBudget, pop: u32, gens: u32) -> Result<(), Str
 
 pub fn calibrate(a: CalibrateArgs) -> Result<(), String> {
     let t0 = Instant::now();
+    // The evolve runs' bounds, before any candidate is trained.
+    LIMITS.pop.check("--pop (population)", a.pop)?;
+    LIMITS.gens.check("--gens (generations)", a.gens)?;
     if paper::table2(a.speeds).is_none() {
         return Err(format!(
             "the paper reports no Table 2 for {}; calibrate equal or superior-invader",
@@ -109,7 +112,15 @@ pub fn calibrate(a: CalibrateArgs) -> Result<(), String> {
         // this run's.
         check_budget(&made.budget, a.pop, a.gens).map_err(|e| format!("{} {e}", log.display()))?;
         let from = a.from.display().to_string();
-        if made.speeds != a.speeds || made.from != from {
+        // The same study, however its path is written.
+        let same_study = match (
+            std::fs::canonicalize(&a.from),
+            std::fs::canonicalize(&made.from),
+        ) {
+            (Ok(x), Ok(y)) => x == y,
+            _ => made.from == from,
+        };
+        if made.speeds != a.speeds || !same_study {
             return Err(format!(
                 "{} was made for {} from {}, not {} from {from}; use another --out (or delete it) to start over",
                 log.display(),
