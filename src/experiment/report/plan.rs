@@ -31,6 +31,9 @@ pub struct Plan {
     pub held_out: u32,
 }
 
+/// One setting of a run as text, to compare and to name.
+type Show<'a> = &'a dyn Fn(&EvolveSettings) -> String;
+
 impl Plan {
     /// The plan's rules: the budgets [`EvolveSettings::validate`] accepts, the held-out
     /// starts within [`HeldOut::MAX_TABLE_STARTS`], robust runs against the paper's
@@ -107,7 +110,7 @@ impl Plan {
                 t.objectives.name()
             )
         };
-        let checks: [(&str, &dyn Fn(&EvolveSettings) -> String); 5] = [
+        let checks: [(&str, Show); 5] = [
             ("holds", &case),
             ("was evolved at", &budget),
             ("was evolved against defender", &|s| s.defender.to_string()),
