@@ -270,7 +270,7 @@ fn bad_splits_and_merges_are_refused_and_write_nothing() {
             tampered(
                 "heldout",
                 "shard.json",
-                &shard_json("\"held_out\": 40", "\"held_out\": 100000000"),
+                &shard_json("\"held_out\": 1000", "\"held_out\": 100000000"),
             ),
             p(&s2),
         ],
