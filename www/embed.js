@@ -1,128 +1,150 @@
 // feint's embedding API for project sites: `mount(element, options)` and the
-// `<feint-playground>` custom element. Both put the playground in a lazy-loaded,
-// sandboxed iframe whose URL hash is the view state the page parses (src/viewstate.rs,
-// `#v=1&mode=…&speeds=…&goal=…&input=…&member=…&tier=…&seed=…&hide=…&show=…`); the page
-// validates every value and shows a notice for bad ones, so nothing here trusts its input.
+// `<feint-playground>` custom element. Both put the playground in a sandboxed iframe whose
+// URL hash is the view state the page parses (src/viewstate.rs), and both give the same
+// handle: `play()`, `pause()`, `restart()`, `setView(view)`, `destroy()`, and the DOM
+// events `feint-ready`, `feint-view`, `feint-outcome` and `feint-error` on the element.
+// docs/EMBED.md is the manual: installing, self-hosting, CSP, the sandbox, the messages.
 //
-//   import { mount } from 'https://example.org/feint/www/embed.js';
-//   mount(document.querySelector('#demo'), { mode: 'watch', speeds: 'superior-invader', goal: 2, input: 1 });
+//   import { mount } from './node_modules/feint-playground/embed.js';
+//   const demo = mount(document.querySelector('#demo'), { mode: 'watch', speeds: 'superior-invader', goal: 2, input: 1 });
+//   demo.element.addEventListener('feint-outcome', (e) => console.log(e.detail.outcome));
 //
-//   <script type="module" src="https://example.org/feint/www/embed.js"></script>
-//   <feint-playground mode="watch" speeds="equal" goal="1" input="0"></feint-playground>
+//   <script type="module" src="./node_modules/feint-playground/embed.js"></script>
+//   <feint-playground mode="watch" speeds="equal" goal="1" input="0" hide="page,controls"></feint-playground>
 //
-// `base` (the page's URL) is the one option that is not view state: it becomes the
-// iframe's address, so it must be an http(s) URL or a relative one (resolved against this
-// module's URL). Anything else (`javascript:`, `data:`, `blob:`, …) would run in, or
-// replace, the embedding page's context; it is refused with a console error and a
-// message in the element, and no iframe is made.
+// The view keys are the core's own list (www/lib/view-keys.js, tested against
+// src/viewstate.rs), so an embed accepts exactly what a link accepts; the page inside
+// validates every value with the core's parser and shows a notice for a bad one. Nothing
+// here puts a value into markup: values only ever travel in the iframe's URL hash or in
+// messages, so a hostile attribute cannot run script in the embedding page.
 //
-// What the sandbox isolates: `sandbox="allow-scripts allow-same-origin"` blocks popups,
-// forms, top-level navigation, pointer lock and modal dialogs in the playground. When the
-// playground is served from another origin than the embedding page, the browser's
-// same-origin policy also keeps it out of the embedding page's DOM, storage and cookies.
-// When it is served from the embedding page's own origin, it is not isolated: a
-// same-origin frame with scripts may reach `parent.document` and could even remove its own
-// sandbox, so serve it from its own origin (a subdomain is enough) if the embedding page
-// holds anything the playground's code should not reach.
+// Messages ({feint: 1, type, ...}, the table in docs/EMBED.md) are taken only from this
+// embed's own iframe window and only with the origin of its URL, and are sent only to that
+// origin, never to '*'. A message that fails a check is ignored and counted
+// (`handle.ignored`); nothing here throws on what a window sends.
+//
+// `base` (the page's URL) is the one option that becomes an address: it must be an http(s)
+// URL or a relative one (resolved against this module's URL). Anything else (`javascript:`,
+// `data:`, `blob:`, ...) would run in, or replace, the embedding page's context; it is
+// refused with a console error and a message in the element, and no iframe is made.
 
-/** The view-state keys an embed may set (the page's URL hash keys). */
-export const KEYS = ['learn', 'mode', 'speeds', 'goal', 'input', 'member', 'tier', 'seed'];
+import { KEYS, mount, refused, quote } from './embed/mount.js';
 
-/** The schemes a `base` may have. */
-const SAFE_SCHEMES = ['http:', 'https:'];
+export { KEYS, PROTOCOL, checkBase, embedUrl, mount } from './embed/mount.js';
+
+/** The element's own attributes besides the view keys. */
+const ELEMENT_ATTRS = ['base', 'width', 'height', 'loading', 'click-to-run'];
+/** HTML's global attributes, which any element may carry (aria-*, data-* and on* too). */
+const GLOBAL_ATTRS = new Set('id class style title lang dir hidden tabindex slot part exportparts is role accesskey autofocus autocapitalize contenteditable draggable enterkeyhint inert inputmode nonce popover spellcheck translate itemid itemprop itemref itemscope itemtype writingsuggestions'.split(' '));
+const isGlobal = (name) => GLOBAL_ATTRS.has(name) || /^(aria-|data-|on)/.test(name);
+
+/** The attributes that change the view in place; `width` and `height` resize; the others rebuild the embed. */
+const VIEW_ATTRS = new Set(KEYS);
+const SIZE_ATTRS = new Set(['width', 'height']);
 
 /**
- * `base` resolved against this module's URL, or an Error saying why it is refused: only
- * http:, https: and relative URLs are allowed.
+ * `<feint-playground mode="watch" speeds="equal" goal="1" input="1" hide="page,controls">`:
+ * every view key as an attribute (a comma list for `hide` and `show`), and `base`,
+ * `width`, `height`, `loading`, `click-to-run`. It has the handle's methods and events.
  */
-export function checkBase(base) {
-  let url;
-  try {
-    url = new URL(String(base), import.meta.url);
-  } catch {
-    return new Error(`feint embed: base ${JSON.stringify(String(base))} is not a URL`);
-  }
-  if (!SAFE_SCHEMES.includes(url.protocol)) {
-    return new Error(
-      `feint embed: base ${JSON.stringify(String(base))} was refused: it is a ${url.protocol} URL, and only http:, https: and relative URLs are allowed`,
-    );
-  }
-  return url;
-}
-
-/** The URL of the playground page an embed shows, with its view state; throws for a `base` that {@link checkBase} refuses. */
-export function embedUrl(options = {}) {
-  const base = checkBase(options.base ?? '../index.html');
-  if (base instanceof Error) throw base;
-  const params = new URLSearchParams();
-  params.set('v', '1');
-  for (const k of KEYS) {
-    if (options[k] !== undefined && options[k] !== null) params.set(k, String(options[k]));
-  }
-  // By default only the playground panel is shown (the rest of the page is hidden).
-  const hide = options.hide ?? ['page'];
-  if (hide.length) params.set('hide', Array.from(hide, String).join(','));
-  // Overlays: show = ['optimal', 'rules'] (or the attribute show="optimal,rules").
-  if (options.show && options.show.length) params.set('show', Array.from(options.show, String).join(','));
-  base.hash = params.toString();
-  return base.href;
-}
-
-/**
- * Mount the playground into `element` (its children are replaced). Returns the iframe and
- * a `destroy()` that removes it. A refused `base` gives no iframe: the element shows why
- * (as does the console), and the result is `{ iframe: null, error, destroy }`.
- */
-export function mount(element, options = {}) {
-  if (!(element instanceof Element)) throw new TypeError('feint mount: element must be a DOM element');
-  let src;
-  try {
-    src = embedUrl(options);
-  } catch (error) {
-    console.error(error.message);
-    const p = document.createElement('p');
-    p.className = 'feint-embed-error';
-    p.setAttribute('role', 'alert');
-    p.textContent = `${error.message}.`;
-    element.replaceChildren(p);
-    return { iframe: null, error, destroy: () => p.remove() };
-  }
-  const iframe = document.createElement('iframe');
-  iframe.src = src;
-  iframe.title = options.title ?? 'feint: deception in a pursuit game';
-  iframe.loading = 'lazy';
-  iframe.setAttribute('sandbox', 'allow-scripts allow-same-origin');
-  iframe.referrerPolicy = 'no-referrer';
-  iframe.style.border = '0';
-  iframe.style.width = options.width ?? '100%';
-  iframe.style.maxWidth = '100%';
-  iframe.style.height = options.height ?? '900px';
-  element.replaceChildren(iframe);
-  return { iframe, destroy: () => iframe.remove() };
-}
-
-/** `<feint-playground mode="watch" speeds="equal" goal="1" input="1" hide="page,controls">` */
 export class FeintPlayground extends HTMLElement {
   static get observedAttributes() {
-    return [...KEYS, 'hide', 'show', 'width', 'height', 'base'];
+    return [...KEYS, ...ELEMENT_ATTRS];
   }
+
+  #handle = null;
+  /** View attributes changed since the last render: {key: value or null}. */
+  #pending = null;
+  #rebuild = false;
+  #scheduled = false;
+
   connectedCallback() {
-    this.render();
+    if (!this.#handle) this.#schedule();
   }
-  attributeChangedCallback() {
-    if (this.isConnected) this.render();
+
+  disconnectedCallback() {
+    // A moved element is disconnected and connected again in the same task.
+    queueMicrotask(() => {
+      if (!this.isConnected && this.#handle) {
+        this.#handle.destroy();
+        this.#handle = null;
+      }
+    });
   }
-  render() {
+
+  attributeChangedCallback(name, old, value) {
+    if (old === value) return;
+    if (this.#handle && !this.#handle.error && VIEW_ATTRS.has(name)) {
+      this.#pending = { ...this.#pending, [name]: value };
+    } else if (this.#handle && !this.#handle.error && SIZE_ATTRS.has(name)) {
+      this.#handle.size(this.getAttribute('width'), this.getAttribute('height'));
+      return;
+    } else if (this.#handle) this.#rebuild = true;
+    this.#schedule();
+  }
+
+  /** One render per task, however many attributes changed (an upgrade sets them all). */
+  #schedule() {
+    if (this.#scheduled) return;
+    this.#scheduled = true;
+    queueMicrotask(() => {
+      this.#scheduled = false;
+      if (!this.isConnected) return;
+      if (!this.#handle || this.#rebuild) {
+        this.#rebuild = false;
+        this.#pending = null;
+        if (this.#handle) this.#handle.destroy();
+        this.#handle = this.#mount();
+      } else if (this.#pending) {
+        const changes = this.#pending;
+        this.#pending = null;
+        this.#handle.setView(changes);
+      }
+    });
+  }
+
+  /** The embed the attributes describe; an unknown attribute (most likely a misspelt key) is refused. */
+  #mount() {
+    const unknown = this.getAttributeNames().find((n) => !KEYS.includes(n) && !ELEMENT_ATTRS.includes(n) && !isGlobal(n));
+    if (unknown !== undefined) {
+      return refused(this, new Error(`feint embed: unknown attribute ${quote(unknown)} (the view keys are ${KEYS.join(', ')}; also ${ELEMENT_ATTRS.join(', ')})`));
+    }
+    return mount(this, this.#options());
+  }
+
+  #options() {
     const options = {};
-    for (const k of [...KEYS, 'width', 'height', 'base']) {
+    for (const k of KEYS) {
       const v = this.getAttribute(k);
       if (v !== null) options[k] = v;
     }
-    const hide = this.getAttribute('hide');
-    if (hide !== null) options.hide = hide.split(',').map((s) => s.trim()).filter(Boolean);
-    const show = this.getAttribute('show');
-    if (show !== null) options.show = show.split(',').map((s) => s.trim()).filter(Boolean);
-    mount(this, options);
+    for (const [k, attr] of [['base', 'base'], ['width', 'width'], ['height', 'height'], ['loading', 'loading']]) {
+      const v = this.getAttribute(attr);
+      if (v !== null) options[k] = v;
+    }
+    if (this.hasAttribute('click-to-run')) options.clickToRun = true;
+    return options;
+  }
+
+  /** The embed's handle (see mount()), null before the element is connected. */
+  get handle() {
+    return this.#handle;
+  }
+  /** Messages refused by this embed (wrong window or origin, malformed, unknown, too large). */
+  get ignoredMessages() {
+    return this.#handle ? this.#handle.ignored : 0;
+  }
+  play() {
+    return !!this.#handle && this.#handle.play();
+  }
+  pause() {
+    return !!this.#handle && this.#handle.pause();
+  }
+  restart() {
+    return !!this.#handle && this.#handle.restart();
+  }
+  setView(view) {
+    return !!this.#handle && this.#handle.setView(view);
   }
 }
 

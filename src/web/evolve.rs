@@ -1,5 +1,5 @@
-//! Evolve in the browser: the NSGA-II run that `www/evolve/coordinator.js`
-//! drives ask/tell, the evaluator each pool worker (`www/evolve/worker.js`) owns, and the
+//! Evolve in the browser: the NSGA-II run that `www/lab/coordinator.js`
+//! drives ask/tell, the evaluator each pool worker (`www/lab/worker.js`) owns, and the
 //! `feint bench` workload for `cargo xtask bench-web`.
 //!
 //! The run is [`crate::experiment::evolve::EvolveState`], the same type `feint evolve`
@@ -8,9 +8,9 @@
 //! workers only compute objectives, and the coordinator puts them back by index.
 //!
 //! Coupling with JS: genomes cross the boundary row-major, [`GENES`] bytes each, and
-//! objectives two per genome (`www/evolve/pool.js` slices them the same way); the
+//! objectives two per genome (`www/lab/pool.js` slices them the same way); the
 //! checkpoint text of [`WebEvolve::checkpoint`] is what the page keeps in localStorage
-//! (`www/evolve/evolve.js`).
+//! (`www/lab/evolve.js`).
 
 use serde::{Deserialize, Serialize};
 use serde_json::Value;
@@ -27,7 +27,7 @@ use crate::game::{Goal, Speeds};
 use crate::learn::file::RuleBaseFile;
 use crate::moo::Evaluator;
 
-/// Genes per genome (the HLP's rule count); `www/evolve/pool.js` (`GENES`) slices by it.
+/// Genes per genome (the HLP's rule count); `www/lab/pool.js` (`GENES`) slices by it.
 pub const GENES: usize = HLP_RULES;
 /// Objectives per genome (`[m, 1/d]`).
 pub const OBJECTIVES: usize = 2;
@@ -183,6 +183,19 @@ pub fn check_front(text: &str) -> Result<JsValue, JsError> {
     })
 }
 
+/// The settings [`WebEvolve::new`] reads from its one object.
+#[derive(Deserialize)]
+struct RunSettings {
+    speeds: String,
+    goal: u8,
+    input: u8,
+    pop: u32,
+    gens: u32,
+    crossover: f64,
+    mutation: f64,
+    seed: String,
+}
+
 /// One NSGA-II run of the deception problem, driven ask/tell by the page's coordinator
 /// worker while the pool evaluates.
 #[wasm_bindgen]
@@ -193,22 +206,25 @@ pub struct WebEvolve {
 #[wasm_bindgen]
 impl WebEvolve {
     /// A new run, exactly as `feint evolve --speeds S --goal G --input N --pop P --gens G
-    /// --crossover C --mutation M --seed S` with the same LLP file. `seed` is a decimal
-    /// string (a u64 does not fit a JS number).
+    /// --crossover C --mutation M --seed S` with the same LLP file: `settings` is
+    /// `{speeds, goal, input, pop, gens, crossover, mutation, seed}` (the Evolve form's, or
+    /// what [`WebEvolve::settings`] returns, whose other keys are ignored), `seed` a
+    /// decimal string (a u64 does not fit a JS number).
     #[wasm_bindgen(constructor)]
-    pub fn new(
-        speeds: &str,
-        goal: u8,
-        input: u8,
-        pop: u32,
-        gens: u32,
-        crossover: f64,
-        mutation: f64,
-        seed: &str,
-        llp_json: &str,
-    ) -> Result<WebEvolve, JsError> {
+    pub fn new(settings: JsValue, llp_json: &str) -> Result<WebEvolve, JsError> {
         install_panic_hook();
-        let speeds = Speeds::parse(speeds).map_err(js_error)?;
+        let RunSettings {
+            speeds,
+            goal,
+            input,
+            pop,
+            gens,
+            crossover,
+            mutation,
+            seed,
+        } = serde_wasm_bindgen::from_value(settings)
+            .map_err(|e| js_error(format!("evolve settings: {e}")))?;
+        let speeds = Speeds::parse(&speeds).map_err(js_error)?;
         let llp = parse_llp(llp_json, Some(speeds))?;
         let goal = Goal::from_number(u32::from(goal)).map_err(js_error)?;
         let settings = EvolveSettings {
@@ -219,7 +235,7 @@ impl WebEvolve {
             gens,
             crossover,
             mutation,
-            seed: parse_seed(seed)?,
+            seed: parse_seed(&seed)?,
             llp: llp_provenance(&llp),
             defender: crate::belief::Defender::default(),
             starts: Default::default(),

@@ -1,7 +1,9 @@
 //! Installing what the tasks need when it is missing: the wasm32 target, rustfmt and
 //! clippy, the wasm-bindgen CLI at the version `Cargo.lock` pins, Node.js for the wasm
 //! tests, Chromium and chromedriver for the end-to-end tests, binaryen's `wasm-opt`
-//! (from npm) for the page's wasm, and axe-core (from npm) for the e2e accessibility checks.
+//! (from npm) for the page's wasm, axe-core (from npm) for the e2e accessibility checks,
+//! ESLint (from npm) for the page's JavaScript, Lighthouse (from npm) for the first-visit
+//! bench, and esbuild (from npm, `bundle.rs`) to bundle the dist folder.
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -210,6 +212,25 @@ pub fn npm_package(dir: &Path, name: &str, version: &str, why: &str) -> Result<P
     Ok(pkg)
 }
 
+/// The ESLint release the lint-js stage runs: a newer one may change what a rule reports,
+/// so a version change is a deliberate edit here.
+pub const ESLINT: &str = "10.16.0";
+
+/// ESLint's command-line script at [`ESLINT`] (run with `node`), installed with npm under
+/// `dir` when it is missing or another version.
+pub fn ensure_eslint(dir: &Path) -> Result<PathBuf> {
+    let pkg = npm_package(dir, "eslint", ESLINT, "linting the page's JavaScript")?;
+    let bin = pkg.join("bin/eslint.js");
+    if !bin.is_file() {
+        bail!(
+            "eslint@{ESLINT} is installed under {}, but {} is missing",
+            dir.display(),
+            bin.display()
+        );
+    }
+    Ok(bin)
+}
+
 /// axe-core's browser bundle at [`AXE_CORE`], installed with npm under `dir` when it is
 /// missing or another version.
 pub fn ensure_axe(dir: &Path) -> Result<PathBuf> {
@@ -229,3 +250,27 @@ pub fn ensure_axe(dir: &Path) -> Result<PathBuf> {
     }
     Ok(bundle)
 }
+
+/// The Lighthouse release `cargo xtask bench-web --only lighthouse` runs: its scores and
+/// audits change between releases, so a version change is a deliberate edit here (the
+/// 12 line is the last to run on Node.js 20).
+pub const LIGHTHOUSE: &str = "12.2.3";
+
+/// Lighthouse's command-line entry at [`LIGHTHOUSE`], installed with npm under `dir` when
+/// it is missing or another version.
+pub fn ensure_lighthouse(dir: &Path) -> Result<PathBuf> {
+    let pkg = npm_package(dir, "lighthouse", LIGHTHOUSE, "the Lighthouse bench")?;
+    let cli = pkg.join("cli/index.js");
+    if !cli.is_file() {
+        bail!(
+            "lighthouse@{LIGHTHOUSE} is installed under {}, but {} is missing",
+            dir.display(),
+            cli.display()
+        );
+    }
+    Ok(cli)
+}
+
+/// The esbuild release that bundles the dist folder's page scripts: its output is what
+/// visitors run, so a version change is a deliberate edit here.
+pub const ESBUILD: &str = "0.28.2";
