@@ -111,7 +111,12 @@ async fn step(h: &Harness, frame: &str) -> Result<i64> {
 
 /// The errors the playground page inside `frame` recorded.
 async fn frame_errors(h: &Harness, frame: &str) -> Result<Value> {
-    in_frame(h, frame, "return ((window.__feint || {}).errors || []).map(String);").await
+    in_frame(
+        h,
+        frame,
+        "return ((window.__feint || {}).errors || []).map(String);",
+    )
+    .await
 }
 
 /// Both embeds on the demo page load the playground in a lazy, sandboxed iframe with the
