@@ -20,12 +20,15 @@
 //!   `Rows`, the chromosomes a call plays and where); `lanes/math.rs` computes libm's
 //!   `atan2` and `sincos` per lane with the same bits, `lanes/simd128.rs` is its
 //!   WebAssembly build for the workers' module;
-//! - [`explain`]: the rules firing at one instant.
+//! - [`explain`]: the rules firing at one instant;
+//! - [`replay`]: replays (the `R1_…` text, the `feint-replay` file, [`replay::Recorder`]
+//!   stepping any mode, the belief models observing any game).
 
 pub mod explain;
 pub mod front;
 pub mod lanes;
 pub mod problem;
+pub mod replay;
 pub mod settings;
 pub mod starts;
 
@@ -33,7 +36,7 @@ use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 
 use crate::belief::{Belief, Defender, Model, Scene};
-use crate::fuzzy::Grid;
+use crate::fuzzy::{ConstGrid4, Grid};
 use crate::game::{
     bearing, dist, Distances, Game, Goal, Outcome, Point, Speeds, Start, FIELD, MAX_DIST,
 };
@@ -48,7 +51,9 @@ pub const HLP_RULES: usize = 2401;
 pub const PENALTY: f64 = 1000.0;
 
 /// The three HLP input sets, all about the true goal (docs/MODEL.md, "Higher-level policy").
+/// Files, links and the command line write one as its number, 1, 2 or 3.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(try_from = "u8", into = "u8")]
 pub enum InputSet {
     /// `[X_IG, Y_IG, X_ID, Y_ID]`, offsets goal − invader and defender − invader.
     One,
@@ -58,11 +63,30 @@ pub enum InputSet {
     Three,
 }
 
+impl TryFrom<u8> for InputSet {
+    type Error = String;
+    fn try_from(n: u8) -> Result<InputSet, String> {
+        InputSet::from_number(n)
+    }
+}
+
+impl From<InputSet> for u8 {
+    fn from(i: InputSet) -> u8 {
+        i.number()
+    }
+}
+
+impl std::fmt::Display for InputSet {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{}", self.number())
+    }
+}
+
 impl InputSet {
     pub const ALL: [InputSet; 3] = [InputSet::One, InputSet::Two, InputSet::Three];
 
     /// 1, 2 or 3.
-    pub fn number(self) -> u8 {
+    pub const fn number(self) -> u8 {
         match self {
             InputSet::One => 1,
             InputSet::Two => 2,
@@ -70,17 +94,35 @@ impl InputSet {
         }
     }
 
-    pub fn from_number(n: u8) -> Result<InputSet, String> {
+    pub fn from_number(n: impl Into<u32>) -> Result<InputSet, String> {
+        let n: u32 = n.into();
         match n {
             1 => Ok(InputSet::One),
             2 => Ok(InputSet::Two),
             3 => Ok(InputSet::Three),
-            _ => Err(format!("input set must be 1, 2 or 3, got {n}")),
+            _ => Err(InputSet::refusal(n)),
         }
     }
 
+    /// The one parser of an input set's text (`1`, `2` or `3`), for the command line.
+    pub fn parse(s: &str) -> Result<InputSet, String> {
+        match s.trim().parse::<u8>() {
+            Ok(n) => InputSet::from_number(n),
+            Err(_) => Err(InputSet::refusal(format!("{s:?}"))),
+        }
+    }
+
+    fn refusal(got: impl std::fmt::Display) -> String {
+        format!("input set must be 1, 2 or 3, got {got}")
+    }
+
+    /// The index of the set in [`InputSet::ALL`].
+    pub const fn index(self) -> usize {
+        self.number() as usize - 1
+    }
+
     /// Each input's range.
-    pub fn ranges(self) -> [(f64, f64); 4] {
+    pub const fn ranges(self) -> [(f64, f64); 4] {
         let off = (-FIELD, FIELD);
         let ang = (-PI, PI);
         let d = (0.0, MAX_DIST);
@@ -93,10 +135,12 @@ impl InputSet {
 
     /// The HLP's input partition for this set.
     pub fn grid(self) -> Grid {
-        match Grid::uniform(&self.ranges(), HLP_K) {
-            Ok(g) => g,
-            Err(e) => panic!("InputSet::grid: {e}"),
-        }
+        const GRIDS: [ConstGrid4; 3] = [
+            ConstGrid4::uniform(InputSet::One.ranges(), HLP_K),
+            ConstGrid4::uniform(InputSet::Two.ranges(), HLP_K),
+            ConstGrid4::uniform(InputSet::Three.ranges(), HLP_K),
+        ];
+        Grid::of(GRIDS[self.index()])
     }
 
     /// The inputs in the state of `g` with respect to its true goal.
@@ -415,16 +459,63 @@ impl DeceptionGame {
         if let Some(o) = self.game.outcome {
             return Some(o);
         }
-        let apparent = (0..self.game.goals.len())
-            .map(|k| (k, self.game.observe(k, 0).invader[3].abs()))
-            .fold(
-                (0, f64::INFINITY),
-                |best, (k, a)| if a < best.1 { (k, a) } else { best },
-            )
-            .0;
+        let apparent = apparent_goal(&self.game, Car::Invader);
         self.note_goal(apparent);
         let obs = self.game.observe(apparent, self.belief_goal);
         self.advance(steer, case.defender_llp.steer(&obs.defender))
+    }
+
+    /// One step in which the defender's higher-level policy is outside the game (a
+    /// visitor being the deceived): the invader heads for `choice` (0-based, its HLP's
+    /// pick) with its LLP, and the defender's LLP drives to guard `guard` (0-based), as
+    /// it drives to its belief in [`DeceptionGame::step_goal`]. `guard` becomes the
+    /// defender's belief; the case's belief model still watches, unused.
+    pub fn step_defend<S: Steer>(
+        &mut self,
+        case: &Case<S>,
+        choice: usize,
+        guard: usize,
+    ) -> Option<Outcome> {
+        if let Some(o) = self.game.outcome {
+            return Some(o);
+        }
+        let last = self.game.goals.len() - 1;
+        let (choice, guard) = (choice.min(last), guard.min(last));
+        self.note_goal(choice);
+        let d = self.distances();
+        let obs = self
+            .game
+            .observe_from(choice, guard, d.d_id, d.invader_goal(&self.game, choice));
+        let out = self.advance(
+            case.invader_llp.steer(&obs.invader),
+            case.defender_llp.steer(&obs.defender),
+        );
+        self.belief_goal = guard;
+        out
+    }
+
+    /// One step in which the defender is steered directly (a visitor at its wheel) while
+    /// the invader heads for `choice` with its LLP. The defender's "belief" is the goal
+    /// it appears to guard: the one its heading points closest to, before the move.
+    pub fn step_defend_steer<S: Steer>(
+        &mut self,
+        case: &Case<S>,
+        choice: usize,
+        steer: f64,
+    ) -> Option<Outcome> {
+        if let Some(o) = self.game.outcome {
+            return Some(o);
+        }
+        let choice = choice.min(self.game.goals.len() - 1);
+        let apparent = apparent_goal(&self.game, Car::Defender);
+        self.note_goal(choice);
+        let d = self.distances();
+        let obs =
+            self.game
+                .observe_from(choice, apparent, d.d_id, d.invader_goal(&self.game, choice));
+        let out = self.advance(case.invader_llp.steer(&obs.invader), steer);
+        self.belief_goal = apparent;
+        out
     }
 
     /// The trajectory row of the current state.
@@ -442,6 +533,31 @@ impl DeceptionGame {
             .outcome
             .map(|o| objectives(o, self.goal_changes, self.game.d_id()))
     }
+}
+
+/// One of the two cars.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Car {
+    Invader,
+    Defender,
+}
+
+/// The goal (0-based) a car's heading points closest to: what a steered car appears to
+/// head for (the invader) or to guard (the defender). The first goal wins ties.
+pub fn apparent_goal(g: &Game, car: Car) -> usize {
+    (0..g.goals.len())
+        .map(|k| {
+            let a = match car {
+                Car::Invader => g.observe(k, 0).invader[3],
+                Car::Defender => g.observe(0, k).defender[3],
+            };
+            (k, a.abs())
+        })
+        .fold(
+            (0, f64::INFINITY),
+            |best, (k, a)| if a < best.1 { (k, a) } else { best },
+        )
+        .0
 }
 
 /// [`play`] with any goal-choosing function of the game state.

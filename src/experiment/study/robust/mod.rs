@@ -18,7 +18,7 @@ use crate::deception::front::FrontFile;
 use crate::deception::lanes::{play_jobs_from, GameSummary, Rows};
 use crate::deception::settings::EvolveSettings;
 use crate::deception::starts::{disjoint, Poses, StartDist, StartSpec, Stream};
-use crate::deception::{play_from, Case, InputSet, InvaderHlp};
+use crate::deception::{play_from, Case, InvaderHlp};
 use crate::game::{Goal, Outcome, Speeds};
 use crate::learn::file::RuleBaseFile;
 use crate::moo::in_order;
@@ -94,13 +94,7 @@ pub fn play_starts(case: &Case, hlp: &InvaderHlp, starts: &[Poses]) -> Vec<GameS
             .iter()
             .map(|s| {
                 let r = play_from(case, s, hlp, false);
-                GameSummary {
-                    outcome: r.outcome,
-                    steps: r.steps,
-                    goal_changes: r.goal_changes,
-                    terminal_distance: r.terminal_distance,
-                    objectives: r.objectives,
-                }
+                GameSummary::of(&r)
             })
             .collect(),
         InvaderHlp::Fuzzy { input, grid, genes } => {
@@ -141,12 +135,31 @@ pub fn held_out(
         .into_iter()
         .map(|(_, p)| p)
         .collect();
-    if let Some(k) = trained_on.iter().position(|t| !disjoint(t, &starts)) {
-        return Err(format!(
-            "held-out starts of {spec} seed {seed} share a start with training set {k}; pick another --seed"
-        ));
-    }
+    check_held_out(spec, seed, &starts, trained_on)?;
     Ok(starts)
+}
+
+/// Refuse held-out `starts` (of `spec` for `seed`) that share a start with one of
+/// `trained_on`. The `paper` distribution holds the test start alone, so no seed helps
+/// there: the sentence says so rather than asking for another seed.
+pub fn check_held_out(
+    spec: StartSpec,
+    seed: u64,
+    starts: &[Poses],
+    trained_on: &[Vec<Poses>],
+) -> Result<(), String> {
+    let Some(k) = trained_on.iter().position(|t| !disjoint(t, starts)) else {
+        return Ok(());
+    };
+    Err(if spec.dist.size().is_some() {
+        format!(
+            "{spec} holds the test start alone, which the judged invader trained on (training set {k}), so no seed gives an unseen start; judge on box or field starts"
+        )
+    } else {
+        format!(
+            "held-out starts of {spec} seed {seed} share a start with training set {k}; pick another --seed"
+        )
+    })
 }
 
 /// The starts the members of a front trained on: its run's training set, drawn in the
@@ -174,6 +187,20 @@ pub fn judge(
 ) -> Result<Judgement, String> {
     let starts = held_out(case, spec, seed, n, trained_on)?;
     Ok(Judgement::of(&play_starts(case, hlp, &starts)))
+}
+
+/// [`judge`] on held-out `starts` already drawn (by a caller that reports the draw's
+/// progress): checked against `trained_on`, then played.
+pub fn judge_drawn(
+    case: &Case,
+    hlp: &InvaderHlp,
+    spec: StartSpec,
+    seed: u64,
+    starts: &[Poses],
+    trained_on: &[Vec<Poses>],
+) -> Result<Judgement, String> {
+    check_held_out(spec, seed, starts, trained_on)?;
+    Ok(Judgement::of(&play_starts(case, hlp, starts)))
 }
 
 /// The held-out judgement's defaults: how many starts, of which distribution, from which
@@ -263,14 +290,14 @@ pub fn held_out_rows(
         .map(|(paper, k, robust)| {
             let input = paper.settings.input;
             let judge = |f: &FrontFile, k: usize| -> Result<Judgement, String> {
-                let hlp = InvaderHlp::fuzzy(InputSet::from_number(input)?, f.genes(k)?)?;
+                let hlp = InvaderHlp::fuzzy(input, f.genes(k)?)?;
                 Ok(Judgement::of(&play_starts(case, &hlp, &starts)))
             };
             let r = robust.most_invading();
             Ok(HeldOutRow {
                 speeds,
                 goal,
-                input,
+                input: input.number(),
                 non_deceptive: non_deceptive.clone(),
                 paper_member: *k,
                 paper: judge(paper, *k)?,
