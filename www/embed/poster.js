@@ -13,6 +13,7 @@ export function makePoster(options, view, run, defaultTitle) {
   node.setAttribute('aria-label', defaultTitle);
   Object.assign(node.style, {
     boxSizing: 'border-box',
+    margin: '0 0 12px',
     width: options.width === undefined ? '100%' : String(options.width),
     maxWidth: '100%',
     minHeight: options.height === undefined ? '240px' : String(options.height),

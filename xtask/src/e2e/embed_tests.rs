@@ -111,7 +111,12 @@ async fn step(h: &Harness, frame: &str) -> Result<i64> {
 
 /// The errors the playground page inside `frame` recorded.
 async fn frame_errors(h: &Harness, frame: &str) -> Result<Value> {
-    in_frame(h, frame, "return ((window.__feint || {}).errors || []).map(String);").await
+    in_frame(
+        h,
+        frame,
+        "return ((window.__feint || {}).errors || []).map(String);",
+    )
+    .await
 }
 
 /// Both embeds on the demo page load the playground in a lazy, sandboxed iframe with the
@@ -530,7 +535,7 @@ async fn embed_ignores_foreign_messages(h: &Harness) -> Result<()> {
     let before = h.js("return window.__events.length;").await?;
 
     // A third window on a third origin, to the host and to the playground.
-    in_frame(h, "#third", "parent.postMessage({feint: 1, type: 'outcome', outcome: 'capture', t: 1, m: 0, d: 1}, '*'); parent.frames[0].postMessage({feint: 1, type: 'play'}, '*'); parent.frames[0].postMessage({feint: 1, type: 'set-view', view: {speeds: 'superior-invader'}}, '*'); return 0;").await?;
+    in_frame(h, "#third", "parent.postMessage({feint: 1, type: 'outcome', outcome: 'capture', t: 1, m: 0, d: 1}, '*'); for (let i = 0; i < parent.length; i++) { const w = parent.frames[i]; if (w !== window) { w.postMessage({feint: 1, type: 'play'}, '*'); w.postMessage({feint: 1, type: 'set-view', view: {speeds: 'superior-invader'}}, '*'); } } return 0;").await?;
     // The host (the right window and origin) with what the playground must refuse.
     h.js("const f = document.querySelector('#pg iframe'); const w = f.contentWindow, o = new URL(f.src).origin;
           w.postMessage('garbage', o); w.postMessage(null, o); w.postMessage({feint: 1, type: 'explode'}, o);
