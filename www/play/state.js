@@ -32,6 +32,8 @@ export function createState(info) {
     custom: null,
     /** The case's shipped fronts, objectives per input set, for the front figure. */
     fronts: null,
+    /** Fetches `fronts` for the game on screen, until called (www/play/load.js). */
+    loadFronts: null,
     /** The cars where the visitor is dragging them, {xI, yI, xD, yD}; null when not. */
     pose: null,
     /** The next game starts paused (its start was just set by dragging a car). */

@@ -1,8 +1,8 @@
 //! `cargo xtask`: feint's build, serve, dist and test tasks, in Rust so that they run the
 //! same on every machine (the alias lives in `.cargo/config.toml`).
 //!
-//! - `cargo xtask serve [--port P]`: install what is missing, build the wasm, serve the
-//!   playground on http://127.0.0.1:P (default 8000).
+//! - `cargo xtask serve [--port P] [--dist]`: install what is missing, build the wasm, serve
+//!   the playground on http://127.0.0.1:P (default 8000); with `--dist`, the dist folder.
 //! - `cargo xtask dist [--out DIR]`: a self-contained static folder (default `dist/`) with
 //!   relative paths only, for any static host under any subpath.
 //! - `cargo xtask package [--out DIR]`: the embeddable playground as an npm package,
@@ -12,11 +12,14 @@
 //! Each module does one thing: [`tools`] installs, [`wasm`] builds, [`serve`] serves,
 //! [`test`] sequences the stages, [`e2e`] drives a real Chromium.
 
+mod assets;
 mod bench_web;
+mod bundle;
 // The browser helpers still drop their cleanup results (killing Chromium, closing the
 // session, removing its profile) untyped; until they name them, the two lints stop here.
 #[allow(clippy::let_underscore_untyped, clippy::let_underscore_must_use)]
 mod e2e;
+mod lighthouse;
 mod package;
 #[cfg(test)]
 mod preload;
@@ -36,6 +39,7 @@ cargo xtask <command> [options]
 
 commands:
   serve [--port P]       build the wasm and serve the playground on http://127.0.0.1:P (default 8000)
+    --dist               write dist/ first and serve it (hashed names, pre-compressed copies)
   dist [--out DIR]       write a self-contained static site to DIR (default dist/)
   package [--out DIR]    write the npm package feint-playground-<version>.tgz to DIR (default target/package/)
   test [options]         run every check, in order: fmt, clippy, clippy-wasm, native, wasm, e2e
@@ -47,9 +51,11 @@ commands:
   bench-web [--json]     the `feint bench` workload natively and in headless Chromium, their ratio,
                          the page's evaluation (lanes against one game at a time), one paper-scale
                          evolve run (1000 x 400) in the browser's worker pool beside the native run
-                         of the same case, and the first load's steps to the drawn field
+                         of the same case, the first load's steps to the drawn field, and
+                         Lighthouse's mobile and desktop scores of the first visit
     --steps N, --repeats N   the workload size (default 2000000 steps, 7 repeats, as feint bench)
-    --only P1,P2         run only these parts: workload, evaluate, evolve, first-draw
+    --only P1,P2         run only these parts: workload, evaluate, evolve, first-draw, lighthouse
+    --lighthouse-runs N  Lighthouse runs per preset, the median kept (default 3)
     --no-evolve          skip the paper-scale evolve run
   help                   this text
 ";
@@ -75,9 +81,11 @@ fn run() -> Result<()> {
     match command.as_str() {
         "serve" => {
             let mut port = 8000u16;
+            let mut dist = false;
             let mut it = args.into_iter();
             while let Some(a) = it.next() {
                 match a.as_str() {
+                    "--dist" => dist = true,
                     "--port" | "-p" => {
                         let v = it.next().context("--port needs a number")?;
                         port = v
@@ -90,7 +98,12 @@ fn run() -> Result<()> {
             tools::ensure_wasm_target()?;
             tools::ensure_wasm_bindgen(&root)?;
             wasm::build(&root)?;
-            serve::serve_playground(&root, port)
+            if dist {
+                let out = root.join("dist");
+                wasm::dist(&root, &out)?;
+                return serve::serve_playground(&root, port, Some(&out));
+            }
+            serve::serve_playground(&root, port, None)
         }
         "dist" => {
             let mut out = root.join("dist");
