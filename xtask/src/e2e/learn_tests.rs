@@ -97,6 +97,10 @@ async fn focus_field(h: &Harness, what: &str) -> Result<()> {
     if h.tab_to("#pl-field", false, 40).await.is_err() {
         h.tab_to("#pl-field", true, 80).await?;
     }
+    // Tabbing may pass through the lab panels below and scroll the field away and back:
+    // the page must know it is on screen again before a key counts.
+    h.wait_for(&format!("{PANEL}.visible === 'true'"), LOAD)
+        .await?;
     h.ensure_visible_focus(what).await
 }
 
