@@ -127,7 +127,7 @@ pub fn run(a: Args) -> Result<(), String> {
         let ea = EvolveArgs {
             speeds: s,
             goal: Goal::try_from(goal)?,
-            input,
+            input: InputSet::from_number(input)?,
             pop,
             gens,
             seed: 1,
@@ -180,7 +180,7 @@ pub fn run(a: Args) -> Result<(), String> {
         format: LIMITS_FORMAT.into(),
         version: 1,
         held_out: a.held_out,
-        held_out_seed: held_out_seed,
+        held_out_seed,
         cases,
         sweep,
     };
