@@ -4,8 +4,43 @@
 //! (`feint play --svg`, and the page's "Download figure", the same file).
 
 use super::svg::{Figure, Panel, DEFENDER, GOAL, INPUT_COLOURS, INVADER, OPTIMAL};
-use crate::deception::TrajectoryRow;
-use crate::game::{test_goals, FIELD, GOAL_RADIUS};
+use crate::belief::Defender;
+use crate::deception::replay::{observe, Replay};
+use crate::deception::{DeceptionResult, TrajectoryRow};
+use crate::game::{test_goals, DT, FIELD, GOAL_RADIUS};
+
+/// The figure of a played game: `result` of `replay`, with the four belief models'
+/// beliefs watching it. `feint play --svg` and the page's "Download figure" both write
+/// this, so the two files are one.
+pub fn replay_svg(replay: &Replay, result: &DeceptionResult) -> String {
+    let models = Defender::all_default();
+    let observers = observe(&result.trajectory, replay.speeds, &models);
+    let named: Vec<(String, Vec<u8>)> = models
+        .iter()
+        .map(|d| d.to_string())
+        .zip(observers)
+        .collect();
+    let who = if replay.mode.defends() {
+        "you".to_string()
+    } else {
+        replay.defender.to_string()
+    };
+    let title = format!(
+        "{}, {} game: {} after {:.1} s, m = {}",
+        replay.speeds,
+        replay.mode.name(),
+        result.outcome.name(),
+        f64::from(result.steps) * DT,
+        result.goal_changes
+    );
+    game_svg(
+        &title,
+        &result.trajectory,
+        replay.goal.number(),
+        &who,
+        &named,
+    )
+}
 
 /// The colours of the observers' belief lines, in the order they are given.
 const OBSERVER_COLOURS: [&str; 4] = [

@@ -21,6 +21,8 @@ pub mod train;
 pub mod files;
 // The games of the page's field and of the watch and play panel (www/play/).
 pub mod play;
+// Replays of every mode, the page's `replay=` and its exports.
+pub mod replay;
 mod rules;
 // Start distributions and the `start=` forms.
 pub mod starts;

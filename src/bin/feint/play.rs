@@ -11,7 +11,7 @@ use feint::deception::replay::{
 };
 use feint::deception::starts::{StartSpec, StartText};
 use feint::deception::{play_from, Case, DeceptionResult, InputSet, InvaderHlp};
-use feint::experiment::game_figure::game_svg;
+use feint::experiment::game_figure::replay_svg;
 use feint::experiment::select::select_members;
 use feint::game::{Goal, Speeds, Start};
 
@@ -267,27 +267,7 @@ pub fn play_cmd(a: PlayArgs) -> Result<(), String> {
         write_atomic(path, ReplayFile::new(&p.replay, r).to_json().as_bytes())?;
     }
     if let Some(path) = &a.svg {
-        let named: Vec<(String, Vec<u8>)> = models
-            .iter()
-            .map(|d| d.to_string())
-            .zip(observers.iter().cloned())
-            .collect();
-        let mode = p.replay.mode;
-        let who = if mode.defends() {
-            "you".to_string()
-        } else {
-            p.case.defender.to_string()
-        };
-        let title = format!(
-            "{}, {} game: {} after {:.1} s, m = {}",
-            p.case.speeds,
-            mode.name(),
-            r.outcome.name(),
-            r.steps as f64 * feint::game::DT,
-            r.goal_changes
-        );
-        let svg = game_svg(&title, &r.trajectory, p.replay.goal.number(), &who, &named);
-        write_atomic(path, svg.as_bytes())?;
+        write_atomic(path, replay_svg(&p.replay, r).as_bytes())?;
     }
     if a.json {
         let mut v = serde_json::json!({
