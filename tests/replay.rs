@@ -308,6 +308,7 @@ fn random_replays_replay_bit_for_bit() {
     let mut rng = rng_from_seed(22);
     let mut per_mode: HashMap<&str, u32> = HashMap::new();
     let mut outcomes: HashMap<Outcome, u32> = HashMap::new();
+    let mut lengths = Vec::new();
     for k in 0..1000 {
         let header = random_header(&mut rng, &mut shipped);
         let case = shipped.case(&header);
@@ -327,6 +328,7 @@ fn random_replays_replay_bit_for_bit() {
         assert_eq!(replay.inputs, inputs, "{what}");
         let text = replay.encode();
         assert!(text.len() < 4096, "{what}: {} characters", text.len());
+        lengths.push(text.len());
         let decoded = Replay::decode(&text).unwrap_or_else(|e| panic!("{what}: {e}"));
         assert_eq!(decoded, replay, "{what}");
         let again = play(&decoded, shipped.case(&decoded), shipped.hlp(&decoded)).expect(&what);
@@ -340,6 +342,12 @@ fn random_replays_replay_bit_for_bit() {
         *per_mode.entry(header.mode.name()).or_default() += 1;
         *outcomes.entry(want.outcome).or_default() += 1;
     }
+    lengths.sort_unstable();
+    eprintln!(
+        "replay text length: median {} characters, largest {}; games per mode {per_mode:?}; outcomes {outcomes:?}",
+        lengths[lengths.len() / 2],
+        lengths[lengths.len() - 1]
+    );
     // Every mode, and more than one outcome, were played.
     assert_eq!(per_mode.len(), Mode::ALL.len(), "{per_mode:?}");
     assert!(outcomes.len() >= 2, "{outcomes:?}");
