@@ -16,6 +16,7 @@ fn wasm_replays_equal_native_golden() {
 /// The page's handle: a replay checked, played step by step from its header and played
 /// whole from its text are one game, with the text, the figure and the observers the
 /// core gives natively.
+#[cfg(feature = "lab")]
 #[wasm_bindgen_test]
 fn the_page_handle_replays_a_defend_game() {
     use feint::deception::replay::{defend_draw, play, FrontKind, Invader, Mode, Replay};

@@ -21,7 +21,9 @@ pub mod train;
 pub mod files;
 // The games of the page's field and of the watch and play panel (www/play/).
 pub mod play;
-// Replays of every mode, the page's `replay=` and its exports.
+// Replays of every mode, for the page's `replay=` and its exports; in the workers' module
+// until the page's own module has room for it in its size budget.
+#[cfg(feature = "lab")]
 pub mod replay;
 mod rules;
 // Start distributions and the `start=` forms.
