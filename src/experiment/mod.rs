@@ -7,6 +7,7 @@ pub mod bench;
 pub mod llp;
 pub mod paper;
 pub mod report;
+pub mod saved_run;
 pub mod study;
 pub mod svg;
 pub mod trace;

@@ -12,7 +12,7 @@
 //! checkpoint text of [`WebEvolve::checkpoint`] is what the page keeps in localStorage
 //! (`www/lab/evolve.js`).
 
-use serde::{Deserialize, Serialize};
+use serde::Serialize;
 use serde_json::Value;
 use wasm_bindgen::prelude::*;
 
@@ -23,6 +23,7 @@ use crate::deception::settings::EvolveSettings;
 use crate::deception::{Case, InputSet, HLP_RULES};
 use crate::experiment::bench::{bench_workload, BenchWorkload};
 use crate::experiment::evolve::{front_members, llp_provenance, EvolveState};
+use crate::experiment::saved_run::{decode_checkpoint, encode_checkpoint};
 use crate::game::{Goal, Speeds};
 use crate::learn::file::RuleBaseFile;
 use crate::moo::Evaluator;
@@ -31,12 +32,6 @@ use crate::moo::Evaluator;
 pub const GENES: usize = HLP_RULES;
 /// Objectives per genome (`[m, 1/d]`).
 pub const OBJECTIVES: usize = 2;
-
-/// The `format` of the page's checkpoint text.
-const CHECKPOINT_FORMAT: &str = "feint-evolve-web";
-/// Version 2: the gene buffers as the core packs them. Version 1 packed them here, by
-/// their place in the serialised optimiser; such a run is refused with a sentence.
-const CHECKPOINT_VERSION: u32 = 2;
 
 fn parse_llp(json: &str, speeds: Option<Speeds>) -> Result<RuleBaseFile, JsError> {
     let llp = RuleBaseFile::parse(json).map_err(js_error)?;
@@ -366,38 +361,4 @@ impl WebBench {
     pub fn describe(&self) -> String {
         self.workload.describe()
     }
-}
-
-/// The page's checkpoint: a header and the [`EvolveState`] exactly as `feint evolve`
-/// checkpoints it (the core packs the gene buffers base 3, [`crate::moo::PackedGenes`]).
-#[derive(Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-struct Checkpoint<S> {
-    format: String,
-    version: u32,
-    state: S,
-}
-
-fn encode_checkpoint(state: &EvolveState) -> Result<String, String> {
-    serde_json::to_string(&Checkpoint {
-        format: CHECKPOINT_FORMAT.to_string(),
-        version: CHECKPOINT_VERSION,
-        state,
-    })
-    .map_err(|e| format!("checkpoint: {e}"))
-}
-
-fn decode_checkpoint(text: &str) -> Result<EvolveState, String> {
-    let c: Checkpoint<EvolveState> =
-        crate::format::parse_versioned(text, "saved run", CHECKPOINT_FORMAT, CHECKPOINT_VERSION)
-            .map_err(|e| {
-            if e.contains("version 1 is not supported") {
-                "saved run: it was saved by an earlier version of this page and cannot be resumed; discard it and start again".to_string()
-            } else {
-                e
-            }
-        })?;
-    // Every value against its settings, as `feint evolve --resume` holds a checkpoint.
-    c.state.validate().map_err(|e| format!("saved run: {e}"))?;
-    Ok(c.state)
 }

@@ -1,87 +1,13 @@
 //! The page's saved evolve run (`www/lab/saved.js`, localStorage), checked by the core
-//! before the page believes any of it: the small record the resume offer is made from.
-//! The checkpoint itself is held to its settings by the coordinator's
-//! `WebEvolve::fromCheckpoint` (`EvolveState::validate`), and a kept front by
-//! `checkFront`; whatever fails is discarded by the page with a notice.
+//! before the page believes any of it (`crate::experiment::saved_run`): the small record
+//! the resume offer is made from, alone and against its checkpoint and LLP file. A kept
+//! front is checked by `checkFront`; whatever fails is discarded by the page with a
+//! notice.
 
-use serde::{Deserialize, Serialize};
 use wasm_bindgen::prelude::*;
 
 use super::{install_panic_hook, js_error, to_js};
-use crate::belief::Defender;
-use crate::deception::settings::EvolveSettings;
-use crate::game::{Goal, Speeds};
-
-/// A run's settings as the page holds them (`WebEvolve::settings`; the seed is a string,
-/// a u64 does not fit a JS number).
-#[derive(Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-struct PageSettings {
-    speeds: Speeds,
-    goal: Goal,
-    input: u8,
-    pop: u32,
-    gens: u32,
-    crossover: f64,
-    mutation: f64,
-    seed: String,
-    llp: String,
-    /// Absent for the paper's defender, as in the settings themselves.
-    #[serde(default, skip_serializing_if = "Defender::is_distance_decrease")]
-    defender: Defender,
-}
-
-/// `feint.evolve.v1.meta`: what the resume offer says about the saved run.
-#[derive(Serialize, Deserialize)]
-#[serde(deny_unknown_fields, rename_all = "camelCase")]
-struct SavedMeta {
-    v: u32,
-    settings: PageSettings,
-    generation: u32,
-    gens: u32,
-    saved_at: f64,
-}
-
-fn check(text: &str) -> Result<SavedMeta, String> {
-    crate::format::check_size(text.len(), "saved run")?;
-    let m: SavedMeta = serde_json::from_str(text)
-        .map_err(|e| format!("saved run: its record is damaged ({e})"))?;
-    if m.v != 1 {
-        return Err(format!("saved run: record version {} is not 1", m.v));
-    }
-    let s = &m.settings;
-    let seed = s.seed.trim().parse::<u64>().map_err(|_| {
-        format!(
-            "saved run: seed must be a whole number from 0 to {}, got {:?}",
-            u64::MAX,
-            s.seed
-        )
-    })?;
-    let settings = EvolveSettings {
-        speeds: s.speeds,
-        goal: s.goal,
-        input: s.input,
-        pop: s.pop,
-        gens: s.gens,
-        crossover: s.crossover,
-        mutation: s.mutation,
-        seed,
-        llp: s.llp.clone(),
-        defender: s.defender,
-        starts: Default::default(),
-    };
-    settings.validate().map_err(|e| format!("saved run: {e}"))?;
-    if m.gens != s.gens || m.generation > m.gens {
-        return Err(format!(
-            "saved run: generation {} of {} does not fit a run of {} generations",
-            m.generation, m.gens, s.gens
-        ));
-    }
-    if !(m.saved_at.is_finite() && m.saved_at >= 0.0) {
-        return Err(format!("saved run: savedAt {} is not a time", m.saved_at));
-    }
-    Ok(m)
-}
+use crate::experiment::saved_run::{check_saved_run, SavedMeta};
 
 /// The saved run's record (`feint.evolve.v1.meta`) as the page may use it, `{v, settings:
 /// {speeds, goal, input, pop, gens, crossover, mutation, seed, llp}, generation, gens,
@@ -90,5 +16,14 @@ fn check(text: &str) -> Result<SavedMeta, String> {
 #[wasm_bindgen(js_name = checkSavedMeta)]
 pub fn check_saved_meta(text: &str) -> Result<JsValue, JsError> {
     install_panic_hook();
-    to_js(&check(text).map_err(js_error)?)
+    to_js(&SavedMeta::parse(text).map_err(js_error)?)
+}
+
+/// [`check_saved_meta`], and the record held against the checkpoint and the LLP file
+/// stored beside it: throws a sentence when they are not of one run, so the page offers
+/// only a run it can resume.
+#[wasm_bindgen(js_name = checkSavedRun)]
+pub fn check_saved_run_js(meta: &str, checkpoint: &str, llp: &str) -> Result<JsValue, JsError> {
+    install_panic_hook();
+    to_js(&check_saved_run(meta, checkpoint, llp).map_err(js_error)?)
 }

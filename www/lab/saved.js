@@ -5,7 +5,7 @@
 
 import { errorText } from '../lib/dom.js';
 import { hooks } from '../lib/hooks.js';
-import { checkSavedMeta } from '../pkg/feint.js';
+import { checkSavedRun } from '../pkg/feint.js';
 import { caseLabel } from './display.js';
 
 export const KEYS = {
@@ -29,28 +29,35 @@ function storage() {
  */
 export function createSaved(el, data, notice) {
   let broken = false; // the storage refused a checkpoint: this run is not saved
+  let checked = null; // the last stored triple found to be one run, and its record
 
   /**
-   * The saved run's meta record, checked by the core (checkSavedMeta, src/web/saved.rs),
-   * or null when there is none. A damaged or incomplete saved run is discarded with a
-   * notice, so the panel starts whatever localStorage holds.
+   * The saved run's meta record, checked by the core against its checkpoint and LLP file
+   * (checkSavedRun, src/experiment/saved_run.rs), or null when there is none. A damaged,
+   * incomplete or mismatched saved run is discarded with a notice, so the panel starts
+   * whatever localStorage holds and never offers one run to resume another.
    */
   function meta() {
     const ls = storage();
     if (!ls) return null;
-    let text = null;
-    let parts = 0;
+    let parts;
     try {
-      text = ls.getItem(KEYS.meta);
-      parts = [KEYS.meta, KEYS.checkpoint, KEYS.llp].filter((k) => ls.getItem(k) !== null).length;
+      parts = [KEYS.meta, KEYS.checkpoint, KEYS.llp].map((k) => ls.getItem(k));
     } catch {
       return null; // storage that cannot be read holds no saved run
     }
-    if (parts === 0) return null;
+    const held = parts.filter((t) => t !== null).length;
+    if (held === 0) return null;
+    // The checkpoint is large: check a stored triple once, not at every question.
+    const [text, checkpoint, llp] = parts;
+    if (checked && checked.text === text && checked.checkpoint === checkpoint && checked.llp === llp) return checked.meta;
     try {
-      if (parts < 3) throw new Error('part of it is missing');
-      return checkSavedMeta(text);
+      if (held < 3) throw new Error('part of it is missing');
+      const m = checkSavedRun(text, checkpoint, llp);
+      checked = { text, checkpoint, llp, meta: m };
+      return m;
     } catch (e) {
+      checked = null;
       discard(e);
       return null;
     }

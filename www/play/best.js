@@ -1,8 +1,9 @@
 // The visitor's best game per case (speeds and true goal) in localStorage: among
 // invasions, the fewest goal changes m, then the largest terminal distance d. A stored
-// value this page did not write (broken JSON, another format, impossible numbers) is
-// ignored with a notice and replaced by the next best; without storage (a sandboxed
-// embed) nothing is kept.
+// value this page did not write (broken JSON, another format) is ignored with a notice
+// and replaced by the next best; one bad entry (an unknown case, impossible numbers) is
+// named in the notice and dropped alone, the other cases' bests kept; without storage (a
+// sandboxed embed) nothing is kept.
 
 const KEY = 'feint-best';
 const FORMAT = 'feint-best';
@@ -15,7 +16,7 @@ export function better(a, b) {
 
 const validEntry = (e) => !!e && typeof e === 'object' && Number.isInteger(e.m) && e.m >= 0 && e.m < 1000 && Number.isFinite(e.d) && e.d > 0 && Number.isFinite(e.t) && e.t >= 0;
 
-/** The stored bests, or `{cases: {}, problem}` saying why the stored value is not used. */
+/** The stored bests, with `problem` saying why the stored value, or which entries of it, are not used. */
 function read() {
   let text;
   try {
@@ -33,11 +34,14 @@ function read() {
   if (!v || typeof v !== 'object' || v.format !== FORMAT || v.version !== VERSION) return { cases: {}, problem: `it is not a ${FORMAT} v${VERSION} record` };
   if (!v.cases || typeof v.cases !== 'object' || Array.isArray(v.cases)) return { cases: {}, problem: 'it has no cases' };
   const cases = {};
+  const bad = [];
   for (const [k, e] of Object.entries(v.cases)) {
-    if (!/^[a-z-]+-G[123]$/.test(k) || !validEntry(e)) return { cases: {}, problem: `its entry ${JSON.stringify(k.slice(0, 40))} is not a game` };
-    cases[k] = { m: e.m, d: e.d, t: e.t };
+    if (/^[a-z-]+-G[123]$/.test(k) && validEntry(e)) cases[k] = { m: e.m, d: e.d, t: e.t };
+    else bad.push(JSON.stringify(k.slice(0, 40)));
   }
-  return { cases };
+  if (bad.length === 0) return { cases };
+  const named = bad.slice(0, 3).join(', ') + (bad.length > 3 ? ` and ${bad.length - 3} more` : '');
+  return { cases, dropped: bad.length, problem: `${bad.length === 1 ? 'its entry' : 'its entries'} ${named} ${bad.length === 1 ? 'is not a game' : 'are not games'}` };
 }
 
 /** `notify(lines)` shows a notice once, when a stored value is ignored. */
@@ -47,7 +51,11 @@ export function createBest(notify) {
     const r = read();
     if (r.problem && !told) {
       told = true;
-      notify([`Your stored best games could not be read (${r.problem}); they are ignored, and your next invasion starts a new record.`]);
+      notify([
+        r.dropped
+          ? `Part of your stored best games could not be read (${r.problem}); ${r.dropped === 1 ? 'that entry is' : 'those entries are'} dropped at your next invasion, your other best games are kept.`
+          : `Your stored best games could not be read (${r.problem}); they are ignored, and your next invasion starts a new record.`,
+      ]);
     }
     return r;
   }

@@ -177,37 +177,94 @@ async fn saved_run_damage_is_discarded(h: &Harness) -> Result<()> {
     // A missing key: the rest is discarded too.
     load_with(h, &[(META, good_meta.clone()), (LLP, good_llp.clone())]).await?;
     ensure_discarded(&evolve_state(h).await?, "no checkpoint", &[])?;
-    // The checkpoint and the LLP file, checked by the core when the run is resumed.
-    let resume_cases: Vec<(&str, String, String)> = vec![
-        ("checkpoint garbage", "garbage".into(), good_llp.clone()),
-        ("checkpoint wrong type", "42".into(), good_llp.clone()),
+    // The checkpoint and the LLP file, checked by the core with the record at load: a
+    // damaged one, or a pair of record and checkpoint that are not of one run.
+    let mut other_seed: Value = serde_json::from_str(&good_meta)?;
+    other_seed["settings"]["seed"] = json!("3");
+    let mut other_generation: Value = serde_json::from_str(&good_meta)?;
+    let g = other_generation["generation"].as_u64().unwrap_or_default();
+    other_generation["generation"] = json!(if g > 0 { g - 1 } else { g + 1 });
+    let load_cases: Vec<(&str, String, String, String)> = vec![
+        (
+            "checkpoint garbage",
+            good_meta.clone(),
+            "garbage".into(),
+            good_llp.clone(),
+        ),
+        (
+            "checkpoint wrong type",
+            good_meta.clone(),
+            "42".into(),
+            good_llp.clone(),
+        ),
         (
             "checkpoint missing field",
+            good_meta.clone(),
             "{\"format\":\"feint-evolve-web\",\"version\":2}".into(),
             good_llp.clone(),
         ),
-        ("checkpoint markup", markup.clone(), good_llp.clone()),
+        (
+            "checkpoint markup",
+            good_meta.clone(),
+            markup.clone(),
+            good_llp.clone(),
+        ),
         (
             "checkpoint damaged value",
+            good_meta.clone(),
             good_ckpt.replacen("\"generation\":", "\"generation\":9", 1),
             good_llp.clone(),
         ),
-        ("llp garbage", good_ckpt.clone(), "garbage".into()),
-        ("llp markup", good_ckpt.clone(), markup.clone()),
+        (
+            "llp garbage",
+            good_meta.clone(),
+            good_ckpt.clone(),
+            "garbage".into(),
+        ),
+        (
+            "llp markup",
+            good_meta.clone(),
+            good_ckpt.clone(),
+            markup.clone(),
+        ),
+        (
+            "record of another seed",
+            other_seed.to_string(),
+            good_ckpt.clone(),
+            good_llp.clone(),
+        ),
+        (
+            "record of another generation",
+            other_generation.to_string(),
+            good_ckpt.clone(),
+            good_llp.clone(),
+        ),
     ];
-    for (what, ckpt, llp) in resume_cases {
-        load_with(
-            h,
-            &[(META, good_meta.clone()), (CHECKPOINT, ckpt), (LLP, llp)],
-        )
-        .await?;
-        h.wait_for("!document.getElementById('ev-resume-offer').hidden", LOAD)
-            .await?;
-        h.click("#ev-resume-saved").await?;
-        h.wait_for(&format!("!!{EVOLVE}.savedDiscarded"), LOAD)
-            .await?;
-        ensure_discarded(&evolve_state(h).await?, what, &[])?;
+    for (what, m, ckpt, llp) in load_cases {
+        load_with(h, &[(META, m), (CHECKPOINT, ckpt), (LLP, llp)]).await?;
+        let v = evolve_state(h).await?;
+        ensure_discarded(&v, what, &[])?;
+        if what.starts_with("record of another") {
+            let e = v["error"].as_str().unwrap_or_default();
+            ensure!(
+                e.contains("different runs") || e.contains("not one save"),
+                "{what}: the notice does not say the two disagree: {e}"
+            );
+            println!("    {what}: {e}");
+        }
     }
+    // The good triple is still offered and resumes.
+    load_with(
+        h,
+        &[
+            (META, good_meta.clone()),
+            (CHECKPOINT, good_ckpt.clone()),
+            (LLP, good_llp.clone()),
+        ],
+    )
+    .await?;
+    h.wait_for("!document.getElementById('ev-resume-offer').hidden", LOAD)
+        .await?;
     // The kept front of a finished run, shown again through the core's parser.
     for (what, front) in [
         ("front garbage", "garbage".to_string()),
@@ -333,7 +390,55 @@ async fn hash_notices_are_capped(h: &Harness) -> Result<()> {
     h.assert_no_console_errors().await
 }
 
+/// One bad entry in the best-games store (`www/play/best.js`) is named and dropped alone:
+/// the next invasion keeps every other case's best.
+async fn best_store_keeps_good_entries(h: &Harness) -> Result<()> {
+    h.goto(&h.url("")).await?;
+    h.wait_for(&format!("{PLAY}.ready === 'true'"), LOAD)
+        .await?;
+    let v = h
+        .js("localStorage.setItem('feint-best', JSON.stringify({ format: 'feint-best', version: 1, cases: {
+               'equal-G1': { m: 2, d: 1.5, t: 20 }, 'equal-G2': { m: 0, d: 3, t: 12 },
+               'bogus': { m: 1, d: 1, t: 1 }, 'equal-G3': { m: -3, d: 1, t: 1 } } }));
+             return import(new URL('www/play/best.js', document.baseURI).href).then(({ createBest }) => {
+               const notices = [];
+               const best = createBest((lines) => notices.push(...lines));
+               const kept = best.get('equal', 1);
+               const r = best.record('superior-invader', 1, { invaded: true, m: 1, d: 2, t: 30 });
+               return { notices, kept, isNew: r.isNew, stored: JSON.parse(localStorage.getItem('feint-best')).cases };
+             });")
+        .await?;
+    ensure!(
+        v["kept"] == json!({"m": 2, "d": 1.5, "t": 20}),
+        "a good entry was lost: {v}"
+    );
+    ensure!(v["isNew"] == true, "the invasion was not recorded: {v}");
+    ensure!(
+        v["stored"]
+            == json!({
+                "equal-G1": {"m": 2, "d": 1.5, "t": 20},
+                "equal-G2": {"m": 0, "d": 3, "t": 12},
+                "superior-invader-G1": {"m": 1, "d": 2, "t": 30}
+            }),
+        "the store did not keep exactly the good entries and the new one: {v}"
+    );
+    let n = v["notices"].as_array().cloned().unwrap_or_default();
+    let text = n.first().and_then(Value::as_str).unwrap_or_default();
+    ensure!(
+        n.len() == 1
+            && text.contains("\"bogus\"")
+            && text.contains("\"equal-G3\"")
+            && text.contains("other best games are kept"),
+        "the notice does not name the bad entries once: {v}"
+    );
+    println!("    {text}");
+    h.js("localStorage.removeItem('feint-best'); return 0;")
+        .await?;
+    h.assert_no_console_errors().await
+}
+
 tests! {
+    best_store_keeps_good_entries: 120,
     saved_run_damage_is_discarded: 600,
     saved_run_full_quota_keeps_running: 180,
     edited_hash_is_applied: 120,
