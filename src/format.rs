@@ -82,14 +82,34 @@ pub fn check_size(len: usize, what: &str) -> Result<(), String> {
     Ok(())
 }
 
-fn json_error(what: &str, e: &serde_json::Error) -> String {
+/// A decoding error as one sentence about `what`: serde's message, kept on one line and
+/// short (it may quote a key or value of the damaged file).
+pub fn json_error(what: &str, e: &serde_json::Error) -> String {
+    let m = one_line(&e.to_string());
     if e.is_eof() {
-        format!("{what}: the text ends too early, the file looks truncated ({e})")
+        format!("{what}: the text ends too early, the file looks truncated ({m})")
     } else if e.is_syntax() {
-        format!("{what}: not valid JSON ({e})")
+        format!("{what}: not valid JSON ({m})")
     } else {
-        format!("{what}: {e}")
+        format!("{what}: {m}")
     }
+}
+
+/// The most characters of a decoder's message a sentence keeps.
+const MESSAGE_CHARS: usize = 240;
+
+/// `text` on one line (control characters shown as `?`) and at most [`MESSAGE_CHARS`]
+/// characters, for a message that may quote what a damaged file holds.
+pub fn one_line(text: &str) -> String {
+    let mut out: String = text
+        .chars()
+        .take(MESSAGE_CHARS)
+        .map(|c| if c.is_control() { '?' } else { c })
+        .collect();
+    if text.chars().count() > MESSAGE_CHARS {
+        out.push('…');
+    }
+    out
 }
 
 /// The most characters of a value a message quotes: enough to recognise it, short enough

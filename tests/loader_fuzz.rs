@@ -1,6 +1,10 @@
-//! Seeded mutation fuzzing of the three loaders that read files a user may damage: the
-//! rule-base file (`RuleBaseFile::parse`), the front file (`FrontFile::parse`) and the
-//! evolve checkpoint (`EvolveState::from_checkpoint`). Each starts from a real file and
+//! Seeded mutation fuzzing of every loader that reads back what a user may damage: the
+//! rule-base file (`RuleBaseFile::parse`), the front file (`FrontFile::parse`), the
+//! evolve checkpoint (`EvolveState::from_checkpoint`), the page's saved run (its record,
+//! `SavedMeta::parse`, and its checkpoint against the record, `check_saved_run`), the
+//! page's view state (`viewstate::parse`), the defender spec (`Defender::parse`), the
+//! start text (`StartText::parse`) and the studies' logs (`ArmsRaceFile::parse`,
+//! `StudyFile::parse`, `CalibrationLog::parse`). Each starts from a real file and
 //! applies a few random mutations, of the bytes (flips, cuts, repeats, insertions) or of
 //! the JSON tree (a value replaced by a hostile one, a key removed, an unknown key, an
 //! element repeated). No loader may panic, every refusal is a sentence, and whatever is
@@ -8,19 +12,27 @@
 //!
 //! The generator is seeded, so a failure reproduces; proptest shrinks it to a small case.
 
+use feint::belief::Defender;
 use feint::deception::front::FrontFile;
 use feint::deception::problem::DeceptionProblem;
 use feint::deception::settings::EvolveSettings;
+use feint::deception::starts::StartText;
 use feint::deception::InputSet;
+use feint::experiment::arms_race::ArmsRaceFile;
+use feint::experiment::deceivability::{CalibrationLog, StudyFile};
 use feint::experiment::evolve::{llp_provenance, EvolveState};
+use feint::experiment::saved_run::{
+    check_saved_run, decode_checkpoint, encode_checkpoint, SavedMeta,
+};
 use feint::game::{Goal, Speeds};
 use feint::learn::file::RuleBaseFile;
+use feint::viewstate;
 use proptest::prelude::*;
 use proptest::test_runner::{Config, RngAlgorithm, TestRng, TestRunner};
 use serde_json::{json, Value};
 
-/// Cases per loader (three loaders).
-const CASES: u32 = 1000;
+/// Cases per loader (eleven loaders).
+const CASES: u32 = 600;
 
 /// Starts a `load` error that is a failure of the property, not a refusal.
 const BUG: &str = "BUG:";
@@ -311,4 +323,153 @@ fn mutated_checkpoints_never_panic() {
     assert_eq!(ok + refused, CASES);
     println!("checkpoint: {ok} accepted, {refused} refused");
     assert!(refused > CASES / 2, "most mutations damage the file");
+}
+
+/// The page's saved run of a tiny evolve run: its record, checkpoint and LLP file.
+fn saved_run() -> (String, String, String) {
+    let llp_text = read("www/policies/llp-equal.json");
+    let llp = RuleBaseFile::parse(&llp_text).expect("llp");
+    let settings = EvolveSettings {
+        pop: 8,
+        gens: 4,
+        seed: 5,
+        ..EvolveSettings::paper(
+            Speeds::Equal,
+            Goal::ALL[2],
+            InputSet::Two,
+            llp_provenance(&llp),
+        )
+    };
+    let mut st = EvolveState::new(settings.clone()).expect("state");
+    let problem = st.problem(&llp).expect("problem");
+    st.step(&problem).expect("generation");
+    let meta = json!({
+        "v": 1,
+        "settings": {"speeds": "equal", "goal": 3, "input": 2, "pop": 8, "gens": 4,
+                     "crossover": settings.crossover, "mutation": settings.mutation,
+                     "seed": "5", "llp": settings.llp},
+        "generation": st.generation(), "gens": 4, "savedAt": 1700000000000.0,
+    });
+    (
+        meta.to_string(),
+        encode_checkpoint(&st).expect("checkpoint"),
+        llp_text,
+    )
+}
+
+#[test]
+fn mutated_saved_run_records_never_panic() {
+    let (meta, ckpt, llp) = saved_run();
+    check_saved_run(&meta, &ckpt, &llp).expect("the seed is one run");
+    let (ok, refused) = fuzz(4, &meta, |t| {
+        let m = SavedMeta::parse(t)?;
+        serde_json::to_string(&m).map_err(|e| format!("{BUG} {e}"))
+    });
+    assert_eq!(ok + refused, CASES);
+    println!("saved-run record: {ok} accepted, {refused} refused");
+    // The record against its checkpoint: only the unchanged record is of the same run.
+    let (ok, refused) = fuzz(5, &meta, |t| {
+        check_saved_run(t, &ckpt, &llp).map(|_| t.into())
+    });
+    println!("saved-run record with its checkpoint: {ok} accepted, {refused} refused");
+    assert!(refused > CASES / 2, "most mutations damage the record");
+}
+
+#[test]
+fn mutated_saved_run_checkpoints_never_panic() {
+    let (meta, ckpt, llp) = saved_run();
+    let (ok, refused) = fuzz(6, &ckpt, |t| {
+        check_saved_run(&meta, t, &llp)?;
+        let st = decode_checkpoint(t)?;
+        encode_checkpoint(&st).map_err(|e| format!("{BUG} {e}"))
+    });
+    assert_eq!(ok + refused, CASES);
+    println!("saved-run checkpoint: {ok} accepted, {refused} refused");
+    assert!(refused > CASES / 2, "most mutations damage the checkpoint");
+}
+
+/// The view state never fails: what it cannot use is a notice, short, and the state it
+/// keeps is one the page may write.
+#[test]
+fn mutated_view_states_never_panic() {
+    let original = "#v=1&mode=watch&speeds=superior-invader&goal=2&input=3&member=4&tier=16&seed=7&defender=bayes:kappa=2,forget=0.25&start=hard-box:3&front=robust&hide=controls,front&show=boundary";
+    let (ok, refused) = fuzz(7, original, |t| {
+        let p = viewstate::parse(t);
+        if !p.state.is_valid() {
+            return Err(format!("{BUG} an invalid state from {t:?}"));
+        }
+        if let Some(n) = p.notices.iter().find(|n| n.len() > 400 || n.contains('\n')) {
+            return Err(format!("{BUG} a long or broken notice: {n:?}"));
+        }
+        Ok(p.state.to_hash())
+    });
+    assert_eq!(ok + refused, CASES);
+    println!("view state: {ok} parsed");
+}
+
+/// A refusal of a hostile text quotes a short part of it: a long sentence is a failure.
+fn short(e: String) -> String {
+    if e.len() > 300 {
+        format!(
+            "{BUG} a {}-byte sentence: {}…",
+            e.len(),
+            &e[..e.floor_char_boundary(200)]
+        )
+    } else {
+        e
+    }
+}
+
+/// A defender spec and a start text: refused in one short sentence, or read back to the
+/// same value from the canonical text.
+#[test]
+fn mutated_defender_specs_and_starts_never_panic() {
+    for (seed, original) in [
+        (8, "bayes:kappa=2.5,forget=0.125"),
+        (9, "smoothed:tau=0.75"),
+    ] {
+        let (ok, refused) = fuzz(seed, original, |t| {
+            let d = Defender::parse(t).map_err(short)?;
+            let canon = d.to_string();
+            match Defender::parse(&canon) {
+                Ok(again) if again == d && canon.len() < 80 => Ok(canon),
+                _ => Err(format!("{BUG} {canon:?} does not read back")),
+            }
+        });
+        println!("defender spec {original}: {ok} accepted, {refused} refused");
+        assert_eq!(ok + refused, CASES);
+    }
+    let (ok, refused) = fuzz(10, "4.5,12,0.5,30,31.25,-2.5", |t| {
+        let s = StartText::parse(t).map_err(short)?;
+        match s {
+            StartText::Explicit(p) => {
+                let a = p.to_array();
+                Ok(a.iter()
+                    .map(|x| x.to_string())
+                    .collect::<Vec<_>>()
+                    .join(","))
+            }
+            StartText::Drawn { spec, seed } => Ok(format!("{spec}:{seed}")),
+        }
+    });
+    println!("start text: {ok} accepted, {refused} refused");
+    assert_eq!(ok + refused, CASES);
+}
+
+/// The studies' logs in `docs/repro/`: the arms race, the deceivability study and a
+/// calibration log.
+#[test]
+fn mutated_study_logs_never_panic() {
+    let arms = read("docs/repro/arms-race.json");
+    let (ok, refused) = fuzz(11, &arms, |t| ArmsRaceFile::parse(t).map(|f| f.to_json()));
+    println!("arms-race file: {ok} accepted, {refused} refused");
+    assert_eq!(ok + refused, CASES);
+    let study = read("docs/repro/deceivability.json");
+    let (ok, refused) = fuzz(12, &study, |t| StudyFile::parse(t).map(|f| f.to_json()));
+    println!("deceivability file: {ok} accepted, {refused} refused");
+    assert_eq!(ok + refused, CASES);
+    let log = read("docs/repro/calibration-equal.json");
+    let (ok, refused) = fuzz(13, &log, |t| CalibrationLog::parse(t)?.to_json());
+    println!("calibration log: {ok} accepted, {refused} refused");
+    assert_eq!(ok + refused, CASES);
 }

@@ -95,7 +95,7 @@ impl SavedMeta {
     fn parse_settings(text: &str) -> Result<(SavedMeta, EvolveSettings), String> {
         crate::format::check_size(text.len(), "saved run")?;
         let m: SavedMeta = serde_json::from_str(text)
-            .map_err(|e| format!("saved run: its record is damaged ({e})"))?;
+            .map_err(|e| crate::format::json_error("saved run: its record", &e))?;
         if m.v != 1 {
             return Err(format!("saved run: record version {} is not 1", m.v));
         }

@@ -141,13 +141,8 @@ impl EvolveState {
     /// with a damaged one.
     pub fn from_checkpoint(text: &str) -> Result<Self, String> {
         crate::format::check_size(text.len(), "checkpoint")?;
-        let st: EvolveState = serde_json::from_str(text).map_err(|e| {
-            if e.is_eof() {
-                format!("checkpoint: the text ends too early, the file looks truncated ({e})")
-            } else {
-                format!("checkpoint: {e}")
-            }
-        })?;
+        let st: EvolveState =
+            serde_json::from_str(text).map_err(|e| crate::format::json_error("checkpoint", &e))?;
         st.validate().map_err(|e| format!("checkpoint: {e}"))?;
         Ok(st)
     }
