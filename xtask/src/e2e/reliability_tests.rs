@@ -253,7 +253,7 @@ async fn saved_run_damage_is_discarded(h: &Harness) -> Result<()> {
             println!("    {what}: {e}");
         }
     }
-    // The good triple is still offered and resumes.
+    // The good triple is still offered.
     load_with(
         h,
         &[
