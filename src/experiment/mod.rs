@@ -8,6 +8,7 @@ pub mod game_figure;
 pub mod llp;
 pub mod paper;
 pub mod report;
+pub mod saved_run;
 pub mod study;
 pub mod svg;
 pub mod trace;
