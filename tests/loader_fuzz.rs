@@ -413,7 +413,7 @@ fn short(e: String) -> String {
         format!(
             "{BUG} a {}-byte sentence: {}…",
             e.len(),
-            &e[..e.floor_char_boundary(200)]
+            e.chars().take(200).collect::<String>()
         )
     } else {
         e

@@ -8,6 +8,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::belief::Defender;
 use crate::deception::settings::EvolveSettings;
+use crate::deception::InputSet;
 use crate::experiment::evolve::{llp_provenance, EvolveState};
 use crate::game::{Goal, Speeds};
 use crate::learn::file::RuleBaseFile;
@@ -110,7 +111,7 @@ impl SavedMeta {
         let settings = EvolveSettings {
             speeds: s.speeds,
             goal: s.goal,
-            input: s.input,
+            input: InputSet::from_number(s.input).map_err(|e| format!("saved run: {e}"))?,
             pop: s.pop,
             gens: s.gens,
             crossover: s.crossover,
