@@ -102,10 +102,7 @@ fn resume_carries_the_start_settings() {
     let o = run(&evolve_args(p, "5", &["--stop-after", "1"]));
     assert!(o.status.success(), "{}", common::stderr(&o));
     // Other start settings are other settings: the checkpoint is not theirs.
-    fails_with(
-        &evolve_args(p, "6", &["--resume"]),
-        "6 box start(s) of seed 2",
-    );
+    fails_with(&evolve_args(p, "6", &["--resume"]), "starts 5, not 6");
     let b = evolve(p, &["--resume"]);
     assert_eq!(a.members, b.members);
     assert_eq!(a.hypervolume, b.hypervolume);
