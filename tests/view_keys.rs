@@ -61,7 +61,7 @@ fn every_key_round_trips_through_a_hash() {
     // Each key names one field: a state with all of them set writes each once.
     let p = feint::viewstate::parse(
         "#v=1&learn=2&mode=hlp&speeds=equal&goal=1&input=2&member=3&tier=8&seed=5\
-         &defender=bayes&start=box:4&front=robust&hide=legend&show=rules",
+         &defender=bayes&start=box:4&front=robust&hide=legend&show=rules&lang=de",
     );
     assert!(p.notices.is_empty(), "{:?}", p.notices);
     let hash = p.state.to_hash();
